@@ -1,0 +1,182 @@
+//! Command-line parsing. Flags for the car come from the parameter table (`--ms`, `--mu`, …);
+//! every rejected value produces one line naming the field and its allowed range.
+
+use qcar_sim::{CAR_PARAMS, CarParam, FrequencyGrid, ParamError, ParamSpec, QuarterCar};
+
+/// How results are printed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// A readable table (default).
+    Table,
+    /// JSON on stdout.
+    Json,
+    /// CSV on stdout.
+    Csv,
+}
+
+/// A parsed command line.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// `qcar modal`.
+    Modal { car: QuarterCar, format: Format },
+    /// `qcar frf`.
+    Frf { car: QuarterCar, grid: FrequencyGrid, format: Format },
+    /// `--help` or no subcommand: print this text and exit 0.
+    Help(String),
+}
+
+/// A usage error: printed as one line on stderr, exit code 2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UsageError(pub String);
+
+impl From<ParamError> for UsageError {
+    fn from(e: ParamError) -> Self {
+        UsageError(e.to_string())
+    }
+}
+
+/// Flags that take no value.
+const SWITCHES: [&str; 3] = ["json", "csv", "help"];
+
+/// Splits `--key value` / `--key=value` pairs and switches, in order.
+fn split_flags(args: &[String]) -> Result<Vec<(String, Option<String>)>, UsageError> {
+    let mut out = Vec::new();
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let Some(flag) = arg.strip_prefix("--") else {
+            return Err(UsageError(format!("unexpected argument '{arg}' (flags start with --; see qcar --help)")));
+        };
+        if let Some((k, v)) = flag.split_once('=') {
+            out.push((k.to_string(), Some(v.to_string())));
+        } else if SWITCHES.contains(&flag) || flag == "h" {
+            out.push((flag.to_string(), None));
+        } else {
+            match it.next() {
+                Some(v) => out.push((flag.to_string(), Some(v.clone()))),
+                None => return Err(UsageError(format!("--{flag} needs a value"))),
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn parse_count(field: &'static str, text: &str) -> Result<usize, UsageError> {
+    text.trim().parse::<usize>().map_err(|_| UsageError(format!("{field}: '{text}' is not a whole number")))
+}
+
+fn parse_hz(field: &'static str, text: &str) -> Result<f64, UsageError> {
+    text.trim().parse::<f64>().map_err(|_| UsageError(format!("{field}: '{text}' is not a number (Hz)")))
+}
+
+/// Help text, generated from the parameter table.
+pub fn help() -> String {
+    let mut s = String::from(
+        "qcar: the quarter-car suspension model on the command line\n\n\
+         USAGE:\n  qcar modal [CAR FLAGS] [--json]\n  qcar frf   [CAR FLAGS] [--json | --csv] \
+         [--freqs-hz F1,F2,... | --from HZ --to HZ --points N]\n\nCAR FLAGS (SI units; default: the report car):\n",
+    );
+    for p in &CAR_PARAMS {
+        s.push_str(&format!(
+            "  --{:<3} {:<22} {} to {} {} (default {})\n",
+            p.key, p.label, p.min, p.max, p.unit, p.default
+        ));
+    }
+    s.push_str(
+        "\nFRF GRID: default 0.1 to 100 Hz, 400 log-spaced points.\n\
+         Linear analyses of an asymmetric damper use the mean (cc + cr)/2.\n\
+         Damper convention: v = żs − żu; v > 0 is rebound (cr), v < 0 compression (cc).\n\
+         Bad flags or values: one line on stderr naming the field and range, exit code 2.\n",
+    );
+    s
+}
+
+/// Parses `args` (without the program name).
+pub fn parse(args: &[String]) -> Result<Command, UsageError> {
+    let Some((sub, rest)) = args.split_first() else {
+        return Ok(Command::Help(help()));
+    };
+    if sub == "--help" || sub == "-h" || sub == "help" {
+        return Ok(Command::Help(help()));
+    }
+    let flags = split_flags(rest)?;
+    if flags.iter().any(|(k, _)| k == "help" || k == "h") {
+        return Ok(Command::Help(help()));
+    }
+    let mut car = QuarterCar::report_car();
+    let mut format = Format::Table;
+    let (mut from, mut to, mut points, mut list) = (None, None, None, None);
+    for (key, value) in &flags {
+        let v = value.as_deref().unwrap_or_default();
+        if let Some(p) = CarParam::from_key(key) {
+            let spec: &ParamSpec = p.spec();
+            car.set(p, spec.parse(v)?)?;
+            continue;
+        }
+        match (sub.as_str(), key.as_str()) {
+            (_, "json") => format = Format::Json,
+            ("frf", "csv") => format = Format::Csv,
+            ("frf", "from") => from = Some(parse_hz("from", v)?),
+            ("frf", "to") => to = Some(parse_hz("to", v)?),
+            ("frf", "points") => points = Some(parse_count("points", v)?),
+            ("frf", "freqs-hz") => {
+                let fs: Result<Vec<f64>, UsageError> =
+                    v.split(',').filter(|s| !s.trim().is_empty()).map(|s| parse_hz("freqs-hz", s)).collect();
+                list = Some(fs?);
+            }
+            _ => return Err(UsageError(format!("unknown flag --{key} for 'qcar {sub}' (see qcar --help)"))),
+        }
+    }
+    match sub.as_str() {
+        "modal" => Ok(Command::Modal { car, format }),
+        "frf" => {
+            let grid = match list {
+                Some(fs) => {
+                    if from.is_some() || to.is_some() || points.is_some() {
+                        return Err(UsageError("freqs-hz: give either --freqs-hz or --from/--to/--points".into()));
+                    }
+                    FrequencyGrid::from_hz(fs)?
+                }
+                None => FrequencyGrid::log_hz(from.unwrap_or(0.1), to.unwrap_or(100.0), points.unwrap_or(400))?,
+            };
+            Ok(Command::Frf { car, grid, format })
+        }
+        other => Err(UsageError(format!("unknown subcommand '{other}': expected modal or frf (see qcar --help)"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(line: &str, expect: Result<&str, &str>) {
+        let args: Vec<String> = line.split_whitespace().map(String::from).collect();
+        match (parse(&args), expect) {
+            (Ok(cmd), Ok(fragment)) => assert!(format!("{cmd:?}").contains(fragment), "{line}: {cmd:?}"),
+            (Err(UsageError(msg)), Err(fragment)) => assert!(msg.contains(fragment), "{line}: '{msg}'"),
+            (got, want) => panic!("{line}: got {got:?}, want {want:?}"),
+        }
+    }
+
+    #[test]
+    fn command_lines() {
+        check("modal", Ok("Modal"));
+        check("modal --json --ms 300", Ok("sprung_mass_kg: 300.0"));
+        check("modal --ms=300", Ok("sprung_mass_kg: 300.0"));
+        check("frf --csv --points 5", Ok("Csv"));
+        check("frf --freqs-hz 0.5,1.377,10", Ok("[0.5, 1.377, 10.0]"));
+        check("modal --ms -5", Err("Sprung mass (ms) = -5 kg is out of range: allowed 20 to 2000 kg"));
+        check("modal --ms abc", Err("'abc' is not a number"));
+        check("modal --kt NaN", Err("Tire rate (kt) must be a finite number"));
+        check("modal --ms", Err("--ms needs a value"));
+        check("modal --csv", Err("unknown flag --csv for 'qcar modal'"));
+        check("frf --from 10 --to 1", Err("must be above"));
+        check("frf --points 1", Err("points"));
+        check("frf --points x", Err("not a whole number"));
+        check("frf --freqs-hz 1,-2", Err("freqs-hz"));
+        check("frf --freqs-hz 1 --points 3", Err("either"));
+        check("wobble", Err("unknown subcommand 'wobble'"));
+        check("modal extra", Err("unexpected argument 'extra'"));
+        check("", Ok("Help"));
+        check("frf --help", Ok("Help"));
+    }
+}

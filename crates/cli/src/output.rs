@@ -1,0 +1,150 @@
+//! Rendering results as a readable table, JSON or CSV. Plain functions from result data to
+//! `String`; the caller does the printing.
+
+use qcar_plot::ticks::format_sig as sig;
+use qcar_sim::{CarParam, Frf, FrfOutput, ModalAnalysis, QuarterCar};
+use serde_json::{Map, Value, json};
+
+/// The car's parameters as a JSON object keyed by the table's short keys.
+pub fn parameters_json(car: &QuarterCar) -> Value {
+    let map: Map<String, Value> =
+        CarParam::ALL.into_iter().map(|p| (p.spec().key.to_string(), json!(car.get(p)))).collect();
+    Value::Object(map)
+}
+
+fn damping_note(equivalent: bool, cs: f64) -> String {
+    if equivalent {
+        format!("Cs = {cs} N·s/m is the mean (Cc + Cr)/2 of the asymmetric damper (linear analyses)")
+    } else {
+        format!("Cs = {cs} N·s/m")
+    }
+}
+
+/// `qcar modal --json`.
+pub fn modal_json(car: &QuarterCar, modal: &ModalAnalysis) -> Value {
+    json!({
+        "parameters": parameters_json(car),
+        "undamped": modal.undamped,
+        "damped": modal.damped,
+        "real_roots_per_s": modal.real_roots_per_s,
+        "damping_n_s_per_m": modal.damping_n_s_per_m,
+        "damping_is_equivalent": modal.damping_is_equivalent,
+        "static_tire_load_n": car.static_tire_load_n(),
+        "static_tire_deflection_m": car.static_tire_deflection_m(),
+    })
+}
+
+/// `qcar modal` as a table.
+pub fn modal_table(car: &QuarterCar, modal: &ModalAnalysis) -> String {
+    let mut s = String::new();
+    s.push_str("Parameters: ");
+    let parts: Vec<String> =
+        CarParam::ALL.into_iter().map(|p| format!("{}={} {}", p.spec().key, car.get(p), p.spec().unit)).collect();
+    s.push_str(&parts.join(", "));
+    s.push_str(&format!(
+        "\n{}\n\nUndamped modes\n",
+        damping_note(modal.damping_is_equivalent, modal.damping_n_s_per_m)
+    ));
+    s.push_str(&format!("  {:<12} {:>12} {:>10} {:>12}\n", "mode", "ω (rad/s)", "f (Hz)", "zs/zu"));
+    for m in &modal.undamped {
+        s.push_str(&format!(
+            "  {:<12} {:>12.6} {:>10.6} {:>12}\n",
+            m.mode.label(),
+            m.omega_rad_s,
+            m.freq_hz,
+            sig(m.zs_over_zu, 6)
+        ));
+    }
+    s.push_str("\nDamped modes\n");
+    s.push_str(&format!(
+        "  {:<12} {:>12} {:>12} {:>10} {:>9} {:>10} {:>10}\n",
+        "mode", "ωn (rad/s)", "ωd (rad/s)", "fd (Hz)", "ζ", "|zs/zu|", "phase (°)"
+    ));
+    for m in &modal.damped {
+        s.push_str(&format!(
+            "  {:<12} {:>12.6} {:>12.6} {:>10.6} {:>9.6} {:>10.6} {:>10.3}\n",
+            m.mode.label(),
+            m.omega_n_rad_s,
+            m.omega_d_rad_s,
+            m.freq_hz,
+            m.zeta,
+            m.zs_over_zu_mag,
+            m.zs_over_zu_phase_deg
+        ));
+    }
+    for r in &modal.real_roots_per_s {
+        s.push_str(&format!("  overdamped: real root {r:.6} 1/s (no oscillation)\n"));
+    }
+    s.push_str(&format!(
+        "\nStatic tire load {:.1} N, static tire deflection {:.2} mm\n",
+        car.static_tire_load_n(),
+        car.static_tire_deflection_m() * 1e3
+    ));
+    s
+}
+
+/// `qcar frf --json`.
+pub fn frf_json(car: &QuarterCar, frf: &Frf) -> Value {
+    let outputs: Map<String, Value> = FrfOutput::ALL
+        .into_iter()
+        .map(|o| {
+            let c = frf.curve(o);
+            (o.key().to_string(), json!({"mag": c.mag, "phase_deg": c.phase_deg, "unit": o.unit()}))
+        })
+        .collect();
+    json!({
+        "parameters": parameters_json(car),
+        "freq_hz": frf.freq_hz,
+        "outputs": outputs,
+        "peaks": frf.peaks,
+        "damping_n_s_per_m": frf.damping_n_s_per_m,
+        "damping_is_equivalent": frf.damping_is_equivalent,
+    })
+}
+
+/// `qcar frf --csv`: one row per frequency, magnitude and phase of every output.
+pub fn frf_csv(frf: &Frf) -> String {
+    let mut s = String::from("freq_hz,omega_rad_s");
+    for o in FrfOutput::ALL {
+        s.push_str(&format!(",{k}_mag,{k}_phase_deg", k = o.key()));
+    }
+    s.push('\n');
+    for (i, f) in frf.freq_hz.iter().enumerate() {
+        s.push_str(&format!("{f},{}", f * std::f64::consts::TAU));
+        for c in &frf.curves {
+            s.push_str(&format!(",{},{}", c.mag[i], c.phase_deg[i]));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// `qcar frf` as a table: peaks, then the values at up to 25 of the grid's frequencies.
+pub fn frf_table(frf: &Frf) -> String {
+    let mut s = format!("{}\n\nPeaks\n", damping_note(frf.damping_is_equivalent, frf.damping_n_s_per_m));
+    for p in &frf.peaks {
+        s.push_str(&format!(
+            "  {:<14} {:>12.6} Hz {:>12.6} rad/s  |H| = {:.6} {}\n",
+            p.output.key(),
+            p.freq_hz,
+            p.omega_rad_s,
+            p.mag,
+            p.output.unit()
+        ));
+    }
+    s.push_str(&format!("\n  {:>10}", "f (Hz)"));
+    for o in FrfOutput::ALL {
+        s.push_str(&format!(" {:>14}", format!("|{}|", o.key())));
+    }
+    s.push('\n');
+    let n = frf.freq_hz.len();
+    let stride = n.div_ceil(25).max(1);
+    for i in (0..n).step_by(stride) {
+        s.push_str(&format!("  {:>10.4}", frf.freq_hz[i]));
+        for c in &frf.curves {
+            s.push_str(&format!(" {:>14.6e}", c.mag[i]));
+        }
+        s.push('\n');
+    }
+    s
+}

@@ -1,0 +1,320 @@
+//! A generic x–y line chart: plain data in ([`Chart`]), drawn by [`draw`] on any plotters
+//! backend. Log axes are drawn by plotting log10 of the values on a linear coordinate with
+//! decade ticks, so that both axis kinds share one coordinate type.
+
+use std::ops::Range;
+
+use plotters::coord::Shift;
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+use plotters::prelude::*;
+
+use crate::ticks::{self, Ticks};
+
+/// Okabe–Ito colour-blind-safe palette (Okabe & Ito, "Color Universal Design", 2008).
+pub const PALETTE: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),   // blue
+    RGBColor(213, 94, 0),    // vermillion
+    RGBColor(0, 158, 115),   // bluish green
+    RGBColor(230, 159, 0),   // orange
+    RGBColor(204, 121, 167), // reddish purple
+    RGBColor(86, 180, 233),  // sky blue
+    RGBColor(0, 0, 0),       // black
+];
+
+/// One axis: its label (quantity and unit) and scale.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Quantity and unit, e.g. "Frequency (Hz)".
+    pub label: String,
+    /// Logarithmic scale.
+    pub log: bool,
+    /// Fixed range; `None` fits the data.
+    pub range: Option<(f64, f64)>,
+}
+
+/// One line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// Points in data units; non-finite points (and non-positive ones on a log axis) are skipped.
+    pub points: Vec<(f64, f64)>,
+    /// Index into [`PALETTE`].
+    pub color: usize,
+    /// Dashed (used for the pinned baseline).
+    pub dashed: bool,
+}
+
+/// A vertical marker line with a short label (e.g. a natural frequency or an event).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Marker {
+    /// Where, in x data units.
+    pub x: f64,
+    /// Label drawn at the top of the line.
+    pub label: String,
+}
+
+/// A shaded x interval (e.g. the wheel airborne).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// Start, x data units.
+    pub x0: f64,
+    /// End, x data units.
+    pub x1: f64,
+}
+
+/// Everything a chart shows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chart {
+    /// Title above the plot.
+    pub title: String,
+    /// Horizontal axis.
+    pub x: Axis,
+    /// Vertical axis.
+    pub y: Axis,
+    /// Lines, drawn in order.
+    pub series: Vec<Series>,
+    /// Vertical markers.
+    pub markers: Vec<Marker>,
+    /// Shaded intervals.
+    pub bands: Vec<Band>,
+    /// Label for the shaded intervals in the legend (empty: none).
+    pub band_label: String,
+}
+
+/// Where the plot landed, so that a pointer position can be turned back into data values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Geometry {
+    /// Plot area in backend pixels: left, top, right, bottom.
+    pub plot_px: (i32, i32, i32, i32),
+    /// x range shown, data units.
+    pub x_range: (f64, f64),
+    /// y range shown, data units.
+    pub y_range: (f64, f64),
+    /// x axis logarithmic.
+    pub x_log: bool,
+    /// y axis logarithmic.
+    pub y_log: bool,
+}
+
+impl Geometry {
+    /// Data coordinates of a backend pixel, if it lies inside the plot area.
+    pub fn pixel_to_data(&self, px: f64, py: f64) -> Option<(f64, f64)> {
+        let (l, t, r, b) = self.plot_px;
+        if r <= l || b <= t || px < l as f64 || px > r as f64 || py < t as f64 || py > b as f64 {
+            return None;
+        }
+        let fx = (px - l as f64) / (r - l) as f64;
+        let fy = (b as f64 - py) / (b - t) as f64;
+        Some((lerp(self.x_range, self.x_log, fx), lerp(self.y_range, self.y_log, fy)))
+    }
+
+    /// Backend pixel x of a data x value.
+    pub fn x_to_pixel(&self, x: f64) -> f64 {
+        let (l, _, r, _) = self.plot_px;
+        let f = unlerp(self.x_range, self.x_log, x);
+        l as f64 + f * (r - l) as f64
+    }
+
+    /// Backend pixel y of a data y value.
+    pub fn y_to_pixel(&self, y: f64) -> f64 {
+        let (_, t, _, b) = self.plot_px;
+        let f = unlerp(self.y_range, self.y_log, y);
+        b as f64 - f * (b - t) as f64
+    }
+}
+
+fn lerp((lo, hi): (f64, f64), log: bool, f: f64) -> f64 {
+    if log { 10f64.powf(lo.log10() + f * (hi.log10() - lo.log10())) } else { lo + f * (hi - lo) }
+}
+
+fn unlerp((lo, hi): (f64, f64), log: bool, v: f64) -> f64 {
+    if log { (v.log10() - lo.log10()) / (hi.log10() - lo.log10()) } else { (v - lo) / (hi - lo) }
+}
+
+fn to_axis(v: f64, log: bool) -> Option<f64> {
+    if !v.is_finite() || (log && v <= 0.0) {
+        None
+    } else if log {
+        Some(v.log10())
+    } else {
+        Some(v)
+    }
+}
+
+/// A linear coordinate in axis units (log10 of the value on log axes) with our own tick
+/// positions and labels. (plotters' `WithKeyPoints` cannot carry a custom formatter.)
+#[derive(Debug, Clone)]
+struct AxisCoord {
+    ticks: Ticks,
+    log: bool,
+}
+
+impl Ranged for AxisCoord {
+    type ValueType = f64;
+    type FormatOption = NoDefaultFormatting;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        let (lo, hi) = (self.ticks.axis_lo, self.ticks.axis_hi);
+        let f = (value - lo) / (hi - lo);
+        (limit.0 as f64 + f * (limit.1 - limit.0) as f64).round() as i32
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        if hint.weight().allow_light_points() { self.ticks.minor.clone() } else { self.ticks.major.clone() }
+    }
+
+    fn range(&self) -> Range<f64> {
+        self.ticks.axis_lo..self.ticks.axis_hi
+    }
+}
+
+impl ValueFormatter<f64> for AxisCoord {
+    fn format_ext(&self, value: &f64) -> String {
+        ticks::format_tick(*value, self.log)
+    }
+}
+
+/// The range to show on one axis, in data units, from the fixed range or the data.
+/// `tight` fits the data exactly (used for x: lines reach the plot edges).
+fn data_range(axis: &Axis, values: impl Iterator<Item = f64>, tight: bool) -> (f64, f64) {
+    if let Some((a, b)) = axis.range
+        && a.is_finite()
+        && b.is_finite()
+        && b > a
+        && (!axis.log || a > 0.0)
+    {
+        return (a, b);
+    }
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.filter(|v| v.is_finite() && (!axis.log || *v > 0.0)) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if tight && lo.is_finite() && hi > lo {
+        return (lo, hi);
+    }
+    ticks::pad_range(lo, hi, axis.log)
+}
+
+/// Draws `chart` filling `root`. `scale` multiplies font sizes and line widths (the device
+/// pixel ratio on HiDPI screens). Returns where the plot area landed.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    scale: f64,
+) -> Result<Geometry, DrawingAreaErrorKind<DB::ErrorType>> {
+    let s = |v: f64| (v * scale).round().max(1.0) as u32;
+    let font = |size: f64| ("sans-serif", size * scale);
+    root.fill(&WHITE)?;
+
+    let x_range = data_range(&chart.x, chart.series.iter().flat_map(|se| se.points.iter().map(|p| p.0)), true);
+    let y_range = data_range(&chart.y, chart.series.iter().flat_map(|se| se.points.iter().map(|p| p.1)), false);
+    let xt: Ticks = ticks::ticks(x_range, chart.x.log);
+    let yt: Ticks = ticks::ticks(y_range, chart.y.log);
+    let (ax0, ax1) = (xt.axis_lo, xt.axis_hi);
+    let (ay0, ay1) = (yt.axis_lo, yt.axis_hi);
+
+    let mut cc = ChartBuilder::on(root)
+        .caption(&chart.title, font(15.0))
+        .margin(s(8.0))
+        .margin_right(s(16.0))
+        .x_label_area_size(s(42.0))
+        .y_label_area_size(s(64.0))
+        .build_cartesian_2d(AxisCoord { ticks: xt, log: chart.x.log }, AxisCoord { ticks: yt, log: chart.y.log })?;
+
+    let (x_log, y_log) = (chart.x.log, chart.y.log);
+    cc.configure_mesh()
+        .x_desc(chart.x.label.as_str())
+        .y_desc(chart.y.label.as_str())
+        .label_style(font(12.0))
+        .axis_desc_style(font(13.0))
+        .bold_line_style(RGBColor(200, 200, 200).stroke_width(s(1.0)))
+        .light_line_style(RGBColor(236, 236, 236).stroke_width(s(1.0)))
+        .axis_style(RGBColor(90, 90, 90).stroke_width(s(1.0)))
+        .draw()?;
+
+    // Shaded intervals first, under the lines.
+    let band_color = RGBColor(230, 159, 0).mix(0.18);
+    let mut band_drawn = false;
+    for b in &chart.bands {
+        if let (Some(a), Some(c)) = (to_axis(b.x0, x_log), to_axis(b.x1, x_log)) {
+            let a = a.clamp(ax0, ax1);
+            let c = c.clamp(ax0, ax1);
+            if c > a {
+                let anno =
+                    cc.draw_series(std::iter::once(Rectangle::new([(a, ay0), (c, ay1)], band_color.filled())))?;
+                if !band_drawn && !chart.band_label.is_empty() {
+                    anno.label(chart.band_label.as_str())
+                        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], band_color.filled()));
+                    band_drawn = true;
+                }
+            }
+        }
+    }
+
+    for m in &chart.markers {
+        if let Some(xm) = to_axis(m.x, x_log).filter(|v| *v >= ax0 && *v <= ax1) {
+            let style = RGBColor(110, 110, 110).stroke_width(s(1.0));
+            cc.draw_series(DashedLineSeries::new(vec![(xm, ay0), (xm, ay1)], s(4.0), s(4.0), style))?;
+            let (px, py) = cc.backend_coord(&(xm, ay1));
+            root.draw(&Text::new(m.label.clone(), (px + s(3.0) as i32, py + s(2.0) as i32), font(11.0)))?;
+        }
+    }
+
+    for se in &chart.series {
+        let color = PALETTE[se.color % PALETTE.len()];
+        let style = color.stroke_width(s(if se.dashed { 1.5 } else { 2.0 }));
+        // Split into runs of drawable points so that gaps (NaN, ≤ 0 on log axes) stay gaps.
+        let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for &(x, y) in &se.points {
+            match (to_axis(x, x_log), to_axis(y, y_log)) {
+                (Some(a), Some(b)) => {
+                    if let Some(run) = runs.last_mut() {
+                        run.push((a, b.clamp(ay0 - 10.0 * (ay1 - ay0), ay1 + 10.0 * (ay1 - ay0))));
+                    }
+                }
+                _ => runs.push(Vec::new()),
+            }
+        }
+        let mut labelled = false;
+        for run in runs.into_iter().filter(|r| !r.is_empty()) {
+            let anno = if se.dashed {
+                cc.draw_series(DashedLineSeries::new(run, s(6.0), s(4.0), style))?
+            } else {
+                cc.draw_series(LineSeries::new(run, style))?
+            };
+            if !labelled && !se.label.is_empty() {
+                let dashed = se.dashed;
+                anno.label(se.label.as_str()).legend(move |(x, y)| {
+                    if dashed {
+                        PathElement::new(vec![(x, y), (x + 7, y)], style)
+                    } else {
+                        PathElement::new(vec![(x, y), (x + 18, y)], style)
+                    }
+                });
+                labelled = true;
+            }
+        }
+    }
+
+    if chart.series.iter().any(|se| !se.label.is_empty()) || !chart.band_label.is_empty() {
+        cc.configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(180, 180, 180))
+            .label_font(font(12.0))
+            .margin(s(6.0))
+            .draw()?;
+    }
+
+    let (xr, yr) = cc.plotting_area().get_pixel_range();
+    let from_axis = |v: f64, log: bool| if log { 10f64.powf(v) } else { v };
+    Ok(Geometry {
+        plot_px: (xr.start, yr.start, xr.end, yr.end),
+        x_range: (from_axis(ax0, x_log), from_axis(ax1, x_log)),
+        y_range: (from_axis(ay0, y_log), from_axis(ay1, y_log)),
+        x_log,
+        y_log,
+    })
+}

@@ -1,0 +1,101 @@
+//! The frequency-response chart: magnitude or phase of one output against frequency in Hz or
+//! rad/s, natural frequencies marked, an optional pinned baseline dashed.
+
+use qcar_sim::{Frf, FrfOutput};
+
+use crate::chart::{Axis, Chart, Marker, Series};
+
+/// Unit of the frequency axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FreqUnit {
+    /// Hertz.
+    Hz,
+    /// Radians per second (the report's figure).
+    RadPerS,
+}
+
+impl FreqUnit {
+    /// Converts a frequency in Hz to this unit.
+    pub fn from_hz(self, f_hz: f64) -> f64 {
+        match self {
+            FreqUnit::Hz => f_hz,
+            FreqUnit::RadPerS => f_hz * std::f64::consts::TAU,
+        }
+    }
+
+    /// Axis label.
+    pub fn axis_label(self) -> &'static str {
+        match self {
+            FreqUnit::Hz => "Frequency f (Hz)",
+            FreqUnit::RadPerS => "Angular frequency ω (rad/s)",
+        }
+    }
+}
+
+/// How to show the frequency response.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrfView {
+    /// Which output.
+    pub output: FrfOutput,
+    /// Frequency unit.
+    pub unit: FreqUnit,
+    /// Log frequency axis.
+    pub x_log: bool,
+    /// Log magnitude axis (ignored for phase).
+    pub y_log: bool,
+    /// Show the phase instead of the magnitude.
+    pub phase: bool,
+}
+
+impl Default for FrfView {
+    fn default() -> Self {
+        Self { output: FrfOutput::Zs, unit: FreqUnit::Hz, x_log: true, y_log: true, phase: false }
+    }
+}
+
+impl FrfView {
+    /// The source report's figure: |Zs/Z0| against ω in rad/s, log axes.
+    pub fn report() -> Self {
+        Self { output: FrfOutput::Zs, unit: FreqUnit::RadPerS, x_log: true, y_log: true, phase: false }
+    }
+}
+
+/// A labelled frequency to mark, Hz.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreqMark {
+    /// Short label, e.g. "body 1.38 Hz".
+    pub label: String,
+    /// Where, Hz.
+    pub freq_hz: f64,
+}
+
+fn series_of(frf: &Frf, view: &FrfView, label: &str, color: usize, dashed: bool) -> Series {
+    let c = frf.curve(view.output);
+    let ys = if view.phase { &c.phase_deg } else { &c.mag };
+    Series {
+        label: label.to_string(),
+        points: frf.freq_hz.iter().zip(ys).map(|(f, y)| (view.unit.from_hz(*f), *y)).collect(),
+        color,
+        dashed,
+    }
+}
+
+/// Builds the chart data.
+pub fn frf_chart(frf: &Frf, view: &FrfView, marks: &[FreqMark], baseline: Option<&Frf>) -> Chart {
+    let mut series = vec![series_of(frf, view, if baseline.is_some() { "current" } else { "" }, 0, false)];
+    if let Some(b) = baseline {
+        series.push(series_of(b, view, "baseline", 1, true));
+    }
+    let y_label =
+        if view.phase { "Phase (°)".to_string() } else { format!("{} ({})", view.output.label(), view.output.unit()) };
+    let what = if view.phase { "phase" } else { "magnitude" };
+    Chart {
+        title: format!("Frequency response: {} {what}", view.output.label()),
+        x: Axis { label: view.unit.axis_label().to_string(), log: view.x_log, range: None },
+        y: Axis { label: y_label, log: view.y_log && !view.phase, range: None },
+        series,
+        markers: marks.iter().map(|m| Marker { x: view.unit.from_hz(m.freq_hz), label: m.label.clone() }).collect(),
+        bands: Vec::new(),
+        band_label: String::new(),
+    }
+}

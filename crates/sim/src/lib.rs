@@ -1,0 +1,23 @@
+//! `qcar-sim`: the two-degree-of-freedom quarter-car suspension model.
+//!
+//! Pure Rust with no I/O, no clock and no global state: it builds for native targets and for
+//! wasm32 alike. Bad parameters come back as [`ParamError`] naming the field and its range; no
+//! function here panics on user input.
+//!
+//! - [`params`]: the parameter table (keys, units, ranges, defaults) and [`QuarterCar`].
+//! - [`linear`]: the matrices of the linear model and its characteristic polynomial.
+//! - [`modal`]: undamped and damped modal analysis, modes named by shape.
+//! - [`frf`]: frequency response of displacement, travel, acceleration and tire force.
+
+pub mod frf;
+pub mod linear;
+pub mod modal;
+pub mod params;
+
+#[cfg(test)]
+mod testutil;
+
+pub use frf::{FrequencyGrid, Frf, FrfCurve, FrfOutput, Peak, frequency_response};
+pub use linear::LinearModel;
+pub use modal::{DampedMode, ModalAnalysis, ModeName, UndampedMode, analyse};
+pub use params::{CAR_PARAMS, CarParam, GRAVITY_M_PER_S2, ParamError, ParamSpec, QuarterCar};

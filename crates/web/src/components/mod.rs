@@ -1,0 +1,5 @@
+//! The page's components, one file per role.
+
+pub mod chart_canvas;
+pub mod modal_table;
+pub mod param_slider;

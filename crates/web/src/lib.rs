@@ -1,0 +1,26 @@
+//! `qcar-web`: Quarter-Car Lab in the browser.
+//!
+//! The only crate that knows Yew, web-sys and display units. Parameters come from the
+//! simulation crate's table; results are memoised on the parameters; charts are drawn after
+//! mount through a `NodeRef`.
+
+pub mod app;
+pub mod components;
+pub mod panic;
+pub mod state;
+
+pub use app::App;
+
+/// Installs the panic hook and mounts the app on `#app` (or `<body>` without one).
+pub fn start() {
+    panic::install();
+    let root = web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("app"));
+    match root {
+        Some(el) => {
+            yew::Renderer::<App>::with_root(el).render();
+        }
+        None => {
+            yew::Renderer::<App>::new().render();
+        }
+    }
+}

@@ -1,0 +1,5 @@
+//! Binary entry point for Trunk: starts the app (in the browser only).
+
+fn main() {
+    qcar_web::start();
+}

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Sets up (if needed) and runs every check: formatting, clippy (native and wasm32), native
+# tests, headless-browser component tests, the release build with its size budget, and the
+# end-to-end tests in Chromium. Exits non-zero on the first failure.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+"$QCAR_ROOT/scripts/setup.sh"
+cd "$QCAR_ROOT"
+
+WASM_GZIP_BUDGET_BYTES=$((300 * 1024))
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "clippy, native"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+
+step "clippy, wasm32"
+cargo clippy --workspace --all-targets --locked --target wasm32-unknown-unknown -- -D warnings
+
+step "native tests"
+cargo test --workspace --locked
+
+step "headless-browser component tests (wasm-bindgen-test, Chromium)"
+cargo test -p qcar-web --locked --target wasm32-unknown-unknown
+
+step "release build (trunk build --release)"
+trunk build --release --offline
+wasm="$(ls dist/*.wasm)"
+gz=$(gzip -9 -c "$wasm" | wc -c)
+printf 'release wasm: %s bytes, %s bytes gzip (budget %s)\n' "$(wc -c <"$wasm")" "$gz" "$WASM_GZIP_BUDGET_BYTES"
+if [ "$gz" -gt "$WASM_GZIP_BUDGET_BYTES" ]; then
+  echo "release wasm is over the gzip budget" >&2
+  exit 1
+fi
+
+step "end-to-end tests (Playwright, Chromium)"
+node --test tests/e2e/
