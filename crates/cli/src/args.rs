@@ -1,7 +1,10 @@
 //! Command-line parsing. Flags for the car come from the parameter table (`--ms`, `--mu`, …);
 //! every rejected value produces one line naming the field and its allowed range.
 
-use qcar_sim::{CAR_PARAMS, CarParam, FrequencyGrid, ParamError, ParamSpec, QuarterCar};
+use qcar_sim::{
+    BumpInput, CAR_PARAMS, CarParam, FrequencyGrid, ParamError, QuarterCar, ROAD_PARAMS, RoadParam, RoadProfile,
+    RoadShape, presets,
+};
 
 /// How results are printed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,6 +24,8 @@ pub enum Command {
     Modal { car: QuarterCar, format: Format },
     /// `qcar frf`.
     Frf { car: QuarterCar, grid: FrequencyGrid, format: Format },
+    /// `qcar bump`.
+    Bump { input: BumpInput, format: Format },
     /// `--help` or no subcommand: print this text and exit 0.
     Help(String),
 }
@@ -73,13 +78,26 @@ pub fn help() -> String {
     let mut s = String::from(
         "qcar: the quarter-car suspension model on the command line\n\n\
          USAGE:\n  qcar modal [CAR FLAGS] [--json]\n  qcar frf   [CAR FLAGS] [--json | --csv] \
-         [--freqs-hz F1,F2,... | --from HZ --to HZ --points N]\n\nCAR FLAGS (SI units; default: the report car):\n",
+         [--freqs-hz F1,F2,... | --from HZ --to HZ --points N]\n  qcar bump  [--preset NAME] [CAR FLAGS] \
+         [ROAD FLAGS] [--json | --csv]\n\nCAR FLAGS (SI units; default: the report car):\n",
     );
     for p in &CAR_PARAMS {
         s.push_str(&format!(
             "  --{:<3} {:<22} {} to {} {} (default {})\n",
             p.key, p.label, p.min, p.max, p.unit, p.default
         ));
+    }
+    s.push_str("\nROAD FLAGS (bump only; default: SPEC.md's default bump):\n");
+    s.push_str(&format!("  --shape {}\n", RoadShape::ALL.map(RoadShape::key).join("|")));
+    for p in &ROAD_PARAMS {
+        s.push_str(&format!(
+            "  --{:<8} {:<17} {} to {} {} (default {})\n",
+            p.key, p.label, p.min, p.max, p.unit, p.default
+        ));
+    }
+    s.push_str("\nPRESETS (--preset, applied before the other flags):\n");
+    for p in presets() {
+        s.push_str(&format!("  {:<18} {}\n", p.key, p.name));
     }
     s.push_str(
         "\nFRF GRID: default 0.1 to 100 Hz, 400 log-spaced points.\n\
@@ -102,18 +120,41 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     if flags.iter().any(|(k, _)| k == "help" || k == "h") {
         return Ok(Command::Help(help()));
     }
-    let mut car = QuarterCar::report_car();
+    let mut input = BumpInput::default();
+    if let Some((_, v)) = flags.iter().find(|(k, _)| k == "preset") {
+        let name = v.as_deref().unwrap_or_default();
+        input = presets().into_iter().find(|p| p.key == name).map(|p| p.input).ok_or_else(|| {
+            let names: Vec<&str> = presets().iter().map(|p| p.key).collect();
+            UsageError(format!("preset: '{name}' is not a preset: allowed {}", names.join(", ")))
+        })?;
+    }
+    let mut car = input.car;
+    let (mut shape, mut height, mut length) = (input.road.shape, input.road.height_m, input.road.length_m);
     let mut format = Format::Table;
     let (mut from, mut to, mut points, mut list) = (None, None, None, None);
     for (key, value) in &flags {
         let v = value.as_deref().unwrap_or_default();
         if let Some(p) = CarParam::from_key(key) {
-            let spec: &ParamSpec = p.spec();
-            car.set(p, spec.parse(v)?)?;
+            car.set(p, p.spec().parse(v)?)?;
+            continue;
+        }
+        if sub == "bump"
+            && let Some(p) = RoadParam::from_key(key)
+        {
+            let value = p.spec().parse(v)?;
+            match p {
+                RoadParam::Height => height = value,
+                RoadParam::Length => length = value,
+                RoadParam::Speed => input.speed_m_per_s = value,
+                RoadParam::Duration => input.duration_s = value,
+            }
             continue;
         }
         match (sub.as_str(), key.as_str()) {
             (_, "json") => format = Format::Json,
+            ("bump", "csv") => format = Format::Csv,
+            (_, "preset") => {}
+            ("bump", "shape") => shape = RoadShape::from_key(v.trim())?,
             ("frf", "csv") => format = Format::Csv,
             ("frf", "from") => from = Some(parse_hz("from", v)?),
             ("frf", "to") => to = Some(parse_hz("to", v)?),
@@ -128,6 +169,12 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     }
     match sub.as_str() {
         "modal" => Ok(Command::Modal { car, format }),
+        "bump" => {
+            let road = RoadProfile::new(shape, height, length)?;
+            let input = BumpInput { car, road, ..input };
+            input.validate()?;
+            Ok(Command::Bump { input, format })
+        }
         "frf" => {
             let grid = match list {
                 Some(fs) => {
@@ -140,7 +187,9 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             };
             Ok(Command::Frf { car, grid, format })
         }
-        other => Err(UsageError(format!("unknown subcommand '{other}': expected modal or frf (see qcar --help)"))),
+        other => {
+            Err(UsageError(format!("unknown subcommand '{other}': expected modal, frf or bump (see qcar --help)")))
+        }
     }
 }
 
@@ -178,5 +227,16 @@ mod tests {
         check("modal extra", Err("unexpected argument 'extra'"));
         check("", Ok("Help"));
         check("frf --help", Ok("Help"));
+        check("bump", Ok("HalfSine"));
+        check("bump --shape pothole --height 0.05 --length 0.8 --speed 8.3", Ok("Pothole"));
+        check("bump --preset report-asymmetric", Ok("rebound_damping_n_s_per_m: 750.0"));
+        check("bump --preset report-asymmetric --cr 900", Ok("rebound_damping_n_s_per_m: 900.0"));
+        check("bump --preset nope", Err("preset: 'nope' is not a preset"));
+        check("bump --speed 0", Err("Speed (speed) = 0 m/s is out of range: allowed 0.5 to 70 m/s"));
+        check("bump --length -1", Err("Bump length (length)"));
+        check("bump --duration 1e9", Err("Duration (duration)"));
+        check("bump --height nan", Err("Bump height (height) must be a finite number"));
+        check("bump --shape square", Err("'square' is not a road shape"));
+        check("modal --speed 3", Err("unknown flag --speed for 'qcar modal'"));
     }
 }

@@ -10,11 +10,19 @@ use std::io::Write;
 use std::process::ExitCode;
 
 use args::{Command, Format};
-use qcar_sim::{LinearModel, analyse, frequency_response};
+use qcar_sim::{LinearModel, analyse, frequency_response, simulate};
 
-fn run(cmd: Command) -> String {
-    match cmd {
+fn run(cmd: Command) -> Result<String, args::UsageError> {
+    Ok(match cmd {
         Command::Help(text) => text,
+        Command::Bump { input, format } => {
+            let r = simulate(&input)?;
+            match format {
+                Format::Json => format!("{:#}\n", output::bump_json(&input, &r)),
+                Format::Csv => output::bump_csv(&r),
+                Format::Table => output::bump_table(&input, &r),
+            }
+        }
         Command::Modal { car, format } => {
             let modal = analyse(&LinearModel::from_car(&car));
             match format {
@@ -30,14 +38,13 @@ fn run(cmd: Command) -> String {
                 Format::Table => output::frf_table(&frf),
             }
         }
-    }
+    })
 }
 
 fn main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
-    match args::parse(&argv) {
-        Ok(cmd) => {
-            let text = run(cmd);
+    match args::parse(&argv).and_then(run) {
+        Ok(text) => {
             let mut out = std::io::stdout().lock();
             match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
                 Ok(()) => ExitCode::SUCCESS,

@@ -2,7 +2,7 @@
 //! `String`; the caller does the printing.
 
 use qcar_plot::ticks::format_sig as sig;
-use qcar_sim::{CarParam, Frf, FrfOutput, ModalAnalysis, QuarterCar};
+use qcar_sim::{BumpInput, BumpResponse, CarParam, EventKind, Frf, FrfOutput, ModalAnalysis, QuarterCar};
 use serde_json::{Map, Value, json};
 
 /// The car's parameters as a JSON object keyed by the table's short keys.
@@ -145,6 +145,100 @@ pub fn frf_table(frf: &Frf) -> String {
             s.push_str(&format!(" {:>14.6e}", c.mag[i]));
         }
         s.push('\n');
+    }
+    s
+}
+
+/// `qcar bump --json`: metrics, series and events.
+pub fn bump_json(input: &BumpInput, r: &BumpResponse) -> Value {
+    json!({
+        "parameters": parameters_json(&input.car),
+        "road": {
+            "shape": input.road.shape.key(),
+            "height_m": input.road.height_m,
+            "length_m": input.road.length_m,
+            "speed_m_per_s": input.speed_m_per_s,
+            "duration_s": input.duration_s,
+        },
+        "metrics": r.metrics,
+        "series": r.series,
+        "events": r.events,
+        "solver": {"n_steps": r.n_steps, "n_rejected": r.n_rejected},
+    })
+}
+
+/// `qcar bump --csv`: one row per output time.
+pub fn bump_csv(r: &BumpResponse) -> String {
+    let s = &r.series;
+    let mut out = String::from(
+        "t_s,z0_m,z0_vel_m_s,zs_m,zu_m,zs_vel_m_s,zu_vel_m_s,sprung_accel_m_s2,unsprung_accel_m_s2,\
+         travel_m,damper_force_n,tire_force_n,in_contact,damper_coeff_n_s_per_m\n",
+    );
+    for i in 0..s.t_s.len() {
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            s.t_s[i],
+            s.z0_m[i],
+            s.z0_vel_m_s[i],
+            s.zs_m[i],
+            s.zu_m[i],
+            s.zs_vel_m_s[i],
+            s.zu_vel_m_s[i],
+            s.sprung_accel_m_s2[i],
+            s.unsprung_accel_m_s2[i],
+            s.travel_m[i],
+            s.damper_force_n[i],
+            s.tire_force_n[i],
+            u8::from(s.in_contact[i]),
+            s.damper_coeff_n_s_per_m[i]
+        ));
+    }
+    out
+}
+
+/// `qcar bump` as a table: the metrics and the contact events.
+pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
+    let m = &r.metrics;
+    let mut s = format!(
+        "Road: {} h = {} m, L = {} m, V = {} m/s ({} km/h), {} s from static equilibrium\n\
+         Damper: Cc = {} N·s/m (compression, v < 0), Cr = {} N·s/m (rebound, v > 0)\n\n",
+        input.road.shape.label(),
+        input.road.height_m,
+        input.road.length_m,
+        input.speed_m_per_s,
+        sig(input.speed_m_per_s * 3.6, 4),
+        input.duration_s,
+        input.car.compression_damping_n_s_per_m,
+        input.car.rebound_damping_n_s_per_m,
+    );
+    let rows = [
+        ("peak |z̈s| (m/s²)", format!("{} at {} s", sig(m.peak_sprung_accel_m_s2, 6), sig(m.peak_sprung_accel_t_s, 5))),
+        (
+            "peak |z̈u| (m/s²)",
+            format!("{} at {} s", sig(m.peak_unsprung_accel_m_s2, 6), sig(m.peak_unsprung_accel_t_s, 5)),
+        ),
+        ("RMS z̈s (m/s²)", sig(m.rms_sprung_accel_m_s2, 6)),
+        ("max compression (mm)", sig(m.max_compression_m * 1e3, 5)),
+        ("max extension (mm)", sig(m.max_extension_m * 1e3, 5)),
+        ("min tire force (N)", sig(m.min_tire_force_n, 5)),
+        ("lift-offs", m.n_liftoffs.to_string()),
+        ("airborne time (ms)", sig(m.airborne_time_s * 1e3, 5)),
+        (
+            "settling time (s)",
+            m.settling_time_s.map_or_else(|| format!("not settled within {} s", input.duration_s), |t| sig(t, 4)),
+        ),
+    ];
+    for (k, v) in rows {
+        s.push_str(&format!("  {k:<22} {v}\n"));
+    }
+    let contact: Vec<String> = r
+        .events
+        .iter()
+        .filter(|e| matches!(e.kind, EventKind::LiftOff | EventKind::TouchDown))
+        .map(|e| format!("{:?} at {} s", e.kind, sig(e.t_s, 6)))
+        .collect();
+    if !contact.is_empty() {
+        s.push_str(&format!("\nContact events: {}\n", contact.join(", ")));
     }
     s
 }

@@ -95,3 +95,76 @@ fn bad_input_exits_2_with_one_line() {
     let (_, _, stderr) = qcar(&["modal", "--mu", "0"]);
     assert!(stderr.contains("Unsprung mass (mu)") && stderr.contains("allowed 5 to 500 kg"), "{stderr}");
 }
+
+#[test]
+fn bump_json_has_metrics_series_and_events() {
+    let v = json(&["bump", "--json"]);
+    let m = &v["metrics"];
+    for key in [
+        "peak_sprung_accel_m_s2",
+        "peak_unsprung_accel_m_s2",
+        "rms_sprung_accel_m_s2",
+        "max_compression_m",
+        "max_extension_m",
+        "min_tire_force_n",
+        "n_liftoffs",
+        "airborne_time_s",
+        "settling_time_s",
+    ] {
+        assert!(m.get(key).is_some(), "metrics.{key}");
+    }
+    // SPEC.md default bump: ≈ 7.46 and ≈ 71.1 m/s², one lift-off.
+    assert!((num(&m["peak_sprung_accel_m_s2"]) - 7.46).abs() <= 0.005);
+    assert!((num(&m["peak_unsprung_accel_m_s2"]) - 71.1).abs() <= 0.05);
+    assert_eq!(m["n_liftoffs"], 1);
+    assert!(m["settling_time_s"].is_null(), "not settled within 2 s");
+    let s = &v["series"];
+    for key in [
+        "t_s",
+        "z0_m",
+        "zs_m",
+        "zu_m",
+        "sprung_accel_m_s2",
+        "unsprung_accel_m_s2",
+        "travel_m",
+        "tire_force_n",
+        "in_contact",
+    ] {
+        assert_eq!(s[key].as_array().map(Vec::len), Some(2001), "series.{key}");
+    }
+    let kinds: Vec<&str> = v["events"].as_array().expect("events").iter().filter_map(|e| e["kind"].as_str()).collect();
+    assert!(kinds.contains(&"lift_off") && kinds.contains(&"touch_down"));
+    assert!(v["events"][0]["t_s"].is_f64());
+}
+
+#[test]
+fn bump_csv_and_shapes() {
+    let (code, csv, err) =
+        qcar(&["bump", "--csv", "--shape", "pothole", "--height", "0.04", "--length", "0.6", "--duration", "0.5"]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 2002);
+    assert!(lines[0].starts_with("t_s,z0_m,"));
+    let cols = lines[0].split(',').count();
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == cols));
+    let v = json(&["bump", "--json", "--preset", "report-asymmetric"]);
+    assert_eq!(num(&v["parameters"]["cr"]), 750.0);
+    assert_eq!(num(&v["parameters"]["cc"]), 250.0);
+}
+
+#[test]
+fn bump_bad_input_exits_2() {
+    for args in [
+        vec!["bump", "--speed", "0"],
+        vec!["bump", "--length", "0"],
+        vec!["bump", "--height", "NaN"],
+        vec!["bump", "--duration", "100000"],
+        vec!["bump", "--shape", "square"],
+        vec!["bump", "--preset", "nope"],
+    ] {
+        let (code, stdout, stderr) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stdout.is_empty());
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    }
+}

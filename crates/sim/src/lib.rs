@@ -8,16 +8,29 @@
 //! - [`linear`]: the matrices of the linear model and its characteristic polynomial.
 //! - [`modal`]: undamped and damped modal analysis, modes named by shape.
 //! - [`frf`]: frequency response of displacement, travel, acceleration and tire force.
+//! - [`road`]: road profiles with exact slopes, and the road part of the parameter table.
+//! - [`ode`]: the Dormand–Prince 5(4) step with dense output.
+//! - [`bump`]: the nonlinear bump simulation (asymmetric damper, tire lift-off) and its metrics.
+//! - [`presets`]: named cars and bumps with their sources.
 
+pub mod bump;
 pub mod frf;
 pub mod linear;
 pub mod modal;
+pub mod ode;
 pub mod params;
+pub mod presets;
+pub mod road;
 
 #[cfg(test)]
 mod testutil;
 
+pub use bump::{
+    BumpInput, BumpResponse, Event, EventKind, Metrics, SolverSettings, TimeSeries, simulate, simulate_with,
+};
 pub use frf::{FrequencyGrid, Frf, FrfCurve, FrfOutput, Peak, frequency_response};
 pub use linear::LinearModel;
 pub use modal::{DampedMode, ModalAnalysis, ModeName, UndampedMode, analyse};
 pub use params::{CAR_PARAMS, CarParam, GRAVITY_M_PER_S2, ParamError, ParamSpec, QuarterCar};
+pub use presets::{Preset, preset, presets};
+pub use road::{ROAD_PARAMS, RoadParam, RoadProfile, RoadShape};

@@ -1,0 +1,69 @@
+//! Named starting points. Every preset says where its numbers come from.
+
+use serde::Serialize;
+
+use crate::bump::BumpInput;
+use crate::params::QuarterCar;
+use crate::road::RoadProfile;
+
+/// A named car and bump.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Preset {
+    /// Key for URLs and the CLI (`--preset`).
+    pub key: &'static str,
+    /// Name for people.
+    pub name: &'static str,
+    /// The car and the bump.
+    pub input: BumpInput,
+    /// Where the numbers come from.
+    pub source: &'static str,
+}
+
+const REPORT_CAR_SOURCE: &str = "The source report's quarter car: Ms = 240 kg, Mu = 42 kg, spring rate at the wheel \
+     Keq = 20 kN/m, tire Kt = 180 kN/m and Ct = 200 N·s/m. The report's bump figure is missing; the bump is this \
+     app's default (half-sine, 70 mm high, 1.95 m long, at 10 m/s), from static equilibrium.";
+
+fn report_car(cc: f64, cr: f64) -> BumpInput {
+    let car =
+        QuarterCar { compression_damping_n_s_per_m: cc, rebound_damping_n_s_per_m: cr, ..QuarterCar::report_car() };
+    BumpInput { car, road: RoadProfile::default(), ..BumpInput::default() }
+}
+
+/// All presets, in menu order.
+pub fn presets() -> Vec<Preset> {
+    vec![
+        Preset {
+            key: "report-symmetric",
+            name: "Report car, symmetric damper 500 N·s/m",
+            input: report_car(500.0, 500.0),
+            source: REPORT_CAR_SOURCE,
+        },
+        Preset {
+            key: "report-asymmetric",
+            name: "Report car, rebound 750 / compression 250 N·s/m",
+            input: report_car(250.0, 750.0),
+            source: REPORT_CAR_SOURCE,
+        },
+    ]
+}
+
+/// Looks a preset up by key.
+pub fn preset(key: &str) -> Option<Preset> {
+    presets().into_iter().find(|p| p.key == key)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_are_valid_and_cited() {
+        for p in presets() {
+            p.input.validate().expect("preset is in range");
+            assert!(p.source.len() > 40, "{} cites its source", p.key);
+            assert_eq!(preset(p.key), Some(p));
+        }
+        let asym = preset("report-asymmetric").expect("exists").input.car;
+        assert_eq!((asym.compression_damping_n_s_per_m, asym.rebound_damping_n_s_per_m), (250.0, 750.0));
+    }
+}

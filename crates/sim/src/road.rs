@@ -1,0 +1,298 @@
+//! Road profiles: pure functions of distance x (m) with their exact slopes, so that the road
+//! velocity ż0 = V·dz0/dx needs no numerical differentiation.
+//!
+//! Every profile starts at x = 0 (the wheel reaches it at t = 0) and is flat before. Each is
+//! split into *segments* on which it is smooth; the integrator stops at segment boundaries
+//! ([`RoadProfile::break_points_m`]) and evaluates each step on one segment only, so the
+//! jumps in slope at the ends of a half-sine or a ramp are resolved exactly.
+//!
+//! ```text
+//! half-sine   z0 = h sin(π x/L)                  0 ≤ x ≤ L
+//! haversine   z0 = h (1 − cos(2π x/L)) / 2       0 ≤ x ≤ L
+//! step up     z0 = h (1 − cos(π x/L)) / 2        0 ≤ x ≤ L,   h beyond
+//! step down   z0 = −h (1 − cos(π x/L)) / 2       0 ≤ x ≤ L,  −h beyond
+//! ramp        z0 = h x/L                         0 ≤ x ≤ L,   h beyond
+//! pothole     z0 = −h (1 − cos(2π x/L)) / 2      0 ≤ x ≤ L
+//! ```
+
+use std::f64::consts::PI;
+
+use serde::{Deserialize, Serialize};
+
+use crate::params::{ParamError, ParamSpec};
+
+/// The shape of the road input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RoadShape {
+    /// h·sin(πx/L): kinks (slope jumps) at both ends.
+    HalfSine,
+    /// h·(1 − cos(2πx/L))/2: smooth slope, a gentler bump of the same height.
+    Haversine,
+    /// A step of height h rounded over length L.
+    StepUp,
+    /// A drop of depth h rounded over length L.
+    StepDown,
+    /// A straight ramp rising h over L, then flat (slope jumps at both ends).
+    Ramp,
+    /// A dip of depth h: a negative haversine.
+    Pothole,
+}
+
+impl RoadShape {
+    /// All shapes, in menu order.
+    pub const ALL: [RoadShape; 6] = [
+        RoadShape::HalfSine,
+        RoadShape::Haversine,
+        RoadShape::StepUp,
+        RoadShape::StepDown,
+        RoadShape::Ramp,
+        RoadShape::Pothole,
+    ];
+
+    /// Key used by the CLI (`--shape`), URLs and JSON.
+    pub fn key(self) -> &'static str {
+        match self {
+            RoadShape::HalfSine => "half-sine",
+            RoadShape::Haversine => "haversine",
+            RoadShape::StepUp => "step-up",
+            RoadShape::StepDown => "step-down",
+            RoadShape::Ramp => "ramp",
+            RoadShape::Pothole => "pothole",
+        }
+    }
+
+    /// Label for people.
+    pub fn label(self) -> &'static str {
+        match self {
+            RoadShape::HalfSine => "Half-sine bump",
+            RoadShape::Haversine => "Haversine (1 − cos) bump",
+            RoadShape::StepUp => "Rounded step up",
+            RoadShape::StepDown => "Rounded step down",
+            RoadShape::Ramp => "Ramp",
+            RoadShape::Pothole => "Pothole",
+        }
+    }
+
+    /// Looks a shape up by key.
+    pub fn from_key(key: &str) -> Result<RoadShape, ParamError> {
+        Self::ALL.into_iter().find(|s| s.key() == key).ok_or_else(|| ParamError::Invalid {
+            field: "shape",
+            reason: format!(
+                "'{}' is not a road shape: allowed {}",
+                key.chars().take(40).collect::<String>(),
+                Self::ALL.map(RoadShape::key).join(", ")
+            ),
+        })
+    }
+}
+
+/// The road-input quantities of the parameter table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RoadParam {
+    /// Bump height (or step height, pothole depth), m.
+    Height,
+    /// Bump length along the road, m.
+    Length,
+    /// Vehicle speed, m/s.
+    Speed,
+    /// Simulated time, s.
+    Duration,
+}
+
+impl RoadParam {
+    /// All road parameters in table order.
+    pub const ALL: [RoadParam; 4] = [RoadParam::Height, RoadParam::Length, RoadParam::Speed, RoadParam::Duration];
+
+    /// The table entry.
+    pub fn spec(self) -> &'static ParamSpec {
+        &ROAD_PARAMS[self as usize]
+    }
+
+    /// Looks a parameter up by its key (`height`, `length`, `speed`, `duration`).
+    pub fn from_key(key: &str) -> Option<RoadParam> {
+        Self::ALL.into_iter().find(|p| p.spec().key == key)
+    }
+}
+
+/// The road-input part of the parameter table, indexed by `RoadParam as usize`.
+/// Defaults: SPEC.md "Default bump" (half-sine, 70 mm, 1.95 m, 10 m/s) over 2 s.
+pub const ROAD_PARAMS: [ParamSpec; 4] = [
+    ParamSpec {
+        key: "height",
+        field: "height_m",
+        label: "Bump height",
+        symbol: "h",
+        unit: "m",
+        min: -0.25,
+        max: 0.25,
+        default: 0.07,
+        step: 0.001,
+        help: "Height of the bump or step (depth of a pothole or drop); negative turns a bump into a dip.",
+    },
+    ParamSpec {
+        key: "length",
+        field: "length_m",
+        label: "Bump length",
+        symbol: "L",
+        unit: "m",
+        min: 0.05,
+        max: 20.0,
+        default: 1.95,
+        step: 0.01,
+        help: "Length of the bump along the road (the rounding length of a step, the run of a ramp).",
+    },
+    ParamSpec {
+        key: "speed",
+        field: "speed_m_per_s",
+        label: "Speed",
+        symbol: "V",
+        unit: "m/s",
+        min: 0.5,
+        max: 70.0,
+        default: 10.0,
+        step: 0.1,
+        help: "Vehicle speed over the bump.",
+    },
+    ParamSpec {
+        key: "duration",
+        field: "duration_s",
+        label: "Duration",
+        symbol: "T",
+        unit: "s",
+        min: 0.05,
+        max: 30.0,
+        default: 2.0,
+        step: 0.05,
+        help: "Simulated time from the moment the wheel reaches the bump.",
+    },
+];
+
+/// A road profile: shape, height and length (both checked against the table).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RoadProfile {
+    /// The shape.
+    pub shape: RoadShape,
+    /// Height h, m (depth for pothole and step down).
+    pub height_m: f64,
+    /// Length L, m.
+    pub length_m: f64,
+}
+
+impl Default for RoadProfile {
+    fn default() -> Self {
+        Self {
+            shape: RoadShape::HalfSine,
+            height_m: RoadParam::Height.spec().default,
+            length_m: RoadParam::Length.spec().default,
+        }
+    }
+}
+
+impl RoadProfile {
+    /// Builds a checked profile.
+    pub fn new(shape: RoadShape, height_m: f64, length_m: f64) -> Result<Self, ParamError> {
+        Ok(Self {
+            shape,
+            height_m: RoadParam::Height.spec().check(height_m)?,
+            length_m: RoadParam::Length.spec().check(length_m)?,
+        })
+    }
+
+    /// Distances (m) where the profile or its slope may jump: the segment boundaries.
+    pub fn break_points_m(&self) -> [f64; 2] {
+        [0.0, self.length_m]
+    }
+
+    /// The segment that contains x, right-continuous: 0 before the profile, 1 on it, 2 after.
+    pub fn segment_of(&self, x_m: f64) -> usize {
+        if x_m < 0.0 {
+            0
+        } else if x_m < self.length_m {
+            1
+        } else {
+            2
+        }
+    }
+
+    /// Height z0 (m) and slope dz0/dx evaluated with the formula of `segment` (also at and
+    /// slightly beyond its ends, as an integration step pinned to that segment needs).
+    pub fn eval_on(&self, segment: usize, x_m: f64) -> (f64, f64) {
+        let (h, l) = (self.height_m, self.length_m);
+        match segment {
+            0 => (0.0, 0.0),
+            1 => {
+                let u = x_m / l;
+                match self.shape {
+                    RoadShape::HalfSine => (h * (PI * u).sin(), h * PI / l * (PI * u).cos()),
+                    RoadShape::Haversine => (0.5 * h * (1.0 - (2.0 * PI * u).cos()), h * PI / l * (2.0 * PI * u).sin()),
+                    RoadShape::Pothole => (-0.5 * h * (1.0 - (2.0 * PI * u).cos()), -h * PI / l * (2.0 * PI * u).sin()),
+                    RoadShape::StepUp => (0.5 * h * (1.0 - (PI * u).cos()), 0.5 * h * PI / l * (PI * u).sin()),
+                    RoadShape::StepDown => (-0.5 * h * (1.0 - (PI * u).cos()), -0.5 * h * PI / l * (PI * u).sin()),
+                    RoadShape::Ramp => (h * u, h / l),
+                }
+            }
+            _ => (self.final_height_m(), 0.0),
+        }
+    }
+
+    /// Height and slope at x on the segment that contains it.
+    pub fn eval(&self, x_m: f64) -> (f64, f64) {
+        self.eval_on(self.segment_of(x_m), x_m)
+    }
+
+    /// The road height after the profile, m.
+    pub fn final_height_m(&self) -> f64 {
+        match self.shape {
+            RoadShape::StepUp | RoadShape::Ramp => self.height_m,
+            RoadShape::StepDown => -self.height_m,
+            RoadShape::HalfSine | RoadShape::Haversine | RoadShape::Pothole => 0.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slopes_are_the_derivatives() {
+        // Independent check of every closed-form slope: a central difference (error ~ δ² z0''').
+        for shape in RoadShape::ALL {
+            let road = RoadProfile::new(shape, 0.07, 1.95).expect("valid");
+            for i in 1..40 {
+                let x = 1.95 * i as f64 / 40.0;
+                let d = 1e-6;
+                let fd = (road.eval_on(1, x + d).0 - road.eval_on(1, x - d).0) / (2.0 * d);
+                let (_, slope) = road.eval_on(1, x);
+                assert!((fd - slope).abs() < 1e-7, "{shape:?} at x={x}: {fd} vs {slope}");
+            }
+        }
+    }
+
+    #[test]
+    fn profiles_are_continuous_and_end_where_they_should() {
+        for shape in RoadShape::ALL {
+            let road = RoadProfile::new(shape, 0.05, 2.0).expect("valid");
+            assert_eq!(road.eval_on(1, 0.0).0.abs(), 0.0, "{shape:?} starts at 0");
+            let (end_on, _) = road.eval_on(1, 2.0);
+            assert!((end_on - road.final_height_m()).abs() < 1e-15, "{shape:?} is continuous at L");
+            assert_eq!(road.eval(5.0).0, road.final_height_m());
+            assert_eq!(road.eval(-1.0), (0.0, 0.0));
+        }
+        let half = RoadProfile::new(RoadShape::HalfSine, 0.07, 1.95).expect("valid");
+        assert!((half.eval(0.975).0 - 0.07).abs() < 1e-15, "peak mid-way");
+        assert_eq!(half.segment_of(1.95), 2, "right-continuous");
+    }
+
+    #[test]
+    fn shape_keys_round_trip_and_bad_ones_name_the_choices() {
+        for s in RoadShape::ALL {
+            assert_eq!(RoadShape::from_key(s.key()), Ok(s));
+        }
+        let err = RoadShape::from_key("bumpy").expect_err("unknown");
+        assert!(err.to_string().contains("allowed half-sine, haversine, step-up, step-down, ramp, pothole"));
+        assert!(RoadProfile::new(RoadShape::Ramp, 0.07, 0.0).is_err());
+    }
+}
