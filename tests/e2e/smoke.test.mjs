@@ -1,6 +1,7 @@
-// A student opens the page, reads the natural frequencies, drags a slider and sees them and
-// the chart change; types a bad value and sees a message while the numbers stay. No console
-// error allowed at any point. Runs at a phone width and a desktop width.
+// What a student does, in a real browser, at a phone width and a desktop width: read the
+// natural frequencies, drag sliders and see every panel follow, type a bad value and see a
+// message while the numbers stay, switch to the report's view, try the report's asymmetric
+// damper, pin a baseline and compare, hover a chart. No console error allowed at any point.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveDist, launch, screenshot, waitForDraws } from './harness.mjs';
@@ -11,6 +12,8 @@ after(async () => { await server?.close(); });
 
 const cell = (page, table, mode, q) =>
   page.locator(`#${table} tr[data-mode="${mode}"] td[data-q="${q}"]`).innerText();
+const metric = (page, q) => page.locator(`#bump-metrics td[data-q="${q}"]`).innerText();
+const draws = (page, sel) => page.locator(sel).evaluate((c) => Number(c.dataset.draws));
 
 for (const [width, height] of [[1440, 900], [360, 800]]) {
   test(`student flow at ${width}px`, async () => {
@@ -18,20 +21,27 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
     try {
       await page.goto(server.url);
       await waitForDraws(page, '#frf-chart');
+      await waitForDraws(page, '#bump-tire-force');
       // SPEC.md: body bounce 1.37710 Hz, wheel hop 10.9925 Hz (shown to 5 significant digits).
       assert.equal(await cell(page, 'undamped-modes', 'body bounce', 'freq_hz'), '1.3771');
       assert.equal(await cell(page, 'undamped-modes', 'wheel hop', 'freq_hz'), '10.992');
       assert.equal(await cell(page, 'damped-modes', 'body bounce', 'zeta'), '0.09763');
-      const before = await page.locator('#frf-chart').evaluate((c) => c.toDataURL());
-      await screenshot(page, `smoke-${width}-initial`);
+      assert.equal(await metric(page, 'peak_sprung_accel'), '7.456');
+      assert.equal(await metric(page, 'n_liftoffs'), '1');
+      await screenshot(page, `flow-${width}-initial`);
+      for (const panel of ['equations-panel', 'modes-panel', 'frf-panel', 'bump-panel']) {
+        await page.locator(`#${panel}`).screenshot({ path: `${process.cwd()}/target/e2e-screenshots/panel-${width}-${panel}.png` });
+      }
 
+      // Stiffer spring: body bounce rises, every chart redraws.
+      const before = await page.locator('#frf-chart').evaluate((c) => c.toDataURL());
+      const bumpDraws = await draws(page, '#bump-sprung-accel');
       await page.locator('#param-ks').fill('40000');
       await waitForDraws(page, '#frf-chart', 2);
       const body = await cell(page, 'undamped-modes', 'body bounce', 'freq_hz');
-      assert.notEqual(body, '1.3771', 'a stiffer spring raises body bounce');
       assert.ok(Number(body) > 1.8 && Number(body) < 2.0, `body bounce ${body} Hz`);
-      const after = await page.locator('#frf-chart').evaluate((c) => c.toDataURL());
-      assert.notEqual(after, before, 'the chart redrew');
+      assert.notEqual(await page.locator('#frf-chart').evaluate((c) => c.toDataURL()), before, 'FRF redrew');
+      assert.ok((await draws(page, '#bump-sprung-accel')) > bumpDraws, 'bump charts redrew');
 
       // A bad typed value: message names the field and range; the result stays.
       await page.locator('input.param-number[data-key="ms"]').fill('-5');
@@ -39,7 +49,40 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       await page.locator('#notice').waitFor();
       assert.match(await page.locator('#notice').innerText(), /Sprung mass \(ms\).*allowed 20 to 2000 kg/);
       assert.equal(await cell(page, 'undamped-modes', 'body bounce', 'freq_hz'), body);
-      await screenshot(page, `smoke-${width}-after`);
+      // Speed is typed in km/h and checked in km/h.
+      await page.locator('input.param-number[data-key="speed"]').fill('500');
+      await page.locator('input.param-number[data-key="speed"]').press('Enter');
+      assert.match(await page.locator('#notice').innerText(), /Speed \(speed\).*allowed 1\.8 to 252 km\/h/);
+
+      // The report's view, one click away.
+      await page.locator('#report-view').click();
+      await page.waitForFunction(() => document.querySelector('#report-view').classList.contains('active'));
+      assert.equal(await page.locator('#frf-unit').inputValue(), 'rad_s');
+
+      // The report's asymmetric damper: two coefficients, no lift-off.
+      await page.locator('#preset').selectOption('report-asymmetric');
+      await page.locator('#param-cr').waitFor();
+      assert.equal(await page.locator('#param-cr').inputValue(), '750');
+      assert.equal(await page.locator('#param-cc').inputValue(), '250');
+      assert.ok(await page.locator('#asymmetric').isChecked());
+      assert.equal(await metric(page, 'n_liftoffs'), '0');
+      assert.match(await page.locator('#preset-source').innerText(), /source report/);
+
+      // Compare: pin, change, see both.
+      await page.locator('#pin').click();
+      await page.locator('#preset').selectOption('report-symmetric');
+      await page.locator('#bump-metrics td[data-q="n_liftoffs-baseline"]').waitFor();
+      assert.equal(await metric(page, 'n_liftoffs'), '1');
+      assert.equal(await metric(page, 'n_liftoffs-baseline'), '0');
+      assert.equal(await page.locator('#frf-chart').getAttribute('data-series'), '2');
+
+      // Hover read-out on the body-acceleration chart.
+      await page.locator('#bump-sprung-accel').scrollIntoViewIfNeeded();
+      const box = await page.locator('#bump-sprung-accel').boundingBox();
+      await page.locator('#bump-sprung-accel').hover({ position: { x: box.width * 0.5, y: box.height * 0.5 } });
+      await page.locator('.readout').first().waitFor();
+      assert.match(await page.locator('.readout').first().innerText(), /Time t \(s\) = /);
+      await screenshot(page, `flow-${width}-compare`);
       assert.deepEqual(errors, []);
     } finally {
       await close();

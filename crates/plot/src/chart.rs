@@ -205,11 +205,20 @@ pub fn draw<DB: DrawingBackend>(
     scale: f64,
 ) -> Result<Geometry, DrawingAreaErrorKind<DB::ErrorType>> {
     let s = |v: f64| (v * scale).round().max(1.0) as u32;
-    let font = |size: f64| ("sans-serif", size * scale);
+    // Narrow charts (phones) get smaller text so that titles and labels fit.
+    let css_width = root.dim_in_pixel().0 as f64 / scale;
+    let text_scale = scale * if css_width < 520.0 { 0.85 } else { 1.0 };
+    let font = |size: f64| ("sans-serif", size * text_scale);
     root.fill(&WHITE)?;
 
     let x_range = data_range(&chart.x, chart.series.iter().flat_map(|se| se.points.iter().map(|p| p.0)), true);
-    let y_range = data_range(&chart.y, chart.series.iter().flat_map(|se| se.points.iter().map(|p| p.1)), false);
+    // The y range fits the points inside the x range only.
+    let in_x = |x: f64| x >= x_range.0 && x <= x_range.1;
+    let y_range = data_range(
+        &chart.y,
+        chart.series.iter().flat_map(|se| se.points.iter().filter(|p| in_x(p.0)).map(|p| p.1)),
+        false,
+    );
     let xt: Ticks = ticks::ticks(x_range, chart.x.log);
     let yt: Ticks = ticks::ticks(y_range, chart.y.log);
     let (ax0, ax1) = (xt.axis_lo, xt.axis_hi);
@@ -253,12 +262,14 @@ pub fn draw<DB: DrawingBackend>(
         }
     }
 
-    for m in &chart.markers {
+    for (k, m) in chart.markers.iter().enumerate() {
         if let Some(xm) = to_axis(m.x, x_log).filter(|v| *v >= ax0 && *v <= ax1) {
             let style = RGBColor(110, 110, 110).stroke_width(s(1.0));
             cc.draw_series(DashedLineSeries::new(vec![(xm, ay0), (xm, ay1)], s(4.0), s(4.0), style))?;
             let (px, py) = cc.backend_coord(&(xm, ay1));
-            root.draw(&Text::new(m.label.clone(), (px + s(3.0) as i32, py + s(2.0) as i32), font(11.0)))?;
+            // Alternate rows so that neighbouring labels do not overprint.
+            let dy = s(2.0) as i32 + (k % 2) as i32 * s(13.0) as i32;
+            root.draw(&Text::new(m.label.clone(), (px + s(3.0) as i32, py + dy), font(11.0)))?;
         }
     }
 
@@ -269,6 +280,9 @@ pub fn draw<DB: DrawingBackend>(
         let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
         for &(x, y) in &se.points {
             match (to_axis(x, x_log), to_axis(y, y_log)) {
+                (Some(a), _) if a < ax0 - 1e-9 * (ax1 - ax0) || a > ax1 + 1e-9 * (ax1 - ax0) => {
+                    runs.push(Vec::new());
+                }
                 (Some(a), Some(b)) => {
                     if let Some(run) = runs.last_mut() {
                         run.push((a, b.clamp(ay0 - 10.0 * (ay1 - ay0), ay1 + 10.0 * (ay1 - ay0))));

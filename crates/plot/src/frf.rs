@@ -45,18 +45,32 @@ pub struct FrfView {
     pub y_log: bool,
     /// Show the phase instead of the magnitude.
     pub phase: bool,
+    /// Frequency range shown, in `unit`; `None` fits the data.
+    pub range: Option<(f64, f64)>,
 }
 
 impl Default for FrfView {
     fn default() -> Self {
-        Self { output: FrfOutput::Zs, unit: FreqUnit::Hz, x_log: true, y_log: true, phase: false }
+        Self { output: FrfOutput::Zs, unit: FreqUnit::Hz, x_log: true, y_log: true, phase: false, range: None }
     }
 }
 
 impl FrfView {
     /// The source report's figure: |Zs/Z0| against ω in rad/s, log axes.
     pub fn report() -> Self {
-        Self { output: FrfOutput::Zs, unit: FreqUnit::RadPerS, x_log: true, y_log: true, phase: false }
+        Self {
+            output: FrfOutput::Zs,
+            unit: FreqUnit::RadPerS,
+            x_log: true,
+            y_log: true,
+            phase: false,
+            range: Some((0.1, 100.0)),
+        }
+    }
+
+    /// Whether this is the report's view.
+    pub fn is_report(&self) -> bool {
+        *self == Self::report()
     }
 }
 
@@ -88,10 +102,10 @@ pub fn frf_chart(frf: &Frf, view: &FrfView, marks: &[FreqMark], baseline: Option
     }
     let y_label =
         if view.phase { "Phase (°)".to_string() } else { format!("{} ({})", view.output.label(), view.output.unit()) };
-    let what = if view.phase { "phase" } else { "magnitude" };
+    let what = if view.phase { " (phase)" } else { "" };
     Chart {
-        title: format!("Frequency response: {} {what}", view.output.label()),
-        x: Axis { label: view.unit.axis_label().to_string(), log: view.x_log, range: None },
+        title: format!("{}{what}", view.output.label()),
+        x: Axis { label: view.unit.axis_label().to_string(), log: view.x_log, range: view.range },
         y: Axis { label: y_label, log: view.y_log && !view.phase, range: None },
         series,
         markers: marks.iter().map(|m| Marker { x: view.unit.from_hz(m.freq_hz), label: m.label.clone() }).collect(),

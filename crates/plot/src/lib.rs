@@ -6,9 +6,37 @@
 //!
 //! Architecture invariant: this crate knows plotters and `qcar-sim`, nothing of the DOM.
 
+pub mod bump;
 pub mod chart;
 pub mod frf;
+pub mod modes;
 pub mod ticks;
 
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
+
+pub use bump::{BumpChart, bump_chart, decimate};
 pub use chart::{Axis, Band, Chart, Geometry, Marker, PALETTE, Series, draw};
 pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart};
+pub use modes::draw_modes;
+
+/// Anything the app draws on a canvas (or the CLI on SVG).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Figure {
+    /// An x–y chart.
+    Xy(Chart),
+    /// The mode-shape picture at an animation phase (radians).
+    Modes(qcar_sim::ModalAnalysis, f64),
+}
+
+/// Draws a figure; x–y charts return their geometry for pointer read-outs.
+pub fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    figure: &Figure,
+    scale: f64,
+) -> Result<Option<Geometry>, DrawingAreaErrorKind<DB::ErrorType>> {
+    match figure {
+        Figure::Xy(chart) => draw(root, chart, scale).map(Some),
+        Figure::Modes(modal, phase) => draw_modes(root, modal, *phase, scale).map(|()| None),
+    }
+}

@@ -1,69 +1,235 @@
-//! App state as a Yew `Reducible`: the car, and the last rejected input (if any).
+//! App state as a Yew `Reducible`: the car and the bump (one `BumpInput`), view choices, the
+//! pinned baseline, and the last rejected input.
 //!
-//! Input is validated here, once, against the parameter table. A rejected value leaves the car
-//! (and so every result) as it was, and sets a notice naming the field and its range.
+//! Input is validated here, once, against the parameter tables. A rejected value leaves the
+//! input (and so every result) as it was, and sets a notice naming the field and its range.
 
 use std::rc::Rc;
 
-use qcar_sim::{CarParam, QuarterCar};
+use qcar_plot::{FreqUnit, FrfView};
+use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamError, RoadParam, RoadProfile, RoadShape, preset};
 use yew::Reducible;
 
+/// How the damper is set: one coefficient, or compression and rebound apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DamperMode {
+    /// Cc = Cr, one slider.
+    Symmetric,
+    /// Cc and Cr apart.
+    Asymmetric,
+}
+
 /// Everything the page shows is derived from this.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct AppState {
-    /// The current, always valid, parameters.
-    pub car: QuarterCar,
+    /// The car and the bump: always valid.
+    pub input: BumpInput,
+    /// Damper controls shown.
+    pub damper_mode: DamperMode,
+    /// How the frequency response is shown.
+    pub frf_view: FrfView,
+    /// The pinned design, overlaid dashed.
+    pub baseline: Option<BumpInput>,
+    /// Key of the preset last applied (cleared by any edit).
+    pub preset: Option<&'static str>,
     /// The message of the last rejected input, cleared by the next accepted one.
     pub notice: Option<String>,
 }
 
+impl Default for AppState {
+    fn default() -> Self {
+        Self {
+            input: BumpInput::default(),
+            damper_mode: DamperMode::Symmetric,
+            frf_view: FrfView { range: Some((0.1, 100.0)), ..FrfView::default() },
+            baseline: None,
+            preset: Some("report-symmetric"),
+            notice: None,
+        }
+    }
+}
+
+/// A value from a control in SI units, or the message naming the field and its range when the
+/// control already rejected what was typed (controls check in their display units).
+pub type Entered = Result<f64, String>;
+
 /// What the user did.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {
-    /// A parameter value arrived from a slider or a number box (text is parsed at the edge;
-    /// `Err` carries text that did not parse).
-    Set(CarParam, Result<f64, String>),
-    /// Back to the report car.
+    /// A car parameter from a slider or a number box.
+    SetCar(CarParam, Entered),
+    /// The symmetric damper coefficient: sets Cc and Cr together.
+    SetSymmetricDamping(Entered),
+    /// A road parameter, in SI units.
+    SetRoad(RoadParam, Entered),
+    /// The road shape.
+    SetShape(RoadShape),
+    /// One or two damper coefficients.
+    SetDamperMode(DamperMode),
+    /// A preset by key.
+    ApplyPreset(String),
+    /// The frequency-response view.
+    SetFrfView(FrfView),
+    /// The source report's view: |Zs/Z0| against ω in rad/s, 0.1–100.
+    ReportView,
+    /// Keep the current design as the baseline.
+    PinBaseline,
+    /// Drop the baseline.
+    ClearBaseline,
+    /// Back to the defaults.
     Reset,
+}
+
+/// The frequency range shown for a unit (the web grid covers 0.01–200 Hz).
+pub fn default_range(unit: FreqUnit) -> (f64, f64) {
+    match unit {
+        FreqUnit::Hz => (0.1, 100.0),
+        FreqUnit::RadPerS => (0.1, 1000.0),
+    }
+}
+
+/// A rejection already phrased by the control.
+#[derive(Debug)]
+struct Rejected(String);
+
+fn entered(spec: &qcar_sim::ParamSpec, value: Entered) -> Result<f64, Rejected> {
+    match value {
+        Ok(v) => spec.check(v).map_err(|e| Rejected(e.to_string())),
+        Err(msg) => Err(Rejected(msg)),
+    }
+}
+
+impl From<ParamError> for Rejected {
+    fn from(e: ParamError) -> Self {
+        Rejected(e.to_string())
+    }
+}
+
+impl AppState {
+    fn edited(&self, input: Result<BumpInput, Rejected>) -> Rc<Self> {
+        match input {
+            Ok(input) => Rc::new(AppState { input, preset: None, notice: None, ..self.clone() }),
+            Err(Rejected(msg)) => Rc::new(AppState { notice: Some(msg), ..self.clone() }),
+        }
+    }
 }
 
 impl Reducible for AppState {
     type Action = Action;
 
     fn reduce(self: Rc<Self>, action: Action) -> Rc<Self> {
+        let mut input = self.input;
         match action {
             Action::Reset => Rc::new(AppState::default()),
-            Action::Set(p, value) => {
-                let checked = match value {
-                    Ok(v) => p.spec().check(v),
-                    Err(text) => p.spec().parse(&text),
-                };
-                let mut car = self.car;
-                match checked.and_then(|v| car.set(p, v)) {
-                    Ok(()) => Rc::new(AppState { car, notice: None }),
-                    Err(e) => Rc::new(AppState { car: self.car, notice: Some(e.to_string()) }),
-                }
+            Action::SetCar(p, value) => {
+                let r = entered(p.spec(), value).and_then(|v| Ok(input.car.set(p, v)?)).map(|()| input);
+                self.edited(r)
             }
+            Action::SetSymmetricDamping(value) => {
+                let r = entered(CarParam::CompressionDamping.spec(), value).and_then(|v| {
+                    input.car.set(CarParam::CompressionDamping, v)?;
+                    input.car.set(CarParam::ReboundDamping, v)?;
+                    Ok(input)
+                });
+                self.edited(r)
+            }
+            Action::SetRoad(p, value) => {
+                let r = entered(p.spec(), value).and_then(|v| {
+                    match p {
+                        RoadParam::Height => input.road = RoadProfile::new(input.road.shape, v, input.road.length_m)?,
+                        RoadParam::Length => input.road = RoadProfile::new(input.road.shape, input.road.height_m, v)?,
+                        RoadParam::Speed => input.speed_m_per_s = v,
+                        RoadParam::Duration => input.duration_s = v,
+                    }
+                    Ok(input)
+                });
+                self.edited(r)
+            }
+            Action::SetShape(shape) => {
+                input.road.shape = shape;
+                self.edited(Ok(input))
+            }
+            Action::SetDamperMode(mode) => {
+                let mut next = AppState { damper_mode: mode, ..(*self).clone() };
+                if mode == DamperMode::Symmetric && next.input.car.is_asymmetric() {
+                    let c = next.input.car.equivalent_damping_n_s_per_m();
+                    next.input.car.compression_damping_n_s_per_m = c;
+                    next.input.car.rebound_damping_n_s_per_m = c;
+                    next.preset = None;
+                }
+                Rc::new(next)
+            }
+            Action::ApplyPreset(key) => match preset(&key) {
+                Some(p) => Rc::new(AppState {
+                    input: p.input,
+                    damper_mode: if p.input.car.is_asymmetric() { DamperMode::Asymmetric } else { self.damper_mode },
+                    preset: Some(p.key),
+                    notice: None,
+                    ..(*self).clone()
+                }),
+                None => Rc::new(AppState {
+                    notice: Some(format!("preset: '{}' is not a preset", key.chars().take(40).collect::<String>())),
+                    ..(*self).clone()
+                }),
+            },
+            Action::SetFrfView(view) => Rc::new(AppState { frf_view: view, ..(*self).clone() }),
+            Action::ReportView => Rc::new(AppState { frf_view: FrfView::report(), ..(*self).clone() }),
+            Action::PinBaseline => Rc::new(AppState { baseline: Some(self.input), ..(*self).clone() }),
+            Action::ClearBaseline => Rc::new(AppState { baseline: None, ..(*self).clone() }),
         }
     }
 }
+
+/// The FRF outputs offered, in menu order.
+pub const FRF_OUTPUTS: [FrfOutput; 5] = FrfOutput::ALL;
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn apply(s: Rc<AppState>, actions: Vec<Action>) -> Rc<AppState> {
+        actions.into_iter().fold(s, |s, a| s.reduce(a))
+    }
+
     #[test]
-    fn bad_input_keeps_the_last_good_car() {
-        let s = Rc::new(AppState::default());
-        let s = s.reduce(Action::Set(CarParam::SprungMass, Ok(300.0)));
-        assert_eq!(s.car.sprung_mass_kg, 300.0);
-        assert_eq!(s.notice, None);
-        let s = s.reduce(Action::Set(CarParam::SprungMass, Ok(-5.0)));
-        assert_eq!(s.car.sprung_mass_kg, 300.0);
+    fn bad_input_keeps_the_last_good_state() {
+        let s = apply(Rc::new(AppState::default()), vec![Action::SetCar(CarParam::SprungMass, Ok(300.0))]);
+        assert_eq!(s.input.car.sprung_mass_kg, 300.0);
+        assert_eq!((s.notice.clone(), s.preset), (None, None));
+        let s = s.reduce(Action::SetCar(CarParam::SprungMass, Ok(-5.0)));
+        assert_eq!(s.input.car.sprung_mass_kg, 300.0);
         assert!(s.notice.as_deref().is_some_and(|n| n.contains("allowed 20 to 2000 kg")));
-        let s = s.reduce(Action::Set(CarParam::TireRate, Err("abc".into())));
+        let s = s.reduce(Action::SetCar(CarParam::TireRate, Err("Tire rate (kt): 'abc' is not a number".into())));
         assert!(s.notice.as_deref().is_some_and(|n| n.contains("Tire rate (kt)")));
-        let s = s.reduce(Action::Reset);
-        assert_eq!(*s, AppState::default());
+        assert_eq!(s.input.car.tire_rate_n_per_m, 180_000.0);
+        let s = s.reduce(Action::SetRoad(RoadParam::Speed, Ok(0.0)));
+        assert!(s.notice.as_deref().is_some_and(|n| n.contains("Speed (speed)")));
+        assert_eq!(s.input.speed_m_per_s, 10.0);
+        assert_eq!(*s.reduce(Action::Reset), AppState::default());
+    }
+
+    #[test]
+    fn damper_modes_and_presets() {
+        let s = apply(Rc::new(AppState::default()), vec![Action::ApplyPreset("report-asymmetric".into())]);
+        assert_eq!(s.damper_mode, DamperMode::Asymmetric);
+        assert_eq!(s.input.car.rebound_damping_n_s_per_m, 750.0);
+        let s = s.reduce(Action::SetDamperMode(DamperMode::Symmetric));
+        assert_eq!(s.input.car.compression_damping_n_s_per_m, 500.0);
+        assert_eq!(s.input.car.rebound_damping_n_s_per_m, 500.0);
+        let s = s.reduce(Action::SetSymmetricDamping(Ok(750.0)));
+        assert_eq!((s.input.car.compression_damping_n_s_per_m, s.input.car.rebound_damping_n_s_per_m), (750.0, 750.0));
+        let s = s.reduce(Action::ApplyPreset("nope".into()));
+        assert!(s.notice.is_some());
+    }
+
+    #[test]
+    fn baseline_and_views() {
+        let s = apply(
+            Rc::new(AppState::default()),
+            vec![Action::PinBaseline, Action::SetCar(CarParam::SpringRate, Ok(30_000.0)), Action::ReportView],
+        );
+        assert_eq!(s.baseline.map(|b| b.car.spring_rate_n_per_m), Some(20_000.0));
+        assert!(s.frf_view.is_report());
+        assert_eq!(s.reduce(Action::ClearBaseline).baseline, None);
     }
 }

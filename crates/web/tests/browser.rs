@@ -90,3 +90,56 @@ async fn out_of_range_number_shows_message_and_keeps_result() {
     assert!(root.query_selector("#notice").ok().flatten().is_none(), "notice cleared by a good value");
     assert_ne!(text(&root, BODY_HZ), "1.3771");
 }
+
+#[wasm_bindgen_test]
+async fn every_panel_renders() {
+    let root = mount().await;
+    assert!(root.query_selector("#equations-math math").ok().flatten().is_some(), "MathML equations");
+    assert!(text(&root, "#equations-math").contains("20\u{2009}000"), "equations carry the numbers (Ks)");
+    assert_eq!(text(&root, "#damped-modes tr[data-mode='wheel hop'] td[data-q='zeta']"), "0.1237");
+    for id in ["#frf-chart", "#modes-chart", "#bump-displacement", "#bump-sprung-accel", "#bump-tire-force"] {
+        let c: HtmlCanvasElement = find(&root, id);
+        assert!(draws(&c) >= 1, "{id} drawn");
+        assert!(c.get_attribute("data-error").is_none(), "{id} drew without error");
+    }
+    assert_eq!(text(&root, "#bump-metrics td[data-q='n_liftoffs']"), "1");
+    assert_eq!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
+    assert!(text(&root, "#damper-convention").contains("v = żs − żu"));
+}
+
+#[wasm_bindgen_test]
+async fn bump_speed_reruns_the_bump_but_not_the_frf() {
+    let root = mount().await;
+    let frf: HtmlCanvasElement = find(&root, "#frf-chart");
+    let bump: HtmlCanvasElement = find(&root, "#bump-sprung-accel");
+    let (f0, b0) = (draws(&frf), draws(&bump));
+    let speed: HtmlInputElement = find(&root, "#param-speed");
+    speed.set_value("54"); // km/h
+    fire(&speed, "input");
+    settle().await;
+    assert!(draws(&bump) > b0, "bump charts redrew");
+    assert_eq!(draws(&frf), f0, "the FRF does not depend on the speed: not redrawn");
+    assert_ne!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
+}
+
+#[wasm_bindgen_test]
+async fn pin_as_baseline_overlays_every_chart_and_table() {
+    let root = mount().await;
+    let frf: HtmlCanvasElement = find(&root, "#frf-chart");
+    assert_eq!(frf.get_attribute("data-series").as_deref(), Some("1"));
+    find::<web_sys::HtmlElement>(&root, "#pin").click();
+    settle().await;
+    let slider: HtmlInputElement = find(&root, "#param-cs");
+    slider.set_value("1500");
+    fire(&slider, "input");
+    settle().await;
+    assert_eq!(frf.get_attribute("data-series").as_deref(), Some("2"), "baseline overlaid on the FRF");
+    let travel: HtmlCanvasElement = find(&root, "#bump-travel");
+    assert_eq!(travel.get_attribute("data-series").as_deref(), Some("2"), "and on the bump charts");
+    assert_eq!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel-baseline']"), "7.456");
+    assert_ne!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
+    assert!(root.query_selector("#undamped-modes td[data-q='freq_hz-baseline']").ok().flatten().is_some());
+    find::<web_sys::HtmlElement>(&root, "#unpin").click();
+    settle().await;
+    assert_eq!(frf.get_attribute("data-series").as_deref(), Some("1"));
+}

@@ -1,12 +1,15 @@
-//! A canvas that draws a [`Chart`] after mount and after every change, HiDPI-aware: the backing
-//! store is sized by `devicePixelRatio` and fonts and lines are scaled with it. Never draws
-//! inside `view`.
+//! A canvas that draws a [`Figure`] after mount and after every change, HiDPI-aware: the
+//! backing store is sized by `devicePixelRatio` and fonts and lines are scaled with it. Never
+//! draws inside `view`. On x–y charts a crosshair follows the pointer with the values of every
+//! series at that x.
 
+use std::cell::RefCell;
 use std::rc::Rc;
 
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
-use qcar_plot::{Chart, Geometry};
+use qcar_plot::ticks::format_sig;
+use qcar_plot::{Figure, Geometry};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::closure::Closure;
 use web_sys::HtmlCanvasElement;
@@ -16,17 +19,24 @@ use yew::prelude::*;
 #[derive(Properties, PartialEq)]
 pub struct ChartCanvasProps {
     /// What to draw.
-    pub chart: Rc<Chart>,
+    pub figure: Rc<Figure>,
     /// DOM id of the canvas.
     pub id: AttrValue,
     /// Accessible description.
     #[prop_or_default]
     pub aria_label: AttrValue,
+    /// Extra CSS class (e.g. a shorter chart).
+    #[prop_or_default]
+    pub class: Classes,
 }
 
-/// Draws `chart` on `canvas`, filling its CSS box at device resolution.
-pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart) -> Result<Option<Geometry>, String> {
-    let dpr = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()).clamp(1.0, 4.0);
+fn device_pixel_ratio() -> f64 {
+    web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()).clamp(1.0, 4.0)
+}
+
+/// Draws `figure` on `canvas`, filling its CSS box at device resolution.
+pub fn draw_on_canvas(canvas: &HtmlCanvasElement, figure: &Figure) -> Result<Option<Geometry>, String> {
+    let dpr = device_pixel_ratio();
     let rect = canvas.get_bounding_client_rect();
     let (w, h) = (rect.width(), rect.height());
     if w < 20.0 || h < 20.0 {
@@ -41,16 +51,43 @@ pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart) -> Result<Option<Ge
     }
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas has no 2d context")?;
     let root = backend.into_drawing_area();
-    let geom = qcar_plot::draw(&root, chart, dpr).map_err(|e| format!("chart drawing failed: {e}"))?;
+    let geom = qcar_plot::draw_figure(&root, figure, dpr).map_err(|e| format!("chart drawing failed: {e}"))?;
     root.present().map_err(|e| format!("chart drawing failed: {e}"))?;
-    Ok(Some(geom))
+    Ok(geom)
 }
 
-/// A chart on a canvas; redraws when the chart data or the window size changes.
+/// What the crosshair shows: its CSS x position and the lines of text.
+#[derive(Debug, Clone, PartialEq)]
+struct Readout {
+    x_css: f64,
+    top_css: f64,
+    bottom_css: f64,
+    lines: Vec<String>,
+}
+
+/// The value of each series at data x (nearest point), as text lines.
+fn readout_lines(figure: &Figure, x: f64) -> Vec<String> {
+    let Figure::Xy(chart) = figure else { return Vec::new() };
+    let mut lines = vec![format!("{} = {}", chart.x.label, format_sig(x, 4))];
+    for se in &chart.series {
+        if se.points.is_empty() {
+            continue;
+        }
+        let i = se.points.partition_point(|p| p.0 < x).min(se.points.len() - 1);
+        let j = if i > 0 && (se.points[i - 1].0 - x).abs() < (se.points[i].0 - x).abs() { i - 1 } else { i };
+        let name = if se.label.is_empty() { chart.y.label.as_str() } else { se.label.as_str() };
+        lines.push(format!("{name}: {}", format_sig(se.points[j].1, 4)));
+    }
+    lines
+}
+
+/// A figure on a canvas; redraws when the figure or the window size changes.
 #[function_component(ChartCanvas)]
 pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     let canvas_ref = use_node_ref();
     let resize_tick = use_state(|| 0u32);
+    let geometry: Rc<RefCell<Option<Geometry>>> = use_mut_ref(|| None);
+    let readout = use_state(|| None::<Readout>);
     {
         let resize_tick = resize_tick.clone();
         use_effect_with((), move |_| {
@@ -68,15 +105,17 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     }
     {
         let canvas_ref = canvas_ref.clone();
-        use_effect_with((props.chart.clone(), *resize_tick), move |(chart, _)| {
+        let geometry = geometry.clone();
+        use_effect_with((props.figure.clone(), *resize_tick), move |(figure, _)| {
             if let Some(canvas) = canvas_ref.cast::<HtmlCanvasElement>() {
-                match draw_chart(&canvas, chart) {
-                    Ok(Some(_)) => {
+                match draw_on_canvas(&canvas, figure) {
+                    Ok(geom) => {
+                        *geometry.borrow_mut() = geom;
                         let n: u64 =
                             canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
                         canvas.set_attribute("data-draws", &(n + 1).to_string()).ok();
+                        canvas.remove_attribute("data-error").ok();
                     }
-                    Ok(None) => {}
                     Err(e) => {
                         canvas.set_attribute("data-error", &e).ok();
                         web_sys::console::warn_1(&e.into());
@@ -86,8 +125,51 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
             || ()
         });
     }
+    let on_move = {
+        let geometry = geometry.clone();
+        let readout = readout.clone();
+        let figure = props.figure.clone();
+        Callback::from(move |e: MouseEvent| {
+            let dpr = device_pixel_ratio();
+            let (cx, cy) = (f64::from(e.offset_x()), f64::from(e.offset_y()));
+            let Some(g) = *geometry.borrow() else { return };
+            match g.pixel_to_data(cx * dpr, cy * dpr) {
+                Some((x, _)) => readout.set(Some(Readout {
+                    x_css: cx,
+                    top_css: f64::from(g.plot_px.1) / dpr,
+                    bottom_css: f64::from(g.plot_px.3) / dpr,
+                    lines: readout_lines(&figure, x),
+                })),
+                None => readout.set(None),
+            }
+        })
+    };
+    let on_leave = {
+        let readout = readout.clone();
+        Callback::from(move |_: MouseEvent| readout.set(None))
+    };
+    let n_series = match &*props.figure {
+        Figure::Xy(c) => c.series.len(),
+        Figure::Modes(..) => 0,
+    };
+    // The overlay is always in the DOM (hidden when idle): a stable structure means the canvas
+    // element is never re-created by the diff.
+    let (line_style, tip_style, lines) = match readout.as_ref() {
+        Some(r) => (
+            format!("left:{}px;top:{}px;height:{}px", r.x_css, r.top_css, (r.bottom_css - r.top_css).max(0.0)),
+            format!("left:{}px;top:{}px", r.x_css + 8.0, r.top_css + 4.0),
+            r.lines.clone(),
+        ),
+        None => (String::new(), String::new(), Vec::new()),
+    };
+    let idle = readout.is_none();
     html! {
-        <canvas ref={canvas_ref} id={props.id.clone()} class="chart" role="img"
-            aria-label={props.aria_label.clone()} data-draws="0" />
+        <div class="chart-wrap">
+            <canvas ref={canvas_ref} id={props.id.clone()} class={classes!("chart", props.class.clone())} role="img"
+                aria-label={props.aria_label.clone()} data-draws="0" data-series={n_series.to_string()}
+                onmousemove={on_move} onmouseleave={on_leave} />
+            <div class="crosshair" style={line_style} hidden={idle}></div>
+            <div class="readout" style={tip_style} hidden={idle}>{ for lines.iter().map(|l| html! { <div>{ l }</div> }) }</div>
+        </div>
     }
 }

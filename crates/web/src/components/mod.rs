@@ -1,5 +1,7 @@
 //! The page's components, one file per role.
 
 pub mod chart_canvas;
+pub mod equations;
+pub mod metrics_table;
 pub mod modal_table;
 pub mod param_slider;

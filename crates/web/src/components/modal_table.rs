@@ -1,63 +1,97 @@
-//! Natural frequencies, damping ratios and mode shapes as a table.
+//! Natural frequencies, damping ratios and mode shapes as tables; with a pinned baseline each
+//! value gets a second column.
 
-use qcar_plot::ticks::format_sig;
-use qcar_sim::ModalAnalysis;
+use std::rc::Rc;
+
+use qcar_plot::ticks::{format_number, format_sig};
+use qcar_sim::{ModalAnalysis, ModeName};
 use yew::prelude::*;
 
 /// Properties of [`ModalTable`].
 #[derive(Properties, PartialEq)]
 pub struct ModalTableProps {
     /// The analysis to show.
-    pub modal: std::rc::Rc<ModalAnalysis>,
+    pub modal: Rc<ModalAnalysis>,
+    /// The pinned baseline's analysis.
+    #[prop_or_default]
+    pub baseline: Option<Rc<ModalAnalysis>>,
+}
+
+/// A value cell and, with a baseline, the baseline's value beside it.
+fn cells(q: &'static str, now: String, base: Option<String>) -> Html {
+    html! {
+        <>
+            <td class="num" data-q={q}>{ now }</td>
+            if let Some(b) = base { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
+        </>
+    }
+}
+
+fn head(name: &str, with_base: bool) -> Html {
+    html! {
+        <>
+            <th>{ name }</th>
+            if with_base { <th class="baseline">{ "baseline" }</th> }
+        </>
+    }
 }
 
 /// Undamped and damped modes, named by shape.
 #[function_component(ModalTable)]
 pub fn modal_table(props: &ModalTableProps) -> Html {
     let m = &props.modal;
+    let b = props.baseline.as_deref();
+    let with_base = b.is_some();
+    let base_undamped = |mode: ModeName| b.and_then(|b| b.undamped.iter().find(|u| u.mode == mode).copied());
+    let base_damped = |mode: ModeName| b.and_then(|b| b.damped.iter().find(|d| d.mode == mode).copied());
     let undamped = m.undamped.iter().map(|u| {
+        let bu = base_undamped(u.mode);
         html! {
             <tr data-mode={u.mode.label()}>
                 <th scope="row">{ u.mode.label() }</th>
-                <td class="num" data-q="freq_hz">{ format_sig(u.freq_hz, 5) }</td>
-                <td class="num" data-q="omega_rad_s">{ format_sig(u.omega_rad_s, 6) }</td>
-                <td class="num" data-q="zs_over_zu">{ format_sig(u.zs_over_zu, 5) }</td>
+                { cells("freq_hz", format_sig(u.freq_hz, 5), bu.map(|x| format_sig(x.freq_hz, 5))) }
+                { cells("omega_rad_s", format_sig(u.omega_rad_s, 6), bu.map(|x| format_sig(x.omega_rad_s, 6))) }
+                { cells("zs_over_zu", format_sig(u.zs_over_zu, 5), bu.map(|x| format_sig(x.zs_over_zu, 5))) }
             </tr>
         }
     });
     let damped = m.damped.iter().map(|d| {
+        let bd = base_damped(d.mode);
+        let shape = |x: &qcar_sim::DampedMode| {
+            format!("{} ∠ {}°", format_sig(x.zs_over_zu_mag, 4), format_sig(x.zs_over_zu_phase_deg, 3))
+        };
         html! {
             <tr data-mode={d.mode.label()}>
                 <th scope="row">{ d.mode.label() }</th>
-                <td class="num" data-q="damped_freq_hz">{ format_sig(d.freq_hz, 5) }</td>
-                <td class="num" data-q="omega_d_rad_s">{ format_sig(d.omega_d_rad_s, 6) }</td>
-                <td class="num" data-q="zeta">{ format_sig(d.zeta, 4) }</td>
-                <td class="num">{ format!("{} ∠ {}°", format_sig(d.zs_over_zu_mag, 4), format_sig(d.zs_over_zu_phase_deg, 3)) }</td>
+                { cells("damped_freq_hz", format_sig(d.freq_hz, 5), bd.map(|x| format_sig(x.freq_hz, 5))) }
+                { cells("omega_d_rad_s", format_sig(d.omega_d_rad_s, 6), bd.map(|x| format_sig(x.omega_d_rad_s, 6))) }
+                { cells("zeta", format_sig(d.zeta, 4), bd.map(|x| format_sig(x.zeta, 4))) }
+                { cells("shape", shape(d), bd.as_ref().map(shape)) }
             </tr>
         }
     });
     let overdamped = (!m.real_roots_per_s.is_empty()).then(|| {
         let roots: Vec<String> = m.real_roots_per_s.iter().map(|r| format_sig(*r, 4)).collect();
-        html! { <p class="note">{ format!("Overdamped (no oscillation): real roots {} 1/s", roots.join(", ")) }</p> }
+        html! { <p class="note" id="overdamped">{ format!("Overdamped (no oscillation): real roots {} 1/s", roots.join(", ")) }</p> }
     });
     let damping_note = if m.damping_is_equivalent {
         format!(
             "Damped values use the equivalent linear damper Cs = (Cc + Cr)/2 = {} N·s/m.",
-            format_sig(m.damping_n_s_per_m, 4)
+            format_number(m.damping_n_s_per_m)
         )
     } else {
-        format!("Damped values use Cs = {} N·s/m.", format_sig(m.damping_n_s_per_m, 4))
+        format!("Damped values use Cs = {} N·s/m.", format_number(m.damping_n_s_per_m))
     };
     html! {
         <div class="modal-table">
             <table id="undamped-modes">
                 <caption>{ "Undamped natural frequencies, det(K − ω²M) = 0" }</caption>
-                <thead><tr><th>{ "mode" }</th><th>{ "f (Hz)" }</th><th>{ "ω (rad/s)" }</th><th>{ "zs/zu" }</th></tr></thead>
+                <thead><tr><th>{ "mode" }</th>{ head("f (Hz)", with_base) }{ head("ω (rad/s)", with_base) }{ head("zs/zu", with_base) }</tr></thead>
                 <tbody>{ for undamped }</tbody>
             </table>
             <table id="damped-modes">
                 <caption>{ "Damped modes (eigenvalues of the 4-state system)" }</caption>
-                <thead><tr><th>{ "mode" }</th><th>{ "fd (Hz)" }</th><th>{ "ωd (rad/s)" }</th><th>{ "ζ" }</th><th>{ "zs/zu" }</th></tr></thead>
+                <thead><tr><th>{ "mode" }</th>{ head("fd (Hz)", with_base) }{ head("ωd (rad/s)", with_base) }{ head("ζ", with_base) }{ head("zs/zu", with_base) }</tr></thead>
                 <tbody>{ for damped }</tbody>
             </table>
             { for overdamped }

@@ -1,56 +1,98 @@
 //! A controlled parameter control: slider, number box and unit, generated from a
-//! [`ParamSpec`]. The DOM event is converted at this edge; the parent gets a value (or the text
-//! that failed to parse) and decides.
+//! [`ParamSpec`], optionally shown in display units (mm, km/h). The DOM event is converted and
+//! checked at this edge, in the units the user sees; the parent gets an SI value or the
+//! message naming the field and its range.
 
+use qcar_plot::ticks::format_number;
 use qcar_sim::ParamSpec;
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
 
+use crate::state::Entered;
+
+/// Display units: value shown = SI value × `scale`, with `unit`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    /// Factor from SI to display.
+    pub scale: f64,
+    /// Unit shown.
+    pub unit: &'static str,
+}
+
 /// Properties of [`ParamSlider`].
 #[derive(Properties, PartialEq)]
 pub struct ParamSliderProps {
-    /// The table entry: range, step, label, unit.
+    /// The table entry: range, step, label, unit (SI).
     pub spec: &'static ParamSpec,
-    /// The current value.
+    /// Display units (default: the SI unit).
+    #[prop_or_default]
+    pub display: Option<DisplayUnit>,
+    /// Label override (e.g. the symmetric damper coefficient).
+    #[prop_or_default]
+    pub label: Option<AttrValue>,
+    /// Key used for the element ids (default: the spec's key).
+    #[prop_or_default]
+    pub id_key: Option<&'static str>,
+    /// The current value, SI.
     pub value: f64,
     /// Called on every slider input event and on every committed number-box change.
-    pub on_change: Callback<Result<f64, String>>,
+    pub on_change: Callback<Entered>,
+}
+
+/// The spec as the user sees it: range and unit in display units.
+fn shown(spec: &'static ParamSpec, display: Option<DisplayUnit>) -> ParamSpec {
+    match display {
+        Some(d) => ParamSpec {
+            min: spec.min * d.scale,
+            max: spec.max * d.scale,
+            step: spec.step * d.scale,
+            default: spec.default * d.scale,
+            unit: d.unit,
+            ..*spec
+        },
+        None => *spec,
+    }
 }
 
 /// Slider + number box for one parameter.
 #[function_component(ParamSlider)]
 pub fn param_slider(props: &ParamSliderProps) -> Html {
     let spec = props.spec;
-    let on_slide = {
+    let show = shown(spec, props.display);
+    let scale = props.display.map_or(1.0, |d| d.scale);
+    let emit = {
         let cb = props.on_change.clone();
+        move |text: String| cb.emit(show.parse(&text).map(|v| v / scale).map_err(|e| e.to_string()))
+    };
+    let on_slide = {
+        let emit = emit.clone();
         Callback::from(move |e: InputEvent| {
             let input: HtmlInputElement = e.target_unchecked_into();
-            let v = input.value_as_number();
-            cb.emit(if v.is_finite() { Ok(v) } else { Err(input.value()) });
+            emit(input.value());
         })
     };
-    let on_type = {
-        let cb = props.on_change.clone();
-        Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            cb.emit(Err(input.value()));
-        })
-    };
-    let id = format!("param-{}", spec.key);
+    let on_type = Callback::from(move |e: Event| {
+        let input: HtmlInputElement = e.target_unchecked_into();
+        emit(input.value());
+    });
+    let key = props.id_key.unwrap_or(spec.key);
+    let id = format!("param-{key}");
+    let value = format_number(props.value * scale);
+    let label = props.label.clone().unwrap_or_else(|| AttrValue::from(spec.label));
     html! {
         <div class="param" title={spec.help}>
             <label for={id.clone()}>
-                <span class="param-label">{ spec.label }</span>
+                <span class="param-label">{ label }</span>
                 <span class="param-symbol">{ spec.symbol }</span>
             </label>
-            <input type="range" id={id.clone()} name={spec.key}
-                min={spec.min.to_string()} max={spec.max.to_string()} step={spec.step.to_string()}
-                value={props.value.to_string()} oninput={on_slide} />
+            <input type="range" id={id.clone()} name={key}
+                min={show.min.to_string()} max={show.max.to_string()} step={show.step.to_string()}
+                value={value.clone()} oninput={on_slide} />
             <input type="number" class="param-number" aria-label={format!("{} value", spec.label)}
-                data-key={spec.key}
-                min={spec.min.to_string()} max={spec.max.to_string()} step={spec.step.to_string()}
-                value={props.value.to_string()} onchange={on_type} />
-            <span class="param-unit">{ spec.unit }</span>
+                data-key={key}
+                min={show.min.to_string()} max={show.max.to_string()} step={show.step.to_string()}
+                value={value} onchange={on_type} />
+            <span class="param-unit">{ show.unit }</span>
         </div>
     }
 }

@@ -1,0 +1,203 @@
+//! The bump-response charts: road and displacements, body and wheel accelerations, suspension
+//! travel, tire force; airborne intervals shaded, lift-offs marked, an optional baseline dashed.
+
+use qcar_sim::{BumpResponse, EventKind};
+
+use crate::chart::{Axis, Band, Chart, Marker, Series};
+
+/// Most points per plotted series: min/max decimation keeps every peak visible.
+pub const MAX_PLOT_POINTS: usize = 800;
+
+/// Which bump chart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum BumpChart {
+    /// Road z0, body zs and wheel zu (mm).
+    Displacement,
+    /// Body acceleration z̈s (m/s²).
+    SprungAccel,
+    /// Wheel acceleration z̈u (m/s²).
+    UnsprungAccel,
+    /// Suspension travel zs − zu (mm).
+    Travel,
+    /// Tire force Ft (N).
+    TireForce,
+    /// The damper coefficient acting: Cr in rebound, Cc in compression (N·s/m).
+    DamperCoeff,
+}
+
+impl BumpChart {
+    /// All, in display order.
+    pub const ALL: [BumpChart; 6] = [
+        BumpChart::Displacement,
+        BumpChart::SprungAccel,
+        BumpChart::UnsprungAccel,
+        BumpChart::Travel,
+        BumpChart::TireForce,
+        BumpChart::DamperCoeff,
+    ];
+
+    /// Short key (DOM ids, file names).
+    pub fn key(self) -> &'static str {
+        match self {
+            BumpChart::Displacement => "displacement",
+            BumpChart::SprungAccel => "sprung-accel",
+            BumpChart::UnsprungAccel => "unsprung-accel",
+            BumpChart::Travel => "travel",
+            BumpChart::TireForce => "tire-force",
+            BumpChart::DamperCoeff => "damper-coeff",
+        }
+    }
+}
+
+/// Keeps the first and last point and, per bucket, the minimum and maximum in time order:
+/// a line through the result looks like the line through all points.
+pub fn decimate(xs: &[f64], ys: &[f64], max_points: usize) -> Vec<(f64, f64)> {
+    let n = xs.len().min(ys.len());
+    if n <= max_points.max(4) {
+        return xs.iter().zip(ys).map(|(x, y)| (*x, *y)).collect();
+    }
+    let buckets = (max_points / 2).max(2);
+    let mut out = Vec::with_capacity(2 * buckets + 2);
+    out.push((xs[0], ys[0]));
+    for b in 0..buckets {
+        let lo = 1 + b * (n - 2) / buckets;
+        let hi = (1 + (b + 1) * (n - 2) / buckets).min(n - 1);
+        if lo >= hi {
+            continue;
+        }
+        let (mut imin, mut imax) = (lo, lo);
+        for i in lo..hi {
+            if ys[i] < ys[imin] {
+                imin = i;
+            }
+            if ys[i] > ys[imax] {
+                imax = i;
+            }
+        }
+        let (a, c) = if imin <= imax { (imin, imax) } else { (imax, imin) };
+        out.push((xs[a], ys[a]));
+        if c != a {
+            out.push((xs[c], ys[c]));
+        }
+    }
+    out.push((xs[n - 1], ys[n - 1]));
+    out
+}
+
+fn airborne_bands(r: &BumpResponse, t_end: f64) -> Vec<Band> {
+    let mut bands = Vec::new();
+    let mut start = None;
+    for e in &r.events {
+        match e.kind {
+            EventKind::LiftOff => start = Some(e.t_s),
+            EventKind::TouchDown => {
+                if let Some(s) = start.take() {
+                    bands.push(Band { x0: s, x1: e.t_s });
+                }
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = start {
+        bands.push(Band { x0: s, x1: t_end });
+    }
+    bands
+}
+
+fn line(label: &str, t: &[f64], y: &[f64], scale: f64, color: usize, dashed: bool) -> Series {
+    let ys: Vec<f64> = y.iter().map(|v| v * scale).collect();
+    Series { label: label.to_string(), points: decimate(t, &ys, MAX_PLOT_POINTS), color, dashed }
+}
+
+/// Builds one bump chart; `baseline` adds the pinned design dashed.
+pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResponse>) -> Chart {
+    let t_end = r.series.t_s.last().copied().unwrap_or(0.0);
+    let pinned = baseline.is_some();
+    let tag = |name: &str, base: bool| -> String {
+        match (pinned, base) {
+            (false, _) => name.to_string(),
+            (true, false) => format!("{name} (current)"),
+            (true, true) => format!("{name} (baseline)"),
+        }
+    };
+    let mut series = Vec::new();
+    let mut add = |resp: &BumpResponse, base: bool| {
+        let s = &resp.series;
+        let t = &s.t_s;
+        match which {
+            BumpChart::Displacement => {
+                if !base {
+                    series.push(line("road z0", t, &s.z0_m, 1e3, 6, false));
+                }
+                series.push(line(&tag("body zs", base), t, &s.zs_m, 1e3, 0, base));
+                series.push(line(&tag("wheel zu", base), t, &s.zu_m, 1e3, 1, base));
+            }
+            BumpChart::SprungAccel => series.push(line(&tag("z̈s", base), t, &s.sprung_accel_m_s2, 1.0, 0, base)),
+            BumpChart::UnsprungAccel => series.push(line(&tag("z̈u", base), t, &s.unsprung_accel_m_s2, 1.0, 1, base)),
+            BumpChart::Travel => series.push(line(&tag("zs − zu", base), t, &s.travel_m, 1e3, 2, base)),
+            BumpChart::TireForce => series.push(line(&tag("Ft", base), t, &s.tire_force_n, 1.0, 4, base)),
+            BumpChart::DamperCoeff => {
+                series.push(line(&tag("c(v)", base), t, &s.damper_coeff_n_s_per_m, 1.0, 3, base));
+            }
+        }
+    };
+    add(r, false);
+    if let Some(b) = baseline {
+        add(b, true);
+    }
+    let (title, y_label) = match which {
+        BumpChart::Displacement => ("Road and displacements", "Displacement (mm)"),
+        BumpChart::SprungAccel => ("Body acceleration", "z̈s (m/s²)"),
+        BumpChart::UnsprungAccel => ("Wheel acceleration", "z̈u (m/s²)"),
+        BumpChart::Travel => ("Suspension travel (+ extension)", "zs − zu (mm)"),
+        BumpChart::TireForce => ("Tire force", "Ft (N)"),
+        BumpChart::DamperCoeff => ("Damper coefficient acting (Cr rebound, Cc compression)", "c (N·s/m)"),
+    };
+    let markers = r
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::LiftOff)
+        .map(|e| Marker { x: e.t_s, label: "lift-off".into() })
+        .collect();
+    Chart {
+        title: title.into(),
+        x: Axis { label: "Time t (s)".into(), log: false, range: Some((0.0, t_end)) },
+        y: Axis { label: y_label.into(), log: false, range: None },
+        series,
+        markers,
+        bands: airborne_bands(r, t_end),
+        band_label: "airborne".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_extremes_and_ends() {
+        let xs: Vec<f64> = (0..10_000).map(|i| i as f64).collect();
+        let ys: Vec<f64> = xs.iter().map(|x| (x * 0.01).sin() + if *x == 4321.0 { 5.0 } else { 0.0 }).collect();
+        let d = decimate(&xs, &ys, 800);
+        assert!(d.len() <= 802);
+        assert_eq!(d[0], (0.0, ys[0]));
+        assert_eq!(*d.last().expect("non-empty"), (9999.0, ys[9999]));
+        assert!(d.iter().any(|p| p.0 == 4321.0), "the spike survives");
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "time order");
+        let small = decimate(&xs[..10], &ys[..10], 800);
+        assert_eq!(small.len(), 10);
+    }
+
+    #[test]
+    fn default_bump_charts_shade_the_flight() {
+        let r = qcar_sim::simulate(&qcar_sim::BumpInput::default()).expect("runs");
+        let c = bump_chart(BumpChart::TireForce, &r, Some(&r));
+        assert_eq!(c.bands.len(), 1);
+        assert!((c.bands[0].x1 - c.bands[0].x0 - r.metrics.airborne_time_s).abs() < 1e-12);
+        assert_eq!(c.markers.len(), 1);
+        assert_eq!(c.series.len(), 2);
+        assert!(c.series[1].dashed);
+        let d = bump_chart(BumpChart::Displacement, &r, None);
+        assert_eq!(d.series.len(), 3);
+    }
+}

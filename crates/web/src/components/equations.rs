@@ -1,0 +1,152 @@
+//! The equations of motion, the matrix form and the characteristic equation with the current
+//! numbers, as MathML (rendered by the browser, no JS library). The markup is generated here
+//! from numbers only, never from user text.
+
+use qcar_plot::ticks::{format_number, format_sig};
+use qcar_sim::{LinearModel, QuarterCar};
+use yew::prelude::*;
+
+/// A number: integers in full with thin-space digit groups (48 840 000), others to 6 digits.
+fn mn(x: f64) -> String {
+    if x.fract() == 0.0 && x.abs() < 1e15 {
+        let digits = format!("{}", x.abs() as u64);
+        let mut grouped = String::new();
+        for (i, c) in digits.chars().enumerate() {
+            if i > 0 && (digits.len() - i) % 3 == 0 && digits.len() > 4 {
+                grouped.push('\u{2009}');
+            }
+            grouped.push(c);
+        }
+        let sign = if x < 0.0 { "−" } else { "" };
+        format!("<mn>{sign}{grouped}</mn>")
+    } else {
+        format!("<mn>{}</mn>", format_number(x))
+    }
+}
+
+fn mo(s: &str) -> String {
+    format!("<mo>{s}</mo>")
+}
+
+/// z with a subscript and `dots` dots over it (0, 1 or 2).
+fn z(sub: &str, dots: usize) -> String {
+    let base = match dots {
+        0 => "<mi>z</mi>".to_string(),
+        1 => "<mover accent=\"true\"><mi>z</mi><mo>˙</mo></mover>".to_string(),
+        _ => "<mover accent=\"true\"><mi>z</mi><mo>¨</mo></mover>".to_string(),
+    };
+    let sub =
+        if sub.chars().all(|c| c.is_ascii_digit()) { format!("<mn>{sub}</mn>") } else { format!("<mi>{sub}</mi>") };
+    format!("<msub>{base}{sub}</msub>")
+}
+
+fn paren(inner: &str) -> String {
+    format!("<mrow><mo>(</mo>{inner}<mo>)</mo></mrow>")
+}
+
+fn matrix(rows: &[Vec<String>]) -> String {
+    let body: String = rows
+        .iter()
+        .map(|r| format!("<mtr>{}</mtr>", r.iter().map(|c| format!("<mtd>{c}</mtd>")).collect::<String>()))
+        .collect();
+    format!("<mrow><mo>[</mo><mtable>{body}</mtable><mo>]</mo></mrow>")
+}
+
+fn block(rows: &[String]) -> String {
+    rows.iter().map(|r| format!("<math display=\"block\"><mrow>{r}</mrow></math>")).collect()
+}
+
+/// The MathML of the whole panel.
+pub fn equations_mathml(car: &QuarterCar) -> String {
+    let lin = LinearModel::from_car(car);
+    let (ms, mu, ks, kt, ct, cs) = (
+        lin.sprung_mass_kg,
+        lin.unsprung_mass_kg,
+        lin.spring_rate_n_per_m,
+        lin.tire_rate_n_per_m,
+        lin.tire_damping_n_s_per_m,
+        lin.damping_n_s_per_m,
+    );
+    let rel = |dots: usize| paren(&format!("{}{}{}", z("s", dots), mo("−"), z("u", dots)));
+    let eq1 = format!("{}{}{}{}{}{}{}{}", mn(ms), z("s", 2), mo("+"), mn(cs), rel(1), mo("+"), mn(ks), rel(0))
+        + "<mo>=</mo><mn>0</mn>";
+    let eq2 = format!(
+        "{}{}{}{}{}{}{}{}{}{}{}{}{}{}<mo>=</mo><mn>0</mn>",
+        mn(mu),
+        z("u", 2),
+        mo("−"),
+        mn(cs),
+        rel(1),
+        mo("−"),
+        mn(ks),
+        rel(0),
+        mo("+"),
+        mn(ct),
+        paren(&format!("{}{}{}", z("u", 1), mo("−"), z("0", 1))),
+        mo("+"),
+        mn(kt),
+        paren(&format!("{}{}{}", z("u", 0), mo("−"), z("0", 0))),
+    );
+    let vec2 = |a: String, b: String| matrix(&[vec![a], vec![b]]);
+    let matrix_form = format!(
+        "{}{}{}{}{}{}{}<mo>=</mo>{}",
+        matrix(&[vec![mn(ms), mn(0.0)], vec![mn(0.0), mn(mu)]]),
+        vec2(z("s", 2), z("u", 2)),
+        mo("+"),
+        matrix(&[vec![mn(cs), mn(-cs)], vec![mn(-cs), mn(cs + ct)]]),
+        vec2(z("s", 1), z("u", 1)),
+        mo("+"),
+        matrix(&[vec![mn(ks), mn(-ks)], vec![mn(-ks), mn(ks + kt)]]) + &vec2(z("s", 0), z("u", 0)),
+        vec2(mn(0.0), format!("{}{}{}{}", mn(ct), z("0", 1), mo("+"), mn(kt) + &z("0", 0))),
+    );
+    // Characteristic equation of the undamped system: a ω⁴ − b ω² + c = 0.
+    let (a, b, c) = (ms * mu, ms * (ks + kt) + mu * ks, ks * kt);
+    let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+    let (x_lo, x_hi) = (2.0 * c / (b + disc), (b + disc) / (2.0 * a));
+    let w = "<mi>ω</mi>";
+    let charac = format!(
+        "{}<msup>{w}<mn>4</mn></msup>{}{}<msup>{w}<mn>2</mn></msup>{}{}<mo>=</mo><mn>0</mn>",
+        mn(a),
+        mo("−"),
+        mn(b),
+        mo("+"),
+        mn(c)
+    );
+    let root = |x: f64, sub: &str| {
+        format!(
+            "<msubsup>{w}<mn>{sub}</mn><mn>2</mn></msubsup><mo>=</mo><mn>{}</mn><mspace width=\"1em\"/>\
+             <msub>{w}<mn>{sub}</mn></msub><mo>=</mo><mn>{}</mn><mtext>&#160;rad/s</mtext>",
+            format_sig(x, 6),
+            format_sig(x.sqrt(), 6)
+        )
+    };
+    block(&[eq1, eq2, matrix_form, charac, root(x_lo, "1"), root(x_hi, "2")])
+}
+
+/// Properties of [`Equations`].
+#[derive(Properties, PartialEq)]
+pub struct EquationsProps {
+    /// The car.
+    pub car: QuarterCar,
+}
+
+/// The equations panel body.
+#[function_component(Equations)]
+pub fn equations(props: &EquationsProps) -> Html {
+    let markup = use_memo(props.car, equations_mathml);
+    let note = if props.car.is_asymmetric() {
+        format!(
+            "Linear equations use the equivalent damper Cs = (Cc + Cr)/2 = {} N·s/m. The bump simulation uses Cc and Cr as they are.",
+            format_number(props.car.equivalent_damping_n_s_per_m())
+        )
+    } else {
+        "Coordinates from static equilibrium, positive up; SI units (kg, N/m, N·s/m).".to_string()
+    };
+    html! {
+        <div class="equations" id="equations-math">
+            { Html::from_html_unchecked(AttrValue::from((*markup).clone())) }
+            <p class="note">{ note }</p>
+            <p class="note">{ "Bump (nonlinear): the damper force is c(v)·v with c = Cr for v > 0, Cc for v < 0, and the tire force is max(0, Fst + Kt(z0 − zu) + Ct(ż0 − żu)), Fst = (Ms + Mu)g." }</p>
+        </div>
+    }
+}

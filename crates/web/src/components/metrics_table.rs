@@ -1,0 +1,62 @@
+//! The bump metrics as a table; with a pinned baseline, a second column.
+
+use qcar_plot::ticks::format_sig;
+use qcar_sim::Metrics;
+use yew::prelude::*;
+
+/// Properties of [`MetricsTable`].
+#[derive(Properties, PartialEq)]
+pub struct MetricsTableProps {
+    /// Current metrics.
+    pub metrics: Metrics,
+    /// The baseline's metrics.
+    #[prop_or_default]
+    pub baseline: Option<Metrics>,
+    /// Simulated time, s (for "not settled within").
+    pub duration_s: f64,
+}
+
+fn rows(m: &Metrics, duration_s: f64) -> [(&'static str, &'static str, String); 9] {
+    [
+        ("peak_sprung_accel", "peak |z̈s| (m/s²)", format_sig(m.peak_sprung_accel_m_s2, 4)),
+        ("peak_unsprung_accel", "peak |z̈u| (m/s²)", format_sig(m.peak_unsprung_accel_m_s2, 4)),
+        ("rms_sprung_accel", "RMS z̈s (m/s²)", format_sig(m.rms_sprung_accel_m_s2, 4)),
+        ("max_compression", "max compression (mm)", format_sig(m.max_compression_m * 1e3, 4)),
+        ("max_extension", "max extension (mm)", format_sig(m.max_extension_m * 1e3, 4)),
+        ("min_tire_force", "min tire force (N)", format_sig(m.min_tire_force_n, 4)),
+        ("n_liftoffs", "lift-offs", m.n_liftoffs.to_string()),
+        ("airborne_time", "airborne time (ms)", format_sig(m.airborne_time_s * 1e3, 4)),
+        (
+            "settling_time",
+            "settling time (s), |z̈s| < 0.05",
+            m.settling_time_s
+                .map_or_else(|| format!("> {} (not settled)", format_sig(duration_s, 3)), |t| format_sig(t, 3)),
+        ),
+    ]
+}
+
+/// The metrics table.
+#[function_component(MetricsTable)]
+pub fn metrics_table(props: &MetricsTableProps) -> Html {
+    let now = rows(&props.metrics, props.duration_s);
+    let base = props.baseline.map(|b| rows(&b, props.duration_s));
+    let body = now.iter().enumerate().map(|(i, (q, label, v))| {
+        let b = base.as_ref().map(|b| b[i].2.clone());
+        html! {
+            <tr>
+                <th scope="row">{ *label }</th>
+                <td class="num" data-q={*q}>{ v.clone() }</td>
+                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
+            </tr>
+        }
+    });
+    html! {
+        <table id="bump-metrics">
+            <caption>{ "Bump metrics (from every integration step, not the plot grid)" }</caption>
+            <thead><tr><th>{ "metric" }</th><th>{ "current" }</th>
+                if props.baseline.is_some() { <th class="baseline">{ "baseline" }</th> }
+            </tr></thead>
+            <tbody>{ for body }</tbody>
+        </table>
+    }
+}
