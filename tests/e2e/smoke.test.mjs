@@ -80,8 +80,8 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       await page.locator('#bump-sprung-accel').scrollIntoViewIfNeeded();
       const box = await page.locator('#bump-sprung-accel').boundingBox();
       await page.locator('#bump-sprung-accel').hover({ position: { x: box.width * 0.5, y: box.height * 0.5 } });
-      await page.locator('.readout').first().waitFor();
-      assert.match(await page.locator('.readout').first().innerText(), /Time t \(s\) = /);
+      await page.locator('.chart-wrap:has(#bump-sprung-accel) .readout').waitFor();
+      assert.match(await page.locator('.chart-wrap:has(#bump-sprung-accel) .readout').innerText(), /Time t \(s\) = /);
       await screenshot(page, `flow-${width}-compare`);
       assert.deepEqual(errors, []);
     } finally {
