@@ -1,9 +1,10 @@
 //! Command-line parsing. Flags for the car come from the parameter table (`--ms`, `--mu`, …);
 //! every rejected value produces one line naming the field and its allowed range.
 
+use qcar_plot::{BumpChart, FreqUnit, FrfView};
 use qcar_sim::{
-    BumpInput, CAR_PARAMS, CarParam, FrequencyGrid, ParamError, QuarterCar, ROAD_PARAMS, RoadParam, RoadProfile,
-    RoadShape, presets,
+    BumpInput, CAR_PARAMS, CarParam, FrequencyGrid, FrfOutput, ParamError, QuarterCar, ROAD_PARAMS, RoadParam,
+    RoadProfile, RoadShape, presets,
 };
 
 /// How results are printed.
@@ -26,8 +27,21 @@ pub enum Command {
     Frf { car: QuarterCar, grid: FrequencyGrid, format: Format },
     /// `qcar bump`.
     Bump { input: BumpInput, format: Format },
+    /// `qcar plot frf|bump|modes … --svg FILE`.
+    Plot { plot: Plot, svg_path: String, size: (u32, u32) },
     /// `--help` or no subcommand: print this text and exit 0.
     Help(String),
+}
+
+/// What `qcar plot` draws: the same charts as the web page.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Plot {
+    /// The frequency-response chart.
+    Frf { car: QuarterCar, grid: FrequencyGrid, view: FrfView },
+    /// One bump chart.
+    Bump { input: BumpInput, chart: BumpChart },
+    /// The mode-shape picture.
+    Modes { car: QuarterCar },
 }
 
 /// A usage error: printed as one line on stderr, exit code 2.
@@ -41,7 +55,7 @@ impl From<ParamError> for UsageError {
 }
 
 /// Flags that take no value.
-const SWITCHES: [&str; 3] = ["json", "csv", "help"];
+const SWITCHES: [&str; 8] = ["json", "csv", "help", "phase", "report-view", "lin-x", "lin-y", "png"];
 
 /// Splits `--key value` / `--key=value` pairs and switches, in order.
 fn split_flags(args: &[String]) -> Result<Vec<(String, Option<String>)>, UsageError> {
@@ -79,7 +93,9 @@ pub fn help() -> String {
         "qcar: the quarter-car suspension model on the command line\n\n\
          USAGE:\n  qcar modal [CAR FLAGS] [--json]\n  qcar frf   [CAR FLAGS] [--json | --csv] \
          [--freqs-hz F1,F2,... | --from HZ --to HZ --points N]\n  qcar bump  [--preset NAME] [CAR FLAGS] \
-         [ROAD FLAGS] [--json | --csv]\n\nCAR FLAGS (SI units; default: the report car):\n",
+         [ROAD FLAGS] [--json | --csv]\n  qcar plot  frf|bump|modes [the flags of that command] --svg FILE [--width PX --height PX]\n             \
+         frf: [--output zs|zu|travel|sprung_accel|tire_force] [--unit hz|rad_s] [--phase] [--lin-x] [--lin-y] [--report-view]\n             \
+         bump: [--chart displacement|sprung-accel|unsprung-accel|travel|tire-force|damper-coeff]\n\nCAR FLAGS (SI units; default: the report car):\n",
     );
     for p in &CAR_PARAMS {
         s.push_str(&format!(
@@ -116,10 +132,30 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     if sub == "--help" || sub == "-h" || sub == "help" {
         return Ok(Command::Help(help()));
     }
+    // `qcar plot KIND …` takes the flags of KIND plus the plot flags.
+    let (sub, rest, plot_kind): (&str, &[String], Option<&str>) = if sub == "plot" {
+        match rest.split_first() {
+            Some((k, r)) if ["frf", "bump", "modes"].contains(&k.as_str()) => (k.as_str(), r, Some(k.as_str())),
+            Some((k, _)) if k == "--help" => return Ok(Command::Help(help())),
+            Some((k, _)) => {
+                return Err(UsageError(format!(
+                    "plot: '{}' is not a chart: expected frf, bump or modes",
+                    k.chars().take(40).collect::<String>()
+                )));
+            }
+            None => return Err(UsageError("plot: expected frf, bump or modes".into())),
+        }
+    } else {
+        (sub.as_str(), rest, None)
+    };
+    let sub = sub.to_string();
     let flags = split_flags(rest)?;
     if flags.iter().any(|(k, _)| k == "help" || k == "h") {
         return Ok(Command::Help(help()));
     }
+    let mut view = FrfView::default();
+    let mut chart = BumpChart::SprungAccel;
+    let (mut svg_path, mut width, mut height_px) = (None, 900u32, 520u32);
     let mut input = BumpInput::default();
     if let Some((_, v)) = flags.iter().find(|(k, _)| k == "preset") {
         let name = v.as_deref().unwrap_or_default();
@@ -150,6 +186,69 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             }
             continue;
         }
+        if plot_kind.is_some() {
+            match (sub.as_str(), key.as_str()) {
+                (_, "svg") => {
+                    svg_path = Some(v.to_string());
+                    continue;
+                }
+                (_, "png") => {
+                    return Err(UsageError(
+                        "png: not built in (it would need fonts the project does not ship); use --svg FILE and convert it (e.g. rsvg-convert)".into(),
+                    ));
+                }
+                (_, "width") => {
+                    width = parse_count("width", v)?.clamp(200, 4000) as u32;
+                    continue;
+                }
+                (_, "height") => {
+                    height_px = parse_count("height", v)?.clamp(150, 4000) as u32;
+                    continue;
+                }
+                ("frf", "output") => {
+                    view.output = FrfOutput::from_key(v.trim()).ok_or_else(|| {
+                        let keys: Vec<&str> = FrfOutput::ALL.iter().map(|o| o.key()).collect();
+                        UsageError(format!("output: '{v}' is not an output: allowed {}", keys.join(", ")))
+                    })?;
+                    continue;
+                }
+                ("frf", "unit") => {
+                    view.unit = match v.trim() {
+                        "hz" => FreqUnit::Hz,
+                        "rad_s" => FreqUnit::RadPerS,
+                        _ => return Err(UsageError(format!("unit: '{v}' is not a unit: allowed hz, rad_s"))),
+                    };
+                    continue;
+                }
+                ("frf", "phase") => {
+                    view.phase = true;
+                    continue;
+                }
+                ("frf", "lin-x") => {
+                    view.x_log = false;
+                    continue;
+                }
+                ("frf", "lin-y") => {
+                    view.y_log = false;
+                    continue;
+                }
+                ("frf", "report-view") => {
+                    view = FrfView::report();
+                    continue;
+                }
+                ("bump", "chart") => {
+                    chart = BumpChart::ALL.into_iter().find(|c| c.key() == v.trim()).ok_or_else(|| {
+                        let keys: Vec<&str> = BumpChart::ALL.iter().map(|c| c.key()).collect();
+                        UsageError(format!("chart: '{v}' is not a bump chart: allowed {}", keys.join(", ")))
+                    })?;
+                    continue;
+                }
+                (_, "json" | "csv") => {
+                    return Err(UsageError(format!("unknown flag --{key} for 'qcar plot {sub}' (see qcar --help)")));
+                }
+                _ => {}
+            }
+        }
         match (sub.as_str(), key.as_str()) {
             (_, "json") => format = Format::Json,
             ("bump", "csv") => format = Format::Csv,
@@ -166,6 +265,22 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             }
             _ => return Err(UsageError(format!("unknown flag --{key} for 'qcar {sub}' (see qcar --help)"))),
         }
+    }
+    if plot_kind.is_some() {
+        let svg_path = svg_path.ok_or_else(|| UsageError("svg: qcar plot needs --svg FILE".into()))?;
+        let plot = match sub.as_str() {
+            "frf" => {
+                let grid = FrequencyGrid::log_hz(from.unwrap_or(0.1), to.unwrap_or(100.0), points.unwrap_or(400))?;
+                Plot::Frf { car, grid, view }
+            }
+            "bump" => {
+                let input = BumpInput { car, road: RoadProfile::new(shape, height, length)?, ..input };
+                input.validate()?;
+                Plot::Bump { input, chart }
+            }
+            _ => Plot::Modes { car },
+        };
+        return Ok(Command::Plot { plot, svg_path, size: (width, height_px) });
     }
     match sub.as_str() {
         "modal" => Ok(Command::Modal { car, format }),
@@ -238,5 +353,15 @@ mod tests {
         check("bump --height nan", Err("Bump height (height) must be a finite number"));
         check("bump --shape square", Err("'square' is not a road shape"));
         check("modal --speed 3", Err("unknown flag --speed for 'qcar modal'"));
+        check("plot frf --svg a.svg --output tire_force --unit rad_s", Ok("TireForce"));
+        check("plot frf --svg a.svg --report-view", Ok("RadPerS"));
+        check("plot bump --svg b.svg --chart tire-force --speed 15", Ok("TireForce"));
+        check("plot modes --svg m.svg --ms 300", Ok("Modes"));
+        check("plot frf", Err("needs --svg FILE"));
+        check("plot wobble --svg x", Err("'wobble' is not a chart"));
+        check("plot frf --svg a --output nope", Err("'nope' is not an output"));
+        check("plot bump --svg a --chart nope", Err("'nope' is not a bump chart"));
+        check("plot frf --svg a --png", Err("png: not built in"));
+        check("plot modes --svg a --speed 3", Err("unknown flag --speed for 'qcar modes'"));
     }
 }

@@ -9,17 +9,51 @@ mod output;
 use std::io::Write;
 use std::process::ExitCode;
 
-use args::{Command, Format};
+use args::{Command, Format, Plot};
+use qcar_plot::{Figure, FreqMark, bump_chart, draw_figure, frf_chart};
 use qcar_sim::{LinearModel, analyse, frequency_response, simulate};
+
+/// Draws a plot as SVG text.
+fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, args::UsageError> {
+    use plotters::prelude::*;
+    let figure = match plot {
+        Plot::Frf { car, grid, view } => {
+            let lin = LinearModel::from_car(car);
+            let frf = frequency_response(&lin, grid);
+            let marks: Vec<FreqMark> = analyse(&lin)
+                .undamped
+                .iter()
+                .map(|m| FreqMark { label: m.mode.label().to_string(), freq_hz: m.freq_hz })
+                .collect();
+            Figure::Xy(frf_chart(&frf, view, &marks, None))
+        }
+        Plot::Bump { input, chart } => Figure::Xy(bump_chart(*chart, &simulate(input)?, None)),
+        Plot::Modes { car } => Figure::Modes(analyse(&LinearModel::from_car(car)), 0.0),
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        let fail = |e: String| args::UsageError(format!("plot: drawing failed: {e}"));
+        draw_figure(&root, &figure, 1.0).map_err(|e| fail(e.to_string()))?;
+        root.present().map_err(|e| fail(e.to_string()))?;
+    }
+    Ok(out)
+}
 
 fn run(cmd: Command) -> Result<String, args::UsageError> {
     Ok(match cmd {
         Command::Help(text) => text,
+        Command::Plot { plot, svg_path, size } => {
+            let svg = plot_svg(&plot, size)?;
+            std::fs::write(&svg_path, svg)
+                .map_err(|e| args::UsageError(format!("svg: cannot write {svg_path}: {e}")))?;
+            format!("wrote {svg_path}\n")
+        }
         Command::Bump { input, format } => {
             let r = simulate(&input)?;
             match format {
                 Format::Json => format!("{:#}\n", output::bump_json(&input, &r)),
-                Format::Csv => output::bump_csv(&r),
+                Format::Csv => qcar_sim::export::bump_csv(&r),
                 Format::Table => output::bump_table(&input, &r),
             }
         }
@@ -34,7 +68,7 @@ fn run(cmd: Command) -> Result<String, args::UsageError> {
             let frf = frequency_response(&LinearModel::from_car(&car), &grid);
             match format {
                 Format::Json => format!("{:#}\n", output::frf_json(&car, &frf)),
-                Format::Csv => output::frf_csv(&frf),
+                Format::Csv => qcar_sim::export::frf_csv(&frf),
                 Format::Table => output::frf_table(&frf),
             }
         }

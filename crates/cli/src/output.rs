@@ -102,23 +102,6 @@ pub fn frf_json(car: &QuarterCar, frf: &Frf) -> Value {
     })
 }
 
-/// `qcar frf --csv`: one row per frequency, magnitude and phase of every output.
-pub fn frf_csv(frf: &Frf) -> String {
-    let mut s = String::from("freq_hz,omega_rad_s");
-    for o in FrfOutput::ALL {
-        s.push_str(&format!(",{k}_mag,{k}_phase_deg", k = o.key()));
-    }
-    s.push('\n');
-    for (i, f) in frf.freq_hz.iter().enumerate() {
-        s.push_str(&format!("{f},{}", f * std::f64::consts::TAU));
-        for c in &frf.curves {
-            s.push_str(&format!(",{},{}", c.mag[i], c.phase_deg[i]));
-        }
-        s.push('\n');
-    }
-    s
-}
-
 /// `qcar frf` as a table: peaks, then the values at up to 25 of the grid's frequencies.
 pub fn frf_table(frf: &Frf) -> String {
     let mut s = format!("{}\n\nPeaks\n", damping_note(frf.damping_is_equivalent, frf.damping_n_s_per_m));
@@ -165,35 +148,6 @@ pub fn bump_json(input: &BumpInput, r: &BumpResponse) -> Value {
         "events": r.events,
         "solver": {"n_steps": r.n_steps, "n_rejected": r.n_rejected},
     })
-}
-
-/// `qcar bump --csv`: one row per output time.
-pub fn bump_csv(r: &BumpResponse) -> String {
-    let s = &r.series;
-    let mut out = String::from(
-        "t_s,z0_m,z0_vel_m_s,zs_m,zu_m,zs_vel_m_s,zu_vel_m_s,sprung_accel_m_s2,unsprung_accel_m_s2,\
-         travel_m,damper_force_n,tire_force_n,in_contact,damper_coeff_n_s_per_m\n",
-    );
-    for i in 0..s.t_s.len() {
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-            s.t_s[i],
-            s.z0_m[i],
-            s.z0_vel_m_s[i],
-            s.zs_m[i],
-            s.zu_m[i],
-            s.zs_vel_m_s[i],
-            s.zu_vel_m_s[i],
-            s.sprung_accel_m_s2[i],
-            s.unsprung_accel_m_s2[i],
-            s.travel_m[i],
-            s.damper_force_n[i],
-            s.tire_force_n[i],
-            u8::from(s.in_contact[i]),
-            s.damper_coeff_n_s_per_m[i]
-        ));
-    }
-    out
 }
 
 /// `qcar bump` as a table: the metrics and the contact events.

@@ -168,3 +168,38 @@ fn bump_bad_input_exits_2() {
         assert_eq!(stderr.lines().count(), 1, "{stderr}");
     }
 }
+
+#[test]
+fn plot_writes_svg_with_the_charts_labels() {
+    let dir = std::env::temp_dir().join(format!("qcar-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for (args, labels) in [
+        (vec!["plot", "frf"], vec!["Frequency f (Hz)", "Body displacement |Zs/Z0| (m/m)", "body bounce"]),
+        (vec!["plot", "frf", "--report-view"], vec!["Angular frequency ω (rad/s)"]),
+        (vec!["plot", "bump", "--chart", "tire-force", "--speed", "12"], vec!["Time t (s)", "Ft (N)", "airborne"]),
+        (vec!["plot", "modes", "--ms", "300"], vec!["body bounce", "wheel hop", "zs/zu"]),
+    ] {
+        let path = dir.join("out.svg");
+        let path_s = path.to_string_lossy().into_owned();
+        let mut full = args.clone();
+        full.extend(["--svg", path_s.as_str()]);
+        let (code, _, err) = qcar(&full);
+        assert_eq!(code, 0, "{full:?}: {err}");
+        let svg = std::fs::read_to_string(&path).expect("svg written");
+        // It parses as XML, its root is <svg>, and its text elements carry the chart's labels.
+        let doc = roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{args:?}: not XML: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "svg");
+        let texts: Vec<String> = doc
+            .descendants()
+            .filter(|n| n.tag_name().name() == "text")
+            .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+            .collect();
+        for label in labels {
+            assert!(texts.iter().any(|t| t.contains(label)), "{args:?}: no text element with '{label}'");
+        }
+    }
+    let (code, _, err) = qcar(&["plot", "frf", "--svg", "/nonexistent-dir/x.svg"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("cannot write"));
+    std::fs::remove_dir_all(&dir).ok();
+}

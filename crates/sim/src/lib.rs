@@ -12,8 +12,10 @@
 //! - [`ode`]: the Dormand–Prince 5(4) step with dense output.
 //! - [`bump`]: the nonlinear bump simulation (asymmetric damper, tire lift-off) and its metrics.
 //! - [`presets`]: named cars and bumps with their sources.
+//! - [`export`]: CSV text of the data sets.
 
 pub mod bump;
+pub mod export;
 pub mod frf;
 pub mod linear;
 pub mod modal;

@@ -20,8 +20,10 @@ use crate::components::equations::Equations;
 use crate::components::metrics_table::MetricsTable;
 use crate::components::modal_table::ModalTable;
 use crate::components::param_slider::{DisplayUnit, ParamSlider};
+use crate::export;
 use crate::hooks::use_animation_phase;
 use crate::state::{Action, AppState, DamperMode, default_range};
+use crate::url::{self, Embed, Panel};
 
 /// An `Rc` compared by identity: memo dependencies on large results stay cheap.
 #[derive(Debug)]
@@ -73,6 +75,37 @@ fn checked(e: &Event) -> bool {
     el.checked()
 }
 
+/// The page's address with `query` for the state.
+fn permalink(state: &AppState, embed: &Embed) -> String {
+    let loc = web_sys::window().map(|w| w.location());
+    let base = loc
+        .map(|l| format!("{}{}", l.origin().unwrap_or_default(), l.pathname().unwrap_or_default()))
+        .unwrap_or_default();
+    format!("{base}?{}", url::encode(state, embed))
+}
+
+/// Best effort: the clipboard may be unavailable (permissions, insecure context); the link is
+/// shown on the page as well.
+fn copy_to_clipboard(text: &str) {
+    let Some(w) = web_sys::window() else { return };
+    let promise = w.navigator().clipboard().write_text(text);
+    let ignore = wasm_bindgen::closure::Closure::<dyn FnMut(wasm_bindgen::JsValue)>::new(|_| {});
+    let _ = promise.catch(&ignore);
+    ignore.forget(); // one tiny closure per click
+}
+
+/// A row of download buttons.
+fn export_bar(id: &str, buttons: Vec<(&'static str, Callback<MouseEvent>)>) -> Html {
+    html! {
+        <div class="export" id={id.to_string()}>
+            <span class="export-label">{ "Download" }</span>
+            { for buttons.into_iter().map(|(label, onclick)| html! {
+                <button type="button" class="small" data-export={label} {onclick}>{ label }</button>
+            }) }
+        </div>
+    }
+}
+
 fn teaching(summary: &'static str, body: Html) -> Html {
     html! {
         <details class="teaching">
@@ -85,7 +118,23 @@ fn teaching(summary: &'static str, body: Html) -> Html {
 /// The whole app.
 #[function_component(App)]
 pub fn app() -> Html {
-    let state = use_reducer(AppState::default);
+    // The URL is read once, at mount: a permalink restores everything it names.
+    let initial = use_memo((), |()| {
+        let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+        if query.trim_start_matches('?').is_empty() {
+            return (AppState::default(), Embed::default());
+        }
+        let (mut state, embed, notices) = url::decode(&query);
+        if !notices.is_empty() {
+            state.notice = Some(notices.join(" · "));
+        }
+        (state, embed)
+    });
+    let state = use_reducer({
+        let s = initial.0.clone();
+        move || s
+    });
+    let embed = initial.1.clone();
     let input = state.input;
     let car = input.car;
     let dispatch = state.dispatcher();
@@ -142,7 +191,51 @@ pub fn app() -> Html {
     let modes_figure =
         use_memo((Shared(Rc::clone(&linear.modal)), phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
 
-    // ---- Parameter panel ----
+    // Keep the URL in step with the state (no reload, no history entry per slider move).
+    {
+        let embed = embed.clone();
+        let s = AppState { preset: None, notice: None, ..(*state).clone() };
+        use_effect_with(s, move |s| {
+            let query = url::encode(s, &embed);
+            if let Some(h) = web_sys::window().and_then(|w| w.history().ok()) {
+                h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("?{query}"))).ok();
+            }
+        });
+    }
+    let link_shown = use_state(|| None::<String>);
+    let on_copy_link = {
+        let link_shown = link_shown.clone();
+        let s = AppState { preset: None, notice: None, ..(*state).clone() };
+        let embed = embed.clone();
+        Callback::from(move |_: MouseEvent| {
+            let link = permalink(&s, &embed);
+            copy_to_clipboard(&link);
+            link_shown.set(Some(link));
+        })
+    };
+
+    // For the browser benchmark (tests/e2e/bench.mjs): when this render's effects ran.
+    use_effect(crate::perf::stamp_frame_done);
+
+    // ---- Parameter panel (in an embed, only the controls the URL names) ----
+    let embedded = embed.panel.is_some();
+    let shows = {
+        let controls = embed.controls.clone();
+        move |key: &str| controls.as_ref().is_none_or(|c| c.iter().any(|k| k == key))
+    };
+    let shows_road = {
+        let shows = shows.clone();
+        let bump_embed = matches!(embed.panel, None | Some(Panel::Bump));
+        move |key: &str| if embed.controls.is_some() { shows(key) } else { bump_embed }
+    };
+    let shows_damper = ["cc", "cr", "cs"].iter().any(|k| shows(k));
+    let shows_car = ["ms", "mu", "ks", "kt", "ct"].iter().any(|k| shows(k));
+    let link_html = link_shown.as_ref().map(|l| {
+        html! {
+            <p class="note">{ "Link (also copied to the clipboard where the browser allows): " }
+                <input type="text" id="permalink" readonly=true value={l.clone()} /></p>
+        }
+    });
     let car_slider = |p: CarParam| {
         let act = act.clone();
         let on_change = Callback::from(move |v| act(Action::SetCar(p, v)));
@@ -273,121 +366,241 @@ pub fn app() -> Html {
     };
     let base_modal = base_linear.as_ref().map(|b| Rc::clone(&b.0.modal));
 
-    html! {
-        <main class="layout">
-            <header class="masthead">
-                <h1>{ "Quarter-Car Lab" }</h1>
-                <p class="tagline">{ "The two-degree-of-freedom quarter-car suspension model, live: drag a slider and everything is recomputed." }</p>
-            </header>
-            <aside class="panel params" aria-label="Parameters">
-                <h2>{ "Parameters" }</h2>
-                { for notice }
-                <label class="row">{ "Preset " }
-                    <select id="preset" onchange={on_preset}>
-                        <option value="" selected={state.preset.is_none()} disabled=true>{ "(edited)" }</option>
-                        { for presets().into_iter().map(|p| html! {
-                            <option value={p.key} selected={state.preset == Some(p.key)}>{ p.name }</option>
-                        }) }
-                    </select>
-                </label>
-                { for preset_source }
-                <h3>{ "Car" }</h3>
-                { for [CarParam::SprungMass, CarParam::UnsprungMass, CarParam::SpringRate, CarParam::TireRate, CarParam::TireDamping].into_iter().map(car_slider) }
-                <h3>{ "Damper" }</h3>
-                <label class="check"><input type="checkbox" id="asymmetric" checked={state.damper_mode == DamperMode::Asymmetric} onchange={on_damper_mode} />
-                    { " separate compression and rebound" }</label>
-                { damper_controls }
-                <p class="note convention" id="damper-convention">{ "Damper velocity v = żs − żu: v > 0 is extension (rebound, Cr acts), v < 0 is compression (Cc acts). Linear analyses use (Cc + Cr)/2." }</p>
-                <h3>{ "Road bump" }</h3>
-                <label class="row">{ "Shape " }
-                    <select id="shape" onchange={on_shape}>
-                        { for RoadShape::ALL.into_iter().map(|s| html! {
-                            <option value={s.key()} selected={input.road.shape == s}>{ s.label() }</option>
-                        }) }
-                    </select>
-                </label>
-                { road_slider(RoadParam::Height, Some(MM)) }
-                { road_slider(RoadParam::Length, None) }
-                { road_slider(RoadParam::Speed, Some(KMH)) }
-                { road_slider(RoadParam::Duration, None) }
-                <div class="buttons">
-                    if state.baseline.is_some() {
-                        <button type="button" id="unpin" onclick={on_unpin}>{ "Clear baseline" }</button>
-                    } else {
-                        <button type="button" id="pin" onclick={on_pin}>{ "Pin as baseline" }</button>
-                    }
-                    <button type="button" id="reset" onclick={on_reset}>{ "Reset" }</button>
-                </div>
-                if state.baseline.is_some() {
-                    <p class="note">{ "Baseline pinned: shown dashed on every chart and as a second column in every table." }</p>
-                }
-            </aside>
+    // ---- Exports ----
+    let stem = export::car_stem(&input);
+    let road = export::road_stem(&input);
+    let frf_exports = {
+        let (fig, lin) = (Rc::clone(&frf_figure), Rc::clone(&linear));
+        let name = format!("frf-{}-{stem}", view.output.key());
+        let (n1, n2, n3, n4) = (name.clone(), name.clone(), name.clone(), name);
+        let json_input = input;
+        export_bar(
+            "frf-export",
+            vec![
+                (
+                    "PNG",
+                    Callback::from(move |_| export::report(export::download_png("frf-chart", &format!("{n1}.png")))),
+                ),
+                ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{n2}.svg"))))),
+                ("CSV", {
+                    let lin = Rc::clone(&lin);
+                    Callback::from(move |_| {
+                        export::report(export::download_text(
+                            &format!("{n3}.csv"),
+                            "text/csv",
+                            &qcar_sim::export::frf_csv(&lin.frf),
+                        ))
+                    })
+                }),
+                (
+                    "JSON",
+                    Callback::from(move |_| {
+                        let v = serde_json::json!({ "parameters": json_input.car, "frf": lin.frf });
+                        export::report(export::download_text(
+                            &format!("{n4}.json"),
+                            "application/json",
+                            &v.to_string(),
+                        ));
+                    }),
+                ),
+            ],
+        )
+    };
+    let modes_exports = {
+        let (fig, modal) = (Rc::clone(&modes_figure), Rc::clone(&linear.modal));
+        let name = format!("modes-{stem}");
+        let (n1, n2, n3) = (name.clone(), name.clone(), name);
+        export_bar(
+            "modes-export",
+            vec![
+                (
+                    "PNG",
+                    Callback::from(move |_| export::report(export::download_png("modes-chart", &format!("{n1}.png")))),
+                ),
+                ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{n2}.svg"))))),
+                (
+                    "JSON",
+                    Callback::from(move |_| {
+                        let text = serde_json::to_string(&*modal).unwrap_or_default();
+                        export::report(export::download_text(&format!("{n3}.json"), "application/json", &text));
+                    }),
+                ),
+            ],
+        )
+    };
+    let bump_exports = shown_bump.as_ref().map(|r| {
+        let name = format!("bump-{stem}-{road}");
+        let (r1, r2) = (Rc::clone(r), Rc::clone(r));
+        let (n1, n2) = (name.clone(), name);
+        let mut buttons: Vec<(&'static str, Callback<MouseEvent>)> = vec![
+            ("CSV", Callback::from(move |_| export::report(export::download_text(&format!("{n1}.csv"), "text/csv", &qcar_sim::export::bump_csv(&r1))))),
+            ("JSON", Callback::from(move |_| {
+                let v = serde_json::json!({ "input": input, "metrics": r2.metrics, "events": r2.events, "series": r2.series });
+                export::report(export::download_text(&format!("{n2}.json"), "application/json", &v.to_string()));
+            })),
+        ];
+        for (fig, which) in bump_figures.iter().zip(BumpChart::ALL) {
+            let (fig, file) = (Rc::clone(fig), format!("bump-{}-{stem}-{road}", which.key()));
+            let id = format!("bump-{}", which.key());
+            let (f1, f2) = (file.clone(), file);
+            if which == BumpChart::SprungAccel {
+                buttons.push(("PNG z̈s", Callback::from(move |_| export::report(export::download_png(&id, &format!("{f1}.png"))))));
+                buttons.push(("SVG z̈s", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{f2}.svg"))))));
+            } else if which == BumpChart::TireForce {
+                buttons.push(("PNG Ft", Callback::from(move |_| export::report(export::download_png(&id, &format!("{f1}.png"))))));
+                buttons.push(("SVG Ft", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{f2}.svg"))))));
+            }
+        }
+        export_bar("bump-export", buttons)
+    });
 
-            <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
-                <h2>{ "Equations of motion" }</h2>
-                <Equations car={car} />
-                { teaching("What am I looking at?", html! {
-                    <p>{ "The two equations balance forces on the body (top) and on the wheel, written with your numbers. The characteristic equation comes from det(K − ω²M) = 0; its two roots are the undamped natural frequencies squared." }</p>
+    let equations_panel = html! { <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
+        <h2>{ "Equations of motion" }</h2>
+        <Equations car={car} />
+        { teaching("What am I looking at?", html! {
+            <p>{ "The two equations balance forces on the body (top) and on the wheel, written with your numbers. The characteristic equation comes from det(K − ω²M) = 0; its two roots are the undamped natural frequencies squared." }</p>
+        }) }
+    </section> };
+    let modes_panel = html! { <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
+        <h2>{ "Natural frequencies and modes" }</h2>
+        <ModalTable modal={Rc::clone(&linear.modal)} baseline={base_modal} />
+        <label class="check"><input type="checkbox" id="animate-modes" checked={*animate} onchange={on_animate} />
+            { " animate the mode shapes (slowed: both shown at 0.5 Hz)" }</label>
+        <ChartCanvas id="modes-chart" figure={Rc::clone(&modes_figure)} class={classes!("modes")}
+            aria_label="Mode shapes: body and wheel displaced by each undamped mode" />
+        { modes_exports }
+        { teaching("What am I looking at?", html! {
+            <>
+            <p>{ "Body bounce: body and wheel move together, the body much more (zs/zu ≫ 1); it sets ride comfort. Wheel hop: the wheel bounces on the tire with the body nearly still (zs/zu ≈ 0, opposite sign); it sets road holding. Modes are named by shape, not by frequency order." }</p>
+            <p>{ "The source report quotes zs/zu = 9.8717 for body bounce; 9.8428 is right (it used a rounded ω)." }</p>
+            </>
+        }) }
+    </section> };
+    let frf_panel = html! { <section class="panel frf-panel" id="frf-panel" aria-label="Frequency response">
+        <h2>{ "Frequency response" }</h2>
+        <div class="controls">
+            <select id="frf-output" onchange={on_output} aria-label="Output">
+                { for FrfOutput::ALL.into_iter().map(|o| html! {
+                    <option value={o.key()} selected={view.output == o}>{ o.label() }</option>
                 }) }
-            </section>
+            </select>
+            <select id="frf-quantity" onchange={on_quantity} aria-label="Magnitude or phase">
+                <option value="mag" selected={!view.phase}>{ "magnitude" }</option>
+                <option value="phase" selected={view.phase}>{ "phase" }</option>
+            </select>
+            <select id="frf-unit" onchange={on_unit} aria-label="Frequency unit">
+                <option value="hz" selected={view.unit == FreqUnit::Hz}>{ "Hz" }</option>
+                <option value="rad_s" selected={view.unit == FreqUnit::RadPerS}>{ "rad/s" }</option>
+            </select>
+            <label><input type="checkbox" id="frf-xlog" checked={view.x_log} onchange={on_xlog} />{ " log f" }</label>
+            <label><input type="checkbox" id="frf-ylog" checked={view.y_log} onchange={on_ylog} />{ " log |H|" }</label>
+            <button type="button" id="report-view" onclick={on_report} class={classes!(view.is_report().then_some("active"))}>{ "Report view" }</button>
+        </div>
+        <ChartCanvas id="frf-chart" figure={Rc::clone(&frf_figure)} aria_label="Frequency response" />
+        { frf_exports }
+        <ul class="peaks" id="frf-peaks">{ for peaks }</ul>
+        { teaching("What am I looking at?", html! {
+            <>
+            <p>{ "How much of a sinusoidal road input of each frequency reaches the body, the wheel, the suspension and the tire. The dashed lines mark the undamped natural frequencies. More damping lowers the body-bounce peak but raises the response between the peaks: comfort against road holding." }</p>
+            <p>{ "The source report's \"acceleration response\" figure actually plots the displacement transmissibility |Zs/Z0| against ω in rad/s (its MATLAB variable f is ω). \"Report view\" shows exactly that. Its Zs/Zo = 13068 values are undamped responses at a rounded resonance, where the true undamped response is infinite." }</p>
+            </>
+        }) }
+    </section> };
+    let bump_panel = html! { <section class="panel bump-panel" id="bump-panel" aria-label="Bump response">
+        <h2>{ "Bump response (nonlinear)" }</h2>
+        { for bump_error }
+        <div class="bump-grid">{ for bump_charts }</div>
+        { for metrics }
+        { bump_exports }
+        { teaching("What am I looking at?", html! {
+            <>
+            <p>{ "The car starts at rest in static equilibrium and the wheel reaches the bump at t = 0. Accelerations are absolute (an accelerometer would read z̈ + g). Shaded: the tire has left the road (tire force zero). While airborne the wheel does not fall at −g: the suspension still pushes it down." }</p>
+            <p>{ "With an asymmetric damper the acting coefficient switches with the sign of v = żs − żu (bottom chart). The source report's asymmetric numbers (~9.1 / ~77 m/s²) cannot be reproduced from equilibrium; they fit a model that started with unloaded springs and settled under gravity first." }</p>
+            </>
+        }) }
+    </section> };
+    let params_panel = html! { <aside class="panel params" aria-label="Parameters">
+        <h2>{ "Parameters" }</h2>
+        { for notice }
+        if !embedded {
+        <label class="row">{ "Preset " }
+            <select id="preset" onchange={on_preset}>
+                <option value="" selected={state.preset.is_none()} disabled=true>{ "(edited)" }</option>
+                { for presets().into_iter().map(|p| html! {
+                    <option value={p.key} selected={state.preset == Some(p.key)}>{ p.name }</option>
+                }) }
+            </select>
+        </label>
+        { for preset_source }
+        }
+        if shows_car {
+            <h3>{ "Car" }</h3>
+        }
+        { for [CarParam::SprungMass, CarParam::UnsprungMass, CarParam::SpringRate, CarParam::TireRate, CarParam::TireDamping].into_iter().filter(|p| shows(p.spec().key)).map(car_slider) }
+        if shows_damper {
+        <h3>{ "Damper" }</h3>
+        <label class="check"><input type="checkbox" id="asymmetric" checked={state.damper_mode == DamperMode::Asymmetric} onchange={on_damper_mode} />
+            { " separate compression and rebound" }</label>
+        { damper_controls }
+        <p class="note convention" id="damper-convention">{ "Damper velocity v = żs − żu: v > 0 is extension (rebound, Cr acts), v < 0 is compression (Cc acts). Linear analyses use (Cc + Cr)/2." }</p>
+        }
+        if shows_road("shape") {
+        <h3>{ "Road bump" }</h3>
+        <label class="row">{ "Shape " }
+            <select id="shape" onchange={on_shape}>
+                { for RoadShape::ALL.into_iter().map(|s| html! {
+                    <option value={s.key()} selected={input.road.shape == s}>{ s.label() }</option>
+                }) }
+            </select>
+        </label>
+        }
 
-            <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
-                <h2>{ "Natural frequencies and modes" }</h2>
-                <ModalTable modal={Rc::clone(&linear.modal)} baseline={base_modal} />
-                <label class="check"><input type="checkbox" id="animate-modes" checked={*animate} onchange={on_animate} />
-                    { " animate the mode shapes (slowed: both shown at 0.5 Hz)" }</label>
-                <ChartCanvas id="modes-chart" figure={Rc::clone(&modes_figure)} class={classes!("modes")}
-                    aria_label="Mode shapes: body and wheel displaced by each undamped mode" />
-                { teaching("What am I looking at?", html! {
-                    <>
-                    <p>{ "Body bounce: body and wheel move together, the body much more (zs/zu ≫ 1); it sets ride comfort. Wheel hop: the wheel bounces on the tire with the body nearly still (zs/zu ≈ 0, opposite sign); it sets road holding. Modes are named by shape, not by frequency order." }</p>
-                    <p>{ "The source report quotes zs/zu = 9.8717 for body bounce; 9.8428 is right (it used a rounded ω)." }</p>
-                    </>
-                }) }
-            </section>
+        { for [(RoadParam::Height, Some(MM)), (RoadParam::Length, None), (RoadParam::Speed, Some(KMH)), (RoadParam::Duration, None)]
+            .into_iter().filter(|(p, _)| shows_road(p.spec().key)).map(|(p, d)| road_slider(p, d)) }
+        <div class="buttons">
+            if state.baseline.is_some() {
+                <button type="button" id="unpin" onclick={on_unpin}>{ "Clear baseline" }</button>
+            } else {
+                <button type="button" id="pin" onclick={on_pin}>{ "Pin as baseline" }</button>
+            }
+            <button type="button" id="reset" onclick={on_reset}>{ "Reset" }</button>
+            <button type="button" id="copy-link" onclick={on_copy_link.clone()}>{ "Copy link" }</button>
+        </div>
+        { for link_html.clone() }
+        if state.baseline.is_some() {
+            <p class="note">{ "Baseline pinned: shown dashed on every chart and as a second column in every table." }</p>
+        }
+    </aside> };
 
-            <section class="panel frf-panel" id="frf-panel" aria-label="Frequency response">
-                <h2>{ "Frequency response" }</h2>
-                <div class="controls">
-                    <select id="frf-output" onchange={on_output} aria-label="Output">
-                        { for FrfOutput::ALL.into_iter().map(|o| html! {
-                            <option value={o.key()} selected={view.output == o}>{ o.label() }</option>
-                        }) }
-                    </select>
-                    <select id="frf-quantity" onchange={on_quantity} aria-label="Magnitude or phase">
-                        <option value="mag" selected={!view.phase}>{ "magnitude" }</option>
-                        <option value="phase" selected={view.phase}>{ "phase" }</option>
-                    </select>
-                    <select id="frf-unit" onchange={on_unit} aria-label="Frequency unit">
-                        <option value="hz" selected={view.unit == FreqUnit::Hz}>{ "Hz" }</option>
-                        <option value="rad_s" selected={view.unit == FreqUnit::RadPerS}>{ "rad/s" }</option>
-                    </select>
-                    <label><input type="checkbox" id="frf-xlog" checked={view.x_log} onchange={on_xlog} />{ " log f" }</label>
-                    <label><input type="checkbox" id="frf-ylog" checked={view.y_log} onchange={on_ylog} />{ " log |H|" }</label>
-                    <button type="button" id="report-view" onclick={on_report} class={classes!(view.is_report().then_some("active"))}>{ "Report view" }</button>
-                </div>
-                <ChartCanvas id="frf-chart" figure={Rc::clone(&frf_figure)} aria_label="Frequency response" />
-                <ul class="peaks" id="frf-peaks">{ for peaks }</ul>
-                { teaching("What am I looking at?", html! {
-                    <>
-                    <p>{ "How much of a sinusoidal road input of each frequency reaches the body, the wheel, the suspension and the tire. The dashed lines mark the undamped natural frequencies. More damping lowers the body-bounce peak but raises the response between the peaks: comfort against road holding." }</p>
-                    <p>{ "The source report's \"acceleration response\" figure actually plots the displacement transmissibility |Zs/Z0| against ω in rad/s (its MATLAB variable f is ω). \"Report view\" shows exactly that. Its Zs/Zo = 13068 values are undamped responses at a rounded resonance, where the true undamped response is infinite." }</p>
-                    </>
-                }) }
-            </section>
-
-            <section class="panel bump-panel" id="bump-panel" aria-label="Bump response">
-                <h2>{ "Bump response (nonlinear)" }</h2>
-                { for bump_error }
-                <div class="bump-grid">{ for bump_charts }</div>
-                { for metrics }
-                { teaching("What am I looking at?", html! {
-                    <>
-                    <p>{ "The car starts at rest in static equilibrium and the wheel reaches the bump at t = 0. Accelerations are absolute (an accelerometer would read z̈ + g). Shaded: the tire has left the road (tire force zero). While airborne the wheel does not fall at −g: the suspension still pushes it down." }</p>
-                    <p>{ "With an asymmetric damper the acting coefficient switches with the sign of v = żs − żu (bottom chart). The source report's asymmetric numbers (~9.1 / ~77 m/s²) cannot be reproduced from equilibrium; they fit a model that started with unloaded springs and settled under gravity first." }</p>
-                    </>
-                }) }
-            </section>
-        </main>
+    match embed.panel {
+        None => html! {
+            <main class="layout">
+                <header class="masthead">
+                    <h1>{ "Quarter-Car Lab" }</h1>
+                    <p class="tagline">{ "The two-degree-of-freedom quarter-car suspension model, live: drag a slider and everything is recomputed." }</p>
+                </header>
+                { params_panel }
+                { equations_panel }
+                { modes_panel }
+                { frf_panel }
+                { bump_panel }
+            </main>
+        },
+        Some(panel) => {
+            let open = permalink(&AppState { preset: None, notice: None, ..(*state).clone() }, &Embed::default());
+            let body = match panel {
+                Panel::Equations => equations_panel,
+                Panel::Modes => modes_panel,
+                Panel::Frf => frf_panel,
+                Panel::Bump => bump_panel,
+            };
+            html! {
+                <main class="layout embed" data-embed={panel.key()}>
+                    { params_panel }
+                    { body }
+                    <p class="open-full"><a href={open} target="_blank" rel="noopener">{ "Open in Quarter-Car Lab ↗" }</a></p>
+                </main>
+            }
+        }
     }
 }

@@ -6,9 +6,12 @@
 
 pub mod app;
 pub mod components;
+pub mod export;
 pub mod hooks;
 pub mod panic;
+pub mod perf;
 pub mod state;
+pub mod url;
 
 pub use app::App;
 

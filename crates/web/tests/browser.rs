@@ -16,14 +16,27 @@ async fn settle() {
     yew::platform::time::sleep(Duration::from_millis(60)).await;
 }
 
-async fn mount() -> Element {
-    let doc = web_sys::window().and_then(|w| w.document()).expect("a document");
+/// Mounts the app as if the page were opened with `query` (the app reads the URL at mount and
+/// keeps it in step with its state).
+async fn mount_with(query: &str) -> Element {
+    let window = web_sys::window().expect("a window");
+    let path = window.location().pathname().expect("a path");
+    window
+        .history()
+        .expect("history")
+        .replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("{path}{query}")))
+        .expect("replaceState");
+    let doc = window.document().expect("a document");
     let root = doc.create_element("div").expect("div");
     root.set_attribute("style", "width: 900px").expect("style");
     doc.body().expect("body").append_child(&root).expect("append");
     yew::Renderer::<App>::with_root(root.clone()).render();
     settle().await;
     root
+}
+
+async fn mount() -> Element {
+    mount_with("").await
 }
 
 fn find<T: JsCast>(root: &Element, selector: &str) -> T {
@@ -142,4 +155,14 @@ async fn pin_as_baseline_overlays_every_chart_and_table() {
     find::<web_sys::HtmlElement>(&root, "#unpin").click();
     settle().await;
     assert_eq!(frf.get_attribute("data-series").as_deref(), Some("1"));
+}
+
+#[wasm_bindgen_test]
+async fn a_bad_url_parameter_shows_a_notice_and_the_default() {
+    let root = mount_with("?ms=abc&kt=250000&zz=1").await;
+    let notice = text(&root, "#notice");
+    assert!(notice.contains("URL parameter ms=abc: not a number; using the default 240 kg"), "{notice}");
+    assert_eq!(text(&root, BODY_HZ), "1.3974", "kt=250000 from the link applies, ms falls back to 240");
+    let search = web_sys::window().expect("window").location().search().expect("search");
+    assert!(search.contains("ms=240") && search.contains("kt=250000"), "the URL now carries the state: {search}");
 }

@@ -115,6 +115,7 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
                             canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
                         canvas.set_attribute("data-draws", &(n + 1).to_string()).ok();
                         canvas.remove_attribute("data-error").ok();
+                        crate::perf::stamp_frame_done();
                     }
                     Err(e) => {
                         canvas.set_attribute("data-error", &e).ok();

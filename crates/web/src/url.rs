@@ -1,0 +1,358 @@
+//! Permalinks: the whole configurable state as a URL query, and back.
+//!
+//! Keys come from the parameter tables (`ms, mu, ks, kt, ct, cc, cr`, `height, length, speed,
+//! duration`) plus `shape`, the view (`asym`, `frf`, `phase`, `unit`, `xlog`, `ylog`, `report`),
+//! the baseline (`b.` + a parameter key, present only when pinned) and embedding (`embed`,
+//! `controls`). Numbers are written with Rust's shortest round-trip formatting, so
+//! state → URL → state is the identity.
+//!
+//! Decoding never fails: unknown keys are ignored; a bad value (not a number, out of range, a
+//! repeated key) leaves that key at its default and adds a notice naming the key and its range.
+//! Pure Rust, no DOM: tested natively.
+
+use qcar_plot::{FreqUnit, FrfView};
+use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamSpec, RoadParam, RoadShape};
+
+use crate::state::{AppState, DamperMode, default_range};
+
+/// A panel that can be embedded alone.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    /// The equations of motion.
+    Equations,
+    /// Natural frequencies and modes.
+    Modes,
+    /// Frequency response.
+    Frf,
+    /// Bump response.
+    Bump,
+}
+
+impl Panel {
+    /// All panels.
+    pub const ALL: [Panel; 4] = [Panel::Equations, Panel::Modes, Panel::Frf, Panel::Bump];
+
+    /// URL value (`embed=frf`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Panel::Equations => "equations",
+            Panel::Modes => "modes",
+            Panel::Frf => "frf",
+            Panel::Bump => "bump",
+        }
+    }
+}
+
+/// Embedding: one panel, and optionally only some controls.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Embed {
+    /// The panel shown alone (`None`: the full page).
+    pub panel: Option<Panel>,
+    /// Parameter keys whose controls are shown (`None`: all that fit the panel).
+    pub controls: Option<Vec<String>>,
+}
+
+/// Longest query accepted; longer input is cut (and noticed).
+pub const MAX_QUERY_LEN: usize = 4096;
+
+fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).ok().and_then(|h| u8::from_str_radix(h, 16).ok());
+                match hex {
+                    Some(b) => {
+                        out.push(b);
+                        i += 2;
+                    }
+                    None => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+fn percent_encode(s: &str) -> String {
+    let mut out = String::new();
+    for b in s.bytes() {
+        if b.is_ascii_alphanumeric() || b"-_.~,".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+fn short(s: &str) -> String {
+    let mut t: String = s.chars().take(24).collect();
+    if s.chars().count() > 24 {
+        t.push('…');
+    }
+    t
+}
+
+fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
+    for p in CarParam::ALL {
+        out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.car.get(p))));
+    }
+    out.push((format!("{prefix}shape"), input.road.shape.key().to_string()));
+    for p in RoadParam::ALL {
+        let v = match p {
+            RoadParam::Height => input.road.height_m,
+            RoadParam::Length => input.road.length_m,
+            RoadParam::Speed => input.speed_m_per_s,
+            RoadParam::Duration => input.duration_s,
+        };
+        out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
+    }
+}
+
+/// The query string (without `?`) for a state and an embedding.
+pub fn encode(state: &AppState, embed: &Embed) -> String {
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    car_pairs("", &state.input, &mut pairs);
+    if state.damper_mode == DamperMode::Asymmetric {
+        pairs.push(("asym".into(), "1".into()));
+    }
+    let v = &state.frf_view;
+    if v.is_report() {
+        pairs.push(("report".into(), "1".into()));
+    } else {
+        pairs.push(("frf".into(), v.output.key().into()));
+        pairs.push(("phase".into(), u8::from(v.phase).to_string()));
+        pairs.push(("unit".into(), if v.unit == FreqUnit::Hz { "hz".into() } else { "rad_s".into() }));
+        pairs.push(("xlog".into(), u8::from(v.x_log).to_string()));
+        pairs.push(("ylog".into(), u8::from(v.y_log).to_string()));
+    }
+    if let Some(b) = &state.baseline {
+        car_pairs("b.", b, &mut pairs);
+    }
+    if let Some(p) = embed.panel {
+        pairs.push(("embed".into(), p.key().into()));
+    }
+    if let Some(c) = &embed.controls {
+        pairs.push(("controls".into(), c.join(",")));
+    }
+    pairs.iter().map(|(k, v)| format!("{k}={}", percent_encode(v))).collect::<Vec<_>>().join("&")
+}
+
+fn range_text(spec: &ParamSpec) -> String {
+    format!("{} to {} {}", spec.min, spec.max, spec.unit)
+}
+
+/// Applies one parameter key (`ms`, `height`, …) to `input`; `Ok(false)` if the key is not a
+/// parameter, `Err(notice)` if its value is bad.
+fn apply_param(input: &mut BumpInput, key: &str, value: &str) -> Result<bool, String> {
+    let bad = |spec: &ParamSpec, why: String| {
+        format!(
+            "URL parameter {key}={}: {why}; using the default {} {}, allowed {}",
+            short(value),
+            spec.default,
+            spec.unit,
+            range_text(spec)
+        )
+    };
+    if let Some(p) = CarParam::from_key(key) {
+        let spec = p.spec();
+        let v = spec.parse(value).map_err(|e| bad(spec, why_of(&e)))?;
+        input.car.set(p, v).map_err(|e| bad(spec, why_of(&e)))?;
+        return Ok(true);
+    }
+    if let Some(p) = RoadParam::from_key(key) {
+        let spec = p.spec();
+        let v = spec.parse(value).map_err(|e| bad(spec, why_of(&e)))?;
+        match p {
+            RoadParam::Height => input.road.height_m = v,
+            RoadParam::Length => input.road.length_m = v,
+            RoadParam::Speed => input.speed_m_per_s = v,
+            RoadParam::Duration => input.duration_s = v,
+        }
+        return Ok(true);
+    }
+    if key == "shape" {
+        let shape = RoadShape::from_key(value).map_err(|e| format!("URL parameter shape={}: {e}", short(value)))?;
+        input.road.shape = shape;
+        return Ok(true);
+    }
+    Ok(false)
+}
+
+fn why_of(e: &qcar_sim::ParamError) -> String {
+    match e {
+        qcar_sim::ParamError::NotANumber { .. } => "not a number".into(),
+        qcar_sim::ParamError::NotFinite { .. } => "not a finite number".into(),
+        qcar_sim::ParamError::OutOfRange { .. } => "out of range".into(),
+        qcar_sim::ParamError::Invalid { reason, .. } => reason.clone(),
+    }
+}
+
+fn flag(key: &str, value: &str) -> Result<bool, String> {
+    match value {
+        "1" | "true" => Ok(true),
+        "0" | "false" => Ok(false),
+        _ => Err(format!("URL parameter {key}={}: expected 0 or 1; using the default", short(value))),
+    }
+}
+
+/// The state and embedding a query describes, with a notice per bad key. Never fails.
+pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
+    let mut notices = Vec::new();
+    let mut query = query.strip_prefix('?').unwrap_or(query);
+    if query.len() > MAX_QUERY_LEN {
+        notices.push(format!("The link is {} characters long; only the first {MAX_QUERY_LEN} were read.", query.len()));
+        let mut cut = MAX_QUERY_LEN;
+        while !query.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        query = &query[..cut];
+    }
+    let mut state = AppState { preset: None, ..AppState::default() };
+    let mut embed = Embed::default();
+    let mut base = BumpInput::default();
+    let mut has_base = false;
+    let mut seen: Vec<String> = Vec::new();
+    let mut view = state.frf_view;
+    for pair in query.split('&').filter(|p| !p.is_empty()) {
+        let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
+        let (key, value) = (percent_decode(k), percent_decode(v));
+        if seen.contains(&key) {
+            notices.push(format!("URL parameter {} is given more than once; using the first", short(&key)));
+            continue;
+        }
+        seen.push(key.clone());
+        let result: Result<(), String> = if let Some(bkey) = key.strip_prefix("b.") {
+            has_base = true;
+            apply_param(&mut base, bkey, &value).map(|_| ())
+        } else {
+            match apply_param(&mut state.input, &key, &value) {
+                Ok(true) => Ok(()),
+                Err(e) => Err(e),
+                Ok(false) => match key.as_str() {
+                    "asym" => flag(&key, &value).map(|a| {
+                        state.damper_mode = if a { DamperMode::Asymmetric } else { DamperMode::Symmetric };
+                    }),
+                    "report" => flag(&key, &value).map(|r| {
+                        if r {
+                            view = FrfView::report();
+                        }
+                    }),
+                    "frf" => FrfOutput::from_key(&value).map(|o| view.output = o).ok_or_else(|| {
+                        let keys: Vec<&str> = FrfOutput::ALL.iter().map(|o| o.key()).collect();
+                        format!("URL parameter frf={}: allowed {}", short(&value), keys.join(", "))
+                    }),
+                    "phase" => flag(&key, &value).map(|p| view.phase = p),
+                    "xlog" => flag(&key, &value).map(|p| view.x_log = p),
+                    "ylog" => flag(&key, &value).map(|p| view.y_log = p),
+                    "unit" => match value.as_str() {
+                        "hz" => {
+                            view.unit = FreqUnit::Hz;
+                            view.range = Some(default_range(FreqUnit::Hz));
+                            Ok(())
+                        }
+                        "rad_s" => {
+                            view.unit = FreqUnit::RadPerS;
+                            view.range = Some(default_range(FreqUnit::RadPerS));
+                            Ok(())
+                        }
+                        _ => Err(format!("URL parameter unit={}: allowed hz, rad_s", short(&value))),
+                    },
+                    "embed" => match Panel::ALL.into_iter().find(|p| p.key() == value) {
+                        Some(p) => {
+                            embed.panel = Some(p);
+                            Ok(())
+                        }
+                        None => Err(format!(
+                            "URL parameter embed={}: allowed equations, modes, frf, bump; showing the full page",
+                            short(&value)
+                        )),
+                    },
+                    "controls" => {
+                        embed.controls =
+                            Some(value.split(',').map(str::trim).filter(|s| !s.is_empty()).map(String::from).collect());
+                        Ok(())
+                    }
+                    _ => Ok(()), // unknown keys are ignored
+                },
+            }
+        };
+        if let Err(n) = result {
+            notices.push(n);
+        }
+    }
+    // The report view is one fixed view; individual view keys after it refine it.
+    state.frf_view = view;
+    if state.damper_mode == DamperMode::Symmetric && state.input.car.is_asymmetric() {
+        state.damper_mode = DamperMode::Asymmetric;
+    }
+    if has_base {
+        state.baseline = Some(base);
+    }
+    state.notice = None;
+    (state, embed, notices)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_state_round_trips() {
+        let s = AppState { preset: None, ..AppState::default() };
+        let (back, embed, notices) = decode(&encode(&s, &Embed::default()));
+        assert_eq!(notices, Vec::<String>::new());
+        assert_eq!(back, s);
+        assert_eq!(embed, Embed::default());
+    }
+
+    #[test]
+    fn bad_values_fall_back_per_key_with_a_notice() {
+        for (query, fragment) in [
+            ("ms=abc", "URL parameter ms=abc: not a number; using the default 240 kg, allowed 20 to 2000 kg"),
+            ("ms=-5", "ms=-5: out of range"),
+            ("ms=1e400", "ms=1e400: not a finite number"),
+            ("kt=", "kt=: not a number"),
+            ("ms=300&ms=400", "ms is given more than once"),
+            ("shape=square", "not a road shape"),
+            ("embed=nope", "allowed equations, modes, frf, bump"),
+            ("frf=wobble", "allowed zs, zu, travel, sprung_accel, tire_force"),
+            ("xlog=maybe", "expected 0 or 1"),
+        ] {
+            let (s, _, notices) = decode(query);
+            assert!(notices.iter().any(|n| n.contains(fragment)), "{query}: {notices:?}");
+            s.input.validate().expect("always a valid state");
+        }
+        let (s, _, _) = decode("ms=300&ms=400");
+        assert_eq!(s.input.car.sprung_mass_kg, 300.0);
+        let (s, _, n) = decode("ms=abc&mu=50");
+        assert_eq!((s.input.car.sprung_mass_kg, s.input.car.unsprung_mass_kg), (240.0, 50.0));
+        assert_eq!(n.len(), 1);
+    }
+
+    #[test]
+    fn junk_never_breaks_decoding() {
+        let alphabet = b"a=&%?#\x7f+1e9.";
+        let junk: String = (0..5000).map(|i| char::from(alphabet[i % alphabet.len()])).collect();
+        let (s, _, notices) = decode(&junk);
+        s.input.validate().expect("valid");
+        assert!(notices.iter().any(|n| n.contains("characters long")));
+        let (s, _, _) = decode("%zz=%ff&%E2%82%AC=1&=&&&ms=%32%34%30");
+        assert_eq!(s.input.car.sprung_mass_kg, 240.0);
+    }
+
+    #[test]
+    fn unknown_keys_are_ignored_and_embed_is_read() {
+        let (s, e, n) = decode("?utm_source=notes&embed=frf&controls=cc,cr&cc=250&cr=750");
+        assert!(n.is_empty(), "{n:?}");
+        assert_eq!(e.panel, Some(Panel::Frf));
+        assert_eq!(e.controls, Some(vec!["cc".to_string(), "cr".to_string()]));
+        assert_eq!(s.damper_mode, DamperMode::Asymmetric);
+    }
+}

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Benchmarks (not tests): native (divan) and in the browser (Playwright timing script against
+# the release build). Results: stdout, target/bench/browser.json; keep docs/performance.md true.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+"$QCAR_ROOT/scripts/setup.sh"
+cd "$QCAR_ROOT"
+step "native benchmarks (cargo bench -p qcar-sim)"
+cargo bench -p qcar-sim --locked
+step "release build"
+trunk build --release --offline
+step "browser benchmark (tests/e2e/bench.mjs)"
+node tests/e2e/bench.mjs
