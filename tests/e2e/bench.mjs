@@ -24,7 +24,13 @@ const { page, errors, close } = await launch({ width: 1440, height: 1000 });
 try {
   await page.goto(server.url);
   await waitForDraws(page, '#bump-tire-force');
-  const fcp = await page.evaluate(() => performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? null);
+  const fcp = await page.evaluate(() => new Promise((resolve) => {
+    new PerformanceObserver((list) => {
+      const e = list.getEntriesByName('first-contentful-paint')[0];
+      if (e) resolve(e.startTime);
+    }).observe({ type: 'paint', buffered: true });
+    setTimeout(() => resolve(null), 3000);
+  }));
   const sliders = await page.locator('input[type=range]').evaluateAll((els) => els.map((e) => e.id));
   const results = {};
   const samples = [];

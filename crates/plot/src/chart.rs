@@ -7,6 +7,7 @@ use std::ops::Range;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::ticks::{self, Ticks};
 
@@ -197,6 +198,74 @@ fn data_range(axis: &Axis, values: impl Iterator<Item = f64>, tight: bool) -> (f
     ticks::pad_range(lo, hi, axis.log)
 }
 
+/// What a legend entry shows beside its label.
+#[derive(Debug, Clone, Copy)]
+enum Swatch {
+    Line { color: RGBColor, dashed: bool },
+    Band,
+}
+
+#[derive(Debug, Clone)]
+struct LegendEntry {
+    label: String,
+    swatch: Swatch,
+}
+
+/// Width of `text` in pixels at `size_px`, estimated (≈ 0.56 em per character for sans-serif;
+/// combining marks take no room). Used instead of plotters' DOM measurement.
+fn estimate_text_width(text: &str, size_px: f64) -> f64 {
+    let n = text.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count();
+    n as f64 * 0.56 * size_px
+}
+
+/// A legend box in the upper-right corner of the plot area, `(right, top)` in pixels.
+fn draw_legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    (right, top): (i32, i32),
+    text_scale: f64,
+    scale: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let size = 12.0 * text_scale;
+    let line_h = (size * 1.35).round() as i32;
+    let pad = (6.0 * scale).round() as i32;
+    let sw = (20.0 * scale).round() as i32;
+    let text_w = entries.iter().map(|e| estimate_text_width(&e.label, size)).fold(0.0, f64::max).ceil() as i32;
+    let w = pad * 3 + sw + text_w;
+    let h = pad * 2 + line_h * entries.len() as i32;
+    let (x0, y0) = (right - w - pad, top + pad);
+    root.draw(&Rectangle::new([(x0, y0), (x0 + w, y0 + h)], WHITE.mix(0.85).filled()))?;
+    root.draw(&Rectangle::new([(x0, y0), (x0 + w, y0 + h)], RGBColor(180, 180, 180).stroke_width(1)))?;
+    let style = ("sans-serif", size).into_font().color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
+    for (i, e) in entries.iter().enumerate() {
+        let cy = y0 + pad + line_h * i as i32 + line_h / 2;
+        let sx = x0 + pad;
+        match e.swatch {
+            Swatch::Band => {
+                root.draw(&Rectangle::new(
+                    [(sx, cy - line_h / 3), (sx + sw, cy + line_h / 3)],
+                    RGBColor(230, 159, 0).mix(0.35).filled(),
+                ))?;
+            }
+            Swatch::Line { color, dashed } => {
+                let stroke = color.stroke_width((2.0 * scale).round().max(1.0) as u32);
+                if dashed {
+                    let third = sw / 3;
+                    root.draw(&PathElement::new(vec![(sx, cy), (sx + third, cy)], stroke))?;
+                    root.draw(&PathElement::new(vec![(sx + 2 * third, cy), (sx + sw, cy)], stroke))?;
+                } else {
+                    root.draw(&PathElement::new(vec![(sx, cy), (sx + sw, cy)], stroke))?;
+                }
+            }
+        }
+        root.draw(&Text::new(e.label.clone(), (sx + sw + pad, cy), style.clone()))?;
+    }
+    Ok(())
+}
+
 /// Draws `chart` filling `root`. `scale` multiplies font sizes and line widths (the device
 /// pixel ratio on HiDPI screens). Returns where the plot area landed.
 pub fn draw<DB: DrawingBackend>(
@@ -225,8 +294,10 @@ pub fn draw<DB: DrawingBackend>(
     let (ay0, ay1) = (yt.axis_lo, yt.axis_hi);
 
     let mut cc = ChartBuilder::on(root)
-        .caption(&chart.title, font(15.0))
+        // The title is drawn by us (below): plotters' caption measures its text through the DOM
+        // on wasm, which forces a page layout per chart.
         .margin(s(8.0))
+        .margin_top(s(8.0) + (15.0 * text_scale * 1.5) as u32)
         .margin_right(s(16.0))
         .x_label_area_size(s(42.0))
         .y_label_area_size(s(64.0))
@@ -245,18 +316,15 @@ pub fn draw<DB: DrawingBackend>(
 
     // Shaded intervals first, under the lines.
     let band_color = RGBColor(230, 159, 0).mix(0.18);
-    let mut band_drawn = false;
+    let mut legend: Vec<LegendEntry> = Vec::new();
     for b in &chart.bands {
         if let (Some(a), Some(c)) = (to_axis(b.x0, x_log), to_axis(b.x1, x_log)) {
             let a = a.clamp(ax0, ax1);
             let c = c.clamp(ax0, ax1);
             if c > a {
-                let anno =
-                    cc.draw_series(std::iter::once(Rectangle::new([(a, ay0), (c, ay1)], band_color.filled())))?;
-                if !band_drawn && !chart.band_label.is_empty() {
-                    anno.label(chart.band_label.as_str())
-                        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], band_color.filled()));
-                    band_drawn = true;
+                cc.draw_series(std::iter::once(Rectangle::new([(a, ay0), (c, ay1)], band_color.filled())))?;
+                if legend.is_empty() && !chart.band_label.is_empty() {
+                    legend.push(LegendEntry { label: chart.band_label.clone(), swatch: Swatch::Band });
                 }
             }
         }
@@ -291,38 +359,26 @@ pub fn draw<DB: DrawingBackend>(
                 _ => runs.push(Vec::new()),
             }
         }
-        let mut labelled = false;
         for run in runs.into_iter().filter(|r| !r.is_empty()) {
-            let anno = if se.dashed {
-                cc.draw_series(DashedLineSeries::new(run, s(6.0), s(4.0), style))?
+            if se.dashed {
+                cc.draw_series(DashedLineSeries::new(run, s(6.0), s(4.0), style))?;
             } else {
-                cc.draw_series(LineSeries::new(run, style))?
-            };
-            if !labelled && !se.label.is_empty() {
-                let dashed = se.dashed;
-                anno.label(se.label.as_str()).legend(move |(x, y)| {
-                    if dashed {
-                        PathElement::new(vec![(x, y), (x + 7, y)], style)
-                    } else {
-                        PathElement::new(vec![(x, y), (x + 18, y)], style)
-                    }
-                });
-                labelled = true;
+                cc.draw_series(LineSeries::new(run, style))?;
             }
+        }
+        if !se.label.is_empty() {
+            legend.push(LegendEntry { label: se.label.clone(), swatch: Swatch::Line { color, dashed: se.dashed } });
         }
     }
 
-    if chart.series.iter().any(|se| !se.label.is_empty()) || !chart.band_label.is_empty() {
-        cc.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(font(12.0))
-            .margin(s(6.0))
-            .draw()?;
-    }
+    // Title, centred above the plot (the canvas aligns the text itself: nothing is measured).
+    let (w_px, _) = root.dim_in_pixel();
+    let title_style = font(15.0).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Top));
+    root.draw(&Text::new(chart.title.clone(), ((w_px / 2) as i32, s(6.0) as i32), title_style))?;
 
     let (xr, yr) = cc.plotting_area().get_pixel_range();
+    draw_legend(root, &legend, (xr.end, yr.start), text_scale, scale)?;
+
     let from_axis = |v: f64, log: bool| if log { 10f64.powf(v) } else { v };
     Ok(Geometry {
         plot_px: (xr.start, yr.start, xr.end, yr.end),

@@ -4,6 +4,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use qcar_sim::ModalAnalysis;
 
 use crate::chart::PALETTE;
@@ -38,9 +39,13 @@ pub fn draw_modes<DB: DrawingBackend>(
     let panels = root.split_evenly((1, 2));
     for (panel, mode) in panels.iter().zip(&modal.undamped) {
         let title = format!("{} {} Hz", mode.mode.label(), format_sig(mode.freq_hz, 4));
+        // Title drawn with the canvas's own alignment: no DOM text measurement on wasm.
+        let (w_px, _) = panel.dim_in_pixel();
+        let title_style = ("sans-serif", 14.0 * text).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Top));
+        panel.draw(&Text::new(title, ((w_px / 2) as i32, (4.0 * scale) as i32), title_style))?;
         let mut cc = ChartBuilder::on(panel)
-            .caption(title, ("sans-serif", 14.0 * text))
             .margin((6.0 * scale) as u32)
+            .margin_top((6.0 * scale + 14.0 * text * 1.5) as u32)
             .build_cartesian_2d(0.0..1.0, 0.0..4.6)?;
         // Shape normalised so that the larger of |zs|, |zu| is 0.45 units.
         let r = mode.zs_over_zu;

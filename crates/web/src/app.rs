@@ -8,10 +8,12 @@ use std::rc::Rc;
 
 use qcar_plot::ticks::format_number;
 use qcar_plot::{BumpChart, Figure, FreqMark, FreqUnit, FrfView, bump_chart, frf_chart};
+use qcar_sim::ode::Tolerances;
 use qcar_sim::{
     BumpInput, BumpResponse, CarParam, FrequencyGrid, Frf, FrfOutput, LinearModel, ModalAnalysis, RoadParam, RoadShape,
-    analyse, frequency_response, presets, simulate,
+    SolverSettings, analyse, frequency_response, presets, simulate_with,
 };
+use wasm_bindgen::JsCast;
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
 
@@ -59,6 +61,12 @@ fn web_grid() -> FrequencyGrid {
 fn linear_of(car: &qcar_sim::QuarterCar) -> Linear {
     let lin = LinearModel::from_car(car);
     Linear { modal: Rc::new(analyse(&lin)), frf: frequency_response(&lin, &web_grid()) }
+}
+
+/// Solver settings of the live page: relative tolerance 1e-7 (peaks to ~1e-7 relative, far
+/// inside the four digits shown) for speed while dragging; the CLI and tests use 1e-8.
+fn web_solver() -> SolverSettings {
+    SolverSettings { tol: Tolerances { rel_tol: 1e-7, abs_tol: 1e-9 }, ..SolverSettings::default() }
 }
 
 /// Speed in km/h, height in mm: the units people use for bumps.
@@ -142,7 +150,7 @@ pub fn app() -> Html {
 
     // Results, memoised on their inputs.
     let linear = use_memo(car, linear_of);
-    let bump = use_memo(input, simulate);
+    let bump = use_memo(input, |i| simulate_with(i, &web_solver()));
     let last_good = use_mut_ref(|| None::<Rc<BumpResponse>>);
     let bump_error: Option<String> = match &*bump {
         Ok(r) => {
@@ -156,7 +164,7 @@ pub fn app() -> Html {
     };
     let shown_bump: Option<Rc<BumpResponse>> = last_good.borrow().clone();
     let baseline = use_memo(state.baseline, |b: &Option<BumpInput>| {
-        b.map(|b| (Rc::new(linear_of(&b.car)), simulate(&b).ok().map(Rc::new)))
+        b.map(|b| (Rc::new(linear_of(&b.car)), simulate_with(&b, &web_solver()).ok().map(Rc::new)))
     });
     let base_linear = baseline.as_ref().as_ref().map(|(l, _)| Shared(Rc::clone(l)));
     let base_bump = baseline.as_ref().as_ref().and_then(|(_, b)| b.clone()).map(Shared);
@@ -191,14 +199,26 @@ pub fn app() -> Html {
     let modes_figure =
         use_memo((Shared(Rc::clone(&linear.modal)), phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
 
-    // Keep the URL in step with the state (no reload, no history entry per slider move).
+    // Keep the URL in step with the state (no reload, no history entry per slider move). While
+    // a slider is dragged the URL follows 250 ms after the last move: history.replaceState is
+    // slow and browsers throttle it.
     {
         let embed = embed.clone();
+        let timer = use_mut_ref(|| None::<i32>);
         let s = AppState { preset: None, notice: None, ..(*state).clone() };
         use_effect_with(s, move |s| {
             let query = url::encode(s, &embed);
-            if let Some(h) = web_sys::window().and_then(|w| w.history().ok()) {
-                h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("?{query}"))).ok();
+            if let Some(w) = web_sys::window() {
+                if let Some(id) = timer.borrow_mut().take() {
+                    w.clear_timeout_with_handle(id);
+                }
+                let write = wasm_bindgen::closure::Closure::once_into_js(move || {
+                    if let Some(h) = web_sys::window().and_then(|w| w.history().ok()) {
+                        h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("?{query}"))).ok();
+                    }
+                });
+                let id = w.set_timeout_with_callback_and_timeout_and_arguments_0(write.unchecked_ref(), 250).ok();
+                *timer.borrow_mut() = id;
             }
         });
     }

@@ -163,6 +163,7 @@ async fn a_bad_url_parameter_shows_a_notice_and_the_default() {
     let notice = text(&root, "#notice");
     assert!(notice.contains("URL parameter ms=abc: not a number; using the default 240 kg"), "{notice}");
     assert_eq!(text(&root, BODY_HZ), "1.3974", "kt=250000 from the link applies, ms falls back to 240");
+    yew::platform::time::sleep(Duration::from_millis(400)).await; // the URL follows after 250 ms
     let search = web_sys::window().expect("window").location().search().expect("search");
     assert!(search.contains("ms=240") && search.contains("kt=250000"), "the URL now carries the state: {search}");
 }

@@ -34,11 +34,21 @@ fn device_pixel_ratio() -> f64 {
     web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()).clamp(1.0, 4.0)
 }
 
-/// Draws `figure` on `canvas`, filling its CSS box at device resolution.
-pub fn draw_on_canvas(canvas: &HtmlCanvasElement, figure: &Figure) -> Result<Option<Geometry>, String> {
-    let dpr = device_pixel_ratio();
+/// The canvas's CSS box, measured (a forced layout: done on mount and resize only).
+pub fn css_size(canvas: &HtmlCanvasElement) -> Option<(f64, f64)> {
     let rect = canvas.get_bounding_client_rect();
     let (w, h) = (rect.width(), rect.height());
+    (w >= 20.0 && h >= 20.0).then_some((w, h))
+}
+
+/// Draws `figure` on `canvas`, filling its CSS box `(w, h)` at device resolution.
+pub fn draw_on_canvas(
+    canvas: &HtmlCanvasElement,
+    figure: &Figure,
+    size: Option<(f64, f64)>,
+) -> Result<Option<Geometry>, String> {
+    let dpr = device_pixel_ratio();
+    let Some((w, h)) = size else { return Ok(None) };
     if w < 20.0 || h < 20.0 {
         return Ok(None); // hidden or not laid out yet
     }
@@ -55,6 +65,9 @@ pub fn draw_on_canvas(canvas: &HtmlCanvasElement, figure: &Figure) -> Result<Opt
     root.present().map_err(|e| format!("chart drawing failed: {e}"))?;
     Ok(geom)
 }
+
+/// A CSS size `(w, h)` and the resize tick it was measured at.
+type Measured = (u32, (f64, f64));
 
 /// What the crosshair shows: its CSS x position and the lines of text.
 #[derive(Debug, Clone, PartialEq)]
@@ -87,6 +100,8 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     let canvas_ref = use_node_ref();
     let resize_tick = use_state(|| 0u32);
     let geometry: Rc<RefCell<Option<Geometry>>> = use_mut_ref(|| None);
+    // CSS size, measured once per resize tick (layout reads are what make redraws slow).
+    let measured: Rc<RefCell<Option<Measured>>> = use_mut_ref(|| None);
     let readout = use_state(|| None::<Readout>);
     {
         let resize_tick = resize_tick.clone();
@@ -106,9 +121,18 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     {
         let canvas_ref = canvas_ref.clone();
         let geometry = geometry.clone();
-        use_effect_with((props.figure.clone(), *resize_tick), move |(figure, _)| {
+        let measured = measured.clone();
+        use_effect_with((props.figure.clone(), *resize_tick), move |(figure, tick)| {
             if let Some(canvas) = canvas_ref.cast::<HtmlCanvasElement>() {
-                match draw_on_canvas(&canvas, figure) {
+                let cached = measured.borrow().filter(|(t, _)| t == tick).map(|(_, s)| s);
+                let size = cached.or_else(|| {
+                    let s = css_size(&canvas);
+                    if let Some(s) = s {
+                        *measured.borrow_mut() = Some((*tick, s));
+                    }
+                    s
+                });
+                match draw_on_canvas(&canvas, figure, size) {
                     Ok(geom) => {
                         *geometry.borrow_mut() = geom;
                         let n: u64 =
