@@ -22,6 +22,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::numeric::golden_max;
 use crate::ode::{self, Step, Tolerances};
 use crate::params::{ParamError, QuarterCar};
 use crate::road::{RoadParam, RoadProfile};
@@ -366,30 +367,10 @@ impl Tracker {
                 continue;
             }
             let centre = k as f64 / 4.0;
-            let (mut a, mut b) = ((centre - 0.25).max(0.0), (centre + 0.25).min(1.0));
-            let r = (5f64.sqrt() - 1.0) / 2.0;
-            let (mut c, mut d) = (b - r * (b - a), a + r * (b - a));
-            let (mut qc, mut qd) = (q(c), q(d));
-            for _ in 0..40 {
-                if qc > qd {
-                    b = d;
-                    d = c;
-                    qd = qc;
-                    c = b - r * (b - a);
-                    qc = q(c);
-                } else {
-                    a = c;
-                    c = d;
-                    qc = qd;
-                    d = a + r * (b - a);
-                    qd = q(d);
-                }
-            }
-            for (th, val) in [(c, qc), (d, qd)] {
-                if val > self.best {
-                    self.best = val;
-                    self.t = step.t0 + th * step.h;
-                }
+            let (th, val) = golden_max(q, (centre - 0.25).max(0.0), (centre + 0.25).min(1.0), 40);
+            if val > self.best {
+                self.best = val;
+                self.t = step.t0 + th * step.h;
             }
         }
     }

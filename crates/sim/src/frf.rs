@@ -18,6 +18,7 @@ use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
 use crate::linear::LinearModel;
+use crate::numeric::golden_max;
 use crate::params::ParamError;
 
 /// An output of the frequency response (all per unit road displacement).
@@ -268,34 +269,13 @@ fn unwrap_degrees(phase: &mut [f64]) {
     }
 }
 
-/// Golden-section search for the maximum of |H(ω)| in [lo, hi] (log ω), then the value there.
+/// The maximum of |H(ω)| between `lo_hz` and `hi_hz`, by golden-section search in log ω.
 fn refine_peak(lin: &LinearModel, output: FrfOutput, lo_hz: f64, hi_hz: f64) -> Peak {
     let mag = |lf: f64| transfer(lin, output, lf.exp() * std::f64::consts::TAU).norm();
-    let inv_phi = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut a, mut b) = (lo_hz.ln(), hi_hz.ln());
-    let mut c = b - inv_phi * (b - a);
-    let mut d = a + inv_phi * (b - a);
-    let (mut fc, mut fd) = (mag(c), mag(d));
-    for _ in 0..200 {
-        if (b - a).abs() <= 1e-13 * a.abs().max(1.0) {
-            break;
-        }
-        if fc > fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - inv_phi * (b - a);
-            fc = mag(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + inv_phi * (b - a);
-            fd = mag(d);
-        }
-    }
-    let f = (0.5 * (a + b)).exp();
-    Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: mag(f.ln()) }
+    // 70 reductions take a bracket of one grid cell far below rounding of ln f.
+    let (lf, m) = golden_max(mag, lo_hz.ln(), hi_hz.ln(), 70);
+    let f = lf.exp();
+    Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: m }
 }
 
 /// Evaluates every output over the grid and locates their peaks.

@@ -19,6 +19,7 @@ pub mod export;
 pub mod frf;
 pub mod linear;
 pub mod modal;
+pub mod numeric;
 pub mod ode;
 pub mod params;
 pub mod presets;
