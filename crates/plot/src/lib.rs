@@ -10,6 +10,7 @@ pub mod bump;
 pub mod chart;
 pub mod frf;
 pub mod modes;
+pub mod quarter_car;
 pub mod ticks;
 
 use plotters::coord::Shift;
@@ -19,14 +20,17 @@ pub use bump::{BumpChart, bump_chart, decimate};
 pub use chart::{Axis, Band, Chart, Geometry, Marker, PALETTE, Series, draw};
 pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart};
 pub use modes::draw_modes;
+pub use quarter_car::{CarFrame, draw_quarter_car};
 
 /// Anything the app draws on a canvas (or the CLI on SVG).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Figure {
     /// An x–y chart.
     Xy(Chart),
-    /// The mode-shape picture at an animation phase (radians).
+    /// The mode-shape picture at an animation clock time (s): each mode at its own frequency.
     Modes(qcar_sim::ModalAnalysis, f64),
+    /// The quarter-car schematic at one instant.
+    Car(CarFrame),
 }
 
 /// Draws a figure; x–y charts return their geometry for pointer read-outs.
@@ -37,6 +41,7 @@ pub fn draw_figure<DB: DrawingBackend>(
 ) -> Result<Option<Geometry>, DrawingAreaErrorKind<DB::ErrorType>> {
     match figure {
         Figure::Xy(chart) => draw(root, chart, scale).map(Some),
-        Figure::Modes(modal, phase) => draw_modes(root, modal, *phase, scale).map(|()| None),
+        Figure::Modes(modal, clock) => draw_modes(root, modal, *clock, scale).map(|()| None),
+        Figure::Car(frame) => draw_quarter_car(root, frame, scale).map(|()| None),
     }
 }

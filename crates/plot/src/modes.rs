@@ -1,6 +1,7 @@
 //! The mode-shape picture: for each undamped mode, the wheel on its tire spring and the body on
 //! its suspension spring, displaced by the mode shape (normalised so the larger moves most), with
-//! the rest positions outlined. `phase_rad` animates it: displacement ∝ cos(phase).
+//! the rest positions outlined. `clock_s` animates it: each mode moves as cos(2π f t) at its
+//! own natural frequency f, with t the (slowed) animation clock.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -30,7 +31,7 @@ fn spring(x: f64, y0: f64, y1: f64, n_coils: usize, width: f64) -> Vec<(f64, f64
 pub fn draw_modes<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     modal: &ModalAnalysis,
-    phase_rad: f64,
+    clock_s: f64,
     scale: f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
@@ -50,7 +51,7 @@ pub fn draw_modes<DB: DrawingBackend>(
         // Shape normalised so that the larger of |zs|, |zu| is 0.45 units.
         let r = mode.zs_over_zu;
         let (as_, au) = if r.abs() >= 1.0 { (r.signum(), 1.0 / r.abs()) } else { (r, 1.0) };
-        let k = 0.45 * phase_rad.cos();
+        let k = 0.45 * (std::f64::consts::TAU * mode.freq_hz * clock_s).cos();
         let (dy_s, dy_u) = (k * as_, k * au);
         let ground = 0.3;
         let (wheel_rest, body_rest) = (1.3, 3.1);

@@ -7,7 +7,7 @@
 use std::rc::Rc;
 
 use qcar_plot::ticks::format_number;
-use qcar_plot::{BumpChart, Figure, FreqMark, FreqUnit, FrfView, bump_chart, frf_chart};
+use qcar_plot::{BumpChart, CarFrame, Figure, FreqMark, FreqUnit, FrfView, bump_chart, frf_chart};
 use qcar_sim::ode::Tolerances;
 use qcar_sim::{
     BumpInput, BumpResponse, CarParam, FrequencyGrid, Frf, FrfOutput, LinearModel, ModalAnalysis, RoadParam, RoadShape,
@@ -23,7 +23,8 @@ use crate::components::metrics_table::MetricsTable;
 use crate::components::modal_table::ModalTable;
 use crate::components::param_slider::{DisplayUnit, ParamSlider};
 use crate::export;
-use crate::hooks::use_animation_phase;
+use crate::hooks::{use_animation_clock, use_frame_loop};
+use crate::playback::{PlayAction, Playback, SPEEDS, sample_index};
 use crate::state::{Action, AppState, DamperMode, default_range};
 use crate::url::{self, Embed, Panel};
 
@@ -68,6 +69,9 @@ fn linear_of(car: &qcar_sim::QuarterCar) -> Linear {
 fn web_solver() -> SolverSettings {
     SolverSettings { tol: Tolerances { rel_tol: 1e-7, abs_tol: 1e-9 }, ..SolverSettings::default() }
 }
+
+/// The mode animation runs this many seconds of modal time per real second.
+const MODE_SLOWDOWN: f64 = 0.2;
 
 /// Speed in km/h, height in mm: the units people use for bumps.
 const KMH: DisplayUnit = DisplayUnit { scale: 3.6, unit: "km/h" };
@@ -195,7 +199,8 @@ pub fn app() -> Html {
         },
     );
     let animate = use_state(|| false);
-    let phase = use_animation_phase(*animate, 0.5);
+    // Each mode at its own natural frequency, five times slower than real.
+    let phase = use_animation_clock(*animate, MODE_SLOWDOWN);
     let modes_figure =
         use_memo((Shared(Rc::clone(&linear.modal)), phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
 
@@ -233,6 +238,43 @@ pub fn app() -> Html {
             link_shown.set(Some(link));
         })
     };
+
+    // ---- Playback of the bump (indexes the time history; never re-runs the simulation) ----
+    let playback = use_reducer(Playback::default);
+    {
+        let dispatch = playback.dispatcher();
+        use_effect_with(input.duration_s.to_bits(), move |_| dispatch.dispatch(PlayAction::Duration(input.duration_s)));
+    }
+    {
+        let dispatch = playback.dispatcher();
+        use_frame_loop(playback.playing, Callback::from(move |dt| dispatch.dispatch(PlayAction::Tick(dt))));
+    }
+    let exaggeration = use_state(|| 3.0f64);
+    let frame_index = shown_bump.as_ref().map(|r| sample_index(playback.t_s, input.duration_s, r.series.t_s.len()));
+    let car_figure = use_memo(
+        (shown_bump.clone().map(Shared), frame_index, exaggeration.to_bits(), input),
+        |(r, i, ex, input): &(Option<Shared<BumpResponse>>, Option<usize>, u64, BumpInput)| {
+            let (Some(r), Some(i)) = (r, i) else { return None };
+            let s = &r.0.series;
+            let t = s.t_s[*i];
+            // ±5 m of road around the wheel: wider than any schematic.
+            let road_x_m: Vec<f64> = (0..=200).map(|k| -5.0 + 0.05 * f64::from(k)).collect();
+            let road_z_m = road_x_m.iter().map(|dx| input.road.eval(input.speed_m_per_s * t + dx).0).collect();
+            Some(Rc::new(Figure::Car(CarFrame {
+                t_s: t,
+                zs_m: s.zs_m[*i],
+                zu_m: s.zu_m[*i],
+                damper_velocity_m_s: s.zs_vel_m_s[*i] - s.zu_vel_m_s[*i],
+                damper_coeff_n_s_per_m: s.damper_coeff_n_s_per_m[*i],
+                in_contact: s.in_contact[*i],
+                static_tire_deflection_m: input.car.static_tire_deflection_m(),
+                road_z_m,
+                road_x_m,
+                exaggeration: f64::from_bits(*ex),
+            })))
+        },
+    );
+    let contact_now = shown_bump.as_ref().zip(frame_index).map(|(r, i)| r.series.in_contact[i]);
 
     // For the browser benchmark (tests/e2e/bench.mjs): when this render's effects ran.
     use_effect(crate::perf::stamp_frame_done);
@@ -368,11 +410,80 @@ pub fn app() -> Html {
     });
 
     // ---- Bump panel ----
+    let seek = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |t: f64| dispatch.dispatch(PlayAction::Seek(t)))
+    };
     let bump_charts = bump_figures.iter().zip(BumpChart::ALL).map(|(fig, which)| {
         let short = matches!(which, BumpChart::DamperCoeff);
         html! {
             <ChartCanvas key={which.key()} id={format!("bump-{}", which.key())} figure={Rc::clone(fig)}
-                class={classes!(short.then_some("short"))} aria_label={format!("Bump response: {}", which.key())} />
+                class={classes!(short.then_some("short"))} aria_label={format!("Bump response: {}", which.key())}
+                cursor={Some(playback.t_s)} on_pick={seek.clone()} />
+        }
+    });
+    let on_play = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Toggle))
+    };
+    let dt_step = input.duration_s / 2000.0;
+    let on_back = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Step(-1, dt_step)))
+    };
+    let on_fwd = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Step(1, dt_step)))
+    };
+    let on_speed = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |e: Event| {
+            if let Ok(v) = select_value(&e).parse::<f64>() {
+                dispatch.dispatch(PlayAction::Speed(v));
+            }
+        })
+    };
+    let on_scrub = {
+        let seek = seek.clone();
+        Callback::from(move |e: InputEvent| {
+            let el: HtmlInputElement = e.target_unchecked_into();
+            seek.emit(el.value_as_number());
+        })
+    };
+    let on_exaggeration = {
+        let exaggeration = exaggeration.clone();
+        Callback::from(move |e: InputEvent| {
+            let el: HtmlInputElement = e.target_unchecked_into();
+            let v = el.value_as_number();
+            if v.is_finite() {
+                exaggeration.set(v.clamp(1.0, 10.0));
+            }
+        })
+    };
+    let animation = car_figure.as_ref().as_ref().map(|fig| {
+        let state_text = if contact_now == Some(false) { "airborne" } else { "in contact" };
+        html! {
+            <div class="animation" id="car-animation">
+                <ChartCanvas id="car-chart" figure={Rc::clone(fig)} class={classes!("car")}
+                    aria_label="Quarter-car schematic at the cursor time" />
+                <div class="controls">
+                    <button type="button" id="step-back" onclick={on_back} aria-label="Step back">{ "◀" }</button>
+                    <button type="button" id="play" onclick={on_play}>{ if playback.playing { "Pause" } else { "Play" } }</button>
+                    <button type="button" id="step-fwd" onclick={on_fwd} aria-label="Step forward">{ "▶" }</button>
+                    <select id="play-speed" onchange={on_speed} aria-label="Playback speed">
+                        { for SPEEDS.iter().map(|(v, label)| html! {
+                            <option value={v.to_string()} selected={playback.speed == *v}>{ *label }</option>
+                        }) }
+                    </select>
+                    <label>{ "vertical ×" }
+                        <input type="range" id="exaggeration" min="1" max="10" step="0.5" value={exaggeration.to_string()} oninput={on_exaggeration} />
+                        { qcar_plot::ticks::format_number(*exaggeration) }</label>
+                    <span class="note" id="contact-state" data-contact={state_text}>{ format!("t = {} s · {state_text}", qcar_plot::ticks::format_sig(playback.t_s, 3)) }</span>
+                </div>
+                <input type="range" id="time-scrubber" class="scrubber" min="0" max={input.duration_s.to_string()}
+                    step={(input.duration_s / 2000.0).to_string()} value={playback.t_s.to_string()} oninput={on_scrub}
+                    aria-label="Time cursor (also: press and drag on any bump chart)" />
+            </div>
         }
     });
     let metrics = shown_bump.as_ref().map(|r| {
@@ -485,7 +596,7 @@ pub fn app() -> Html {
         <h2>{ "Natural frequencies and modes" }</h2>
         <ModalTable modal={Rc::clone(&linear.modal)} baseline={base_modal} />
         <label class="check"><input type="checkbox" id="animate-modes" checked={*animate} onchange={on_animate} />
-            { " animate the mode shapes (slowed: both shown at 0.5 Hz)" }</label>
+            { " animate the mode shapes: each at its natural frequency, shown 5× slower than real" }</label>
         <ChartCanvas id="modes-chart" figure={Rc::clone(&modes_figure)} class={classes!("modes")}
             aria_label="Mode shapes: body and wheel displaced by each undamped mode" />
         { modes_exports }
@@ -529,6 +640,7 @@ pub fn app() -> Html {
     let bump_panel = html! { <section class="panel bump-panel" id="bump-panel" aria-label="Bump response">
         <h2>{ "Bump response (nonlinear)" }</h2>
         { for bump_error }
+        { for animation }
         <div class="bump-grid">{ for bump_charts }</div>
         { for metrics }
         { bump_exports }

@@ -10,6 +10,7 @@ pub mod export;
 pub mod hooks;
 pub mod panic;
 pub mod perf;
+pub mod playback;
 pub mod state;
 pub mod url;
 

@@ -167,3 +167,22 @@ async fn a_bad_url_parameter_shows_a_notice_and_the_default() {
     let search = web_sys::window().expect("window").location().search().expect("search");
     assert!(search.contains("ms=240") && search.contains("kt=250000"), "the URL now carries the state: {search}");
 }
+
+#[wasm_bindgen_test]
+async fn scrubbing_into_the_flight_shows_airborne() {
+    let root = mount().await;
+    let scrubber: HtmlInputElement = find(&root, "#time-scrubber");
+    let state = || find::<Element>(&root, "#contact-state").get_attribute("data-contact").unwrap_or_default();
+    assert_eq!(state(), "in contact");
+    // SPEC default bump: the wheel is airborne from 0.256 s to 0.268 s.
+    scrubber.set_value("0.262");
+    fire(&scrubber, "input");
+    settle().await;
+    assert_eq!(state(), "airborne");
+    let car: HtmlCanvasElement = find(&root, "#car-chart");
+    assert!(draws(&car) >= 2, "the schematic redrew");
+    scrubber.set_value("0.5");
+    fire(&scrubber, "input");
+    settle().await;
+    assert_eq!(state(), "in contact");
+}

@@ -28,6 +28,12 @@ pub struct ChartCanvasProps {
     /// Extra CSS class (e.g. a shorter chart).
     #[prop_or_default]
     pub class: Classes,
+    /// A time cursor to show (x data units), drawn as an overlay: moving it never redraws.
+    #[prop_or_default]
+    pub cursor: Option<f64>,
+    /// Called with the x value under the pointer while the user presses and drags on the chart.
+    #[prop_or_default]
+    pub on_pick: Option<Callback<f64>>,
 }
 
 fn device_pixel_ratio() -> f64 {
@@ -169,13 +175,59 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
             }
         })
     };
+    let dragging = use_mut_ref(|| false);
+    let pick_at = {
+        let geometry = geometry.clone();
+        let on_pick = props.on_pick.clone();
+        move |e: &MouseEvent| {
+            let Some(cb) = on_pick.as_ref() else { return };
+            let dpr = device_pixel_ratio();
+            let Some(g) = *geometry.borrow() else { return };
+            if let Some((x, _)) = g.pixel_to_data(f64::from(e.offset_x()) * dpr, f64::from(e.offset_y()) * dpr) {
+                cb.emit(x);
+            }
+        }
+    };
+    let on_down = {
+        let (dragging, pick_at) = (dragging.clone(), pick_at.clone());
+        Callback::from(move |e: MouseEvent| {
+            *dragging.borrow_mut() = true;
+            pick_at(&e);
+        })
+    };
+    let on_up = {
+        let dragging = dragging.clone();
+        Callback::from(move |_: MouseEvent| *dragging.borrow_mut() = false)
+    };
+    let on_move = {
+        let dragging = dragging.clone();
+        Callback::from(move |e: MouseEvent| {
+            if *dragging.borrow() && e.buttons() & 1 == 1 {
+                pick_at(&e);
+            }
+            on_move.emit(e);
+        })
+    };
     let on_leave = {
         let readout = readout.clone();
-        Callback::from(move |_: MouseEvent| readout.set(None))
+        Callback::from(move |_: MouseEvent| {
+            *dragging.borrow_mut() = false;
+            readout.set(None);
+        })
+    };
+    let dpr = device_pixel_ratio();
+    let cursor_style = match (props.cursor, *geometry.borrow()) {
+        (Some(x), Some(g)) if x >= g.x_range.0 && x <= g.x_range.1 => Some(format!(
+            "left:{}px;top:{}px;height:{}px",
+            g.x_to_pixel(x) / dpr,
+            f64::from(g.plot_px.1) / dpr,
+            f64::from(g.plot_px.3 - g.plot_px.1) / dpr
+        )),
+        _ => None,
     };
     let n_series = match &*props.figure {
         Figure::Xy(c) => c.series.len(),
-        Figure::Modes(..) => 0,
+        Figure::Modes(..) | Figure::Car(_) => 0,
     };
     // The overlay is always in the DOM (hidden when idle): a stable structure means the canvas
     // element is never re-created by the diff.
@@ -192,7 +244,8 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
         <div class="chart-wrap">
             <canvas ref={canvas_ref} id={props.id.clone()} class={classes!("chart", props.class.clone())} role="img"
                 aria-label={props.aria_label.clone()} data-draws="0" data-series={n_series.to_string()}
-                onmousemove={on_move} onmouseleave={on_leave} />
+                onmousemove={on_move} onmouseleave={on_leave} onmousedown={on_down} onmouseup={on_up} />
+            <div class="time-cursor" style={cursor_style.clone().unwrap_or_default()} hidden={cursor_style.is_none()}></div>
             <div class="crosshair" style={line_style} hidden={idle}></div>
             <div class="readout" style={tip_style} hidden={idle}>{ for lines.iter().map(|l| html! { <div>{ l }</div> }) }</div>
         </div>
