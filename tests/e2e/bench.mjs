@@ -34,13 +34,18 @@ try {
   const sliders = await page.locator('input[type=range]').evaluateAll((els) => els.map((e) => e.id));
   const results = {};
   const samples = [];
+  const perChart = {};
   for (const id of sliders) {
     const times = await page.evaluate(async ([id, n]) => {
       const el = document.getElementById(id);
       const [min, max, step] = [+el.min, +el.max, +el.step];
       const tick = () => new Promise((r) => setTimeout(r, 0));
       const out = [];
+      const draws = {};
+      const canvases = [...document.querySelectorAll('canvas.chart')];
+      const counts = () => canvases.map((c) => Number(c.dataset.draws));
       for (let i = 0; i < n; i++) {
+        const before = counts();
         // Sweep up and back down so that every value differs from the last.
         const f = i < n / 2 ? (2 * i) / n : 2 - (2 * i) / n;
         const v = min + Math.round((f * (max - min)) / step) * step;
@@ -56,12 +61,16 @@ try {
           last = window.__qcarFrameDone;
         }
         if (last > 0) out.push(last - t0);
+        counts().forEach((k, j) => {
+          if (k > before[j]) (draws[canvases[j].id] ??= []).push(Number(canvases[j].dataset.drawMs));
+        });
         await new Promise((r) => requestAnimationFrame(() => r()));
       }
-      return out;
+      return { out, draws };
     }, [id, N_VALUES]);
-    results[id] = summary(times);
-    samples.push(...times);
+    results[id] = summary(times.out);
+    samples.push(...times.out);
+    for (const [chart, ms] of Object.entries(times.draws)) (perChart[chart] ??= []).push(...ms);
   }
   const files = await readdir(DIST);
   const wasm = files.find((f) => f.endsWith('.wasm'));
@@ -76,6 +85,7 @@ try {
     wasm_gzip_bytes: gzipSync(bytes, { level: 9 }).length,
     overall: summary(samples),
     per_slider: results,
+    per_chart_draw: Object.fromEntries(Object.entries(perChart).map(([k, v]) => [k, summary(v)])),
     console_errors: errors,
   };
   await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
@@ -88,6 +98,11 @@ try {
   }
   const o = report.overall;
   console.log(`${'overall'.padEnd(16)} ${String(o.n).padStart(4)} ${o.p50_ms.toFixed(2).padStart(8)} ${o.p95_ms.toFixed(2).padStart(8)} ${o.max_ms.toFixed(2).padStart(8)}`);
+  console.log('\nchart draw time (one canvas, one redraw)');
+  console.log('chart             n    p50 ms   p95 ms   max ms');
+  for (const [id, r] of Object.entries(report.per_chart_draw)) {
+    console.log(`${id.padEnd(16)} ${String(r.n).padStart(5)} ${r.p50_ms.toFixed(2).padStart(8)} ${r.p95_ms.toFixed(2).padStart(8)} ${r.max_ms.toFixed(2).padStart(8)}`);
+  }
   console.log('(JSON: target/bench/browser.json)');
   if (errors.length) { console.error(errors); process.exitCode = 1; }
 } finally {

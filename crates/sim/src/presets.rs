@@ -29,6 +29,26 @@ fn report_car(cc: f64, cr: f64) -> BumpInput {
     BumpInput { car, road: RoadProfile::default(), ..BumpInput::default() }
 }
 
+const GOLDEN_CAR_SOURCE: &str = "The \"Golden Car\" of the International Roughness Index: ks/ms = 63.3 s⁻², \
+     kt/ms = 653 s⁻², cs/ms = 6.0 s⁻¹, mu/ms = 0.15, no tire damping (M. W. Sayers, S. M. Karamihas, \
+     The Little Book of Profiling, UMTRI 1998; ASTM E1926). Scaled here to Ms = 250 kg.";
+
+/// The IRI reference quarter car, scaled to a 250 kg sprung mass (its ratios are per unit
+/// sprung mass).
+fn golden_car() -> BumpInput {
+    let ms = 250.0;
+    let car = QuarterCar {
+        sprung_mass_kg: ms,
+        unsprung_mass_kg: 0.15 * ms,
+        spring_rate_n_per_m: 63.3 * ms,
+        tire_rate_n_per_m: 653.0 * ms,
+        tire_damping_n_s_per_m: 0.0,
+        compression_damping_n_s_per_m: 6.0 * ms,
+        rebound_damping_n_s_per_m: 6.0 * ms,
+    };
+    BumpInput { car, ..BumpInput::default() }
+}
+
 /// All presets, in menu order.
 pub fn presets() -> Vec<Preset> {
     vec![
@@ -43,6 +63,12 @@ pub fn presets() -> Vec<Preset> {
             name: "Report car, rebound 750 / compression 250 N·s/m",
             input: report_car(250.0, 750.0),
             source: REPORT_CAR_SOURCE,
+        },
+        Preset {
+            key: "golden-car",
+            name: "IRI Golden Car (scaled to Ms = 250 kg)",
+            input: golden_car(),
+            source: GOLDEN_CAR_SOURCE,
         },
     ]
 }
@@ -63,6 +89,11 @@ mod tests {
             assert!(p.source.len() > 40, "{} cites its source", p.key);
             assert_eq!(preset(p.key), Some(p));
         }
+        let golden = preset("golden-car").expect("exists").input.car;
+        // Its published ratios: ks/ms = 63.3, kt/ms = 653, cs/ms = 6, mu/ms = 0.15.
+        assert!((golden.spring_rate_n_per_m / golden.sprung_mass_kg - 63.3).abs() < 1e-12);
+        assert!((golden.tire_rate_n_per_m / golden.sprung_mass_kg - 653.0).abs() < 1e-12);
+        assert!((golden.unsprung_mass_kg / golden.sprung_mass_kg - 0.15).abs() < 1e-12);
         let asym = preset("report-asymmetric").expect("exists").input.car;
         assert_eq!((asym.compression_damping_n_s_per_m, asym.rebound_damping_n_s_per_m), (250.0, 750.0));
     }

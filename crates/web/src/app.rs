@@ -416,10 +416,24 @@ pub fn app() -> Html {
     };
     let bump_charts = bump_figures.iter().zip(BumpChart::ALL).map(|(fig, which)| {
         let short = matches!(which, BumpChart::DamperCoeff);
+        let id = format!("bump-{}", which.key());
+        let file = format!("bump-{}-{}-{}", which.key(), export::car_stem(&input), export::road_stem(&input));
+        let (png_id, png_name, svg_fig, svg_name) =
+            (id.clone(), format!("{file}.png"), Rc::clone(fig), format!("{file}.svg"));
+        let bar = export_bar(
+            &format!("{id}-export"),
+            vec![
+                ("PNG", Callback::from(move |_| export::report(export::download_png(&png_id, &png_name)))),
+                ("SVG", Callback::from(move |_| export::report(export::download_svg(&svg_fig, &svg_name)))),
+            ],
+        );
         html! {
-            <ChartCanvas key={which.key()} id={format!("bump-{}", which.key())} figure={Rc::clone(fig)}
-                class={classes!(short.then_some("short"))} aria_label={format!("Bump response: {}", which.key())}
-                cursor={Some(playback.t_s)} on_pick={seek.clone()} />
+            <div key={which.key()} class="bump-chart">
+                <ChartCanvas id={id.clone()} figure={Rc::clone(fig)}
+                    class={classes!(short.then_some("short"))} aria_label={format!("Bump response: {}", which.key())}
+                    cursor={Some(playback.t_s)} on_pick={seek.clone()} />
+                { bar }
+            </div>
         }
     });
     let on_play = {
@@ -563,25 +577,13 @@ pub fn app() -> Html {
         let name = format!("bump-{stem}-{road}");
         let (r1, r2) = (Rc::clone(r), Rc::clone(r));
         let (n1, n2) = (name.clone(), name);
-        let mut buttons: Vec<(&'static str, Callback<MouseEvent>)> = vec![
+        let buttons: Vec<(&'static str, Callback<MouseEvent>)> = vec![
             ("CSV", Callback::from(move |_| export::report(export::download_text(&format!("{n1}.csv"), "text/csv", &qcar_sim::export::bump_csv(&r1))))),
             ("JSON", Callback::from(move |_| {
                 let v = serde_json::json!({ "input": input, "metrics": r2.metrics, "events": r2.events, "series": r2.series });
                 export::report(export::download_text(&format!("{n2}.json"), "application/json", &v.to_string()));
             })),
         ];
-        for (fig, which) in bump_figures.iter().zip(BumpChart::ALL) {
-            let (fig, file) = (Rc::clone(fig), format!("bump-{}-{stem}-{road}", which.key()));
-            let id = format!("bump-{}", which.key());
-            let (f1, f2) = (file.clone(), file);
-            if which == BumpChart::SprungAccel {
-                buttons.push(("PNG z̈s", Callback::from(move |_| export::report(export::download_png(&id, &format!("{f1}.png"))))));
-                buttons.push(("SVG z̈s", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{f2}.svg"))))));
-            } else if which == BumpChart::TireForce {
-                buttons.push(("PNG Ft", Callback::from(move |_| export::report(export::download_png(&id, &format!("{f1}.png"))))));
-                buttons.push(("SVG Ft", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{f2}.svg"))))));
-            }
-        }
         export_bar("bump-export", buttons)
     });
 

@@ -138,8 +138,13 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
                     }
                     s
                 });
+                let perf = web_sys::window().and_then(|w| w.performance());
+                let t0 = perf.as_ref().map_or(0.0, |p| p.now());
                 match draw_on_canvas(&canvas, figure, size) {
                     Ok(geom) => {
+                        // How long this draw took, for the browser benchmark's per-chart table.
+                        let ms = perf.as_ref().map_or(0.0, |p| p.now()) - t0;
+                        canvas.set_attribute("data-draw-ms", &format!("{ms:.3}")).ok();
                         *geometry.borrow_mut() = geom;
                         let n: u64 =
                             canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
