@@ -9,23 +9,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use qcar_sim::ModalAnalysis;
 
 use crate::chart::PALETTE;
+use crate::quarter_car::zigzag;
 use crate::ticks::format_sig;
-
-fn spring(x: f64, y0: f64, y1: f64, n_coils: usize, width: f64) -> Vec<(f64, f64)> {
-    let mut pts = vec![(x, y0)];
-    let lead = 0.12 * (y1 - y0);
-    let (a, b) = (y0 + lead, y1 - lead);
-    pts.push((x, a));
-    let n = 2 * n_coils;
-    for i in 1..n {
-        let y = a + (b - a) * i as f64 / n as f64;
-        let dx = if i % 2 == 1 { width } else { -width };
-        pts.push((x + dx, y));
-    }
-    pts.push((x, b));
-    pts.push((x, y1));
-    pts
-}
 
 /// Draws both undamped modes side by side filling `root`; `scale` is the device pixel ratio.
 pub fn draw_modes<DB: DrawingBackend>(
@@ -66,11 +51,11 @@ pub fn draw_modes<DB: DrawingBackend>(
             )))?;
         }
         cc.draw_series(std::iter::once(PathElement::new(
-            spring(0.5, ground, wheel - 0.175, 3, 0.05),
+            zigzag(0.5, ground, wheel - 0.175, 3, 0.05),
             BLACK.stroke_width(lw),
         )))?;
         cc.draw_series(std::iter::once(PathElement::new(
-            spring(0.5, wheel + 0.175, body - 0.275, 4, 0.06),
+            zigzag(0.5, wheel + 0.175, body - 0.275, 4, 0.06),
             BLACK.stroke_width(lw),
         )))?;
         cc.draw_series(std::iter::once(Rectangle::new(
@@ -89,17 +74,4 @@ pub fn draw_modes<DB: DrawingBackend>(
         ])?;
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn springs_start_and_end_where_asked() {
-        let s = spring(0.5, 1.0, 2.0, 3, 0.05);
-        assert_eq!(s[0], (0.5, 1.0));
-        assert_eq!(*s.last().expect("points"), (0.5, 2.0));
-        assert!(s.iter().all(|p| p.1 >= 1.0 && p.1 <= 2.0));
-    }
 }

@@ -35,7 +35,8 @@ pub struct CarFrame {
     pub exaggeration: f64,
 }
 
-fn zigzag(x: f64, y0: f64, y1: f64, coils: usize, half_width: f64) -> Vec<(f64, f64)> {
+/// A spring drawn as a zigzag of `coils` coils from (x, y0) to (x, y1), with straight leads.
+pub(crate) fn zigzag(x: f64, y0: f64, y1: f64, coils: usize, half_width: f64) -> Vec<(f64, f64)> {
     let mut pts = vec![(x, y0)];
     let lead = 0.15 * (y1 - y0);
     let (a, b) = (y0 + lead, y1 - lead);
@@ -151,5 +152,6 @@ mod tests {
         let z = zigzag(0.0, 0.0, 1.0, 4, 0.1);
         assert_eq!(z[0], (0.0, 0.0));
         assert_eq!(*z.last().expect("points"), (0.0, 1.0));
+        assert!(z.iter().all(|p| p.1 >= 0.0 && p.1 <= 1.0));
     }
 }
