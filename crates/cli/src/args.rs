@@ -2,6 +2,7 @@
 //! every rejected value produces one line naming the field and its allowed range.
 
 use qcar_plot::{BumpChart, FreqUnit, FrfView};
+use qcar_sim::ride::RoadClass;
 use qcar_sim::{
     BumpInput, CAR_PARAMS, CarParam, FrequencyGrid, FrfOutput, ParamError, QuarterCar, ROAD_PARAMS, RoadParam,
     RoadProfile, RoadShape, presets,
@@ -27,6 +28,8 @@ pub enum Command {
     Frf { car: QuarterCar, grid: FrequencyGrid, format: Format },
     /// `qcar bump`.
     Bump { input: BumpInput, format: Format },
+    /// `qcar random`: analytic RMS on an ISO 8608 road.
+    Random { car: QuarterCar, class: RoadClass, speed_m_per_s: f64, format: Format },
     /// `qcar plot frf|bump|modes … --svg FILE`.
     Plot { plot: Plot, svg_path: String, size: (u32, u32) },
     /// `--help` or no subcommand: print this text and exit 0.
@@ -93,7 +96,8 @@ pub fn help() -> String {
         "qcar: the quarter-car suspension model on the command line\n\n\
          USAGE:\n  qcar modal [CAR FLAGS] [--json]\n  qcar frf   [CAR FLAGS] [--json | --csv] \
          [--freqs-hz F1,F2,... | --from HZ --to HZ --points N]\n  qcar bump  [--preset NAME] [CAR FLAGS] \
-         [ROAD FLAGS] [--json | --csv]\n  qcar plot  frf|bump|modes [the flags of that command] --svg FILE [--width PX --height PX]\n             \
+         [ROAD FLAGS] [--json | --csv]\n  qcar random [CAR FLAGS] [--class A..H] [--speed M_PER_S] [--json]   \
+         (ISO 8608 road, analytic RMS; default class C, 10 m/s)\n  qcar plot  frf|bump|modes [the flags of that command] --svg FILE [--width PX --height PX]\n             \
          frf: [--output zs|zu|travel|sprung_accel|tire_force] [--unit hz|rad_s] [--phase] [--lin-x] [--lin-y] [--report-view]\n             \
          bump: [--chart displacement|sprung-accel|unsprung-accel|travel|tire-force|damper-coeff]\n\nCAR FLAGS (SI units; default: the report car):\n",
     );
@@ -154,6 +158,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         return Ok(Command::Help(help()));
     }
     let mut view = FrfView::default();
+    let mut class = RoadClass::C;
     let mut chart = BumpChart::SprungAccel;
     let (mut svg_path, mut width, mut height_px) = (None, 900u32, 520u32);
     let mut input = BumpInput::default();
@@ -172,6 +177,19 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         let v = value.as_deref().unwrap_or_default();
         if let Some(p) = CarParam::from_key(key) {
             car.set(p, p.spec().parse(v)?)?;
+            continue;
+        }
+        if sub == "random" && key == "speed" {
+            input.speed_m_per_s = RoadParam::Speed.spec().parse(v)?;
+            continue;
+        }
+        if sub == "random" && key == "class" {
+            class = RoadClass::from_key(v).ok_or_else(|| {
+                UsageError(format!(
+                    "class: '{}' is not an ISO 8608 road class: allowed A to H",
+                    v.chars().take(20).collect::<String>()
+                ))
+            })?;
             continue;
         }
         if sub == "bump"
@@ -284,6 +302,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     }
     match sub.as_str() {
         "modal" => Ok(Command::Modal { car, format }),
+        "random" => Ok(Command::Random { car, class, speed_m_per_s: input.speed_m_per_s, format }),
         "bump" => {
             let road = RoadProfile::new(shape, height, length)?;
             let input = BumpInput { car, road, ..input };
@@ -302,9 +321,9 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             };
             Ok(Command::Frf { car, grid, format })
         }
-        other => {
-            Err(UsageError(format!("unknown subcommand '{other}': expected modal, frf or bump (see qcar --help)")))
-        }
+        other => Err(UsageError(format!(
+            "unknown subcommand '{other}': expected modal, frf, bump, random or plot (see qcar --help)"
+        ))),
     }
 }
 
@@ -353,6 +372,9 @@ mod tests {
         check("bump --height nan", Err("Bump height (height) must be a finite number"));
         check("bump --shape square", Err("'square' is not a road shape"));
         check("modal --speed 3", Err("unknown flag --speed for 'qcar modal'"));
+        check("random --class d --speed 25", Ok("class: D"));
+        check("random --class Z", Err("'Z' is not an ISO 8608 road class: allowed A to H"));
+        check("random --speed 0", Err("Speed (speed)"));
         check("plot frf --svg a.svg --output tire_force --unit rad_s", Ok("TireForce"));
         check("plot frf --svg a.svg --report-view", Ok("RadPerS"));
         check("plot bump --svg b.svg --chart tire-force --speed 15", Ok("TireForce"));

@@ -43,6 +43,13 @@ fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, args::UsageError>
 fn run(cmd: Command) -> Result<String, args::UsageError> {
     Ok(match cmd {
         Command::Help(text) => text,
+        Command::Random { car, class, speed_m_per_s, format } => {
+            let r = qcar_sim::ride::ride_rms(&LinearModel::from_car(&car), class, speed_m_per_s);
+            match format {
+                Format::Json => format!("{:#}\n", output::random_json(&car, &r)),
+                Format::Table | Format::Csv => output::random_table(&car, &r),
+            }
+        }
         Command::Plot { plot, svg_path, size } => {
             let svg = plot_svg(&plot, size)?;
             std::fs::write(&svg_path, svg)

@@ -196,3 +196,39 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     }
     s
 }
+
+/// `qcar random --json`.
+pub fn random_json(car: &QuarterCar, r: &qcar_sim::ride::RideRms) -> Value {
+    json!({
+        "parameters": parameters_json(car),
+        "road_class": r.class.key(),
+        "gd_n0_m3": r.class.gd_n0_m3(),
+        "speed_m_per_s": r.speed_m_per_s,
+        "rms": r,
+        "damping_is_equivalent": car.is_asymmetric(),
+    })
+}
+
+/// `qcar random` as a table.
+pub fn random_table(car: &QuarterCar, r: &qcar_sim::ride::RideRms) -> String {
+    let mut s = format!(
+        "ISO 8608 class {} road (Gd(n0) = {} m³), {} m/s ({} km/h); linear model{}\n\n",
+        r.class.key(),
+        sig(r.class.gd_n0_m3(), 3),
+        r.speed_m_per_s,
+        sig(r.speed_m_per_s * 3.6, 4),
+        if car.is_asymmetric() { ", damper (Cc + Cr)/2" } else { "" }
+    );
+    for (k, v) in [
+        ("RMS body acceleration (m/s²)", sig(r.sprung_accel_m_s2, 4)),
+        ("RMS Wk-weighted (m/s²)", format!("{} — {}", sig(r.weighted_sprung_accel_m_s2, 4), r.comfort)),
+        ("RMS suspension travel (mm)", sig(r.travel_m * 1e3, 4)),
+        (
+            "RMS dynamic tire load (N)",
+            format!("{} ({} of static)", sig(r.dynamic_tire_load_n, 4), sig(r.dynamic_tire_load_ratio, 3)),
+        ),
+    ] {
+        s.push_str(&format!("  {k:<30} {v}\n"));
+    }
+    s
+}

@@ -203,3 +203,17 @@ fn plot_writes_svg_with_the_charts_labels() {
     assert!(err.contains("cannot write"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn random_road_rms_scales_with_the_class() {
+    let c = json(&["random", "--json", "--class", "C", "--speed", "20"]);
+    let d = json(&["random", "--json", "--class", "D", "--speed", "20"]);
+    assert_eq!(c["road_class"], "C");
+    // One class up multiplies Gd(n0) by 4, so every RMS by 2 (linear model).
+    let ratio = num(&d["rms"]["sprung_accel_m_s2"]) / num(&c["rms"]["sprung_accel_m_s2"]);
+    assert!((ratio - 2.0).abs() < 1e-9, "{ratio}");
+    assert!(c["rms"]["comfort"].is_string());
+    let (code, _, err) = qcar(&["random", "--class", "Q"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("allowed A to H"), "{err}");
+}

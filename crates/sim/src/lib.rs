@@ -13,6 +13,7 @@
 //! - [`bump`]: the nonlinear bump simulation (asymmetric damper, tire lift-off) and its metrics.
 //! - [`presets`]: named cars and bumps with their sources.
 //! - [`export`]: CSV text of the data sets.
+//! - [`ride`]: random-road ride (ISO 8608 classes, ISO 2631-1 Wk weighting), analytic RMS.
 
 pub mod bump;
 pub mod export;
@@ -23,6 +24,7 @@ pub mod numeric;
 pub mod ode;
 pub mod params;
 pub mod presets;
+pub mod ride;
 pub mod road;
 
 #[cfg(test)]

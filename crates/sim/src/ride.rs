@@ -1,0 +1,278 @@
+//! Ride on a random road, analytically: ISO 8608 road classes, the frequency-weighting Wk of
+//! ISO 2631-1, and the RMS of body acceleration (plain and weighted), suspension travel and
+//! dynamic tire load from ∫ |H(f)|² Gz(f) df over the linear model's frequency response.
+//!
+//! ```text
+//! road (ISO 8608)   Gd(n) = Gd(n0)·(n/n0)⁻²,  n0 = 0.1 cycle/m          [m³]
+//! in time at V      Gz(f) = Gd(n0)·n0²·V / f²                            [m²/Hz]
+//! response          σ²    = ∫₀^∞ |H(f)|² Gz(f) df
+//! comfort           σw²   = ∫₀^∞ |Wk(f)|² |H_acc(f)|² Gz(f) df
+//! ```
+//!
+//! The integrals are evaluated on a log-spaced grid in ln f (composite Simpson), where the
+//! integrand f·|H|²·Gz is smooth and decays at both ends; the tests check them against the
+//! closed forms for Ct = 0.
+
+use std::f64::consts::{PI, TAU};
+
+use nalgebra::Complex;
+use serde::{Deserialize, Serialize};
+
+use crate::frf::{FrfOutput, transfer};
+use crate::linear::LinearModel;
+
+/// Spatial reference frequency of ISO 8608, cycles/m.
+pub const N0_CYCLES_PER_M: f64 = 0.1;
+
+/// An ISO 8608 road class.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum RoadClass {
+    /// Very good.
+    A,
+    /// Good.
+    B,
+    /// Average.
+    C,
+    /// Poor.
+    D,
+    /// Very poor.
+    E,
+    /// F.
+    F,
+    /// G.
+    G,
+    /// H.
+    H,
+}
+
+impl RoadClass {
+    /// All classes, A to H.
+    pub const ALL: [RoadClass; 8] = [
+        RoadClass::A,
+        RoadClass::B,
+        RoadClass::C,
+        RoadClass::D,
+        RoadClass::E,
+        RoadClass::F,
+        RoadClass::G,
+        RoadClass::H,
+    ];
+
+    /// Geometric mean of the class, Gd(n0) in m³: 16·4^k × 10⁻⁶ for A (k = 0) to H (k = 7).
+    pub fn gd_n0_m3(self) -> f64 {
+        16e-6 * 4f64.powi(self as i32)
+    }
+
+    /// The letter.
+    pub fn key(self) -> &'static str {
+        ["A", "B", "C", "D", "E", "F", "G", "H"][self as usize]
+    }
+
+    /// Looks a class up by its letter (either case).
+    pub fn from_key(key: &str) -> Option<RoadClass> {
+        Self::ALL.into_iter().find(|c| c.key().eq_ignore_ascii_case(key.trim()))
+    }
+}
+
+/// One-sided road displacement PSD in time, Gz(f) = Gd(n0)·n0²·V/f², m²/Hz.
+pub fn road_psd_time(class: RoadClass, speed_m_per_s: f64, f_hz: f64) -> f64 {
+    class.gd_n0_m3() * N0_CYCLES_PER_M * N0_CYCLES_PER_M * speed_m_per_s / (f_hz * f_hz)
+}
+
+fn second_order(s: Complex<f64>, omega: f64, q: f64) -> Complex<f64> {
+    s * s + s * (omega / q) + omega * omega
+}
+
+/// The ISO 2631-1 frequency weighting Wk (vertical, seated) at f, complex: band limiting
+/// (high-pass 0.4 Hz, low-pass 100 Hz, both Q = 1/√2), acceleration–velocity transition
+/// (f3 = f4 = 12.5 Hz, Q4 = 0.63) and upward step (f5 = 2.37 Hz, f6 = 3.35 Hz, Q5 = Q6 = 0.91).
+///
+/// ```text
+/// Hh = s² / (s² + ω1 s/Q1 + ω1²)          Hl = ω2² / (s² + ω2 s/Q1 + ω2²)
+/// Ht = (1 + s/ω3) / (1 + s/(Q4 ω4) + s²/ω4²)
+/// Hs = (1 + s/(Q5 ω5) + s²/ω5²)/(1 + s/(Q6 ω6) + s²/ω6²) · (ω5/ω6)²
+/// ```
+pub fn wk(f_hz: f64) -> Complex<f64> {
+    let s = Complex::new(0.0, TAU * f_hz);
+    let q1 = std::f64::consts::FRAC_1_SQRT_2;
+    let (w1, w2, w3, w4, w5, w6) = (TAU * 0.4, TAU * 100.0, TAU * 12.5, TAU * 12.5, TAU * 2.37, TAU * 3.35);
+    let (q4, q5, q6) = (0.63, 0.91, 0.91);
+    let hh = s * s / second_order(s, w1, q1);
+    let hl = Complex::new(w2 * w2, 0.0) / second_order(s, w2, q1);
+    let ht = (s / w3 + 1.0) / (s / (q4 * w4) + s * s / (w4 * w4) + 1.0);
+    let hs = (s / (q5 * w5) + s * s / (w5 * w5) + 1.0) / (s / (q6 * w6) + s * s / (w6 * w6) + 1.0) * (w5 / w6).powi(2);
+    hh * hl * ht * hs
+}
+
+/// The ISO 2631-1 (Annex C) comfort wording for a weighted RMS acceleration, m/s². The
+/// standard's bands overlap; the wording of every band that contains the value is returned.
+pub fn comfort_band(aw_m_s2: f64) -> &'static str {
+    match aw_m_s2 {
+        a if a < 0.315 => "not uncomfortable",
+        a if a < 0.5 => "a little uncomfortable",
+        a if a < 0.63 => "a little uncomfortable / fairly uncomfortable",
+        a if a < 0.8 => "fairly uncomfortable",
+        a if a < 1.0 => "fairly uncomfortable / uncomfortable",
+        a if a < 1.25 => "uncomfortable",
+        a if a < 1.6 => "uncomfortable / very uncomfortable",
+        a if a < 2.0 => "very uncomfortable",
+        a if a < 2.5 => "very uncomfortable / extremely uncomfortable",
+        _ => "extremely uncomfortable",
+    }
+}
+
+/// RMS responses on a random road (linear model).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RideRms {
+    /// Road class.
+    pub class: RoadClass,
+    /// Speed, m/s.
+    pub speed_m_per_s: f64,
+    /// RMS body acceleration, m/s².
+    pub sprung_accel_m_s2: f64,
+    /// RMS body acceleration weighted by Wk (ISO 2631-1 comfort), m/s².
+    pub weighted_sprung_accel_m_s2: f64,
+    /// The ISO 2631-1 wording for the weighted value.
+    pub comfort: &'static str,
+    /// RMS suspension travel, m (suspension working space).
+    pub travel_m: f64,
+    /// RMS dynamic tire load, N (road holding).
+    pub dynamic_tire_load_n: f64,
+    /// RMS dynamic tire load over the static load (> 1/3 means frequent lift-off).
+    pub dynamic_tire_load_ratio: f64,
+}
+
+/// Integrates `g(f)` over f ∈ [1e-4, 1e4] Hz as ∫ g(f)·f d(ln f) by composite Simpson with
+/// `n` (even) intervals.
+fn integrate_log(g: impl Fn(f64) -> f64, n: usize) -> f64 {
+    let (a, b) = ((1e-4f64).ln(), (1e4f64).ln());
+    let h = (b - a) / n as f64;
+    let mut sum = 0.0;
+    for i in 0..=n {
+        let u = a + h * i as f64;
+        let f = u.exp();
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        sum += w * g(f) * f;
+    }
+    sum * h / 3.0
+}
+
+/// Intervals of the Simpson rule over 8 decades: ~ 250 per decade.
+const N_INTERVALS: usize = 2000;
+
+/// The variance ∫ |H(f)|² Gz(f) df of one output (times |Wk|² when `weighted`).
+pub fn variance(lin: &LinearModel, output: FrfOutput, class: RoadClass, speed_m_per_s: f64, weighted: bool) -> f64 {
+    integrate_log(
+        |f| {
+            let h = transfer(lin, output, TAU * f).norm_sqr();
+            let w = if weighted { wk(f).norm_sqr() } else { 1.0 };
+            h * w * road_psd_time(class, speed_m_per_s, f)
+        },
+        N_INTERVALS,
+    )
+}
+
+/// RMS body acceleration, weighted acceleration, travel and dynamic tire load.
+pub fn ride_rms(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> RideRms {
+    let rms = |o: FrfOutput, w: bool| variance(lin, o, class, speed_m_per_s, w).sqrt();
+    let weighted = rms(FrfOutput::SprungAccel, true);
+    let tire = rms(FrfOutput::TireForce, false);
+    let static_load = (lin.sprung_mass_kg + lin.unsprung_mass_kg) * crate::params::GRAVITY_M_PER_S2;
+    RideRms {
+        class,
+        speed_m_per_s,
+        sprung_accel_m_s2: rms(FrfOutput::SprungAccel, false),
+        weighted_sprung_accel_m_s2: weighted,
+        comfort: comfort_band(weighted),
+        travel_m: rms(FrfOutput::Travel, false),
+        dynamic_tire_load_n: tire,
+        dynamic_tire_load_ratio: tire / static_load,
+    }
+}
+
+/// Closed forms for Ct = 0 (white road velocity): with W = 2π²·Gd(n0)·n0²·V and M = Ms + Mu,
+/// σ²(z̈s) = W (Cs² Kt + Ks² M)/(2 Cs Ms²) and σ²(travel) = W M/(2 Cs).
+pub fn closed_form_variances(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> (f64, f64) {
+    let w = 2.0 * PI * PI * class.gd_n0_m3() * N0_CYCLES_PER_M * N0_CYCLES_PER_M * speed_m_per_s;
+    let (ms, mu, ks, kt, cs) = (
+        lin.sprung_mass_kg,
+        lin.unsprung_mass_kg,
+        lin.spring_rate_n_per_m,
+        lin.tire_rate_n_per_m,
+        lin.damping_n_s_per_m,
+    );
+    let m = ms + mu;
+    (w * (cs * cs * kt + ks * ks * m) / (2.0 * cs * ms * ms), w * m / (2.0 * cs))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::QuarterCar;
+
+    fn no_tire_damping(cs: f64) -> LinearModel {
+        let car = QuarterCar {
+            tire_damping_n_s_per_m: 0.0,
+            compression_damping_n_s_per_m: cs,
+            rebound_damping_n_s_per_m: cs,
+            ..QuarterCar::report_car()
+        };
+        LinearModel::from_car(&car)
+    }
+
+    #[test]
+    fn integrated_variances_match_the_closed_forms() {
+        // Issue tolerance 1e-3 relative (numerical integration); Simpson on 2000 log intervals
+        // does far better, which the looser check leaves room for.
+        for (cs, class, v) in [(500.0, RoadClass::C, 20.0), (1500.0, RoadClass::A, 5.0), (3000.0, RoadClass::E, 30.0)] {
+            let lin = no_tire_damping(cs);
+            let (acc, travel) = closed_form_variances(&lin, class, v);
+            let got_acc = variance(&lin, FrfOutput::SprungAccel, class, v, false);
+            let got_travel = variance(&lin, FrfOutput::Travel, class, v, false);
+            assert!((got_acc - acc).abs() <= 1e-3 * acc, "Cs={cs}: accel {got_acc} vs {acc}");
+            assert!((got_travel - travel).abs() <= 1e-3 * travel, "Cs={cs}: travel {got_travel} vs {travel}");
+        }
+    }
+
+    #[test]
+    fn wk_matches_the_standard_table() {
+        // ISO 2631-1:1997 Table 3, Wk × 1000 at the one-third-octave bands: 0.5 Hz 418, 1 Hz 482,
+        // 2 Hz 531, 4 Hz 967, 5 Hz 1039, 6.3 Hz 1054, 8 Hz 1036, 10 Hz 988, 16 Hz 768,
+        // 31.5 Hz 405, 80 Hz 132 — within 1 % (the issue's tolerance).
+        for (f, want) in [
+            (0.5, 0.418),
+            (1.0, 0.482),
+            (2.0, 0.531),
+            (4.0, 0.967),
+            (5.0, 1.039),
+            (6.3, 1.054),
+            (8.0, 1.036),
+            (10.0, 0.988),
+            (16.0, 0.768),
+            (31.5, 0.405),
+            (80.0, 0.132),
+        ] {
+            let got = wk(f).norm();
+            assert!((got - want).abs() <= 0.01 * want, "Wk({f} Hz) = {got}, table {want}");
+        }
+    }
+
+    #[test]
+    fn classes_scale_by_four_and_rms_by_two() {
+        assert!((RoadClass::A.gd_n0_m3() - 16e-6).abs() < 1e-18);
+        assert!((RoadClass::H.gd_n0_m3() - 262_144e-6).abs() < 1e-12);
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        let (c, d) = (ride_rms(&lin, RoadClass::C, 20.0), ride_rms(&lin, RoadClass::D, 20.0));
+        assert!((d.sprung_accel_m_s2 / c.sprung_accel_m_s2 - 2.0).abs() < 1e-12, "σ ∝ √Gd");
+        assert!(c.weighted_sprung_accel_m_s2 < c.sprung_accel_m_s2, "|Wk| ≤ ~1.05 and small at body bounce");
+        assert_eq!(RoadClass::from_key("c"), Some(RoadClass::C));
+        assert_eq!(comfort_band(0.2), "not uncomfortable");
+        assert_eq!(comfort_band(3.0), "extremely uncomfortable");
+    }
+}
