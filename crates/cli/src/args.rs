@@ -29,7 +29,16 @@ pub enum Command {
     /// `qcar bump`.
     Bump { input: BumpInput, format: Format },
     /// `qcar random`: analytic RMS on an ISO 8608 road.
-    Random { car: QuarterCar, class: RoadClass, speed_m_per_s: f64, format: Format },
+    Random {
+        car: QuarterCar,
+        class: RoadClass,
+        speed_m_per_s: f64,
+        format: Format,
+        /// Also run the nonlinear model over a synthesised road: (seed, duration s).
+        time_domain: Option<(u64, f64)>,
+        /// Also sweep the damper (comfort vs road holding).
+        design_map: bool,
+    },
     /// `qcar plot frf|bump|modes … --svg FILE`.
     Plot { plot: Plot, svg_path: String, size: (u32, u32) },
     /// `--help` or no subcommand: print this text and exit 0.
@@ -58,7 +67,8 @@ impl From<ParamError> for UsageError {
 }
 
 /// Flags that take no value.
-const SWITCHES: [&str; 8] = ["json", "csv", "help", "phase", "report-view", "lin-x", "lin-y", "png"];
+const SWITCHES: [&str; 10] =
+    ["json", "csv", "help", "phase", "report-view", "lin-x", "lin-y", "png", "time-domain", "design-map"];
 
 /// Splits `--key value` / `--key=value` pairs and switches, in order.
 fn split_flags(args: &[String]) -> Result<Vec<(String, Option<String>)>, UsageError> {
@@ -96,8 +106,8 @@ pub fn help() -> String {
         "qcar: the quarter-car suspension model on the command line\n\n\
          USAGE:\n  qcar modal [CAR FLAGS] [--json]\n  qcar frf   [CAR FLAGS] [--json | --csv] \
          [--freqs-hz F1,F2,... | --from HZ --to HZ --points N]\n  qcar bump  [--preset NAME] [CAR FLAGS] \
-         [ROAD FLAGS] [--json | --csv]\n  qcar random [CAR FLAGS] [--class A..H] [--speed M_PER_S] [--json]   \
-         (ISO 8608 road, analytic RMS; default class C, 10 m/s)\n  qcar plot  frf|bump|modes [the flags of that command] --svg FILE [--width PX --height PX]\n             \
+         [ROAD FLAGS] [--json | --csv]\n  qcar random [CAR FLAGS] [--class A..H] [--speed M_PER_S] [--json] [--design-map]\n             \
+         [--time-domain [--seed N] [--duration S]]   (ISO 8608 road; default class C, 10 m/s, 60 s)\n  qcar plot  frf|bump|modes [the flags of that command] --svg FILE [--width PX --height PX]\n             \
          frf: [--output zs|zu|travel|sprung_accel|tire_force] [--unit hz|rad_s] [--phase] [--lin-x] [--lin-y] [--report-view]\n             \
          bump: [--chart displacement|sprung-accel|unsprung-accel|travel|tire-force|damper-coeff]\n\nCAR FLAGS (SI units; default: the report car):\n",
     );
@@ -159,6 +169,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     }
     let mut view = FrfView::default();
     let mut class = RoadClass::C;
+    let (mut time_domain, mut design, mut seed, mut td_duration) = (false, false, 1u64, 60.0f64);
     let mut chart = BumpChart::SprungAccel;
     let (mut svg_path, mut width, mut height_px) = (None, 900u32, 520u32);
     let mut input = BumpInput::default();
@@ -182,6 +193,32 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         if sub == "random" && key == "speed" {
             input.speed_m_per_s = RoadParam::Speed.spec().parse(v)?;
             continue;
+        }
+        if sub == "random" {
+            match key.as_str() {
+                "time-domain" => {
+                    time_domain = true;
+                    continue;
+                }
+                "design-map" => {
+                    design = true;
+                    continue;
+                }
+                "seed" => {
+                    seed = v
+                        .trim()
+                        .parse()
+                        .map_err(|_| UsageError(format!("seed: '{v}' is not a whole number 0 to 2^64−1")))?;
+                    continue;
+                }
+                "duration" => {
+                    let spec =
+                        qcar_sim::ParamSpec { min: 10.0, max: 600.0, default: 60.0, ..*RoadParam::Duration.spec() };
+                    td_duration = spec.parse(v)?;
+                    continue;
+                }
+                _ => {}
+            }
         }
         if sub == "random" && key == "class" {
             class = RoadClass::from_key(v).ok_or_else(|| {
@@ -302,7 +339,14 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     }
     match sub.as_str() {
         "modal" => Ok(Command::Modal { car, format }),
-        "random" => Ok(Command::Random { car, class, speed_m_per_s: input.speed_m_per_s, format }),
+        "random" => Ok(Command::Random {
+            car,
+            class,
+            speed_m_per_s: input.speed_m_per_s,
+            format,
+            time_domain: time_domain.then_some((seed, td_duration)),
+            design_map: design,
+        }),
         "bump" => {
             let road = RoadProfile::new(shape, height, length)?;
             let input = BumpInput { car, road, ..input };
@@ -374,6 +418,13 @@ mod tests {
         check("modal --speed 3", Err("unknown flag --speed for 'qcar modal'"));
         check("random --class d --speed 25", Ok("class: D"));
         check("random --class Z", Err("'Z' is not an ISO 8608 road class: allowed A to H"));
+        check("random --time-domain --seed 42 --duration 20", Ok("Some((42, 20.0))"));
+        check("random --design-map", Ok("design_map: true"));
+        check("random --time-domain --seed x", Err("seed: 'x' is not a whole number"));
+        check(
+            "random --time-domain --duration 5",
+            Err("Duration (duration) = 5 s is out of range: allowed 10 to 600 s"),
+        );
         check("random --speed 0", Err("Speed (speed)"));
         check("plot frf --svg a.svg --output tire_force --unit rad_s", Ok("TireForce"));
         check("plot frf --svg a.svg --report-view", Ok("RadPerS"));

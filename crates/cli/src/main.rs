@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use args::{Command, Format, Plot};
 use qcar_plot::{Figure, FreqMark, bump_chart, draw_figure, frf_chart};
-use qcar_sim::{LinearModel, analyse, frequency_response, simulate};
+use qcar_sim::{FrfOutput, LinearModel, analyse, frequency_response, simulate};
 
 /// Draws a plot as SVG text.
 fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, args::UsageError> {
@@ -43,11 +43,25 @@ fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, args::UsageError>
 fn run(cmd: Command) -> Result<String, args::UsageError> {
     Ok(match cmd {
         Command::Help(text) => text,
-        Command::Random { car, class, speed_m_per_s, format } => {
-            let r = qcar_sim::ride::ride_rms(&LinearModel::from_car(&car), class, speed_m_per_s);
+        Command::Random { car, class, speed_m_per_s, format, time_domain, design_map } => {
+            let lin = LinearModel::from_car(&car);
+            let r = qcar_sim::ride::ride_rms(&lin, class, speed_m_per_s);
+            let map = design_map.then(|| qcar_sim::ride::design_map(&lin, class, speed_m_per_s, 25));
+            let td = match time_domain {
+                Some((seed, duration)) => {
+                    // The ISO 8608 band in 300 components; 5 s of the record settle (the fade-in is 20 m).
+                    let band = qcar_sim::ride::iso_band_hz(speed_m_per_s);
+                    let road = qcar_sim::random_road::RandomRoad::iso8608(class, seed, speed_m_per_s, band, 300)?;
+                    let (_, rms) = qcar_sim::random_road::random_ride(&car, &road, speed_m_per_s, duration, 5.0)?;
+                    let expected = [FrfOutput::SprungAccel, FrfOutput::Travel, FrfOutput::TireForce]
+                        .map(|o| road.linear_variance(&lin, o, speed_m_per_s).sqrt());
+                    Some((seed, rms, expected))
+                }
+                None => None,
+            };
             match format {
-                Format::Json => format!("{:#}\n", output::random_json(&car, &r)),
-                Format::Table | Format::Csv => output::random_table(&car, &r),
+                Format::Json => format!("{:#}\n", output::random_json(&car, &r, map.as_ref(), td.as_ref())),
+                Format::Table | Format::Csv => output::random_table(&car, &r, map.as_ref(), td.as_ref()),
             }
         }
         Command::Plot { plot, svg_path, size } => {

@@ -197,22 +197,51 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     s
 }
 
+/// The time-domain part of `qcar random`: seed, measured RMS, and the linear expectation
+/// (body acceleration, travel, tire load) for the same synthesised road.
+pub type TimeDomain = (u64, qcar_sim::random_road::RandomRideRms, [f64; 3]);
+
 /// `qcar random --json`.
-pub fn random_json(car: &QuarterCar, r: &qcar_sim::ride::RideRms) -> Value {
-    json!({
+pub fn random_json(
+    car: &QuarterCar,
+    r: &qcar_sim::ride::RideRms,
+    map: Option<&qcar_sim::ride::DesignMap>,
+    td: Option<&TimeDomain>,
+) -> Value {
+    let mut v = json!({
         "parameters": parameters_json(car),
         "road_class": r.class.key(),
         "gd_n0_m3": r.class.gd_n0_m3(),
         "speed_m_per_s": r.speed_m_per_s,
         "rms": r,
         "damping_is_equivalent": car.is_asymmetric(),
-    })
+    });
+    if let Some(m) = map {
+        v["design_map"] = json!(m);
+    }
+    if let Some((seed, rms, expected)) = td {
+        v["time_domain"] = json!({
+            "seed": seed,
+            "rms": rms,
+            "linear_expectation": {
+                "sprung_accel_m_s2": expected[0],
+                "travel_m": expected[1],
+                "dynamic_tire_load_n": expected[2],
+            },
+        });
+    }
+    v
 }
 
 /// `qcar random` as a table.
-pub fn random_table(car: &QuarterCar, r: &qcar_sim::ride::RideRms) -> String {
+pub fn random_table(
+    car: &QuarterCar,
+    r: &qcar_sim::ride::RideRms,
+    map: Option<&qcar_sim::ride::DesignMap>,
+    td: Option<&TimeDomain>,
+) -> String {
     let mut s = format!(
-        "ISO 8608 class {} road (Gd(n0) = {} m³), {} m/s ({} km/h); linear model{}\n\n",
+        "ISO 8608 class {} road (Gd(n0) = {} m³, 0.011–2.83 cycles/m), {} m/s ({} km/h); linear model{}\n\n",
         r.class.key(),
         sig(r.class.gd_n0_m3(), 3),
         r.speed_m_per_s,
@@ -229,6 +258,42 @@ pub fn random_table(car: &QuarterCar, r: &qcar_sim::ride::RideRms) -> String {
         ),
     ] {
         s.push_str(&format!("  {k:<30} {v}\n"));
+    }
+    if let Some((seed, rms, expected)) = td {
+        s.push_str(&format!(
+            "\nTime domain, nonlinear model on a synthesised road (seed {seed}, {} s record after 5 s):\n\
+             \x20 RMS body acceleration {} m/s² (linear model on the same road: {})\n\
+             \x20 RMS suspension travel {} mm ({})\n\
+             \x20 RMS dynamic tire load {} N ({})\n\
+             \x20 airborne {} % of the time\n",
+            sig(rms.record_s, 3),
+            sig(rms.sprung_accel_m_s2, 4),
+            sig(expected[0], 4),
+            sig(rms.travel_m * 1e3, 4),
+            sig(expected[1] * 1e3, 4),
+            sig(rms.dynamic_tire_load_n, 4),
+            sig(expected[2], 4),
+            sig(rms.airborne_fraction * 100.0, 3),
+        ));
+    }
+    if let Some(m) = map {
+        s.push_str("\nDesign map (damper swept, both ways):\n  Cs (N·s/m)   aw (m/s²)   Ft,dyn/Fst   travel (mm)\n");
+        for p in &m.points {
+            s.push_str(&format!(
+                "  {:>10}   {:>9}   {:>10}   {:>11}\n",
+                sig(p.damping_n_s_per_m, 4),
+                sig(p.weighted_sprung_accel_m_s2, 4),
+                sig(p.dynamic_tire_load_ratio, 4),
+                sig(p.travel_m * 1e3, 4)
+            ));
+        }
+        s.push_str(&format!(
+            "  comfort optimum Cs = {} N·s/m (closed form, Ct = 0, unweighted: {}); road-holding optimum Cs = {} N·s/m; current {}\n",
+            sig(m.comfort_optimum.damping_n_s_per_m, 4),
+            sig(m.comfort_optimum_closed_form_n_s_per_m, 4),
+            sig(m.road_holding_optimum.damping_n_s_per_m, 4),
+            sig(m.current.damping_n_s_per_m, 4)
+        ));
     }
     s
 }

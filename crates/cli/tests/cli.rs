@@ -213,6 +213,12 @@ fn random_road_rms_scales_with_the_class() {
     let ratio = num(&d["rms"]["sprung_accel_m_s2"]) / num(&c["rms"]["sprung_accel_m_s2"]);
     assert!((ratio - 2.0).abs() < 1e-9, "{ratio}");
     assert!(c["rms"]["comfort"].is_string());
+    let m = json(&["random", "--json", "--design-map"]);
+    let points = m["design_map"]["points"].as_array().expect("points");
+    assert_eq!(points.len(), 25);
+    let comfort = num(&m["design_map"]["comfort_optimum"]["damping_n_s_per_m"]);
+    let holding = num(&m["design_map"]["road_holding_optimum"]["damping_n_s_per_m"]);
+    assert!(comfort < holding, "comfort wants less damping than road holding ({comfort} vs {holding})");
     let (code, _, err) = qcar(&["random", "--class", "Q"]);
     assert_eq!(code, 2);
     assert!(err.contains("allowed A to H"), "{err}");

@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use crate::numeric::golden_max;
 use crate::ode::{self, Step, Tolerances};
 use crate::params::{ParamError, QuarterCar};
-use crate::road::{RoadParam, RoadProfile};
+use crate::road::{Road, RoadParam, RoadProfile};
 
 /// Everything the bump simulation needs, checked.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -181,8 +181,8 @@ pub struct BumpResponse {
 }
 
 /// The nonlinear model with its parameters unpacked.
-#[derive(Debug, Clone, Copy)]
-pub struct Model {
+#[derive(Clone, Copy)]
+pub struct Model<'a> {
     ms: f64,
     mu: f64,
     ks: f64,
@@ -191,7 +191,7 @@ pub struct Model {
     cc: f64,
     cr: f64,
     fst: f64,
-    road: RoadProfile,
+    road: &'a dyn Road,
     speed: f64,
 }
 
@@ -220,10 +220,14 @@ pub struct Forces {
     pub accel_u: f64,
 }
 
-impl Model {
+impl<'a> Model<'a> {
     /// Unpacks a checked input.
-    pub fn new(input: &BumpInput) -> Self {
-        let c = &input.car;
+    pub fn new(input: &'a BumpInput) -> Self {
+        Self::with_road(&input.car, &input.road, input.speed_m_per_s)
+    }
+
+    /// A car on any road at speed V (m/s).
+    pub fn with_road(c: &QuarterCar, road: &'a dyn Road, speed_m_per_s: f64) -> Self {
         Self {
             ms: c.sprung_mass_kg,
             mu: c.unsprung_mass_kg,
@@ -233,8 +237,8 @@ impl Model {
             cc: c.compression_damping_n_s_per_m,
             cr: c.rebound_damping_n_s_per_m,
             fst: c.static_tire_load_n(),
-            road: input.road,
-            speed: input.speed_m_per_s,
+            road,
+            speed: speed_m_per_s,
         }
     }
 
@@ -386,7 +390,7 @@ struct Samples {
 const THETAS: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 1.0];
 
 impl Samples {
-    fn of(model: &Model, seg: usize, step: &Step<4>) -> Self {
+    fn of(model: &Model<'_>, seg: usize, step: &Step<4>) -> Self {
         let ys = THETAS.map(|th| step.at(th));
         let mut k = 0;
         let forces = ys.map(|y| {
@@ -415,7 +419,7 @@ struct Collector {
 }
 
 impl Collector {
-    fn push_output(&mut self, model: &Model, seg: usize, t: f64, y: &[f64; 4]) {
+    fn push_output(&mut self, model: &Model<'_>, seg: usize, t: f64, y: &[f64; 4]) {
         let f = model.forces(seg, t, y);
         let s = &mut self.series;
         s.t_s.push(t);
@@ -434,7 +438,7 @@ impl Collector {
         s.damper_coeff_n_s_per_m.push(f.coeff);
     }
 
-    fn take_step(&mut self, model: &Model, seg: usize, step: &Step<4>, smp: &Samples, last: bool) {
+    fn take_step(&mut self, model: &Model<'_>, seg: usize, step: &Step<4>, smp: &Samples, last: bool) {
         // Uniform output points in [t0, t1) (and t1 itself on the last step).
         loop {
             let i = self.series.t_s.len();
@@ -471,7 +475,7 @@ impl Collector {
         }
     }
 
-    fn settling_time(&self, model: &Model) -> Option<f64> {
+    fn settling_time(&self, model: &Model<'_>) -> Option<f64> {
         let Some((step, seg, theta)) = self.last_unsettled else { return Some(0.0) };
         if (step.t0 + theta * step.h) >= self.duration - 1e-12 {
             return None; // still moving at the end
@@ -497,12 +501,29 @@ pub fn simulate(input: &BumpInput) -> Result<BumpResponse, ParamError> {
 /// Simulates the bump from static equilibrium at rest, the wheel reaching the profile at t = 0.
 pub fn simulate_with(input: &BumpInput, settings: &SolverSettings) -> Result<BumpResponse, ParamError> {
     input.validate()?;
+    run(&Model::new(input), input.duration_s, settings)
+}
+
+/// Simulates a car on any [`Road`] (e.g. a random road) from static equilibrium at rest.
+pub fn simulate_road(
+    car: &QuarterCar,
+    road: &dyn Road,
+    speed_m_per_s: f64,
+    duration_s: f64,
+    settings: &SolverSettings,
+) -> Result<BumpResponse, ParamError> {
+    car.validate()?;
+    RoadParam::Speed.spec().check(speed_m_per_s)?;
+    crate::params::ParamSpec { max: 600.0, ..*RoadParam::Duration.spec() }.check(duration_s)?;
+    run(&Model::with_road(car, road, speed_m_per_s), duration_s, settings)
+}
+
+fn run(model: &Model<'_>, duration: f64, settings: &SolverSettings) -> Result<BumpResponse, ParamError> {
     if !(2..=1_000_000).contains(&settings.n_output_points) {
         return Err(ParamError::Invalid { field: "n_output_points", reason: "must be 2 to 1000000".into() });
     }
-    let model = Model::new(input);
+    let model = *model;
     let tol = settings.tol;
-    let duration = input.duration_s;
     let n_out = settings.n_output_points;
     let mut col = Collector {
         series: TimeSeries::default(),

@@ -14,6 +14,7 @@
 //! - [`presets`]: named cars and bumps with their sources.
 //! - [`export`]: CSV text of the data sets.
 //! - [`ride`]: random-road ride (ISO 8608 classes, ISO 2631-1 Wk weighting), analytic RMS.
+//! - [`random_road`]: a seeded random road from the PSD, run through the nonlinear model.
 
 pub mod bump;
 pub mod export;
@@ -24,6 +25,7 @@ pub mod numeric;
 pub mod ode;
 pub mod params;
 pub mod presets;
+pub mod random_road;
 pub mod ride;
 pub mod road;
 

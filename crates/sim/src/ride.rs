@@ -10,8 +10,9 @@
 //! ```
 //!
 //! The integrals are evaluated on a log-spaced grid in ln f (composite Simpson), where the
-//! integrand f·|H|²·Gz is smooth and decays at both ends; the tests check them against the
-//! closed forms for Ct = 0.
+//! integrand f·|H|²·Gz is smooth; the tests check them against the closed forms for Ct = 0
+//! (integrated over 1e-4–1e4 Hz). The RMS values shown cover the ISO 8608 band
+//! 0.011–2.83 cycles/m (at speed V: 0.011V–2.83V Hz), where the class PSDs are defined.
 
 use std::f64::consts::{PI, TAU};
 
@@ -142,10 +143,10 @@ pub struct RideRms {
     pub dynamic_tire_load_ratio: f64,
 }
 
-/// Integrates `g(f)` over f ∈ [1e-4, 1e4] Hz as ∫ g(f)·f d(ln f) by composite Simpson with
+/// Integrates `g(f)` over f ∈ [f_lo, f_hi] Hz as ∫ g(f)·f d(ln f) by composite Simpson with
 /// `n` (even) intervals.
-fn integrate_log(g: impl Fn(f64) -> f64, n: usize) -> f64 {
-    let (a, b) = ((1e-4f64).ln(), (1e4f64).ln());
+fn integrate_log(g: impl Fn(f64) -> f64, (f_lo, f_hi): (f64, f64), n: usize) -> f64 {
+    let (a, b) = (f_lo.ln(), f_hi.ln());
     let h = (b - a) / n as f64;
     let mut sum = 0.0;
     for i in 0..=n {
@@ -168,19 +169,54 @@ const N_INTERVALS: usize = 2000;
 
 /// The variance ∫ |H(f)|² Gz(f) df of one output (times |Wk|² when `weighted`).
 pub fn variance(lin: &LinearModel, output: FrfOutput, class: RoadClass, speed_m_per_s: f64, weighted: bool) -> f64 {
+    band_variance(lin, output, class, speed_m_per_s, weighted, (1e-4, 1e4))
+}
+
+/// The variance over a frequency band only (e.g. the band a synthesised road covers).
+pub fn variance_band(
+    lin: &LinearModel,
+    output: FrfOutput,
+    class: RoadClass,
+    speed_m_per_s: f64,
+    band_hz: (f64, f64),
+) -> f64 {
+    band_variance(lin, output, class, speed_m_per_s, false, band_hz)
+}
+
+fn band_variance(
+    lin: &LinearModel,
+    output: FrfOutput,
+    class: RoadClass,
+    speed_m_per_s: f64,
+    weighted: bool,
+    band_hz: (f64, f64),
+) -> f64 {
     integrate_log(
         |f| {
             let h = transfer(lin, output, TAU * f).norm_sqr();
             let w = if weighted { wk(f).norm_sqr() } else { 1.0 };
             h * w * road_psd_time(class, speed_m_per_s, f)
         },
+        band_hz,
         N_INTERVALS,
     )
 }
 
-/// RMS body acceleration, weighted acceleration, travel and dynamic tire load.
+/// The wavenumber band over which ISO 8608 classifies roads, cycles/m.
+pub const ISO_BAND_CYCLES_PER_M: (f64, f64) = (0.011, 2.83);
+
+/// The ISO 8608 band in time at speed V, Hz.
+pub fn iso_band_hz(speed_m_per_s: f64) -> (f64, f64) {
+    (ISO_BAND_CYCLES_PER_M.0 * speed_m_per_s, ISO_BAND_CYCLES_PER_M.1 * speed_m_per_s)
+}
+
+/// RMS body acceleration, weighted acceleration, travel and dynamic tire load, integrated over
+/// the ISO 8608 band (0.011–2.83 cycles/m at speed V). The band matters for the tire load: with
+/// tire damping Ct > 0 its spectrum on a road of white velocity does not decay, so an
+/// unbounded integral would grow without limit.
 pub fn ride_rms(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> RideRms {
-    let rms = |o: FrfOutput, w: bool| variance(lin, o, class, speed_m_per_s, w).sqrt();
+    let band = iso_band_hz(speed_m_per_s);
+    let rms = |o: FrfOutput, w: bool| band_variance(lin, o, class, speed_m_per_s, w, band).sqrt();
     let weighted = rms(FrfOutput::SprungAccel, true);
     let tire = rms(FrfOutput::TireForce, false);
     let static_load = (lin.sprung_mass_kg + lin.unsprung_mass_kg) * crate::params::GRAVITY_M_PER_S2;
@@ -274,5 +310,89 @@ mod tests {
         assert_eq!(RoadClass::from_key("c"), Some(RoadClass::C));
         assert_eq!(comfort_band(0.2), "not uncomfortable");
         assert_eq!(comfort_band(3.0), "extremely uncomfortable");
+    }
+}
+
+/// One point of the design map: a damper coefficient and what it gives.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DesignPoint {
+    /// Damper coefficient Cs, N·s/m (both ways).
+    pub damping_n_s_per_m: f64,
+    /// Weighted RMS body acceleration (comfort), m/s².
+    pub weighted_sprung_accel_m_s2: f64,
+    /// RMS dynamic tire load over the static load (road holding).
+    pub dynamic_tire_load_ratio: f64,
+    /// RMS suspension travel, m.
+    pub travel_m: f64,
+}
+
+/// The comfort–road-holding compromise as the damper sweeps, with the two optima.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DesignMap {
+    /// The sweep, ascending in Cs.
+    pub points: Vec<DesignPoint>,
+    /// The current design.
+    pub current: DesignPoint,
+    /// Cs minimising the weighted body acceleration (numerically).
+    pub comfort_optimum: DesignPoint,
+    /// Cs minimising the dynamic tire load (numerically).
+    pub road_holding_optimum: DesignPoint,
+    /// The closed-form comfort optimum for Ct = 0 and unweighted acceleration, Cs = Ks·√(M/Kt).
+    pub comfort_optimum_closed_form_n_s_per_m: f64,
+}
+
+fn design_point(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64) -> DesignPoint {
+    let l = LinearModel { damping_n_s_per_m: cs, ..*lin };
+    let r = ride_rms(&l, class, speed);
+    DesignPoint {
+        damping_n_s_per_m: cs,
+        weighted_sprung_accel_m_s2: r.weighted_sprung_accel_m_s2,
+        dynamic_tire_load_ratio: r.dynamic_tire_load_ratio,
+        travel_m: r.travel_m,
+    }
+}
+
+/// Sweeps the damper over `n_points` log-spaced values from 100 to 20 000 N·s/m.
+pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_points: usize) -> DesignMap {
+    let (lo, hi) = (100f64.ln(), 20_000f64.ln());
+    let n = n_points.max(2);
+    let points = (0..n)
+        .map(|i| design_point(lin, class, speed_m_per_s, (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()))
+        .collect();
+    let best = |key: fn(&DesignPoint) -> f64| {
+        let (lc, _) =
+            crate::numeric::golden_max(|l| -key(&design_point(lin, class, speed_m_per_s, l.exp())), lo, hi, 40);
+        design_point(lin, class, speed_m_per_s, lc.exp())
+    };
+    let m = lin.sprung_mass_kg + lin.unsprung_mass_kg;
+    DesignMap {
+        points,
+        current: design_point(lin, class, speed_m_per_s, lin.damping_n_s_per_m),
+        comfort_optimum: best(|p| p.weighted_sprung_accel_m_s2),
+        road_holding_optimum: best(|p| p.dynamic_tire_load_ratio),
+        comfort_optimum_closed_form_n_s_per_m: lin.spring_rate_n_per_m * (m / lin.tire_rate_n_per_m).sqrt(),
+    }
+}
+
+#[cfg(test)]
+mod design_tests {
+    use super::*;
+    use crate::params::QuarterCar;
+
+    #[test]
+    fn unweighted_comfort_optimum_is_the_closed_form() {
+        // With Ct = 0, σ²(z̈s) ∝ (Cs² Kt + Ks² M)/Cs is least at Cs = Ks √(M/Kt).
+        let car = QuarterCar { tire_damping_n_s_per_m: 0.0, ..QuarterCar::report_car() };
+        let lin = LinearModel::from_car(&car);
+        let map = design_map(&lin, RoadClass::C, 20.0, 8);
+        let cs_star = map.comfort_optimum_closed_form_n_s_per_m;
+        let acc = |cs: f64| {
+            variance(&LinearModel { damping_n_s_per_m: cs, ..lin }, FrfOutput::SprungAccel, RoadClass::C, 20.0, false)
+        };
+        assert!(acc(cs_star) < acc(cs_star * 1.05) && acc(cs_star) < acc(cs_star / 1.05));
+        // Road holding wants more damping than comfort here; both optima lie inside the sweep.
+        assert!(map.road_holding_optimum.damping_n_s_per_m > map.comfort_optimum.damping_n_s_per_m);
+        assert!(map.points.windows(2).all(|w| w[0].damping_n_s_per_m < w[1].damping_n_s_per_m));
+        assert!(map.comfort_optimum.weighted_sprung_accel_m_s2 <= map.current.weighted_sprung_accel_m_s2);
     }
 }

@@ -169,6 +169,29 @@ pub const ROAD_PARAMS: [ParamSpec; 4] = [
     },
 ];
 
+/// A road as the simulation sees it: height and slope by distance, on segments inside which it
+/// is smooth. The integrator stops at every break point and evaluates a step on one segment.
+pub trait Road {
+    /// The segment containing x (right-continuous at break points).
+    fn segment_of(&self, x_m: f64) -> usize;
+    /// Height z0 (m) and slope dz0/dx with the formula of `segment` (also slightly outside it).
+    fn eval_on(&self, segment: usize, x_m: f64) -> (f64, f64);
+    /// Distances (m) where the profile or its slope may jump.
+    fn break_points_m(&self) -> Vec<f64>;
+}
+
+impl Road for RoadProfile {
+    fn segment_of(&self, x_m: f64) -> usize {
+        RoadProfile::segment_of(self, x_m)
+    }
+    fn eval_on(&self, segment: usize, x_m: f64) -> (f64, f64) {
+        RoadProfile::eval_on(self, segment, x_m)
+    }
+    fn break_points_m(&self) -> Vec<f64> {
+        RoadProfile::break_points_m(self).to_vec()
+    }
+}
+
 /// A road profile: shape, height and length (both checked against the table).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RoadProfile {

@@ -1,0 +1,260 @@
+//! A reproducible random road synthesised from the ISO 8608 PSD, and the ride on it through the
+//! nonlinear model (asymmetric damper, lift-off).
+//!
+//! ```text
+//! z0(x) = w(x) · Σk Ak cos(2π nk x + φk),   Ak = √(2 Gd(nk) Δnk),   φk ~ U[0, 2π) (seeded)
+//! ```
+//!
+//! with `n_components` wavenumbers log-spaced over the band that maps to `f_lo..f_hi` Hz at the
+//! speed V (nk = fk / V), and w(x) a smooth fade-in over the first `fade_m` metres so that the
+//! car starts at rest on a flat road. A sum of cosines has an exact slope and no break points,
+//! so the integrator needs no special care. (Shinozuka's spectral representation; e.g.
+//! M. Shinozuka, G. Deodatis, Appl. Mech. Rev. 44 (1991) 191–204.)
+//!
+//! In steady state the mean square of a linear response to this road is exactly
+//! Σk ½ Ak² |H(nk V)|² ([`RandomRoad::linear_variance`]): the reference the time-domain result
+//! is checked against, independent of the integrator.
+
+use std::f64::consts::{PI, TAU};
+
+use serde::{Deserialize, Serialize};
+
+use crate::bump::{BumpResponse, SolverSettings, simulate_road};
+use crate::frf::{FrfOutput, transfer};
+use crate::linear::LinearModel;
+use crate::params::{ParamError, QuarterCar};
+use crate::ride::RoadClass;
+use crate::road::Road;
+
+/// SplitMix64 (Steele, Lea, Flood 2014): small, seedable, good enough for phases.
+#[derive(Debug, Clone)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    /// The next value in [0, 1).
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A synthesised random road.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RandomRoad {
+    /// ISO 8608 class.
+    pub class: RoadClass,
+    /// Seed of the phases.
+    pub seed: u64,
+    /// (amplitude m, wavenumber cycles/m, phase rad) of every component.
+    pub components: Vec<(f64, f64, f64)>,
+    /// Length of the fade-in, m.
+    pub fade_m: f64,
+}
+
+impl RandomRoad {
+    /// Synthesises a class-`class` road for speed V, covering `f_lo_hz..f_hi_hz` in time with
+    /// `n_components` log-spaced components.
+    pub fn iso8608(
+        class: RoadClass,
+        seed: u64,
+        speed_m_per_s: f64,
+        (f_lo_hz, f_hi_hz): (f64, f64),
+        n_components: usize,
+    ) -> Result<Self, ParamError> {
+        let band_ok = f_lo_hz > 0.0 && f_hi_hz > f_lo_hz && f_hi_hz.is_finite();
+        if !band_ok || !(2..=5000).contains(&n_components) {
+            return Err(ParamError::Invalid {
+                field: "random road",
+                reason: "needs 0 < f_lo < f_hi and 2 to 5000 components".into(),
+            });
+        }
+        let (n_lo, n_hi) = (f_lo_hz / speed_m_per_s, f_hi_hz / speed_m_per_s);
+        let ratio = (n_hi / n_lo).powf(1.0 / n_components as f64);
+        let mut rng = SplitMix64::new(seed);
+        let components = (0..n_components)
+            .map(|k| {
+                // Bin k spans [n_lo·r^k, n_lo·r^(k+1)]; its component sits at the geometric centre.
+                let a = n_lo * ratio.powi(k as i32);
+                let b = a * ratio;
+                let n = (a * b).sqrt();
+                let gd = class.gd_n0_m3() * (n / crate::ride::N0_CYCLES_PER_M).powi(-2);
+                ((2.0 * gd * (b - a)).sqrt(), n, TAU * rng.next_f64())
+            })
+            .collect();
+        Ok(Self { class, seed, components, fade_m: 20.0 })
+    }
+
+    fn fade(&self, x: f64) -> (f64, f64) {
+        if x <= 0.0 {
+            (0.0, 0.0)
+        } else if x >= self.fade_m {
+            (1.0, 0.0)
+        } else {
+            // Raised cosine: smooth start from zero height and zero slope.
+            let u = x / self.fade_m;
+            (0.5 * (1.0 - (PI * u).cos()), 0.5 * PI / self.fade_m * (PI * u).sin())
+        }
+    }
+
+    /// Mean square of a linear output's steady response to this road (before the fade, i.e.
+    /// with w = 1): Σ ½ Ak² |H(2π nk V)|².
+    pub fn linear_variance(&self, lin: &LinearModel, output: FrfOutput, speed_m_per_s: f64) -> f64 {
+        self.components
+            .iter()
+            .map(|(a, n, _)| 0.5 * a * a * transfer(lin, output, TAU * n * speed_m_per_s).norm_sqr())
+            .sum()
+    }
+}
+
+impl Road for RandomRoad {
+    fn segment_of(&self, x_m: f64) -> usize {
+        if x_m < 0.0 {
+            0
+        } else if x_m < self.fade_m {
+            1
+        } else {
+            2
+        }
+    }
+
+    fn eval_on(&self, segment: usize, x_m: f64) -> (f64, f64) {
+        if segment == 0 {
+            return (0.0, 0.0);
+        }
+        let (mut z, mut dz) = (0.0, 0.0);
+        for (a, n, phi) in &self.components {
+            let arg = TAU * n * x_m + phi;
+            let (s, c) = arg.sin_cos();
+            z += a * c;
+            dz -= a * TAU * n * s;
+        }
+        let (w, dw) = if segment == 1 { self.fade(x_m) } else { (1.0, 0.0) };
+        (w * z, w * dz + dw * z)
+    }
+
+    fn break_points_m(&self) -> Vec<f64> {
+        vec![0.0, self.fade_m]
+    }
+}
+
+/// RMS measures of a time-domain random-road run, over the record after the fade-in and a
+/// settling time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RandomRideRms {
+    /// RMS body acceleration, m/s².
+    pub sprung_accel_m_s2: f64,
+    /// RMS suspension travel, m.
+    pub travel_m: f64,
+    /// RMS dynamic tire load (Ft − Fst), N.
+    pub dynamic_tire_load_n: f64,
+    /// Fraction of the record with the wheel airborne.
+    pub airborne_fraction: f64,
+    /// Length of the record the RMS values cover, s.
+    pub record_s: f64,
+}
+
+/// Runs the nonlinear model over the random road and measures the RMS values over the record
+/// from `skip_s` to the end.
+pub fn random_ride(
+    car: &QuarterCar,
+    road: &RandomRoad,
+    speed_m_per_s: f64,
+    duration_s: f64,
+    skip_s: f64,
+) -> Result<(BumpResponse, RandomRideRms), ParamError> {
+    let n_out = ((duration_s / 0.002).round() as usize + 1).clamp(2, 300_001);
+    let settings = SolverSettings { n_output_points: n_out, max_steps: 2_000_000, ..SolverSettings::default() };
+    let r = simulate_road(car, road, speed_m_per_s, duration_s, &settings)?;
+    let s = &r.series;
+    let idx: Vec<usize> = (0..s.t_s.len()).filter(|&i| s.t_s[i] >= skip_s).collect();
+    if idx.len() < 2 {
+        return Err(ParamError::Invalid {
+            field: "duration",
+            reason: "the record after the settling time is empty".into(),
+        });
+    }
+    let fst = car.static_tire_load_n();
+    let ms = |v: &dyn Fn(usize) -> f64| (idx.iter().map(|&i| v(i) * v(i)).sum::<f64>() / idx.len() as f64).sqrt();
+    let rms = RandomRideRms {
+        sprung_accel_m_s2: ms(&|i| s.sprung_accel_m_s2[i]),
+        travel_m: ms(&|i| s.travel_m[i]),
+        dynamic_tire_load_n: ms(&|i| s.tire_force_n[i] - fst),
+        airborne_fraction: idx.iter().filter(|&&i| !s.in_contact[i]).count() as f64 / idx.len() as f64,
+        record_s: duration_s - skip_s,
+    };
+    Ok((r, rms))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ride::{RoadClass, variance_band};
+
+    fn smooth_car() -> QuarterCar {
+        // Symmetric damper: on a gentle road the model is linear (no lift-off).
+        QuarterCar {
+            compression_damping_n_s_per_m: 1000.0,
+            rebound_damping_n_s_per_m: 1000.0,
+            ..QuarterCar::report_car()
+        }
+    }
+
+    #[test]
+    fn phases_are_reproducible_and_uniform() {
+        let a = RandomRoad::iso8608(RoadClass::C, 7, 20.0, (0.2, 30.0), 100).expect("valid");
+        let b = RandomRoad::iso8608(RoadClass::C, 7, 20.0, (0.2, 30.0), 100).expect("valid");
+        let c = RandomRoad::iso8608(RoadClass::C, 8, 20.0, (0.2, 30.0), 100).expect("valid");
+        assert_eq!(a, b);
+        assert_ne!(a, c);
+        // Uniform on [0, 1): the mean of 100 000 draws is 0.5 ± 0.0009 (1σ); allow 5σ.
+        let mut rng = SplitMix64::new(1);
+        let xs: Vec<f64> = (0..100_000).map(|_| rng.next_f64()).collect();
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        assert!((mean - 0.5).abs() < 0.0046, "{mean}");
+        assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
+    }
+
+    #[test]
+    fn discrete_spectrum_carries_the_psd() {
+        // Σ ½Ak² |H|² approximates ∫ |H|² Gz df over the same band: the only difference is the
+        // binning (components at bin centres), a few per cent with 400 log-spaced bins.
+        let lin = LinearModel::from_car(&smooth_car());
+        let road = RandomRoad::iso8608(RoadClass::B, 3, 20.0, (0.2, 30.0), 400).expect("valid");
+        for out in [FrfOutput::SprungAccel, FrfOutput::Travel, FrfOutput::TireForce] {
+            let discrete = road.linear_variance(&lin, out, 20.0);
+            let analytic = variance_band(&lin, out, RoadClass::B, 20.0, (0.2, 30.0));
+            assert!((discrete / analytic - 1.0).abs() < 0.03, "{out:?}: {discrete} vs {analytic}");
+        }
+    }
+
+    #[test]
+    fn time_domain_rms_matches_the_linear_expectation() {
+        // Class A at 20 m/s: no lift-off, symmetric damper, so the nonlinear model is linear.
+        // Record: 40 s after 5 s of settling (fade-in 20 m = 1 s). The mean square of a sum of
+        // cosines over a record of T seconds differs from Σ½Ak²|H|² by cross terms of relative
+        // size ~ 1/(π Δf T) with Δf the spacing near the body mode (~0.02 Hz here): ≲ 5 %.
+        let car = smooth_car();
+        let lin = LinearModel::from_car(&car);
+        let v = 20.0;
+        let road = RandomRoad::iso8608(RoadClass::A, 11, v, (0.3, 25.0), 150).expect("valid");
+        let (_, rms) = random_ride(&car, &road, v, 45.0, 5.0).expect("runs");
+        assert_eq!(rms.airborne_fraction, 0.0);
+        for (out, got) in [
+            (FrfOutput::SprungAccel, rms.sprung_accel_m_s2),
+            (FrfOutput::Travel, rms.travel_m),
+            (FrfOutput::TireForce, rms.dynamic_tire_load_n),
+        ] {
+            let want = road.linear_variance(&lin, out, v).sqrt();
+            assert!((got / want - 1.0).abs() < 0.05, "{out:?}: time domain {got} vs linear {want}");
+        }
+    }
+}
