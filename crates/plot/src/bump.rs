@@ -167,6 +167,7 @@ pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResp
         markers,
         bands: airborne_bands(r, t_end),
         band_label: "airborne".into(),
+        dots: Vec::new(),
     }
 }
 

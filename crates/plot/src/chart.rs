@@ -81,6 +81,21 @@ pub struct Chart {
     pub bands: Vec<Band>,
     /// Label for the shaded intervals in the legend (empty: none).
     pub band_label: String,
+    /// Labelled points (e.g. the current design and the optima on the design map).
+    pub dots: Vec<Dot>,
+}
+
+/// A labelled point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dot {
+    /// x, data units.
+    pub x: f64,
+    /// y, data units.
+    pub y: f64,
+    /// Label drawn beside it.
+    pub label: String,
+    /// Index into [`PALETTE`].
+    pub color: usize,
 }
 
 /// Where the plot landed, so that a pointer position can be turned back into data values.
@@ -280,12 +295,20 @@ pub fn draw<DB: DrawingBackend>(
     let font = |size: f64| ("sans-serif", size * text_scale);
     root.fill(&WHITE)?;
 
-    let x_range = data_range(&chart.x, chart.series.iter().flat_map(|se| se.points.iter().map(|p| p.0)), true);
+    let x_range = data_range(
+        &chart.x,
+        chart.series.iter().flat_map(|se| se.points.iter().map(|p| p.0)).chain(chart.dots.iter().map(|d| d.x)),
+        true,
+    );
     // The y range fits the points inside the x range only.
     let in_x = |x: f64| x >= x_range.0 && x <= x_range.1;
     let y_range = data_range(
         &chart.y,
-        chart.series.iter().flat_map(|se| se.points.iter().filter(|p| in_x(p.0)).map(|p| p.1)),
+        chart
+            .series
+            .iter()
+            .flat_map(|se| se.points.iter().filter(|p| in_x(p.0)).map(|p| p.1))
+            .chain(chart.dots.iter().map(|d| d.y)),
         false,
     );
     let xt: Ticks = ticks::ticks(x_range, chart.x.log);
@@ -368,6 +391,24 @@ pub fn draw<DB: DrawingBackend>(
         }
         if !se.label.is_empty() {
             legend.push(LegendEntry { label: se.label.clone(), swatch: Swatch::Line { color, dashed: se.dashed } });
+        }
+    }
+
+    for (k, d) in chart.dots.iter().enumerate() {
+        if let (Some(x), Some(y)) = (to_axis(d.x, x_log), to_axis(d.y, y_log))
+            && x >= ax0
+            && x <= ax1
+            && y >= ay0
+            && y <= ay1
+        {
+            let color = PALETTE[d.color % PALETTE.len()];
+            let r = (4.0 * scale).round().max(2.0) as i32;
+            cc.draw_series(std::iter::once(Circle::new((x, y), r, color.filled())))?;
+            let (px, py) = cc.backend_coord(&(x, y));
+            // Alternate labels above and below their dots: neighbouring dots often sit close.
+            let (vpos, dy) = if k % 2 == 0 { (VPos::Bottom, -r) } else { (VPos::Top, r) };
+            let style = font(11.0).into_font().color(&color).pos(Pos::new(HPos::Left, vpos));
+            root.draw(&Text::new(d.label.clone(), (px + r, py + dy), style))?;
         }
     }
 

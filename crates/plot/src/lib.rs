@@ -11,16 +11,18 @@ pub mod chart;
 pub mod frf;
 pub mod modes;
 pub mod quarter_car;
+pub mod ride;
 pub mod ticks;
 
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
 
 pub use bump::{BumpChart, bump_chart, decimate};
-pub use chart::{Axis, Band, Chart, Geometry, Marker, PALETTE, Series, draw};
+pub use chart::{Axis, Band, Chart, Dot, Geometry, Marker, PALETTE, Series, draw};
 pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart};
 pub use modes::draw_modes;
 pub use quarter_car::{CarFrame, draw_quarter_car};
+pub use ride::design_map_chart;
 
 /// Anything the app draws on a canvas (or the CLI on SVG).
 #[derive(Debug, Clone, PartialEq)]

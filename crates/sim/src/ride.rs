@@ -164,8 +164,9 @@ fn integrate_log(g: impl Fn(f64) -> f64, (f_lo, f_hi): (f64, f64), n: usize) -> 
     sum * h / 3.0
 }
 
-/// Intervals of the Simpson rule over 8 decades: ~ 250 per decade.
-const N_INTERVALS: usize = 2000;
+/// Simpson intervals per decade of the band: the body resonance (ζ ≈ 0.1) spans some 15 of
+/// them, far more than Simpson needs for 1e-4.
+const INTERVALS_PER_DECADE: f64 = 250.0;
 
 /// The variance ∫ |H(f)|² Gz(f) df of one output (times |Wk|² when `weighted`).
 pub fn variance(lin: &LinearModel, output: FrfOutput, class: RoadClass, speed_m_per_s: f64, weighted: bool) -> f64 {
@@ -198,7 +199,8 @@ fn band_variance(
             h * w * road_psd_time(class, speed_m_per_s, f)
         },
         band_hz,
-        N_INTERVALS,
+        // An even count, at least 100.
+        2 * ((INTERVALS_PER_DECADE * (band_hz.1 / band_hz.0).log10() / 2.0).ceil() as usize).max(50),
     )
 }
 
@@ -343,34 +345,55 @@ pub struct DesignMap {
 
 fn design_point(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64) -> DesignPoint {
     let l = LinearModel { damping_n_s_per_m: cs, ..*lin };
-    let r = ride_rms(&l, class, speed);
+    let band = iso_band_hz(speed);
+    let rms = |o: FrfOutput, w: bool| band_variance(&l, o, class, speed, w, band).sqrt();
+    let static_load = (lin.sprung_mass_kg + lin.unsprung_mass_kg) * crate::params::GRAVITY_M_PER_S2;
     DesignPoint {
         damping_n_s_per_m: cs,
-        weighted_sprung_accel_m_s2: r.weighted_sprung_accel_m_s2,
-        dynamic_tire_load_ratio: r.dynamic_tire_load_ratio,
-        travel_m: r.travel_m,
+        weighted_sprung_accel_m_s2: rms(FrfOutput::SprungAccel, true),
+        dynamic_tire_load_ratio: rms(FrfOutput::TireForce, false) / static_load,
+        travel_m: rms(FrfOutput::Travel, false),
     }
+}
+
+/// The minimum of `key` over the sweep, refined by a parabola through the best point and its
+/// neighbours in ln Cs, then evaluated there.
+fn refined_minimum(
+    points: &[DesignPoint],
+    key: fn(&DesignPoint) -> f64,
+    eval: impl Fn(f64) -> DesignPoint,
+) -> DesignPoint {
+    let i = (0..points.len()).min_by(|&a, &b| key(&points[a]).total_cmp(&key(&points[b]))).unwrap_or(0);
+    if i == 0 || i + 1 >= points.len() {
+        return points[i];
+    }
+    let x = |k: usize| points[k].damping_n_s_per_m.ln();
+    let (x0, x1, x2) = (x(i - 1), x(i), x(i + 1));
+    let (y0, y1, y2) = (key(&points[i - 1]), key(&points[i]), key(&points[i + 1]));
+    let denom = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / denom;
+    let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / denom;
+    if a.is_nan() || a <= 0.0 {
+        return points[i];
+    }
+    let xv = (-b / (2.0 * a)).clamp(x0, x2);
+    let p = eval(xv.exp());
+    if key(&p) <= key(&points[i]) { p } else { points[i] }
 }
 
 /// Sweeps the damper over `n_points` log-spaced values from 100 to 20 000 N·s/m.
 pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_points: usize) -> DesignMap {
     let (lo, hi) = (100f64.ln(), 20_000f64.ln());
-    let n = n_points.max(2);
-    let points = (0..n)
-        .map(|i| design_point(lin, class, speed_m_per_s, (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()))
-        .collect();
-    let best = |key: fn(&DesignPoint) -> f64| {
-        let (lc, _) =
-            crate::numeric::golden_max(|l| -key(&design_point(lin, class, speed_m_per_s, l.exp())), lo, hi, 40);
-        design_point(lin, class, speed_m_per_s, lc.exp())
-    };
+    let n = n_points.max(3);
+    let eval = |cs: f64| design_point(lin, class, speed_m_per_s, cs);
+    let points: Vec<DesignPoint> = (0..n).map(|i| eval((lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())).collect();
     let m = lin.sprung_mass_kg + lin.unsprung_mass_kg;
     DesignMap {
-        points,
-        current: design_point(lin, class, speed_m_per_s, lin.damping_n_s_per_m),
-        comfort_optimum: best(|p| p.weighted_sprung_accel_m_s2),
-        road_holding_optimum: best(|p| p.dynamic_tire_load_ratio),
+        comfort_optimum: refined_minimum(&points, |p| p.weighted_sprung_accel_m_s2, eval),
+        road_holding_optimum: refined_minimum(&points, |p| p.dynamic_tire_load_ratio, eval),
+        current: eval(lin.damping_n_s_per_m),
         comfort_optimum_closed_form_n_s_per_m: lin.spring_rate_n_per_m * (m / lin.tire_rate_n_per_m).sqrt(),
+        points,
     }
 }
 

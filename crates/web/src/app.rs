@@ -7,8 +7,10 @@
 use std::rc::Rc;
 
 use qcar_plot::ticks::format_number;
-use qcar_plot::{BumpChart, CarFrame, Figure, FreqMark, FreqUnit, FrfView, bump_chart, frf_chart};
+use qcar_plot::{BumpChart, CarFrame, Figure, FreqMark, FreqUnit, FrfView, bump_chart, design_map_chart, frf_chart};
 use qcar_sim::ode::Tolerances;
+use qcar_sim::random_road::{RandomRideRms, RandomRoad, random_ride};
+use qcar_sim::ride::{RideRms, RoadClass, design_map, iso_band_hz, ride_rms};
 use qcar_sim::{
     BumpInput, BumpResponse, CarParam, FrequencyGrid, Frf, FrfOutput, LinearModel, ModalAnalysis, RoadParam, RoadShape,
     SolverSettings, analyse, frequency_response, presets, simulate_with,
@@ -23,7 +25,7 @@ use crate::components::metrics_table::MetricsTable;
 use crate::components::modal_table::ModalTable;
 use crate::components::param_slider::{DisplayUnit, ParamSlider};
 use crate::export;
-use crate::hooks::{use_animation_clock, use_frame_loop};
+use crate::hooks::{use_animation_clock, use_debounced, use_frame_loop};
 use crate::playback::{PlayAction, Playback, SPEEDS, sample_index};
 use crate::state::{Action, AppState, DamperMode, default_range};
 use crate::url::{self, Embed, Panel};
@@ -275,6 +277,26 @@ pub fn app() -> Html {
         },
     );
     let contact_now = shown_bump.as_ref().zip(frame_index).map(|(r, i)| r.series.in_contact[i]);
+
+    // ---- Random road: analytic RMS live, the design map once the inputs settle ----
+    let speed = input.speed_m_per_s;
+    let class = state.random.class;
+    let ride =
+        use_memo((car, class, speed.to_bits()), |(car, class, _)| ride_rms(&LinearModel::from_car(car), *class, speed));
+    let base_ride = use_memo((state.baseline.map(|b| b.car), class, speed.to_bits()), |(b, class, _)| {
+        b.map(|car| ride_rms(&LinearModel::from_car(&car), *class, speed))
+    });
+    let settled = use_debounced((car, class, speed.to_bits(), state.baseline.map(|b| b.car)), 200);
+    let design = use_memo(settled, |(car, class, s, base)| {
+        let v = f64::from_bits(*s);
+        let map = design_map(&LinearModel::from_car(car), *class, v, 20);
+        let base_map = base.map(|b| design_map(&LinearModel::from_car(&b), *class, v, 20));
+        (map, base_map)
+    });
+    let design_figure = use_memo(Shared(Rc::clone(&design)), |d| Figure::Xy(design_map_chart(&d.0.0, d.0.1.as_ref())));
+    type TimeDomain = ((qcar_sim::QuarterCar, RoadClass, u64, u64), Result<(RandomRideRms, [f64; 3]), String>);
+    let time_domain = use_state(|| None::<TimeDomain>);
+    let td_key = (car, class, speed.to_bits(), state.random.seed);
 
     // For the browser benchmark (tests/e2e/bench.mjs): when this render's effects ran.
     use_effect(crate::perf::stamp_frame_done);
@@ -587,6 +609,153 @@ pub fn app() -> Html {
         export_bar("bump-export", buttons)
     });
 
+    let on_class = {
+        let act = act.clone();
+        Callback::from(move |e: Event| {
+            if let Some(c) = RoadClass::from_key(&select_value(&e)) {
+                act(Action::SetRoadClass(c));
+            }
+        })
+    };
+    let on_seed = {
+        let act = act.clone();
+        Callback::from(move |e: Event| {
+            let el: HtmlInputElement = e.target_unchecked_into();
+            act(Action::SetSeed(el.value()));
+        })
+    };
+    let on_run = {
+        let time_domain = time_domain.clone();
+        let seed = state.random.seed;
+        Callback::from(move |_: MouseEvent| {
+            let lin = LinearModel::from_car(&car);
+            // 150 components and a 20 s record keep this under a second in the browser.
+            let result = RandomRoad::iso8608(class, seed, speed, iso_band_hz(speed), 150)
+                .and_then(|road| {
+                    let (_, rms) = random_ride(&car, &road, speed, 25.0, 5.0)?;
+                    let expected = [FrfOutput::SprungAccel, FrfOutput::Travel, FrfOutput::TireForce]
+                        .map(|o| road.linear_variance(&lin, o, speed).sqrt());
+                    Ok((rms, expected))
+                })
+                .map_err(|e| e.to_string());
+            time_domain.set(Some((td_key, result)));
+        })
+    };
+    let fmt = qcar_plot::ticks::format_sig;
+    let ride_rows = |r: &RideRms| -> [(&'static str, &'static str, String); 4] {
+        [
+            ("accel", "RMS body acceleration (m/s²)", fmt(r.sprung_accel_m_s2, 4)),
+            (
+                "weighted",
+                "Wk-weighted RMS, ISO 2631-1 (m/s²)",
+                format!("{} ({})", fmt(r.weighted_sprung_accel_m_s2, 4), r.comfort),
+            ),
+            ("travel", "RMS suspension travel (mm)", fmt(r.travel_m * 1e3, 4)),
+            (
+                "tire",
+                "RMS dynamic tire load (N)",
+                format!("{} ({} of static)", fmt(r.dynamic_tire_load_n, 4), fmt(r.dynamic_tire_load_ratio, 3)),
+            ),
+        ]
+    };
+    let base_rows = base_ride.as_ref().as_ref().map(ride_rows);
+    let ride_table = ride_rows(&ride).into_iter().enumerate().map(|(i, (q, label, v))| {
+        let b = base_rows.as_ref().map(|b| b[i].2.clone());
+        html! {
+            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ v }</td>
+                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
+            </tr>
+        }
+    });
+    let td_html = time_domain.as_ref().filter(|(k, _)| *k == td_key).map(|(_, r)| match r {
+        Ok((rms, expected)) => html! {
+            <table id="random-time-domain">
+                <caption>{ format!("Nonlinear model on a synthesised class {} road, seed {}, {} s after 5 s of settling", class.key(), state.random.seed, fmt(rms.record_s, 3)) }</caption>
+                <thead><tr><th>{ "RMS" }</th><th>{ "nonlinear, time domain" }</th><th>{ "linear, same road" }</th></tr></thead>
+                <tbody>
+                    <tr><th scope="row">{ "body acceleration (m/s²)" }</th><td class="num" data-q="td-accel">{ fmt(rms.sprung_accel_m_s2, 4) }</td><td class="num">{ fmt(expected[0], 4) }</td></tr>
+                    <tr><th scope="row">{ "suspension travel (mm)" }</th><td class="num">{ fmt(rms.travel_m * 1e3, 4) }</td><td class="num">{ fmt(expected[1] * 1e3, 4) }</td></tr>
+                    <tr><th scope="row">{ "dynamic tire load (N)" }</th><td class="num">{ fmt(rms.dynamic_tire_load_n, 4) }</td><td class="num">{ fmt(expected[2], 4) }</td></tr>
+                    <tr><th scope="row">{ "time airborne" }</th><td class="num" data-q="td-airborne">{ format!("{} %", fmt(rms.airborne_fraction * 100.0, 3)) }</td><td class="num">{ "—" }</td></tr>
+                </tbody>
+            </table>
+        },
+        Err(e) => html! { <div class="notice" role="alert">{ e.clone() }</div> },
+    });
+    let design_exports = {
+        let (fig, d) = (Rc::clone(&design_figure), Rc::clone(&design));
+        let name = format!(
+            "design-map-class{}-{}-v{}kmh",
+            class.key(),
+            export::car_stem(&input),
+            qcar_plot::ticks::format_number((speed * 36.0).round() / 10.0)
+        );
+        let (n1, n2, n3) = (name.clone(), name.clone(), name);
+        export_bar(
+            "design-export",
+            vec![
+                (
+                    "PNG",
+                    Callback::from(move |_| export::report(export::download_png("design-map", &format!("{n1}.png")))),
+                ),
+                ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{n2}.svg"))))),
+                (
+                    "CSV",
+                    Callback::from(move |_| {
+                        let mut csv = String::from(
+                            "damping_n_s_per_m,weighted_sprung_accel_m_s2,dynamic_tire_load_ratio,travel_m\n",
+                        );
+                        for p in &d.0.points {
+                            csv.push_str(&format!(
+                                "{},{},{},{}\n",
+                                p.damping_n_s_per_m,
+                                p.weighted_sprung_accel_m_s2,
+                                p.dynamic_tire_load_ratio,
+                                p.travel_m
+                            ));
+                        }
+                        export::report(export::download_text(&format!("{n3}.csv"), "text/csv", &csv));
+                    }),
+                ),
+            ],
+        )
+    };
+    let random_panel = html! { <section class="panel random-panel" id="random-panel" aria-label="Random road">
+        <h2>{ "Random road (ISO 8608) and ride comfort (ISO 2631-1)" }</h2>
+        <div class="controls">
+            <label>{ "Road class " }
+                <select id="random-class" onchange={on_class}>
+                    { for RoadClass::ALL.into_iter().map(|c| html! {
+                        <option value={c.key()} selected={c == class}>{ format!("{} (Gd(n0) = {} × 10⁻⁶ m³)", c.key(), qcar_plot::ticks::format_number(c.gd_n0_m3() * 1e6)) }</option>
+                    }) }
+                </select>
+            </label>
+            <span class="note">{ format!("at {} km/h (the speed slider)", qcar_plot::ticks::format_number((speed * 36.0).round() / 10.0)) }</span>
+            <label>{ "seed " }<input type="number" id="random-seed" min="0" step="1" value={state.random.seed.to_string()} onchange={on_seed} /></label>
+            <button type="button" id="run-random" onclick={on_run}>{ "Run the nonlinear model on this road (20 s record)" }</button>
+        </div>
+        <table id="random-rms">
+            <caption>{ "Linear model, analytic: σ² = ∫ |H(f)|² Gz(f) df over 0.011–2.83 cycles/m" }</caption>
+            <thead><tr><th>{ "measure" }</th><th>{ "current" }</th>
+                if base_rows.is_some() { <th class="baseline">{ "baseline" }</th> }
+            </tr></thead>
+            <tbody>{ for ride_table }</tbody>
+        </table>
+        { for td_html }
+        <ChartCanvas id="design-map" figure={Rc::clone(&design_figure)} aria_label="Design map: comfort against road holding as the damper sweeps" />
+        { design_exports }
+        <p class="note">{ format!(
+            "Comfort is best near Cs = {} N·s/m, road holding near {} N·s/m (closed form for comfort with Ct = 0, unweighted: Ks·√(M/Kt) = {} N·s/m).",
+            fmt(design.0.comfort_optimum.damping_n_s_per_m, 3),
+            fmt(design.0.road_holding_optimum.damping_n_s_per_m, 3),
+            fmt(design.0.comfort_optimum_closed_form_n_s_per_m, 3)) }</p>
+        { teaching("What am I looking at?", html! {
+            <>
+            <p>{ "A single bump shows a transient; ride engineers judge a suspension on random roads by three numbers: comfort (body acceleration weighted by the ISO 2631-1 filter Wk, which stresses 4–8 Hz), suspension working space (travel) and road holding (how much the tire load varies). ISO 8608 classes roads A (very good) to H by the roughness of their profile; each class up quadruples the roughness and doubles every RMS value." }</p>
+            <p>{ "The design map sweeps the damper: too soft and the body floats (poor comfort and poor road holding), too hard and the road's harshness goes straight to the body. Comfort and road holding want different dampers; the curve between the two optima is the compromise. The time-domain run uses the nonlinear model: on a rough road at speed the wheel leaves the road and the linear numbers no longer hold." }</p>
+            </>
+        }) }
+    </section> };
     let equations_panel = html! { <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
         <h2>{ "Equations of motion" }</h2>
         <Equations car={car} />
@@ -718,6 +887,7 @@ pub fn app() -> Html {
                 { modes_panel }
                 { frf_panel }
                 { bump_panel }
+                { random_panel }
             </main>
         },
         Some(panel) => {
@@ -727,6 +897,7 @@ pub fn app() -> Html {
                 Panel::Modes => modes_panel,
                 Panel::Frf => frf_panel,
                 Panel::Bump => bump_panel,
+                Panel::Random => random_panel,
             };
             html! {
                 <main class="layout embed" data-embed={panel.key()}>

@@ -87,3 +87,29 @@ impl Reducible for Clock {
         })
     }
 }
+
+/// `value`, once it has stayed the same for `delay_ms` (the first value at once). For results
+/// too slow to recompute on every slider event.
+#[hook]
+pub fn use_debounced<T>(value: T, delay_ms: i32) -> T
+where
+    T: Clone + PartialEq + 'static,
+{
+    let settled = use_state(|| value.clone());
+    {
+        let settled = settled.clone();
+        use_effect_with(value, move |v| {
+            let v = v.clone();
+            let handle = web_sys::window().and_then(|w| {
+                let cb = Closure::once_into_js(move || settled.set(v));
+                w.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), delay_ms).ok()
+            });
+            move || {
+                if let (Some(w), Some(h)) = (web_sys::window(), handle) {
+                    w.clear_timeout_with_handle(h);
+                }
+            }
+        });
+    }
+    (*settled).clone()
+}

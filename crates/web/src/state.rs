@@ -7,6 +7,7 @@
 use std::rc::Rc;
 
 use qcar_plot::{FreqUnit, FrfView};
+use qcar_sim::ride::RoadClass;
 use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamError, RoadParam, RoadProfile, RoadShape, preset};
 use yew::Reducible;
 
@@ -34,6 +35,23 @@ pub struct AppState {
     pub preset: Option<&'static str>,
     /// The message of the last rejected input, cleared by the next accepted one.
     pub notice: Option<String>,
+    /// The random road: ISO 8608 class and the seed of its time-domain synthesis.
+    pub random: RandomRoadView,
+}
+
+/// The random-road panel's settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RandomRoadView {
+    /// ISO 8608 class.
+    pub class: RoadClass,
+    /// Seed of the synthesised road (time domain).
+    pub seed: u64,
+}
+
+impl Default for RandomRoadView {
+    fn default() -> Self {
+        Self { class: RoadClass::C, seed: 1 }
+    }
 }
 
 impl Default for AppState {
@@ -45,6 +63,7 @@ impl Default for AppState {
             baseline: None,
             preset: Some("report-symmetric"),
             notice: None,
+            random: RandomRoadView::default(),
         }
     }
 }
@@ -76,6 +95,10 @@ pub enum Action {
     PinBaseline,
     /// Drop the baseline.
     ClearBaseline,
+    /// The random road's class.
+    SetRoadClass(RoadClass),
+    /// The random road's seed, as typed.
+    SetSeed(String),
     /// Back to the defaults.
     Reset,
 }
@@ -176,6 +199,24 @@ impl Reducible for AppState {
             Action::ReportView => Rc::new(AppState { frf_view: FrfView::report(), ..(*self).clone() }),
             Action::PinBaseline => Rc::new(AppState { baseline: Some(self.input), ..(*self).clone() }),
             Action::ClearBaseline => Rc::new(AppState { baseline: None, ..(*self).clone() }),
+            Action::SetRoadClass(class) => {
+                Rc::new(AppState { random: RandomRoadView { class, ..self.random }, ..(*self).clone() })
+            }
+            Action::SetSeed(text) => match text.trim().parse::<u64>() {
+                Ok(seed) => Rc::new(AppState {
+                    random: RandomRoadView { seed, ..self.random },
+                    notice: None,
+                    ..(*self).clone()
+                }),
+                Err(_) => Rc::new(AppState {
+                    notice: Some(format!(
+                        "Seed (seed): '{}' is not a whole number: allowed 0 to {}",
+                        text.chars().take(24).collect::<String>(),
+                        u64::MAX
+                    )),
+                    ..(*self).clone()
+                }),
+            },
         }
     }
 }

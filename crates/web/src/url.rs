@@ -11,6 +11,7 @@
 //! Pure Rust, no DOM: tested natively.
 
 use qcar_plot::{FreqUnit, FrfView};
+use qcar_sim::ride::RoadClass;
 use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamSpec, RoadParam, RoadShape};
 
 use crate::state::{AppState, DamperMode, default_range};
@@ -26,11 +27,13 @@ pub enum Panel {
     Frf,
     /// Bump response.
     Bump,
+    /// Random road.
+    Random,
 }
 
 impl Panel {
     /// All panels.
-    pub const ALL: [Panel; 4] = [Panel::Equations, Panel::Modes, Panel::Frf, Panel::Bump];
+    pub const ALL: [Panel; 5] = [Panel::Equations, Panel::Modes, Panel::Frf, Panel::Bump, Panel::Random];
 
     /// URL value (`embed=frf`).
     pub fn key(self) -> &'static str {
@@ -39,6 +42,7 @@ impl Panel {
             Panel::Modes => "modes",
             Panel::Frf => "frf",
             Panel::Bump => "bump",
+            Panel::Random => "random",
         }
     }
 }
@@ -132,6 +136,8 @@ pub fn encode(state: &AppState, embed: &Embed) -> String {
         pairs.push(("xlog".into(), u8::from(v.x_log).to_string()));
         pairs.push(("ylog".into(), u8::from(v.y_log).to_string()));
     }
+    pairs.push(("class".into(), state.random.class.key().into()));
+    pairs.push(("seed".into(), state.random.seed.to_string()));
     if let Some(b) = &state.baseline {
         car_pairs("b.", b, &mut pairs);
     }
@@ -249,6 +255,16 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                         format!("URL parameter frf={}: allowed {}", short(&value), keys.join(", "))
                     }),
                     "phase" => flag(&key, &value).map(|p| view.phase = p),
+                    "class" => RoadClass::from_key(&value).map(|c| state.random.class = c).ok_or_else(|| {
+                        format!("URL parameter class={}: allowed A to H (ISO 8608); using C", short(&value))
+                    }),
+                    "seed" => value.trim().parse::<u64>().map(|s| state.random.seed = s).map_err(|_| {
+                        format!(
+                            "URL parameter seed={}: allowed a whole number 0 to {}; using 1",
+                            short(&value),
+                            u64::MAX
+                        )
+                    }),
                     "xlog" => flag(&key, &value).map(|p| view.x_log = p),
                     "ylog" => flag(&key, &value).map(|p| view.y_log = p),
                     "unit" => match value.as_str() {
@@ -270,7 +286,7 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                             Ok(())
                         }
                         None => Err(format!(
-                            "URL parameter embed={}: allowed equations, modes, frf, bump; showing the full page",
+                            "URL parameter embed={}: allowed equations, modes, frf, bump, random; showing the full page",
                             short(&value)
                         )),
                     },
@@ -321,7 +337,9 @@ mod tests {
             ("kt=", "kt=: not a number"),
             ("ms=300&ms=400", "ms is given more than once"),
             ("shape=square", "not a road shape"),
-            ("embed=nope", "allowed equations, modes, frf, bump"),
+            ("embed=nope", "allowed equations, modes, frf, bump, random"),
+            ("class=Z", "class=Z: allowed A to H"),
+            ("seed=-1", "seed=-1: allowed a whole number"),
             ("frf=wobble", "allowed zs, zu, travel, sprung_accel, tire_force"),
             ("xlog=maybe", "expected 0 or 1"),
         ] {

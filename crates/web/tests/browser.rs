@@ -118,6 +118,9 @@ async fn every_panel_renders() {
     assert_eq!(text(&root, "#bump-metrics td[data-q='n_liftoffs']"), "1");
     assert_eq!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
     assert!(text(&root, "#damper-convention").contains("v = żs − żu"));
+    assert!(text(&root, "#random-rms td[data-q='weighted']").contains("uncomfortable"), "ISO 2631 wording");
+    let map: HtmlCanvasElement = find(&root, "#design-map");
+    assert!(draws(&map) >= 1, "design map drawn");
 }
 
 #[wasm_bindgen_test]

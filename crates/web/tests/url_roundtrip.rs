@@ -3,8 +3,9 @@
 
 use proptest::prelude::*;
 use qcar_plot::{FreqUnit, FrfView};
+use qcar_sim::ride::RoadClass;
 use qcar_sim::{BumpInput, CarParam, FrfOutput, QuarterCar, RoadParam, RoadProfile, RoadShape};
-use qcar_web::state::{AppState, DamperMode, default_range};
+use qcar_web::state::{AppState, DamperMode, RandomRoadView, default_range};
 use qcar_web::url::{Embed, Panel, decode, encode};
 
 fn any_input() -> impl Strategy<Value = BumpInput> {
@@ -45,9 +46,12 @@ proptest! {
         view in any_view(),
         asym in any::<bool>(),
         panel in prop::option::of(prop::sample::select(Panel::ALL.to_vec())),
+        class in prop::sample::select(RoadClass::ALL.to_vec()),
+        seed in any::<u64>(),
     ) {
         let damper_mode = if asym || input.car.is_asymmetric() { DamperMode::Asymmetric } else { DamperMode::Symmetric };
-        let state = AppState { input, damper_mode, frf_view: view, baseline: base, preset: None, notice: None };
+        let random = RandomRoadView { class, seed };
+        let state = AppState { input, damper_mode, frf_view: view, baseline: base, preset: None, notice: None, random };
         let embed = Embed { panel, controls: panel.map(|_| vec!["cc".to_string(), "speed".to_string()]) };
         let (back, back_embed, notices) = decode(&encode(&state, &embed));
         prop_assert!(notices.is_empty(), "{:?}", notices);

@@ -1,0 +1,55 @@
+//! The design map: comfort (Wk-weighted RMS body acceleration) against road holding (RMS
+//! dynamic tire load over the static load) as the damper sweeps, with the current design and
+//! the two optima marked.
+
+use qcar_sim::ride::DesignMap;
+
+use crate::chart::{Axis, Chart, Dot, Series};
+use crate::ticks::format_sig;
+
+fn curve(map: &DesignMap, label: &str, color: usize, dashed: bool) -> Series {
+    Series {
+        label: label.into(),
+        points: map.points.iter().map(|p| (p.dynamic_tire_load_ratio, p.weighted_sprung_accel_m_s2)).collect(),
+        color,
+        dashed,
+    }
+}
+
+/// Builds the design-map chart; `baseline` adds the pinned car's sweep and design, dashed.
+pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart {
+    let mut series = vec![curve(map, "damper 100 → 20 000 N·s/m", 0, false)];
+    let dot = |p: &qcar_sim::ride::DesignPoint, label: String, color: usize| Dot {
+        x: p.dynamic_tire_load_ratio,
+        y: p.weighted_sprung_accel_m_s2,
+        label,
+        color,
+    };
+    let mut dots = vec![
+        dot(
+            &map.comfort_optimum,
+            format!("comfort best {} N·s/m", format_sig(map.comfort_optimum.damping_n_s_per_m, 3)),
+            2,
+        ),
+        dot(
+            &map.road_holding_optimum,
+            format!("road holding best {} N·s/m", format_sig(map.road_holding_optimum.damping_n_s_per_m, 3)),
+            1,
+        ),
+        dot(&map.current, format!("current {} N·s/m", format_sig(map.current.damping_n_s_per_m, 3)), 6),
+    ];
+    if let Some(b) = baseline {
+        series.push(curve(b, "baseline car", 5, true));
+        dots.push(dot(&b.current, "baseline".into(), 5));
+    }
+    Chart {
+        title: "Design map: comfort vs road holding".into(),
+        x: Axis { label: "Road holding: RMS dynamic tire load / static load".into(), log: false, range: None },
+        y: Axis { label: "Comfort: Wk-weighted RMS z̈s (m/s²)".into(), log: false, range: None },
+        series,
+        markers: Vec::new(),
+        bands: Vec::new(),
+        band_label: String::new(),
+        dots,
+    }
+}
