@@ -287,6 +287,16 @@ pub fn random_table(
                 sig(p.travel_m * 1e3, 4)
             ));
         }
+        s.push_str("\nSpring swept (damper as designed):\n  Ks (N/m)     aw (m/s²)   Ft,dyn/Fst   travel (mm)\n");
+        for p in &m.spring_points {
+            s.push_str(&format!(
+                "  {:>10}   {:>9}   {:>10}   {:>11}\n",
+                sig(p.spring_rate_n_per_m, 4),
+                sig(p.weighted_sprung_accel_m_s2, 4),
+                sig(p.dynamic_tire_load_ratio, 4),
+                sig(p.travel_m * 1e3, 4)
+            ));
+        }
         s.push_str(&format!(
             "  comfort optimum Cs = {} N·s/m (closed form, Ct = 0, unweighted: {}); road-holding optimum Cs = {} N·s/m; current {}\n",
             sig(m.comfort_optimum.damping_n_s_per_m, 4),

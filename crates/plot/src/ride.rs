@@ -7,10 +7,10 @@ use qcar_sim::ride::DesignMap;
 use crate::chart::{Axis, Chart, Dot, Series};
 use crate::ticks::format_sig;
 
-fn curve(map: &DesignMap, label: &str, color: usize, dashed: bool) -> Series {
+fn curve(points: &[qcar_sim::ride::DesignPoint], label: &str, color: usize, dashed: bool) -> Series {
     Series {
         label: label.into(),
-        points: map.points.iter().map(|p| (p.dynamic_tire_load_ratio, p.weighted_sprung_accel_m_s2)).collect(),
+        points: points.iter().map(|p| (p.dynamic_tire_load_ratio, p.weighted_sprung_accel_m_s2)).collect(),
         color,
         dashed,
     }
@@ -18,7 +18,10 @@ fn curve(map: &DesignMap, label: &str, color: usize, dashed: bool) -> Series {
 
 /// Builds the design-map chart; `baseline` adds the pinned car's sweep and design, dashed.
 pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart {
-    let mut series = vec![curve(map, "damper 100 → 20 000 N·s/m", 0, false)];
+    let mut series = vec![
+        curve(&map.points, "damper 100 → 20 000 N·s/m", 0, false),
+        curve(&map.spring_points, "spring ¼× → 4× Ks", 2, false),
+    ];
     let dot = |p: &qcar_sim::ride::DesignPoint, label: String, color: usize| Dot {
         x: p.dynamic_tire_load_ratio,
         y: p.weighted_sprung_accel_m_s2,
@@ -39,7 +42,7 @@ pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart 
         dot(&map.current, format!("current {} N·s/m", format_sig(map.current.damping_n_s_per_m, 3)), 6),
     ];
     if let Some(b) = baseline {
-        series.push(curve(b, "baseline car", 5, true));
+        series.push(curve(&b.points, "baseline car, damper sweep", 5, true));
         dots.push(dot(&b.current, "baseline".into(), 5));
     }
     Chart {

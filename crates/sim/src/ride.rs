@@ -320,6 +320,8 @@ mod tests {
 pub struct DesignPoint {
     /// Damper coefficient Cs, N·s/m (both ways).
     pub damping_n_s_per_m: f64,
+    /// Spring rate Ks, N/m.
+    pub spring_rate_n_per_m: f64,
     /// Weighted RMS body acceleration (comfort), m/s².
     pub weighted_sprung_accel_m_s2: f64,
     /// RMS dynamic tire load over the static load (road holding).
@@ -331,8 +333,10 @@ pub struct DesignPoint {
 /// The comfort–road-holding compromise as the damper sweeps, with the two optima.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DesignMap {
-    /// The sweep, ascending in Cs.
+    /// The damper sweep, ascending in Cs (spring as designed).
     pub points: Vec<DesignPoint>,
+    /// The spring sweep, ¼× to 4× the current Ks within the table's range (damper as designed).
+    pub spring_points: Vec<DesignPoint>,
     /// The current design.
     pub current: DesignPoint,
     /// Cs minimising the weighted body acceleration (numerically).
@@ -344,12 +348,17 @@ pub struct DesignMap {
 }
 
 fn design_point(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64) -> DesignPoint {
-    let l = LinearModel { damping_n_s_per_m: cs, ..*lin };
+    design_point_ks(lin, class, speed, cs, lin.spring_rate_n_per_m)
+}
+
+fn design_point_ks(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64, ks: f64) -> DesignPoint {
+    let l = LinearModel { damping_n_s_per_m: cs, spring_rate_n_per_m: ks, ..*lin };
     let band = iso_band_hz(speed);
     let rms = |o: FrfOutput, w: bool| band_variance(&l, o, class, speed, w, band).sqrt();
     let static_load = (lin.sprung_mass_kg + lin.unsprung_mass_kg) * crate::params::GRAVITY_M_PER_S2;
     DesignPoint {
         damping_n_s_per_m: cs,
+        spring_rate_n_per_m: ks,
         weighted_sprung_accel_m_s2: rms(FrfOutput::SprungAccel, true),
         dynamic_tire_load_ratio: rms(FrfOutput::TireForce, false) / static_load,
         travel_m: rms(FrfOutput::Travel, false),
@@ -388,7 +397,18 @@ pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_poi
     let eval = |cs: f64| design_point(lin, class, speed_m_per_s, cs);
     let points: Vec<DesignPoint> = (0..n).map(|i| eval((lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())).collect();
     let m = lin.sprung_mass_kg + lin.unsprung_mass_kg;
+    let ks_spec = crate::params::CarParam::SpringRate.spec();
+    let (k_lo, k_hi) =
+        ((0.25 * lin.spring_rate_n_per_m).max(ks_spec.min).ln(), (4.0 * lin.spring_rate_n_per_m).min(ks_spec.max).ln());
+    let n_springs = n.clamp(3, 12);
+    let spring_points = (0..n_springs)
+        .map(|i| {
+            let ks = (k_lo + (k_hi - k_lo) * i as f64 / (n_springs - 1) as f64).exp();
+            design_point_ks(lin, class, speed_m_per_s, lin.damping_n_s_per_m, ks)
+        })
+        .collect();
     DesignMap {
+        spring_points,
         comfort_optimum: refined_minimum(&points, |p| p.weighted_sprung_accel_m_s2, eval),
         road_holding_optimum: refined_minimum(&points, |p| p.dynamic_tire_load_ratio, eval),
         current: eval(lin.damping_n_s_per_m),
@@ -417,5 +437,9 @@ mod design_tests {
         assert!(map.road_holding_optimum.damping_n_s_per_m > map.comfort_optimum.damping_n_s_per_m);
         assert!(map.points.windows(2).all(|w| w[0].damping_n_s_per_m < w[1].damping_n_s_per_m));
         assert!(map.comfort_optimum.weighted_sprung_accel_m_s2 <= map.current.weighted_sprung_accel_m_s2);
+        // A softer spring is more comfortable at the same damper (the classic ride rule).
+        let springs = &map.spring_points;
+        assert!(springs.windows(2).all(|w| w[0].spring_rate_n_per_m < w[1].spring_rate_n_per_m));
+        assert!(springs[0].weighted_sprung_accel_m_s2 < springs[springs.len() - 1].weighted_sprung_accel_m_s2);
     }
 }
