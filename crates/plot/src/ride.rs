@@ -28,18 +28,20 @@ pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart 
         label,
         color,
     };
+    // Labels alternate above and below their dots (see `draw`): the current design sits between
+    // the two optima so that it is labelled on the other side from both.
     let mut dots = vec![
         dot(
             &map.comfort_optimum,
             format!("comfort best {} N·s/m", format_sig(map.comfort_optimum.damping_n_s_per_m, 3)),
             2,
         ),
+        dot(&map.current, format!("current {} N·s/m", format_sig(map.current.damping_n_s_per_m, 3)), 6),
         dot(
             &map.road_holding_optimum,
             format!("road holding best {} N·s/m", format_sig(map.road_holding_optimum.damping_n_s_per_m, 3)),
             1,
         ),
-        dot(&map.current, format!("current {} N·s/m", format_sig(map.current.damping_n_s_per_m, 3)), 6),
     ];
     if let Some(b) = baseline {
         series.push(curve(&b.points, "baseline car, damper sweep", 5, true));
