@@ -49,8 +49,8 @@ pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart 
     }
     Chart {
         title: "Design map: comfort vs road holding".into(),
-        x: Axis { label: "Road holding: RMS dynamic tire load / static load".into(), log: false, range: None },
-        y: Axis { label: "Comfort: Wk-weighted RMS z̈s (m/s²)".into(), log: false, range: None },
+        x: Axis { label: "Road holding: RMS dynamic / static tire load".into(), log: false, range: None },
+        y: Axis { label: "Comfort: Wk-weighted z̈s RMS (m/s²)".into(), log: false, range: None },
         series,
         markers: Vec::new(),
         bands: Vec::new(),
