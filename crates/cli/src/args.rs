@@ -181,7 +181,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         })?;
     }
     let mut car = input.car;
-    let (mut shape, mut height, mut length) = (input.road.shape, input.road.height_m, input.road.length_m);
+    let mut shape = input.road.shape;
     let mut format = Format::Table;
     let (mut from, mut to, mut points, mut list) = (None, None, None, None);
     for (key, value) in &flags {
@@ -232,13 +232,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         if sub == "bump"
             && let Some(p) = RoadParam::from_key(key)
         {
-            let value = p.spec().parse(v)?;
-            match p {
-                RoadParam::Height => height = value,
-                RoadParam::Length => length = value,
-                RoadParam::Speed => input.speed_m_per_s = value,
-                RoadParam::Duration => input.duration_s = value,
-            }
+            input.set_road(p, p.spec().parse(v)?)?;
             continue;
         }
         if plot_kind.is_some() {
@@ -329,7 +323,11 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
                 Plot::Frf { car, grid, view }
             }
             "bump" => {
-                let input = BumpInput { car, road: RoadProfile::new(shape, height, length)?, ..input };
+                let input = BumpInput {
+                    car,
+                    road: RoadProfile::new(shape, input.road.height_m, input.road.length_m)?,
+                    ..input
+                };
                 input.validate()?;
                 Plot::Bump { input, chart }
             }
@@ -348,7 +346,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             design_map: design,
         }),
         "bump" => {
-            let road = RoadProfile::new(shape, height, length)?;
+            let road = RoadProfile::new(shape, input.road.height_m, input.road.length_m)?;
             let input = BumpInput { car, road, ..input };
             input.validate()?;
             Ok(Command::Bump { input, format })

@@ -233,6 +233,26 @@ pub fn random_json(
     v
 }
 
+/// One sweep of the design map as a table; `swept` picks the first column.
+fn sweep_table(
+    title: &str,
+    swept_header: &str,
+    points: &[qcar_sim::ride::DesignPoint],
+    swept: fn(&qcar_sim::ride::DesignPoint) -> f64,
+) -> String {
+    let mut s = format!("\n{title}:\n  {swept_header}   aw (m/s²)   Ft,dyn/Fst   travel (mm)\n");
+    for p in points {
+        s.push_str(&format!(
+            "  {:>10}   {:>9}   {:>10}   {:>11}\n",
+            sig(swept(p), 4),
+            sig(p.weighted_sprung_accel_m_s2, 4),
+            sig(p.dynamic_tire_load_ratio, 4),
+            sig(p.travel_m * 1e3, 4)
+        ));
+    }
+    s
+}
+
 /// `qcar random` as a table.
 pub fn random_table(
     car: &QuarterCar,
@@ -277,26 +297,12 @@ pub fn random_table(
         ));
     }
     if let Some(m) = map {
-        s.push_str("\nDesign map (damper swept, both ways):\n  Cs (N·s/m)   aw (m/s²)   Ft,dyn/Fst   travel (mm)\n");
-        for p in &m.points {
-            s.push_str(&format!(
-                "  {:>10}   {:>9}   {:>10}   {:>11}\n",
-                sig(p.damping_n_s_per_m, 4),
-                sig(p.weighted_sprung_accel_m_s2, 4),
-                sig(p.dynamic_tire_load_ratio, 4),
-                sig(p.travel_m * 1e3, 4)
-            ));
-        }
-        s.push_str("\nSpring swept (damper as designed):\n  Ks (N/m)     aw (m/s²)   Ft,dyn/Fst   travel (mm)\n");
-        for p in &m.spring_points {
-            s.push_str(&format!(
-                "  {:>10}   {:>9}   {:>10}   {:>11}\n",
-                sig(p.spring_rate_n_per_m, 4),
-                sig(p.weighted_sprung_accel_m_s2, 4),
-                sig(p.dynamic_tire_load_ratio, 4),
-                sig(p.travel_m * 1e3, 4)
-            ));
-        }
+        s.push_str(&sweep_table("Design map (damper swept, both ways)", "Cs (N·s/m)", &m.points, |p| {
+            p.damping_n_s_per_m
+        }));
+        s.push_str(&sweep_table("Spring swept (damper as designed)", "Ks (N/m)  ", &m.spring_points, |p| {
+            p.spring_rate_n_per_m
+        }));
         s.push_str(&format!(
             "  comfort optimum Cs = {} N·s/m (closed form, Ct = 0, unweighted: {}); road-holding optimum Cs = {} N·s/m; current {}\n",
             sig(m.comfort_optimum.damping_n_s_per_m, 4),

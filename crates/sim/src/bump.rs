@@ -60,6 +60,29 @@ impl BumpInput {
         RoadParam::Duration.spec().check(self.duration_s)?;
         Ok(())
     }
+
+    /// The value of one road parameter, SI.
+    pub fn road_value(&self, p: RoadParam) -> f64 {
+        match p {
+            RoadParam::Height => self.road.height_m,
+            RoadParam::Length => self.road.length_m,
+            RoadParam::Speed => self.speed_m_per_s,
+            RoadParam::Duration => self.duration_s,
+        }
+    }
+
+    /// Sets one road parameter after checking it against the table; on error nothing changes.
+    pub fn set_road(&mut self, p: RoadParam, value: f64) -> Result<(), ParamError> {
+        let v = p.spec().check(value)?;
+        let slot = match p {
+            RoadParam::Height => &mut self.road.height_m,
+            RoadParam::Length => &mut self.road.length_m,
+            RoadParam::Speed => &mut self.speed_m_per_s,
+            RoadParam::Duration => &mut self.duration_s,
+        };
+        *slot = v;
+        Ok(())
+    }
 }
 
 /// Solver settings (not model parameters).

@@ -108,6 +108,16 @@ fn copy_to_clipboard(text: &str) {
     ignore.forget(); // one tiny closure per click
 }
 
+/// PNG (the canvas `canvas_id`) and SVG (the same figure on plotters' SVG backend) buttons for
+/// the file name `file` (without extension).
+fn picture_buttons(canvas_id: &str, figure: &Rc<Figure>, file: &str) -> Vec<(&'static str, Callback<MouseEvent>)> {
+    let (id, png, svg, fig) = (canvas_id.to_string(), format!("{file}.png"), format!("{file}.svg"), Rc::clone(figure));
+    vec![
+        ("PNG", Callback::from(move |_| export::report(export::download_png(&id, &png)))),
+        ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &svg)))),
+    ]
+}
+
 /// A row of download buttons.
 fn export_bar(id: &str, buttons: Vec<(&'static str, Callback<MouseEvent>)>) -> Html {
     html! {
@@ -351,12 +361,7 @@ pub fn app() -> Html {
     let road_slider = |p: RoadParam, display: Option<DisplayUnit>| {
         let act = act.clone();
         let on_change = Callback::from(move |v| act(Action::SetRoad(p, v)));
-        let value = match p {
-            RoadParam::Height => input.road.height_m,
-            RoadParam::Length => input.road.length_m,
-            RoadParam::Speed => input.speed_m_per_s,
-            RoadParam::Duration => input.duration_s,
-        };
+        let value = input.road_value(p);
         html! { <ParamSlider key={p.spec().key} spec={p.spec()} {display} {value} {on_change} /> }
     };
     let on_shape = {
@@ -440,15 +445,7 @@ pub fn app() -> Html {
         let short = matches!(which, BumpChart::DamperCoeff);
         let id = format!("bump-{}", which.key());
         let file = format!("bump-{}-{}-{}", which.key(), export::car_stem(&input), export::road_stem(&input));
-        let (png_id, png_name, svg_fig, svg_name) =
-            (id.clone(), format!("{file}.png"), Rc::clone(fig), format!("{file}.svg"));
-        let bar = export_bar(
-            &format!("{id}-export"),
-            vec![
-                ("PNG", Callback::from(move |_| export::report(export::download_png(&png_id, &png_name)))),
-                ("SVG", Callback::from(move |_| export::report(export::download_svg(&svg_fig, &svg_name)))),
-            ],
-        );
+        let bar = export_bar(&format!("{id}-export"), picture_buttons(&id, fig, &file));
         html! {
             <div key={which.key()} class="bump-chart">
                 <ChartCanvas id={id.clone()} figure={Rc::clone(fig)}
@@ -539,60 +536,56 @@ pub fn app() -> Html {
     let frf_exports = {
         let (fig, lin) = (Rc::clone(&frf_figure), Rc::clone(&linear));
         let name = format!("frf-{}-{stem}", view.output.key());
-        let (n1, n2, n3, n4) = (name.clone(), name.clone(), name.clone(), name);
+        let (n1, n3, n4) = (name.clone(), name.clone(), name);
         let json_input = input;
         export_bar(
             "frf-export",
-            vec![
-                (
-                    "PNG",
-                    Callback::from(move |_| export::report(export::download_png("frf-chart", &format!("{n1}.png")))),
-                ),
-                ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{n2}.svg"))))),
-                ("CSV", {
-                    let lin = Rc::clone(&lin);
-                    Callback::from(move |_| {
-                        export::report(export::download_text(
-                            &format!("{n3}.csv"),
-                            "text/csv",
-                            &qcar_sim::export::frf_csv(&lin.frf),
-                        ))
-                    })
-                }),
-                (
-                    "JSON",
-                    Callback::from(move |_| {
-                        let v = serde_json::json!({ "parameters": json_input.car, "frf": lin.frf });
-                        export::report(export::download_text(
-                            &format!("{n4}.json"),
-                            "application/json",
-                            &v.to_string(),
-                        ));
+            [
+                picture_buttons("frf-chart", &fig, &n1),
+                vec![
+                    ("CSV", {
+                        let lin = Rc::clone(&lin);
+                        Callback::from(move |_| {
+                            export::report(export::download_text(
+                                &format!("{n3}.csv"),
+                                "text/csv",
+                                &qcar_sim::export::frf_csv(&lin.frf),
+                            ))
+                        })
                     }),
-                ),
-            ],
+                    (
+                        "JSON",
+                        Callback::from(move |_| {
+                            let v = serde_json::json!({ "parameters": json_input.car, "frf": lin.frf });
+                            export::report(export::download_text(
+                                &format!("{n4}.json"),
+                                "application/json",
+                                &v.to_string(),
+                            ));
+                        }),
+                    ),
+                ],
+            ]
+            .concat(),
         )
     };
     let modes_exports = {
         let (fig, modal) = (Rc::clone(&modes_figure), Rc::clone(&linear.modal));
         let name = format!("modes-{stem}");
-        let (n1, n2, n3) = (name.clone(), name.clone(), name);
+        let (n1, n3) = (name.clone(), name);
         export_bar(
             "modes-export",
-            vec![
-                (
-                    "PNG",
-                    Callback::from(move |_| export::report(export::download_png("modes-chart", &format!("{n1}.png")))),
-                ),
-                ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{n2}.svg"))))),
-                (
+            [
+                picture_buttons("modes-chart", &fig, &n1),
+                vec![(
                     "JSON",
                     Callback::from(move |_| {
                         let text = serde_json::to_string(&*modal).unwrap_or_default();
                         export::report(export::download_text(&format!("{n3}.json"), "application/json", &text));
                     }),
-                ),
-            ],
+                )],
+            ]
+            .concat(),
         )
     };
     let bump_exports = shown_bump.as_ref().map(|r| {
@@ -690,16 +683,12 @@ pub fn app() -> Html {
             export::car_stem(&input),
             qcar_plot::ticks::format_number((speed * 36.0).round() / 10.0)
         );
-        let (n1, n2, n3) = (name.clone(), name.clone(), name);
+        let (n1, n3) = (name.clone(), name);
         export_bar(
             "design-export",
-            vec![
-                (
-                    "PNG",
-                    Callback::from(move |_| export::report(export::download_png("design-map", &format!("{n1}.png")))),
-                ),
-                ("SVG", Callback::from(move |_| export::report(export::download_svg(&fig, &format!("{n2}.svg"))))),
-                (
+            [
+                picture_buttons("design-map", &fig, &n1),
+                vec![(
                     "CSV",
                     Callback::from(move |_| {
                         let mut csv = String::from(
@@ -716,8 +705,9 @@ pub fn app() -> Html {
                         }
                         export::report(export::download_text(&format!("{n3}.csv"), "text/csv", &csv));
                     }),
-                ),
-            ],
+                )],
+            ]
+            .concat(),
         )
     };
     let random_panel = html! { <section class="panel random-panel" id="random-panel" aria-label="Random road">

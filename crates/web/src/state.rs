@@ -8,7 +8,7 @@ use std::rc::Rc;
 
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamError, RoadParam, RoadProfile, RoadShape, preset};
+use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamError, RoadParam, RoadShape, preset};
 use yew::Reducible;
 
 /// How the damper is set: one coefficient, or compression and rebound apart.
@@ -157,15 +157,7 @@ impl Reducible for AppState {
                 self.edited(r)
             }
             Action::SetRoad(p, value) => {
-                let r = entered(p.spec(), value).and_then(|v| {
-                    match p {
-                        RoadParam::Height => input.road = RoadProfile::new(input.road.shape, v, input.road.length_m)?,
-                        RoadParam::Length => input.road = RoadProfile::new(input.road.shape, input.road.height_m, v)?,
-                        RoadParam::Speed => input.speed_m_per_s = v,
-                        RoadParam::Duration => input.duration_s = v,
-                    }
-                    Ok(input)
-                });
+                let r = entered(p.spec(), value).and_then(|v| Ok(input.set_road(p, v)?)).map(|()| input);
                 self.edited(r)
             }
             Action::SetShape(shape) => {

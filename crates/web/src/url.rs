@@ -109,13 +109,7 @@ fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
     }
     out.push((format!("{prefix}shape"), input.road.shape.key().to_string()));
     for p in RoadParam::ALL {
-        let v = match p {
-            RoadParam::Height => input.road.height_m,
-            RoadParam::Length => input.road.length_m,
-            RoadParam::Speed => input.speed_m_per_s,
-            RoadParam::Duration => input.duration_s,
-        };
-        out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
+        out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.road_value(p))));
     }
 }
 
@@ -175,12 +169,7 @@ fn apply_param(input: &mut BumpInput, key: &str, value: &str) -> Result<bool, St
     if let Some(p) = RoadParam::from_key(key) {
         let spec = p.spec();
         let v = spec.parse(value).map_err(|e| bad(spec, why_of(&e)))?;
-        match p {
-            RoadParam::Height => input.road.height_m = v,
-            RoadParam::Length => input.road.length_m = v,
-            RoadParam::Speed => input.speed_m_per_s = v,
-            RoadParam::Duration => input.duration_s = v,
-        }
+        input.set_road(p, v).map_err(|e| bad(spec, why_of(&e)))?;
         return Ok(true);
     }
     if key == "shape" {
