@@ -22,7 +22,7 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       await page.goto(server.url);
       await waitForDraws(page, '#frf-chart');
       await waitForDraws(page, '#bump-tire-force');
-      // SPEC.md: body bounce 1.37710 Hz, wheel hop 10.9925 Hz (shown to 5 significant digits).
+      // docs/model.md: body bounce 1.37710 Hz, wheel hop 10.9925 Hz (shown to 5 significant digits).
       assert.equal(await cell(page, 'undamped-modes', 'body bounce', 'freq_hz'), '1.3771');
       assert.equal(await cell(page, 'undamped-modes', 'wheel hop', 'freq_hz'), '10.992');
       assert.equal(await cell(page, 'damped-modes', 'body bounce', 'zeta'), '0.09763');

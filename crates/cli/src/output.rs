@@ -1,16 +1,9 @@
-//! Rendering results as a readable table, JSON or CSV. Plain functions from result data to
-//! `String`; the caller does the printing.
+//! Rendering results as readable tables. Plain functions from result data to `String`; the
+//! caller does the printing. (JSON and CSV come from `qcar_sim::export`, shared with the web.)
 
 use qcar_plot::ticks::format_sig as sig;
+use qcar_sim::random_road::TimeDomainRun;
 use qcar_sim::{BumpInput, BumpResponse, CarParam, EventKind, Frf, FrfOutput, ModalAnalysis, QuarterCar};
-use serde_json::{Map, Value, json};
-
-/// The car's parameters as a JSON object keyed by the table's short keys.
-pub fn parameters_json(car: &QuarterCar) -> Value {
-    let map: Map<String, Value> =
-        CarParam::ALL.into_iter().map(|p| (p.spec().key.to_string(), json!(car.get(p)))).collect();
-    Value::Object(map)
-}
 
 fn damping_note(equivalent: bool, cs: f64) -> String {
     if equivalent {
@@ -18,20 +11,6 @@ fn damping_note(equivalent: bool, cs: f64) -> String {
     } else {
         format!("Cs = {cs} N·s/m")
     }
-}
-
-/// `qcar modal --json`.
-pub fn modal_json(car: &QuarterCar, modal: &ModalAnalysis) -> Value {
-    json!({
-        "parameters": parameters_json(car),
-        "undamped": modal.undamped,
-        "damped": modal.damped,
-        "real_roots_per_s": modal.real_roots_per_s,
-        "damping_n_s_per_m": modal.damping_n_s_per_m,
-        "damping_is_equivalent": modal.damping_is_equivalent,
-        "static_tire_load_n": car.static_tire_load_n(),
-        "static_tire_deflection_m": car.static_tire_deflection_m(),
-    })
 }
 
 /// `qcar modal` as a table.
@@ -83,25 +62,6 @@ pub fn modal_table(car: &QuarterCar, modal: &ModalAnalysis) -> String {
     s
 }
 
-/// `qcar frf --json`.
-pub fn frf_json(car: &QuarterCar, frf: &Frf) -> Value {
-    let outputs: Map<String, Value> = FrfOutput::ALL
-        .into_iter()
-        .map(|o| {
-            let c = frf.curve(o);
-            (o.key().to_string(), json!({"mag": c.mag, "phase_deg": c.phase_deg, "unit": o.unit()}))
-        })
-        .collect();
-    json!({
-        "parameters": parameters_json(car),
-        "freq_hz": frf.freq_hz,
-        "outputs": outputs,
-        "peaks": frf.peaks,
-        "damping_n_s_per_m": frf.damping_n_s_per_m,
-        "damping_is_equivalent": frf.damping_is_equivalent,
-    })
-}
-
 /// `qcar frf` as a table: peaks, then the values at up to 25 of the grid's frequencies.
 pub fn frf_table(frf: &Frf) -> String {
     let mut s = format!("{}\n\nPeaks\n", damping_note(frf.damping_is_equivalent, frf.damping_n_s_per_m));
@@ -130,24 +90,6 @@ pub fn frf_table(frf: &Frf) -> String {
         s.push('\n');
     }
     s
-}
-
-/// `qcar bump --json`: metrics, series and events.
-pub fn bump_json(input: &BumpInput, r: &BumpResponse) -> Value {
-    json!({
-        "parameters": parameters_json(&input.car),
-        "road": {
-            "shape": input.road.shape.key(),
-            "height_m": input.road.height_m,
-            "length_m": input.road.length_m,
-            "speed_m_per_s": input.speed_m_per_s,
-            "duration_s": input.duration_s,
-        },
-        "metrics": r.metrics,
-        "series": r.series,
-        "events": r.events,
-        "solver": {"n_steps": r.n_steps, "n_rejected": r.n_rejected},
-    })
 }
 
 /// `qcar bump` as a table: the metrics and the contact events.
@@ -197,42 +139,6 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     s
 }
 
-/// The time-domain part of `qcar random`: seed, measured RMS, and the linear expectation
-/// (body acceleration, travel, tire load) for the same synthesised road.
-pub type TimeDomain = (u64, qcar_sim::random_road::RandomRideRms, [f64; 3]);
-
-/// `qcar random --json`.
-pub fn random_json(
-    car: &QuarterCar,
-    r: &qcar_sim::ride::RideRms,
-    map: Option<&qcar_sim::ride::DesignMap>,
-    td: Option<&TimeDomain>,
-) -> Value {
-    let mut v = json!({
-        "parameters": parameters_json(car),
-        "road_class": r.class.key(),
-        "gd_n0_m3": r.class.gd_n0_m3(),
-        "speed_m_per_s": r.speed_m_per_s,
-        "rms": r,
-        "damping_is_equivalent": car.is_asymmetric(),
-    });
-    if let Some(m) = map {
-        v["design_map"] = json!(m);
-    }
-    if let Some((seed, rms, expected)) = td {
-        v["time_domain"] = json!({
-            "seed": seed,
-            "rms": rms,
-            "linear_expectation": {
-                "sprung_accel_m_s2": expected[0],
-                "travel_m": expected[1],
-                "dynamic_tire_load_n": expected[2],
-            },
-        });
-    }
-    v
-}
-
 /// One sweep of the design map as a table; `swept` picks the first column.
 fn sweep_table(
     title: &str,
@@ -258,12 +164,14 @@ pub fn random_table(
     car: &QuarterCar,
     r: &qcar_sim::ride::RideRms,
     map: Option<&qcar_sim::ride::DesignMap>,
-    td: Option<&TimeDomain>,
+    td: Option<&TimeDomainRun>,
 ) -> String {
     let mut s = format!(
-        "ISO 8608 class {} road (Gd(n0) = {} m³, 0.011–2.83 cycles/m), {} m/s ({} km/h); linear model{}\n\n",
+        "ISO 8608 class {} road (Gd(n0) = {} m³, {}–{} cycles/m), {} m/s ({} km/h); linear model{}\n\n",
         r.class.key(),
         sig(r.class.gd_n0_m3(), 3),
+        qcar_sim::ride::ISO_BAND_CYCLES_PER_M.0,
+        qcar_sim::ride::ISO_BAND_CYCLES_PER_M.1,
         r.speed_m_per_s,
         sig(r.speed_m_per_s * 3.6, 4),
         if car.is_asymmetric() { ", damper (Cc + Cr)/2" } else { "" }
@@ -279,20 +187,21 @@ pub fn random_table(
     ] {
         s.push_str(&format!("  {k:<30} {v}\n"));
     }
-    if let Some((seed, rms, expected)) = td {
+    if let Some(TimeDomainRun { seed, rms, linear_expectation: expected }) = td {
         s.push_str(&format!(
-            "\nTime domain, nonlinear model on a synthesised road (seed {seed}, {} s record after 5 s):\n\
+            "\nTime domain, nonlinear model on a synthesised road (seed {seed}, {} s record after {} s):\n\
              \x20 RMS body acceleration {} m/s² (linear model on the same road: {})\n\
              \x20 RMS suspension travel {} mm ({})\n\
              \x20 RMS dynamic tire load {} N ({})\n\
              \x20 airborne {} % of the time\n",
             sig(rms.record_s, 3),
+            sig(qcar_sim::random_road::SETTLE_S, 2),
             sig(rms.sprung_accel_m_s2, 4),
-            sig(expected[0], 4),
+            sig(expected.sprung_accel_m_s2, 4),
             sig(rms.travel_m * 1e3, 4),
-            sig(expected[1] * 1e3, 4),
+            sig(expected.travel_m * 1e3, 4),
             sig(rms.dynamic_tire_load_n, 4),
-            sig(expected[2], 4),
+            sig(expected.dynamic_tire_load_n, 4),
             sig(rms.airborne_fraction * 100.0, 3),
         ));
     }

@@ -1,4 +1,4 @@
-//! End-to-end tests of the `qcar` binary: JSON that parses and carries SPEC.md's values, and
+//! End-to-end tests of the `qcar` binary: JSON that parses and carries docs/model.md's reference values, and
 //! bad input that exits with code 2 and a one-line message.
 
 use std::process::Command;
@@ -28,7 +28,7 @@ fn modal_json_has_spec_values() {
     let und = &v["undamped"];
     assert_eq!(und[0]["mode"], "body_bounce");
     assert_eq!(und[1]["mode"], "wheel_hop");
-    // SPEC.md: 8.65257 and 69.0679 rad/s (rounded: half a unit in the last digit).
+    // docs/model.md: 8.65257 and 69.0679 rad/s (rounded: half a unit in the last digit).
     assert!((num(&und[0]["omega_rad_s"]) - 8.65257).abs() <= 5e-6);
     assert!((num(&und[1]["omega_rad_s"]) - 69.0679).abs() <= 5e-5);
     assert!((num(&v["damped"][0]["zeta"]) - 0.09763).abs() <= 5e-6);
@@ -113,7 +113,7 @@ fn bump_json_has_metrics_series_and_events() {
     ] {
         assert!(m.get(key).is_some(), "metrics.{key}");
     }
-    // SPEC.md default bump: ≈ 7.46 and ≈ 71.1 m/s², one lift-off.
+    // docs/model.md default bump: ≈ 7.46 and ≈ 71.1 m/s², one lift-off.
     assert!((num(&m["peak_sprung_accel_m_s2"]) - 7.46).abs() <= 0.005);
     assert!((num(&m["peak_unsprung_accel_m_s2"]) - 71.1).abs() <= 0.05);
     assert_eq!(m["n_liftoffs"], 1);
@@ -198,9 +198,10 @@ fn plot_writes_svg_with_the_charts_labels() {
             assert!(texts.iter().any(|t| t.contains(label)), "{args:?}: no text element with '{label}'");
         }
     }
+    // A file that cannot be written is a failure to write (exit code 1), not bad usage.
     let (code, _, err) = qcar(&["plot", "frf", "--svg", "/nonexistent-dir/x.svg"]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("cannot write"));
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("cannot write") && err.lines().count() == 1, "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -221,5 +222,41 @@ fn random_road_rms_scales_with_the_class() {
     assert!(comfort < holding, "comfort wants less damping than road holding ({comfort} vs {holding})");
     let (code, _, err) = qcar(&["random", "--class", "Q"]);
     assert_eq!(code, 2);
-    assert!(err.contains("allowed A to H"), "{err}");
+    assert!(err.contains("possible values: A, B, C, D, E, F, G, H"), "{err}");
+}
+
+#[test]
+fn help_and_completions_as_rust_tools_do() {
+    // `qcar`, `qcar --help` and `qcar SUB --help` print usage on stdout and exit 0.
+    for args in [vec![], vec!["--help"], vec!["bump", "--help"], vec!["plot", "frf", "--help"]] {
+        let (code, stdout, stderr) = qcar(&args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+        assert!(stdout.contains("Usage: qcar"), "{args:?}: {stdout}");
+    }
+    // Subcommand help lists the flags generated from the parameter table, with range and unit.
+    let (_, help, _) = qcar(&["bump", "-h"]);
+    for fragment in ["--ms <kg>", "Sprung mass Ms, 20 to 2000 kg [default: 240]", "--duration <s>", "--preset <NAME>"] {
+        assert!(help.contains(fragment), "bump -h lacks '{fragment}':\n{help}");
+    }
+    let (_, long, _) = qcar(&["bump", "--help"]);
+    assert!(long.contains("Allowed 20 to 2000 kg; default 240."), "{long}");
+    let (code, version, _) = qcar(&["--version"]);
+    assert_eq!(code, 0);
+    assert!(version.starts_with("qcar "), "{version}");
+    for (shell, marker) in [("bash", "complete -F"), ("zsh", "#compdef qcar"), ("fish", "complete -c qcar")] {
+        let (code, script, err) = qcar(&["completions", shell]);
+        assert_eq!(code, 0, "{shell}: {err}");
+        assert!(script.contains(marker), "{shell} script lacks '{marker}'");
+        assert!(script.contains("ms"), "{shell}: the car flags are completed");
+    }
+}
+
+#[test]
+fn long_runs_keep_stdout_and_a_piped_stderr_clean() {
+    // Progress goes to stderr only when it is a terminal: here it is a pipe, so nothing.
+    let (code, stdout, stderr) = qcar(&["random", "--json", "--time-domain", "--duration", "10", "--class", "A"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stderr.is_empty(), "stderr: {stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("stdout is JSON only");
+    assert!(num(&v["time_domain"]["rms"]["sprung_accel_m_s2"]) > 0.0);
 }

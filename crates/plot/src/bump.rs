@@ -84,24 +84,8 @@ pub fn decimate(xs: &[f64], ys: &[f64], max_points: usize) -> Vec<(f64, f64)> {
     out
 }
 
-fn airborne_bands(r: &BumpResponse, t_end: f64) -> Vec<Band> {
-    let mut bands = Vec::new();
-    let mut start = None;
-    for e in &r.events {
-        match e.kind {
-            EventKind::LiftOff => start = Some(e.t_s),
-            EventKind::TouchDown => {
-                if let Some(s) = start.take() {
-                    bands.push(Band { x0: s, x1: e.t_s });
-                }
-            }
-            _ => {}
-        }
-    }
-    if let Some(s) = start {
-        bands.push(Band { x0: s, x1: t_end });
-    }
-    bands
+fn airborne_bands(r: &BumpResponse) -> Vec<Band> {
+    r.airborne_intervals().into_iter().map(|(x0, x1)| Band { x0, x1 }).collect()
 }
 
 fn line(label: &str, t: &[f64], y: &[f64], scale: f64, color: usize, dashed: bool) -> Series {
@@ -111,7 +95,7 @@ fn line(label: &str, t: &[f64], y: &[f64], scale: f64, color: usize, dashed: boo
 
 /// Builds one bump chart; `baseline` adds the pinned design dashed.
 pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResponse>) -> Chart {
-    let t_end = r.series.t_s.last().copied().unwrap_or(0.0);
+    let t_end = r.duration_s();
     let pinned = baseline.is_some();
     let tag = |name: &str, base: bool| -> String {
         match (pinned, base) {
@@ -165,7 +149,7 @@ pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResp
         y: Axis { label: y_label.into(), log: false, range: None },
         series,
         markers,
-        bands: airborne_bands(r, t_end),
+        bands: airborne_bands(r),
         band_label: "airborne".into(),
         dots: Vec::new(),
     }

@@ -15,6 +15,22 @@ pub enum FreqUnit {
 }
 
 impl FreqUnit {
+    /// Both units.
+    pub const ALL: [FreqUnit; 2] = [FreqUnit::Hz, FreqUnit::RadPerS];
+
+    /// Key used by URLs and the CLI (`unit=hz`, `--unit rad_s`).
+    pub fn key(self) -> &'static str {
+        match self {
+            FreqUnit::Hz => "hz",
+            FreqUnit::RadPerS => "rad_s",
+        }
+    }
+
+    /// Looks a unit up by its key.
+    pub fn from_key(key: &str) -> Option<FreqUnit> {
+        Self::ALL.into_iter().find(|u| u.key() == key)
+    }
+
     /// Converts a frequency in Hz to this unit.
     pub fn from_hz(self, f_hz: f64) -> f64 {
         match self {

@@ -2,10 +2,10 @@
 //! dynamic tire load over the static load) as the damper sweeps, with the current design and
 //! the two optima marked.
 
-use qcar_sim::ride::DesignMap;
+use qcar_sim::ride::{DAMPER_SWEEP_N_S_PER_M, DesignMap, SPRING_SWEEP_FACTOR};
 
 use crate::chart::{Axis, Chart, Dot, Series};
-use crate::ticks::format_sig;
+use crate::ticks::{format_number, format_sig};
 
 fn curve(points: &[qcar_sim::ride::DesignPoint], label: &str, color: usize, dashed: bool) -> Series {
     Series {
@@ -19,8 +19,22 @@ fn curve(points: &[qcar_sim::ride::DesignPoint], label: &str, color: usize, dash
 /// Builds the design-map chart; `baseline` adds the pinned car's sweep and design, dashed.
 pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart {
     let mut series = vec![
-        curve(&map.points, "damper 100 → 20 000 N·s/m", 0, false),
-        curve(&map.spring_points, "spring ¼× → 4× Ks", 2, false),
+        curve(
+            &map.points,
+            &format!(
+                "damper {} → {} N·s/m",
+                format_number(DAMPER_SWEEP_N_S_PER_M.0),
+                format_number(DAMPER_SWEEP_N_S_PER_M.1)
+            ),
+            0,
+            false,
+        ),
+        curve(
+            &map.spring_points,
+            &format!("spring {}× → {}× Ks", format_number(SPRING_SWEEP_FACTOR.0), format_number(SPRING_SWEEP_FACTOR.1)),
+            2,
+            false,
+        ),
     ];
     let dot = |p: &qcar_sim::ride::DesignPoint, label: String, color: usize| Dot {
         x: p.dynamic_tire_load_ratio,

@@ -1,8 +1,92 @@
-//! Data sets as CSV text (pure formatting, no I/O): the same columns from the CLI and from the
-//! web app's downloads.
+//! Data sets as CSV text and JSON values (pure formatting, no I/O): one serialiser per data
+//! set, so the CLI (`--csv`, `--json`) and the web app's downloads write the same schema.
 
-use crate::bump::BumpResponse;
+use serde_json::{Map, Value, json};
+
+use crate::bump::{BumpInput, BumpResponse};
 use crate::frf::{Frf, FrfOutput};
+use crate::modal::ModalAnalysis;
+use crate::params::{CarParam, QuarterCar};
+use crate::random_road::TimeDomainRun;
+use crate::ride::{DesignMap, RideRms};
+
+/// The car's parameters as a JSON object keyed by the table's short keys.
+pub fn parameters_json(car: &QuarterCar) -> Value {
+    let map: Map<String, Value> =
+        CarParam::ALL.into_iter().map(|p| (p.spec().key.to_string(), json!(car.get(p)))).collect();
+    Value::Object(map)
+}
+
+/// The modal analysis (`qcar modal --json`, the modes download).
+pub fn modal_json(car: &QuarterCar, modal: &ModalAnalysis) -> Value {
+    json!({
+        "parameters": parameters_json(car),
+        "undamped": modal.undamped,
+        "damped": modal.damped,
+        "real_roots_per_s": modal.real_roots_per_s,
+        "damping_n_s_per_m": modal.damping_n_s_per_m,
+        "damping_is_equivalent": modal.damping_is_equivalent,
+        "static_tire_load_n": car.static_tire_load_n(),
+        "static_tire_deflection_m": car.static_tire_deflection_m(),
+    })
+}
+
+/// The frequency response (`qcar frf --json`, the FRF download).
+pub fn frf_json(car: &QuarterCar, frf: &Frf) -> Value {
+    let outputs: Map<String, Value> = FrfOutput::ALL
+        .into_iter()
+        .map(|o| {
+            let c = frf.curve(o);
+            (o.key().to_string(), json!({"mag": c.mag, "phase_deg": c.phase_deg, "unit": o.unit()}))
+        })
+        .collect();
+    json!({
+        "parameters": parameters_json(car),
+        "freq_hz": frf.freq_hz,
+        "outputs": outputs,
+        "peaks": frf.peaks,
+        "damping_n_s_per_m": frf.damping_n_s_per_m,
+        "damping_is_equivalent": frf.damping_is_equivalent,
+    })
+}
+
+/// The bump response: metrics, series and events (`qcar bump --json`, the bump download).
+pub fn bump_json(input: &BumpInput, r: &BumpResponse) -> Value {
+    json!({
+        "parameters": parameters_json(&input.car),
+        "road": {
+            "shape": input.road.shape.key(),
+            "height_m": input.road.height_m,
+            "length_m": input.road.length_m,
+            "speed_m_per_s": input.speed_m_per_s,
+            "duration_s": input.duration_s,
+        },
+        "metrics": r.metrics,
+        "series": r.series,
+        "events": r.events,
+        "solver": {"n_steps": r.n_steps, "n_rejected": r.n_rejected},
+    })
+}
+
+/// The random-road ride: analytic RMS, optionally the design map and a time-domain run
+/// (`qcar random --json`, the random-road download).
+pub fn random_json(car: &QuarterCar, r: &RideRms, map: Option<&DesignMap>, td: Option<&TimeDomainRun>) -> Value {
+    let mut v = json!({
+        "parameters": parameters_json(car),
+        "road_class": r.class.key(),
+        "gd_n0_m3": r.class.gd_n0_m3(),
+        "speed_m_per_s": r.speed_m_per_s,
+        "rms": r,
+        "damping_is_equivalent": car.is_asymmetric(),
+    });
+    if let Some(m) = map {
+        v["design_map"] = json!(m);
+    }
+    if let Some(td) = td {
+        v["time_domain"] = json!(td);
+    }
+    v
+}
 
 /// The frequency response, one row per frequency: `freq_hz, omega_rad_s`, then magnitude and
 /// phase (degrees) of every output.
@@ -68,5 +152,9 @@ mod tests {
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 2002);
         assert!(lines.iter().all(|l| l.split(',').count() == 14));
+        let json = bump_json(&BumpInput::default(), &r);
+        assert_eq!(json["series"]["t_s"].as_array().map(Vec::len), Some(2001));
+        assert_eq!(json["road"]["shape"], "half-sine");
+        assert_eq!(json["parameters"]["ms"], 240.0);
     }
 }

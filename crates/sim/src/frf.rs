@@ -11,7 +11,7 @@
 //! tire    = (Kt + Ct s)(Z0 − Zu)/Z0   (dynamic tire force)    [N/m]
 //! ```
 //!
-//! (SPEC.md, "What it computes" 2; the same follows from solving (K − ω²M + jωC) Z = F.)
+//! (docs/model.md, "Linear model"; the same follows from solving (K − ω²M + jωC) Z = F.)
 //! Phases are unwrapped along an ascending grid, starting from the principal value.
 
 use nalgebra::Complex;
@@ -132,6 +132,22 @@ pub const MIN_FREQ_HZ: f64 = 1e-4;
 pub const MAX_FREQ_HZ: f64 = 1e5;
 /// Most points in a grid.
 pub const MAX_POINTS: usize = 100_000;
+/// The default grid's lowest frequency, Hz.
+pub const DEFAULT_FROM_HZ: f64 = 0.1;
+/// The default grid's highest frequency, Hz.
+pub const DEFAULT_TO_HZ: f64 = 100.0;
+/// The default grid's number of log-spaced points.
+pub const DEFAULT_N_POINTS: usize = 400;
+
+/// `n ≥ 2` log-spaced frequencies from a to b, with the end points exact (whatever exp(ln(x)) rounds to).
+fn log_spaced(a: f64, b: f64, n: usize) -> Vec<f64> {
+    let (la, lb) = (a.ln(), b.ln());
+    let last = (n - 1) as f64;
+    let mut freq_hz: Vec<f64> = (0..n).map(|i| (la + (lb - la) * i as f64 / last).exp()).collect();
+    freq_hz[0] = a;
+    freq_hz[n - 1] = b;
+    freq_hz
+}
 
 fn check_freq(field: &'static str, f: f64) -> Result<f64, ParamError> {
     if f.is_finite() && (MIN_FREQ_HZ..=MAX_FREQ_HZ).contains(&f) {
@@ -158,13 +174,7 @@ impl FrequencyGrid {
                 reason: format!("{n_points} is outside the allowed 2 to {MAX_POINTS}"),
             });
         }
-        let (la, lb) = (a.ln(), b.ln());
-        let last = (n_points - 1) as f64;
-        let mut freq_hz: Vec<f64> = (0..n_points).map(|i| (la + (lb - la) * i as f64 / last).exp()).collect();
-        // Exact end points, whatever exp(ln(x)) rounds to.
-        freq_hz[0] = a;
-        freq_hz[n_points - 1] = b;
-        Ok(Self { freq_hz })
+        Ok(Self { freq_hz: log_spaced(a, b, n_points) })
     }
 
     /// Log-spaced grid given in rad/s (the report's view uses 0.1–100 rad/s).
@@ -187,14 +197,9 @@ impl FrequencyGrid {
         Ok(Self { freq_hz })
     }
 
-    /// The default grid: 0.1–100 Hz, 400 points.
+    /// The default grid: [`DEFAULT_N_POINTS`] log-spaced points, [`DEFAULT_FROM_HZ`] to [`DEFAULT_TO_HZ`].
     pub fn default_hz() -> Self {
-        let n = 400;
-        let (la, lb) = (0.1f64.ln(), 100f64.ln());
-        let mut freq_hz: Vec<f64> = (0..n).map(|i| (la + (lb - la) * i as f64 / (n - 1) as f64).exp()).collect();
-        freq_hz[0] = 0.1;
-        freq_hz[n - 1] = 100.0;
-        Self { freq_hz }
+        Self { freq_hz: log_spaced(DEFAULT_FROM_HZ, DEFAULT_TO_HZ, DEFAULT_N_POINTS) }
     }
 
     /// The frequencies, Hz.
@@ -370,7 +375,7 @@ mod tests {
 
     #[test]
     fn peaks_match_spec() {
-        // SPEC.md's rounded values: within half a unit of their last printed digit.
+        // docs/model.md's rounded reference values: within half a unit of their last printed digit.
         for (c, mag, omega) in [(500.0, "5.3440", "8.5933"), (750.0, "3.6753", "8.5287")] {
             let lin = model(c, c);
             let frf = frequency_response(&lin, &FrequencyGrid::log_rad_s(0.1, 100.0, 300).expect("valid grid"));

@@ -1,22 +1,28 @@
 //! `qcar-sim`: the two-degree-of-freedom quarter-car suspension model.
 //!
 //! Pure Rust with no I/O, no clock and no global state: it builds for native targets and for
-//! wasm32 alike. Bad parameters come back as [`ParamError`] naming the field and its range; no
-//! function here panics on user input.
+//! wasm32 alike. Bad parameters come back as [`ParamError`] naming the field and its range, a
+//! failed computation as [`SimError`] naming what failed and the inputs; no function here
+//! panics on user input.
 //!
 //! - [`params`]: the parameter table (keys, units, ranges, defaults) and [`QuarterCar`].
 //! - [`linear`]: the matrices of the linear model and its characteristic polynomial.
 //! - [`modal`]: undamped and damped modal analysis, modes named by shape.
 //! - [`frf`]: frequency response of displacement, travel, acceleration and tire force.
-//! - [`road`]: road profiles with exact slopes, and the road part of the parameter table.
+//! - [`road`]: road profiles with exact slopes, and the [`road::Road`] trait every road implements.
 //! - [`ode`]: the Dormand–Prince 5(4) step with dense output.
-//! - [`bump`]: the nonlinear bump simulation (asymmetric damper, tire lift-off) and its metrics.
+//! - [`bump`]: the nonlinear bump simulation (asymmetric damper, tire lift-off): problem, model,
+//!   driver, metrics.
+//! - [`error`]: the simulation's own failures ([`SimError`]), apart from bad user values.
+//! - [`numeric`]: golden-section search and the Illinois root finder.
 //! - [`presets`]: named cars and bumps with their sources.
 //! - [`export`]: CSV text of the data sets.
-//! - [`ride`]: random-road ride (ISO 8608 classes, ISO 2631-1 Wk weighting), analytic RMS.
+//! - [`ride`]: random-road ride (ISO 8608 classes, ISO 2631-1 Wk weighting), analytic RMS, and
+//!   the design map.
 //! - [`random_road`]: a seeded random road from the PSD, run through the nonlinear model.
 
 pub mod bump;
+pub mod error;
 pub mod export;
 pub mod frf;
 pub mod linear;
@@ -33,11 +39,13 @@ pub mod road;
 mod testutil;
 
 pub use bump::{
-    BumpInput, BumpResponse, Event, EventKind, Metrics, SolverSettings, TimeSeries, simulate, simulate_with,
+    BUMP_PARAMS, BumpInput, BumpParam, BumpResponse, Event, EventKind, Metrics, SolverSettings, TimeSeries, simulate,
+    simulate_with,
 };
+pub use error::{SimError, SolverFailure};
 pub use frf::{FrequencyGrid, Frf, FrfCurve, FrfOutput, Peak, frequency_response};
 pub use linear::LinearModel;
 pub use modal::{DampedMode, ModalAnalysis, ModeName, UndampedMode, analyse};
 pub use params::{CAR_PARAMS, CarParam, GRAVITY_M_PER_S2, ParamError, ParamSpec, QuarterCar};
 pub use presets::{Preset, preset, presets};
-pub use road::{ROAD_PARAMS, RoadParam, RoadProfile, RoadShape};
+pub use road::{RoadProfile, RoadShape};

@@ -9,12 +9,12 @@
 //!     └ 0  Mu ┘       └ −Cs  Cs + Ct ┘       └ −Ks  Ks + Kt ┘
 //! ```
 //!
-//! An asymmetric damper enters as its equivalent coefficient Cs = (Cc + Cr)/2 (SPEC.md).
+//! An asymmetric damper enters as its equivalent coefficient Cs = (Cc + Cr)/2 (docs/model.md, "The equivalent damper").
 
 use nalgebra::{Matrix2, Matrix4};
 use serde::{Deserialize, Serialize};
 
-use crate::params::QuarterCar;
+use crate::params::{QuarterCar, static_tire_load_n};
 
 /// The linearised quarter car (SI units). Built from a validated [`QuarterCar`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -47,6 +47,11 @@ impl LinearModel {
             damping_n_s_per_m: car.equivalent_damping_n_s_per_m(),
             damping_is_equivalent: car.is_asymmetric(),
         }
+    }
+
+    /// Static tire load Fst = (Ms + Mu)·g, N.
+    pub fn static_tire_load_n(&self) -> f64 {
+        static_tire_load_n(self.sprung_mass_kg, self.unsprung_mass_kg)
     }
 
     /// Mass matrix M = diag(Ms, Mu), kg.

@@ -165,8 +165,16 @@ fn polish_root(p: &[f64; 5], mut x: Complex<f64>) -> Complex<f64> {
     x
 }
 
-/// Complex mode shape zs/zu at eigenvalue λ, from whichever row of (Mλ² + Cλ + K)φ = 0 is
-/// better conditioned there.
+/// Complex mode shape zs/zu at eigenvalue λ from one row of (Mλ² + Cλ + K)φ = 0:
+///
+/// ```text
+/// row 1:  zs/zu = (Cs λ + Ks) / (Ms λ² + Cs λ + Ks)
+/// row 2:  zs/zu = (Mu λ² + (Cs + Ct) λ + Ks + Kt) / (Cs λ + Ks)
+/// ```
+///
+/// At an exact eigenvalue both give the same ratio; row 1 is used when its denominator is at
+/// least as large in magnitude as the coupling Cs λ + Ks (row 2's denominator), otherwise row 2,
+/// so the division is never by the smaller of the two.
 pub fn complex_shape(lin: &LinearModel, lam: Complex<f64>) -> Complex<f64> {
     let (ms, mu) = (lin.sprung_mass_kg, lin.unsprung_mass_kg);
     let (ks, kt) = (lin.spring_rate_n_per_m, lin.tire_rate_n_per_m);
@@ -249,7 +257,7 @@ mod tests {
         let m = undamped_modes(&lin);
         assert_eq!(m[0].mode, ModeName::BodyBounce);
         assert_eq!(m[1].mode, ModeName::WheelHop);
-        // SPEC.md's rounded values: within half a unit of their last printed digit.
+        // docs/model.md's rounded reference values: within half a unit of their last printed digit.
         close_printed(m[0].omega_rad_s, "8.65257", "body ω");
         close_printed(m[0].freq_hz, "1.37710", "body f");
         close_printed(m[0].zs_over_zu, "9.84278", "body shape");
@@ -271,7 +279,7 @@ mod tests {
 
     #[test]
     fn damped_matches_spec() {
-        // SPEC.md's rounded values: within half a unit of their last printed digit.
+        // docs/model.md's rounded reference values: within half a unit of their last printed digit.
         for (c, body_zeta, body_wd, wheel_zeta, wheel_wd) in
             [(500.0, "0.09763", "8.6287", "0.12373", "68.3987"), (750.0, "0.14650", "8.5998", "0.16872", "67.7564")]
         {
@@ -317,6 +325,7 @@ mod tests {
         let mut lin = car_with_damping(0.0);
         lin.tire_damping_n_s_per_m = 0.0;
         let modal = analyse(&lin);
+        assert_eq!(modal.damped.len(), 2, "both modes oscillate without damping");
         for (d, u) in modal.damped.iter().zip(&modal.undamped) {
             assert_eq!(d.mode, u.mode);
             close(d.omega_d_rad_s, u.omega_rad_s, 1e-10, "ωd = ω");

@@ -210,23 +210,31 @@ mod tests {
     }
 
     #[test]
-    fn dense_output_is_fourth_order_and_matches_the_ends() {
+    fn dense_output_is_at_least_fourth_order_and_matches_the_ends() {
+        // A 4th-order continuous extension has a local error O(h⁵): halving h must divide the
+        // worst error inside the step by at least about 2⁵ = 32. Measured between h = 0.1 and
+        // 0.05 (ωh = 0.3 and 0.15, in the asymptotic range). On this linear, constant-
+        // coefficient problem the measured order is 6 (the h⁵ term of the interpolation error
+        // cancels for linear problems); a 3rd-order interpolant (ratio 16, order 4) fails.
         let omega = 3.0;
-        let mut f = oscillator(omega);
-        for h in [0.1, 0.05] {
+        let worst = |h: f64| {
+            let mut f = oscillator(omega);
             let f0 = f(0.0, &[1.0, 0.0]);
             let s = step(&mut f, 0.0, &[1.0, 0.0], &f0, h, &LOOSE);
             assert_eq!(s.at(0.0), s.y0);
             assert!((s.at(1.0)[0] - s.y1[0]).abs() < 1e-15);
-            let worst = (1..10)
+            (1..10)
                 .map(|i| {
                     let th = i as f64 / 10.0;
                     (s.at(th)[0] - (omega * th * h).cos()).abs()
                 })
-                .fold(0.0, f64::max);
-            // Local dense-output error is O(h⁵): at h = 0.1, ω = 3 it is ~ (ωh)⁵/1000 ≈ 2e-6.
-            assert!(worst < 0.5 * (omega * h).powi(5) / 100.0, "h={h}: {worst:e}");
-        }
+                .fold(0.0, f64::max)
+        };
+        let (e1, e2) = (worst(0.1), worst(0.05));
+        let order = (e1 / e2).log2();
+        assert!(order > 4.5, "measured local order {order} (errors {e1:e}, {e2:e})");
+        // And small in absolute terms: about (ωh)⁵/1000 ≈ 2e-6 at h = 0.1.
+        assert!(e1 < 0.5 * (omega * 0.1f64).powi(5) / 100.0, "{e1:e}");
     }
 
     #[test]

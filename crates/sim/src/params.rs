@@ -282,6 +282,11 @@ pub const CAR_PARAMS: [ParamSpec; 7] = [
 /// Gravity, m/s². Enters only through the static tire load (coordinates are from equilibrium).
 pub const GRAVITY_M_PER_S2: f64 = 9.81;
 
+/// Static tire load Fst = (Ms + Mu)·g, N: the weight of the quarter car resting on its tire.
+pub fn static_tire_load_n(sprung_mass_kg: f64, unsprung_mass_kg: f64) -> f64 {
+    (sprung_mass_kg + unsprung_mass_kg) * GRAVITY_M_PER_S2
+}
+
 /// The quarter-car parameters in SI units. Construct with [`QuarterCar::new`] or
 /// [`QuarterCar::set`] so that every value has passed the table's range check.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -375,14 +380,14 @@ impl QuarterCar {
     }
 
     /// Equivalent linear damper coefficient for linear analyses: the mean (Cc + Cr)/2, N·s/m
-    /// (SPEC.md, "Linear analyses of an asymmetric damper").
+    /// (docs/model.md, "The equivalent damper").
     pub fn equivalent_damping_n_s_per_m(&self) -> f64 {
         0.5 * (self.compression_damping_n_s_per_m + self.rebound_damping_n_s_per_m)
     }
 
-    /// Static tire load Fst = (Ms + Mu)·g, N.
+    /// Static tire load Fst = (Ms + Mu)·g, N ([`static_tire_load_n`]).
     pub fn static_tire_load_n(&self) -> f64 {
-        (self.sprung_mass_kg + self.unsprung_mass_kg) * GRAVITY_M_PER_S2
+        static_tire_load_n(self.sprung_mass_kg, self.unsprung_mass_kg)
     }
 
     /// Static tire deflection Fst / Kt, m.
@@ -443,7 +448,7 @@ mod tests {
 
     #[test]
     fn static_load_matches_spec() {
-        // SPEC.md: 2766.4 N / 15.37 mm, printed to 5 and 4 significant digits.
+        // docs/model.md: 2766.4 N / 15.37 mm, printed to 5 and 4 significant digits.
         let car = QuarterCar::report_car();
         assert!((car.static_tire_load_n() - 2766.42).abs() < 1e-9);
         assert!((car.static_tire_deflection_m() * 1e3 - 15.37).abs() < 0.005);

@@ -15,8 +15,10 @@ pub struct Preset {
     pub name: &'static str,
     /// The car and the bump.
     pub input: BumpInput,
-    /// Where the numbers come from.
+    /// Where the numbers come from, in a sentence.
     pub source: &'static str,
+    /// The publication the numbers are taken from, as docs/model.md ("Presets") cites it.
+    pub citation: &'static str,
 }
 
 const REPORT_CAR_SOURCE: &str = "The source report's quarter car: Ms = 240 kg, Mu = 42 kg, spring rate at the wheel \
@@ -28,6 +30,10 @@ fn report_car(cc: f64, cr: f64) -> BumpInput {
         QuarterCar { compression_damping_n_s_per_m: cc, rebound_damping_n_s_per_m: cr, ..QuarterCar::report_car() };
     BumpInput { car, road: RoadProfile::default(), ..BumpInput::default() }
 }
+
+const REPORT_CITATION: &str = "the source report (docs/model.md, \"Notes on the source report\")";
+
+const GOLDEN_CAR_CITATION: &str = "Sayers & Karamihas, *The Little Book of Profiling*, UMTRI 1998; ASTM E1926";
 
 const GOLDEN_CAR_SOURCE: &str = "The \"Golden Car\" of the International Roughness Index: ks/ms = 63.3 s⁻², \
      kt/ms = 653 s⁻², cs/ms = 6.0 s⁻¹, mu/ms = 0.15, no tire damping (M. W. Sayers, S. M. Karamihas, \
@@ -57,18 +63,21 @@ pub fn presets() -> Vec<Preset> {
             name: "Report car, symmetric damper 500 N·s/m",
             input: report_car(500.0, 500.0),
             source: REPORT_CAR_SOURCE,
+            citation: REPORT_CITATION,
         },
         Preset {
             key: "report-asymmetric",
             name: "Report car, rebound 750 / compression 250 N·s/m",
             input: report_car(250.0, 750.0),
             source: REPORT_CAR_SOURCE,
+            citation: REPORT_CITATION,
         },
         Preset {
             key: "golden-car",
             name: "IRI Golden Car (scaled to Ms = 250 kg)",
             input: golden_car(),
             source: GOLDEN_CAR_SOURCE,
+            citation: GOLDEN_CAR_CITATION,
         },
     ]
 }
@@ -84,9 +93,14 @@ mod tests {
 
     #[test]
     fn presets_are_valid_and_cited() {
-        for p in presets() {
+        // The teachers' page lists every preset with its citation.
+        let model_md = include_str!("../../../docs/model.md");
+        let all = presets();
+        assert_eq!(all.len(), 3);
+        for p in all {
             p.input.validate().expect("preset is in range");
-            assert!(p.source.len() > 40, "{} cites its source", p.key);
+            let cited = p.citation.split(" (").next().unwrap_or(p.citation);
+            assert!(model_md.contains(cited), "{}: docs/model.md does not cite '{cited}'", p.key);
             assert_eq!(preset(p.key), Some(p));
         }
         let golden = preset("golden-car").expect("exists").input.car;

@@ -20,11 +20,39 @@ use std::f64::consts::{PI, TAU};
 use serde::{Deserialize, Serialize};
 
 use crate::bump::{BumpResponse, SolverSettings, simulate_road};
+use crate::error::SimError;
 use crate::frf::{FrfOutput, transfer};
 use crate::linear::LinearModel;
-use crate::params::{ParamError, QuarterCar};
-use crate::ride::RoadClass;
+use crate::params::{ParamSpec, QuarterCar};
+use crate::ride::{RoadClass, iso_band_hz};
 use crate::road::Road;
+
+/// Components of the synthesised road: log-spaced over the ISO 8608 band (0.011–2.83
+/// cycles/m, 2.4 decades), about 60 a decade, some 5 across the body resonance's half-power
+/// band at ζ ≈ 0.1. The CLI and the web page both synthesise with this many.
+pub const N_COMPONENTS: usize = 150;
+
+/// Time at the start of a run left out of the RMS values, s: the fade-in (20 m) plus the
+/// decay of the start transient (body bounce, ζ ≈ 0.1: e^(−ζωn·t) ≈ 1 % after 5 s).
+pub const SETTLE_S: f64 = 5.0;
+
+/// Spacing of the output grid of a random-road run, s (500 samples a second resolve the
+/// wheel-hop mode at ~11 Hz with 45 samples a period).
+pub const OUTPUT_DT_S: f64 = 0.002;
+
+/// The simulated time of a random-road run, settling included (CLI `--duration`).
+pub const RECORD_DURATION: ParamSpec = ParamSpec {
+    key: "duration",
+    field: "duration_s",
+    label: "Record length",
+    symbol: "T",
+    unit: "s",
+    min: 10.0,
+    max: 600.0,
+    default: 25.0,
+    step: 5.0,
+    help: "Simulated time of the random-road run, including the first 5 s that settle and are left out.",
+};
 
 /// SplitMix64 (Steele, Lea, Flood 2014): small, seedable, good enough for phases.
 #[derive(Debug, Clone)]
@@ -69,12 +97,19 @@ impl RandomRoad {
         speed_m_per_s: f64,
         (f_lo_hz, f_hi_hz): (f64, f64),
         n_components: usize,
-    ) -> Result<Self, ParamError> {
-        let band_ok = f_lo_hz > 0.0 && f_hi_hz > f_lo_hz && f_hi_hz.is_finite();
-        if !band_ok || !(2..=5000).contains(&n_components) {
-            return Err(ParamError::Invalid {
-                field: "random road",
-                reason: "needs 0 < f_lo < f_hi and 2 to 5000 components".into(),
+    ) -> Result<Self, SimError> {
+        if !(f_lo_hz > 0.0 && f_hi_hz > f_lo_hz && f_hi_hz.is_finite()) {
+            return Err(SimError::Setting {
+                setting: "random road band",
+                value: format!("{f_lo_hz} to {f_hi_hz} Hz"),
+                reason: "needs 0 < f_lo < f_hi, both finite".into(),
+            });
+        }
+        if !(2..=5000).contains(&n_components) {
+            return Err(SimError::Setting {
+                setting: "random road components",
+                value: n_components.to_string(),
+                reason: "must be 2 to 5000".into(),
             });
         }
         let (n_lo, n_hi) = (f_lo_hz / speed_m_per_s, f_hi_hz / speed_m_per_s);
@@ -162,24 +197,27 @@ pub struct RandomRideRms {
     pub record_s: f64,
 }
 
-/// Runs the nonlinear model over the random road and measures the RMS values over the record
-/// from `skip_s` to the end.
+/// Runs the nonlinear model over the random road for `duration_s` ([`RECORD_DURATION`]) and
+/// measures the RMS values over the record from `skip_s` to the end. `progress` hears the
+/// fraction of the run done, now and then.
 pub fn random_ride(
     car: &QuarterCar,
     road: &RandomRoad,
     speed_m_per_s: f64,
     duration_s: f64,
     skip_s: f64,
-) -> Result<(BumpResponse, RandomRideRms), ParamError> {
-    let n_out = ((duration_s / 0.002).round() as usize + 1).clamp(2, 300_001);
+    progress: &mut dyn FnMut(f64),
+) -> Result<(BumpResponse, RandomRideRms), SimError> {
+    let n_out = ((duration_s / OUTPUT_DT_S).round() as usize + 1).clamp(2, 300_001);
     let settings = SolverSettings { n_output_points: n_out, max_steps: 2_000_000, ..SolverSettings::default() };
-    let r = simulate_road(car, road, speed_m_per_s, duration_s, &settings)?;
+    let r = simulate_road(car, road, speed_m_per_s, (duration_s, &RECORD_DURATION), &settings, progress)?;
     let s = &r.series;
     let idx: Vec<usize> = (0..s.t_s.len()).filter(|&i| s.t_s[i] >= skip_s).collect();
     if idx.len() < 2 {
-        return Err(ParamError::Invalid {
-            field: "duration",
-            reason: "the record after the settling time is empty".into(),
+        return Err(SimError::Setting {
+            setting: "settling time",
+            value: format!("{skip_s} s of a {duration_s} s run"),
+            reason: "leaves an empty record".into(),
         });
     }
     let fst = car.static_tire_load_n();
@@ -192,6 +230,54 @@ pub fn random_ride(
         record_s: duration_s - skip_s,
     };
     Ok((r, rms))
+}
+
+/// The RMS values a linear model would give on the same synthesised road (steady state).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LinearExpectation {
+    /// RMS body acceleration, m/s².
+    pub sprung_accel_m_s2: f64,
+    /// RMS suspension travel, m.
+    pub travel_m: f64,
+    /// RMS dynamic tire load, N.
+    pub dynamic_tire_load_n: f64,
+}
+
+/// A time-domain run on a synthesised ISO 8608 road: the seed, the measured RMS values and
+/// what the linear model expects on the same road.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimeDomainRun {
+    /// Seed of the road's phases.
+    pub seed: u64,
+    /// RMS values measured on the nonlinear run.
+    pub rms: RandomRideRms,
+    /// The linear model's steady-state RMS on the same road.
+    pub linear_expectation: LinearExpectation,
+}
+
+/// Synthesises a class-`class` road (seed `seed`, [`N_COMPONENTS`] components over the ISO
+/// 8608 band at speed V), runs the car over it for `duration_s` and measures after [`SETTLE_S`].
+pub fn time_domain_run(
+    car: &QuarterCar,
+    class: RoadClass,
+    seed: u64,
+    speed_m_per_s: f64,
+    duration_s: f64,
+    progress: &mut dyn FnMut(f64),
+) -> Result<TimeDomainRun, SimError> {
+    let road = RandomRoad::iso8608(class, seed, speed_m_per_s, iso_band_hz(speed_m_per_s), N_COMPONENTS)?;
+    let (_, rms) = random_ride(car, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
+    let lin = LinearModel::from_car(car);
+    let expect = |o: FrfOutput| road.linear_variance(&lin, o, speed_m_per_s).sqrt();
+    Ok(TimeDomainRun {
+        seed,
+        rms,
+        linear_expectation: LinearExpectation {
+            sprung_accel_m_s2: expect(FrfOutput::SprungAccel),
+            travel_m: expect(FrfOutput::Travel),
+            dynamic_tire_load_n: expect(FrfOutput::TireForce),
+        },
+    })
 }
 
 #[cfg(test)]
@@ -246,7 +332,7 @@ mod tests {
         let lin = LinearModel::from_car(&car);
         let v = 20.0;
         let road = RandomRoad::iso8608(RoadClass::A, 11, v, (0.3, 25.0), 150).expect("valid");
-        let (_, rms) = random_ride(&car, &road, v, 45.0, 5.0).expect("runs");
+        let (_, rms) = random_ride(&car, &road, v, 45.0, 5.0, &mut |_| {}).expect("runs");
         assert_eq!(rms.airborne_fraction, 0.0);
         for (out, got) in [
             (FrfOutput::SprungAccel, rms.sprung_accel_m_s2),

@@ -19,7 +19,8 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
-use crate::params::{ParamError, ParamSpec};
+use crate::bump::BumpParam;
+use crate::params::ParamError;
 
 /// The shape of the road input.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -87,88 +88,6 @@ impl RoadShape {
     }
 }
 
-/// The road-input quantities of the parameter table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RoadParam {
-    /// Bump height (or step height, pothole depth), m.
-    Height,
-    /// Bump length along the road, m.
-    Length,
-    /// Vehicle speed, m/s.
-    Speed,
-    /// Simulated time, s.
-    Duration,
-}
-
-impl RoadParam {
-    /// All road parameters in table order.
-    pub const ALL: [RoadParam; 4] = [RoadParam::Height, RoadParam::Length, RoadParam::Speed, RoadParam::Duration];
-
-    /// The table entry.
-    pub fn spec(self) -> &'static ParamSpec {
-        &ROAD_PARAMS[self as usize]
-    }
-
-    /// Looks a parameter up by its key (`height`, `length`, `speed`, `duration`).
-    pub fn from_key(key: &str) -> Option<RoadParam> {
-        Self::ALL.into_iter().find(|p| p.spec().key == key)
-    }
-}
-
-/// The road-input part of the parameter table, indexed by `RoadParam as usize`.
-/// Defaults: SPEC.md "Default bump" (half-sine, 70 mm, 1.95 m, 10 m/s) over 2 s.
-pub const ROAD_PARAMS: [ParamSpec; 4] = [
-    ParamSpec {
-        key: "height",
-        field: "height_m",
-        label: "Bump height",
-        symbol: "h",
-        unit: "m",
-        min: -0.25,
-        max: 0.25,
-        default: 0.07,
-        step: 0.001,
-        help: "Height of the bump or step (depth of a pothole or drop); negative turns a bump into a dip.",
-    },
-    ParamSpec {
-        key: "length",
-        field: "length_m",
-        label: "Bump length",
-        symbol: "L",
-        unit: "m",
-        min: 0.05,
-        max: 20.0,
-        default: 1.95,
-        step: 0.01,
-        help: "Length of the bump along the road (the rounding length of a step, the run of a ramp).",
-    },
-    ParamSpec {
-        key: "speed",
-        field: "speed_m_per_s",
-        label: "Speed",
-        symbol: "V",
-        unit: "m/s",
-        min: 0.5,
-        max: 70.0,
-        default: 10.0,
-        step: 0.1,
-        help: "Vehicle speed over the bump.",
-    },
-    ParamSpec {
-        key: "duration",
-        field: "duration_s",
-        label: "Duration",
-        symbol: "T",
-        unit: "s",
-        min: 0.05,
-        max: 30.0,
-        default: 2.0,
-        step: 0.05,
-        help: "Simulated time from the moment the wheel reaches the bump.",
-    },
-];
-
 /// A road as the simulation sees it: height and slope by distance, on segments inside which it
 /// is smooth. The integrator stops at every break point and evaluates a step on one segment.
 pub trait Road {
@@ -207,8 +126,8 @@ impl Default for RoadProfile {
     fn default() -> Self {
         Self {
             shape: RoadShape::HalfSine,
-            height_m: RoadParam::Height.spec().default,
-            length_m: RoadParam::Length.spec().default,
+            height_m: BumpParam::Height.spec().default,
+            length_m: BumpParam::Length.spec().default,
         }
     }
 }
@@ -218,8 +137,8 @@ impl RoadProfile {
     pub fn new(shape: RoadShape, height_m: f64, length_m: f64) -> Result<Self, ParamError> {
         Ok(Self {
             shape,
-            height_m: RoadParam::Height.spec().check(height_m)?,
-            length_m: RoadParam::Length.spec().check(length_m)?,
+            height_m: BumpParam::Height.spec().check(height_m)?,
+            length_m: BumpParam::Length.spec().check(length_m)?,
         })
     }
 

@@ -1,6 +1,6 @@
 //! Test helpers shared by the unit tests of this crate.
 
-/// Checks `got` against a reference printed as `printed` (e.g. SPEC.md's "8.65257"): the
+/// Checks `got` against a reference printed as `printed` (e.g. docs/model.md's "8.65257"): the
 /// tolerance is half a unit in the last printed digit, the tightest honest bound for a rounded
 /// reference, plus `rel_slack` relative for quantities the method itself computes approximately.
 pub fn close_printed(got: f64, printed: &str, what: &str) {

@@ -1,6 +1,6 @@
 //! The nonlinear bump simulation against independent references: the exact linear solution
 //! (matrix exponential), the ballistic equations in free flight, energy dissipation, a
-//! convergence study, and SPEC.md's reference run.
+//! convergence study, and docs/model.md's reference run.
 
 use nalgebra::{Matrix4, Matrix6, Vector4, Vector6};
 use qcar_sim::bump::{Model, SolverSettings};
@@ -71,7 +71,7 @@ fn small_bump_equals_the_exact_linear_solution() {
 
 #[test]
 fn default_bump_matches_spec_reference() {
-    // SPEC.md "Default bump", symmetric 500 N·s/m: peak |z̈s| ≈ 7.46, peak z̈u ≈ 71.1 m/s², one
+    // docs/model.md "Reference numbers", default bump, symmetric 500 N·s/m: peak |z̈s| ≈ 7.46, peak z̈u ≈ 71.1 m/s², one
     // lift-off of ≈ 12 ms. Tolerances: half a unit of the printed digit.
     let r = run(&preset("report-symmetric").expect("preset").input);
     let m = r.metrics;
@@ -88,6 +88,8 @@ fn default_bump_matches_spec_reference() {
         r.events.iter().find(|e| e.kind == EventKind::LiftOff).map(|e| e.t_s).expect("lift"),
         r.events.iter().find(|e| e.kind == EventKind::TouchDown).map(|e| e.t_s).expect("touch"),
     );
+    assert_eq!(r.series.in_contact.len(), r.series.t_s.len());
+    assert!(r.series.t_s.len() > 100, "a full output grid");
     for (t, c) in r.series.t_s.iter().zip(&r.series.in_contact) {
         if *t > t_lift + 1e-9 && *t < t_touch - 1e-9 {
             assert!(!c, "airborne at {t}");
@@ -203,6 +205,7 @@ fn metrics_agree_with_the_series() {
         }
         // The road series is the profile.
         let road = RoadProfile::new(shape, 0.08, 1.0).expect("valid");
+        assert!(!s.t_s.is_empty() && s.z0_m.len() == s.t_s.len());
         for (t, z0) in s.t_s.iter().zip(&s.z0_m) {
             assert!((road.eval(15.0 * t).0 - z0).abs() < 1e-15);
         }
@@ -218,6 +221,8 @@ fn settling_time_is_found_when_the_body_comes_to_rest() {
     let r = run(&inp);
     let t = r.metrics.settling_time_s.expect("settles within 6 s with heavy damping");
     assert!(t > 0.2 && t < 6.0, "{t}");
+    assert_eq!(r.series.sprung_accel_m_s2.len(), r.series.t_s.len());
+    assert!(r.series.t_s.iter().any(|ti| *ti > t + 0.5), "the record goes on after settling");
     for (ti, a) in r.series.t_s.iter().zip(&r.series.sprung_accel_m_s2) {
         if *ti > t + 1e-9 {
             assert!(a.abs() < 0.05, "|z̈s| = {a} after settling at {t}");

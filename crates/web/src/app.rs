@@ -9,10 +9,10 @@ use std::rc::Rc;
 use qcar_plot::ticks::format_number;
 use qcar_plot::{BumpChart, CarFrame, Figure, FreqMark, FreqUnit, FrfView, bump_chart, design_map_chart, frf_chart};
 use qcar_sim::ode::Tolerances;
-use qcar_sim::random_road::{RandomRideRms, RandomRoad, random_ride};
-use qcar_sim::ride::{RideRms, RoadClass, design_map, iso_band_hz, ride_rms};
+use qcar_sim::random_road::{RECORD_DURATION, TimeDomainRun, time_domain_run};
+use qcar_sim::ride::{RideRms, RoadClass, design_map, ride_rms};
 use qcar_sim::{
-    BumpInput, BumpResponse, CarParam, FrequencyGrid, Frf, FrfOutput, LinearModel, ModalAnalysis, RoadParam, RoadShape,
+    BumpInput, BumpParam, BumpResponse, CarParam, FrequencyGrid, Frf, FrfOutput, LinearModel, ModalAnalysis, RoadShape,
     SolverSettings, analyse, frequency_response, presets, simulate_with,
 };
 use wasm_bindgen::JsCast;
@@ -304,7 +304,7 @@ pub fn app() -> Html {
         (map, base_map)
     });
     let design_figure = use_memo(Shared(Rc::clone(&design)), |d| Figure::Xy(design_map_chart(&d.0.0, d.0.1.as_ref())));
-    type TimeDomain = ((qcar_sim::QuarterCar, RoadClass, u64, u64), Result<(RandomRideRms, [f64; 3]), String>);
+    type TimeDomain = ((qcar_sim::QuarterCar, RoadClass, u64, u64), Result<TimeDomainRun, String>);
     let time_domain = use_state(|| None::<TimeDomain>);
     let td_key = (car, class, speed.to_bits(), state.random.seed);
 
@@ -358,10 +358,10 @@ pub fn app() -> Html {
             act(Action::SetDamperMode(if checked(&e) { DamperMode::Asymmetric } else { DamperMode::Symmetric }))
         })
     };
-    let road_slider = |p: RoadParam, display: Option<DisplayUnit>| {
+    let road_slider = |p: BumpParam, display: Option<DisplayUnit>| {
         let act = act.clone();
         let on_change = Callback::from(move |v| act(Action::SetRoad(p, v)));
-        let value = input.road_value(p);
+        let value = input.value(p);
         html! { <ParamSlider key={p.spec().key} spec={p.spec()} {display} {value} {on_change} /> }
     };
     let on_shape = {
@@ -415,7 +415,7 @@ pub fn app() -> Html {
     let on_unit = {
         let set_view = set_view.clone();
         Callback::from(move |e: Event| {
-            let unit = if select_value(&e) == "rad_s" { FreqUnit::RadPerS } else { FreqUnit::Hz };
+            let unit = FreqUnit::from_key(&select_value(&e)).unwrap_or(FreqUnit::Hz);
             set_view(FrfView { unit, range: Some(default_range(unit)), ..view });
         })
     };
@@ -556,7 +556,7 @@ pub fn app() -> Html {
                     (
                         "JSON",
                         Callback::from(move |_| {
-                            let v = serde_json::json!({ "parameters": json_input.car, "frf": lin.frf });
+                            let v = qcar_sim::export::frf_json(&json_input.car, &lin.frf);
                             export::report(export::download_text(
                                 &format!("{n4}.json"),
                                 "application/json",
@@ -570,7 +570,7 @@ pub fn app() -> Html {
         )
     };
     let modes_exports = {
-        let (fig, modal) = (Rc::clone(&modes_figure), Rc::clone(&linear.modal));
+        let (fig, modal, car) = (Rc::clone(&modes_figure), Rc::clone(&linear.modal), input.car);
         let name = format!("modes-{stem}");
         let (n1, n3) = (name.clone(), name);
         export_bar(
@@ -580,7 +580,7 @@ pub fn app() -> Html {
                 vec![(
                     "JSON",
                     Callback::from(move |_| {
-                        let text = serde_json::to_string(&*modal).unwrap_or_default();
+                        let text = qcar_sim::export::modal_json(&car, &modal).to_string();
                         export::report(export::download_text(&format!("{n3}.json"), "application/json", &text));
                     }),
                 )],
@@ -593,11 +593,23 @@ pub fn app() -> Html {
         let (r1, r2) = (Rc::clone(r), Rc::clone(r));
         let (n1, n2) = (name.clone(), name);
         let buttons: Vec<(&'static str, Callback<MouseEvent>)> = vec![
-            ("CSV", Callback::from(move |_| export::report(export::download_text(&format!("{n1}.csv"), "text/csv", &qcar_sim::export::bump_csv(&r1))))),
-            ("JSON", Callback::from(move |_| {
-                let v = serde_json::json!({ "input": input, "metrics": r2.metrics, "events": r2.events, "series": r2.series });
-                export::report(export::download_text(&format!("{n2}.json"), "application/json", &v.to_string()));
-            })),
+            (
+                "CSV",
+                Callback::from(move |_| {
+                    export::report(export::download_text(
+                        &format!("{n1}.csv"),
+                        "text/csv",
+                        &qcar_sim::export::bump_csv(&r1),
+                    ))
+                }),
+            ),
+            (
+                "JSON",
+                Callback::from(move |_| {
+                    let v = qcar_sim::export::bump_json(&input, &r2);
+                    export::report(export::download_text(&format!("{n2}.json"), "application/json", &v.to_string()));
+                }),
+            ),
         ];
         export_bar("bump-export", buttons)
     });
@@ -621,15 +633,7 @@ pub fn app() -> Html {
         let time_domain = time_domain.clone();
         let seed = state.random.seed;
         Callback::from(move |_: MouseEvent| {
-            let lin = LinearModel::from_car(&car);
-            // 150 components and a 20 s record keep this under a second in the browser.
-            let result = RandomRoad::iso8608(class, seed, speed, iso_band_hz(speed), 150)
-                .and_then(|road| {
-                    let (_, rms) = random_ride(&car, &road, speed, 25.0, 5.0)?;
-                    let expected = [FrfOutput::SprungAccel, FrfOutput::Travel, FrfOutput::TireForce]
-                        .map(|o| road.linear_variance(&lin, o, speed).sqrt());
-                    Ok((rms, expected))
-                })
+            let result = time_domain_run(&car, class, seed, speed, RECORD_DURATION.default, &mut |_| {})
                 .map_err(|e| e.to_string());
             time_domain.set(Some((td_key, result)));
         })
@@ -661,14 +665,14 @@ pub fn app() -> Html {
         }
     });
     let td_html = time_domain.as_ref().filter(|(k, _)| *k == td_key).map(|(_, r)| match r {
-        Ok((rms, expected)) => html! {
+        Ok(TimeDomainRun { rms, linear_expectation: expected, .. }) => html! {
             <table id="random-time-domain">
-                <caption>{ format!("Nonlinear model on a synthesised class {} road, seed {}, {} s after 5 s of settling", class.key(), state.random.seed, fmt(rms.record_s, 3)) }</caption>
+                <caption>{ format!("Nonlinear model on a synthesised class {} road, seed {}, {} s after {} s of settling", class.key(), state.random.seed, fmt(rms.record_s, 3), fmt(qcar_sim::random_road::SETTLE_S, 2)) }</caption>
                 <thead><tr><th>{ "RMS" }</th><th>{ "nonlinear, time domain" }</th><th>{ "linear, same road" }</th></tr></thead>
                 <tbody>
-                    <tr><th scope="row">{ "body acceleration (m/s²)" }</th><td class="num" data-q="td-accel">{ fmt(rms.sprung_accel_m_s2, 4) }</td><td class="num">{ fmt(expected[0], 4) }</td></tr>
-                    <tr><th scope="row">{ "suspension travel (mm)" }</th><td class="num">{ fmt(rms.travel_m * 1e3, 4) }</td><td class="num">{ fmt(expected[1] * 1e3, 4) }</td></tr>
-                    <tr><th scope="row">{ "dynamic tire load (N)" }</th><td class="num">{ fmt(rms.dynamic_tire_load_n, 4) }</td><td class="num">{ fmt(expected[2], 4) }</td></tr>
+                    <tr><th scope="row">{ "body acceleration (m/s²)" }</th><td class="num" data-q="td-accel">{ fmt(rms.sprung_accel_m_s2, 4) }</td><td class="num">{ fmt(expected.sprung_accel_m_s2, 4) }</td></tr>
+                    <tr><th scope="row">{ "suspension travel (mm)" }</th><td class="num">{ fmt(rms.travel_m * 1e3, 4) }</td><td class="num">{ fmt(expected.travel_m * 1e3, 4) }</td></tr>
+                    <tr><th scope="row">{ "dynamic tire load (N)" }</th><td class="num">{ fmt(rms.dynamic_tire_load_n, 4) }</td><td class="num">{ fmt(expected.dynamic_tire_load_n, 4) }</td></tr>
                     <tr><th scope="row">{ "time airborne" }</th><td class="num" data-q="td-airborne">{ format!("{} %", fmt(rms.airborne_fraction * 100.0, 3)) }</td><td class="num">{ "—" }</td></tr>
                 </tbody>
             </table>
@@ -748,7 +752,7 @@ pub fn app() -> Html {
     </section> };
     let equations_panel = html! { <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
         <h2>{ "Equations of motion" }</h2>
-        <Equations car={car} />
+        <Equations car={car} undamped={linear.modal.undamped} />
         { teaching("What am I looking at?", html! {
             <p>{ "The two equations balance forces on the body (top) and on the wheel, written with your numbers. The characteristic equation comes from det(K − ω²M) = 0; its two roots are the undamped natural frequencies squared." }</p>
         }) }
@@ -781,8 +785,8 @@ pub fn app() -> Html {
                 <option value="phase" selected={view.phase}>{ "phase" }</option>
             </select>
             <select id="frf-unit" onchange={on_unit} aria-label="Frequency unit">
-                <option value="hz" selected={view.unit == FreqUnit::Hz}>{ "Hz" }</option>
-                <option value="rad_s" selected={view.unit == FreqUnit::RadPerS}>{ "rad/s" }</option>
+                <option value={FreqUnit::Hz.key()} selected={view.unit == FreqUnit::Hz}>{ "Hz" }</option>
+                <option value={FreqUnit::RadPerS.key()} selected={view.unit == FreqUnit::RadPerS}>{ "rad/s" }</option>
             </select>
             <label><input type="checkbox" id="frf-xlog" checked={view.x_log} onchange={on_xlog} />{ " log f" }</label>
             <label><input type="checkbox" id="frf-ylog" checked={view.y_log} onchange={on_ylog} />{ " log |H|" }</label>
@@ -848,7 +852,7 @@ pub fn app() -> Html {
         </label>
         }
 
-        { for [(RoadParam::Height, Some(MM)), (RoadParam::Length, None), (RoadParam::Speed, Some(KMH)), (RoadParam::Duration, None)]
+        { for [(BumpParam::Height, Some(MM)), (BumpParam::Length, None), (BumpParam::Speed, Some(KMH)), (BumpParam::SimulatedTime, None)]
             .into_iter().filter(|(p, _)| shows_road(p.spec().key)).map(|(p, d)| road_slider(p, d)) }
         <div class="buttons">
             if state.baseline.is_some() {

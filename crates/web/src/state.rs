@@ -8,7 +8,7 @@ use std::rc::Rc;
 
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamError, RoadParam, RoadShape, preset};
+use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, ParamError, RoadShape, preset};
 use yew::Reducible;
 
 /// How the damper is set: one coefficient, or compression and rebound apart.
@@ -80,7 +80,7 @@ pub enum Action {
     /// The symmetric damper coefficient: sets Cc and Cr together.
     SetSymmetricDamping(Entered),
     /// A road parameter, in SI units.
-    SetRoad(RoadParam, Entered),
+    SetRoad(BumpParam, Entered),
     /// The road shape.
     SetShape(RoadShape),
     /// One or two damper coefficients.
@@ -157,7 +157,7 @@ impl Reducible for AppState {
                 self.edited(r)
             }
             Action::SetRoad(p, value) => {
-                let r = entered(p.spec(), value).and_then(|v| Ok(input.set_road(p, v)?)).map(|()| input);
+                let r = entered(p.spec(), value).and_then(|v| Ok(input.set(p, v)?)).map(|()| input);
                 self.edited(r)
             }
             Action::SetShape(shape) => {
@@ -235,7 +235,7 @@ mod tests {
         let s = s.reduce(Action::SetCar(CarParam::TireRate, Err("Tire rate (kt): 'abc' is not a number".into())));
         assert!(s.notice.as_deref().is_some_and(|n| n.contains("Tire rate (kt)")));
         assert_eq!(s.input.car.tire_rate_n_per_m, 180_000.0);
-        let s = s.reduce(Action::SetRoad(RoadParam::Speed, Ok(0.0)));
+        let s = s.reduce(Action::SetRoad(BumpParam::Speed, Ok(0.0)));
         assert!(s.notice.as_deref().is_some_and(|n| n.contains("Speed (speed)")));
         assert_eq!(s.input.speed_m_per_s, 10.0);
         assert_eq!(*s.reduce(Action::Reset), AppState::default());

@@ -6,13 +6,14 @@
 //! `controls`). Numbers are written with Rust's shortest round-trip formatting, so
 //! state → URL → state is the identity.
 //!
-//! Decoding never fails: unknown keys are ignored; a bad value (not a number, out of range, a
-//! repeated key) leaves that key at its default and adds a notice naming the key and its range.
+//! Decoding never fails: unknown keys are ignored; a bad value (not a number, out of range)
+//! leaves that key at its default and adds a notice naming the key and its range; a repeated
+//! key keeps its first value and adds a notice saying so.
 //! Pure Rust, no DOM: tested natively.
 
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, CarParam, FrfOutput, ParamSpec, RoadParam, RoadShape};
+use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, ParamSpec, RoadShape};
 
 use crate::state::{AppState, DamperMode, default_range};
 
@@ -108,8 +109,8 @@ fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
         out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.car.get(p))));
     }
     out.push((format!("{prefix}shape"), input.road.shape.key().to_string()));
-    for p in RoadParam::ALL {
-        out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.road_value(p))));
+    for p in BumpParam::ALL {
+        out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.value(p))));
     }
 }
 
@@ -126,7 +127,7 @@ pub fn encode(state: &AppState, embed: &Embed) -> String {
     } else {
         pairs.push(("frf".into(), v.output.key().into()));
         pairs.push(("phase".into(), u8::from(v.phase).to_string()));
-        pairs.push(("unit".into(), if v.unit == FreqUnit::Hz { "hz".into() } else { "rad_s".into() }));
+        pairs.push(("unit".into(), v.unit.key().into()));
         pairs.push(("xlog".into(), u8::from(v.x_log).to_string()));
         pairs.push(("ylog".into(), u8::from(v.y_log).to_string()));
     }
@@ -166,10 +167,10 @@ fn apply_param(input: &mut BumpInput, key: &str, value: &str) -> Result<bool, St
         input.car.set(p, v).map_err(|e| bad(spec, why_of(&e)))?;
         return Ok(true);
     }
-    if let Some(p) = RoadParam::from_key(key) {
+    if let Some(p) = BumpParam::from_key(key) {
         let spec = p.spec();
         let v = spec.parse(value).map_err(|e| bad(spec, why_of(&e)))?;
-        input.set_road(p, v).map_err(|e| bad(spec, why_of(&e)))?;
+        input.set(p, v).map_err(|e| bad(spec, why_of(&e)))?;
         return Ok(true);
     }
     if key == "shape" {
@@ -256,18 +257,17 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                     }),
                     "xlog" => flag(&key, &value).map(|p| view.x_log = p),
                     "ylog" => flag(&key, &value).map(|p| view.y_log = p),
-                    "unit" => match value.as_str() {
-                        "hz" => {
-                            view.unit = FreqUnit::Hz;
-                            view.range = Some(default_range(FreqUnit::Hz));
+                    "unit" => match FreqUnit::from_key(&value) {
+                        Some(unit) => {
+                            view.unit = unit;
+                            view.range = Some(default_range(unit));
                             Ok(())
                         }
-                        "rad_s" => {
-                            view.unit = FreqUnit::RadPerS;
-                            view.range = Some(default_range(FreqUnit::RadPerS));
-                            Ok(())
-                        }
-                        _ => Err(format!("URL parameter unit={}: allowed hz, rad_s", short(&value))),
+                        None => Err(format!(
+                            "URL parameter unit={}: allowed {}",
+                            short(&value),
+                            FreqUnit::ALL.map(FreqUnit::key).join(", ")
+                        )),
                     },
                     "embed" => match Panel::ALL.into_iter().find(|p| p.key() == value) {
                         Some(p) => {

@@ -4,13 +4,13 @@
 use proptest::prelude::*;
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, CarParam, FrfOutput, QuarterCar, RoadParam, RoadProfile, RoadShape};
+use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, QuarterCar, RoadProfile, RoadShape};
 use qcar_web::state::{AppState, DamperMode, RandomRoadView, default_range};
 use qcar_web::url::{Embed, Panel, decode, encode};
 
 fn any_input() -> impl Strategy<Value = BumpInput> {
     let car = CarParam::ALL.map(|p| p.spec().min..=p.spec().max);
-    let road = RoadParam::ALL.map(|p| p.spec().min..=p.spec().max);
+    let road = BumpParam::ALL.map(|p| p.spec().min..=p.spec().max);
     (car, road, prop::sample::select(RoadShape::ALL.to_vec())).prop_map(|(c, r, shape)| BumpInput {
         car: QuarterCar::new(c).expect("in range"),
         road: RoadProfile::new(shape, r[0], r[1]).expect("in range"),

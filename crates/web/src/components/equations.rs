@@ -3,6 +3,7 @@
 //! from numbers only, never from user text.
 
 use qcar_plot::ticks::{format_number, format_sig};
+use qcar_sim::modal::UndampedMode;
 use qcar_sim::{LinearModel, QuarterCar};
 use yew::prelude::*;
 
@@ -56,8 +57,9 @@ fn block(rows: &[String]) -> String {
     rows.iter().map(|r| format!("<math display=\"block\"><mrow>{r}</mrow></math>")).collect()
 }
 
-/// The MathML of the whole panel.
-pub fn equations_mathml(car: &QuarterCar) -> String {
+/// The MathML of the whole panel; the roots of the characteristic equation are the modal
+/// analysis's undamped frequencies (`undamped`), not computed again here.
+pub fn equations_mathml(car: &QuarterCar, undamped: &[UndampedMode; 2]) -> String {
     let lin = LinearModel::from_car(car);
     let (ms, mu, ks, kt, ct, cs) = (
         lin.sprung_mass_kg,
@@ -101,8 +103,8 @@ pub fn equations_mathml(car: &QuarterCar) -> String {
     );
     // Characteristic equation of the undamped system: a ω⁴ − b ω² + c = 0.
     let (a, b, c) = (ms * mu, ms * (ks + kt) + mu * ks, ks * kt);
-    let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
-    let (x_lo, x_hi) = (2.0 * c / (b + disc), (b + disc) / (2.0 * a));
+    let mut omegas = undamped.map(|m| m.omega_rad_s);
+    omegas.sort_by(f64::total_cmp);
     let w = "<mi>ω</mi>";
     let charac = format!(
         "{}<msup>{w}<mn>4</mn></msup>{}{}<msup>{w}<mn>2</mn></msup>{}{}<mo>=</mo><mn>0</mn>",
@@ -112,15 +114,15 @@ pub fn equations_mathml(car: &QuarterCar) -> String {
         mo("+"),
         mn(c)
     );
-    let root = |x: f64, sub: &str| {
+    let root = |omega: f64, sub: &str| {
         format!(
             "<msubsup>{w}<mn>{sub}</mn><mn>2</mn></msubsup><mo>=</mo><mn>{}</mn><mspace width=\"1em\"/>\
              <msub>{w}<mn>{sub}</mn></msub><mo>=</mo><mn>{}</mn><mtext>&#160;rad/s</mtext>",
-            format_sig(x, 6),
-            format_sig(x.sqrt(), 6)
+            format_sig(omega * omega, 6),
+            format_sig(omega, 6)
         )
     };
-    block(&[eq1, eq2, matrix_form, charac, root(x_lo, "1"), root(x_hi, "2")])
+    block(&[eq1, eq2, matrix_form, charac, root(omegas[0], "1"), root(omegas[1], "2")])
 }
 
 /// Properties of [`Equations`].
@@ -128,12 +130,14 @@ pub fn equations_mathml(car: &QuarterCar) -> String {
 pub struct EquationsProps {
     /// The car.
     pub car: QuarterCar,
+    /// Its undamped modes (the roots of the characteristic equation).
+    pub undamped: [UndampedMode; 2],
 }
 
 /// The equations panel body.
 #[function_component(Equations)]
 pub fn equations(props: &EquationsProps) -> Html {
-    let markup = use_memo(props.car, equations_mathml);
+    let markup = use_memo((props.car, props.undamped), |(car, undamped)| equations_mathml(car, undamped));
     let note = if props.car.is_asymmetric() {
         format!(
             "Linear equations use the equivalent damper Cs = (Cc + Cr)/2 = {} N·s/m. The bump simulation uses Cc and Cr as they are.",

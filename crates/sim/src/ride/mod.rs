@@ -22,6 +22,10 @@ use serde::{Deserialize, Serialize};
 use crate::frf::{FrfOutput, transfer};
 use crate::linear::LinearModel;
 
+mod design;
+
+pub use design::{DAMPER_SWEEP_N_S_PER_M, DesignMap, DesignPoint, SPRING_SWEEP_FACTOR, design_map};
+
 /// Spatial reference frequency of ISO 8608, cycles/m.
 pub const N0_CYCLES_PER_M: f64 = 0.1;
 
@@ -184,7 +188,7 @@ pub fn variance_band(
     band_variance(lin, output, class, speed_m_per_s, false, band_hz)
 }
 
-fn band_variance(
+pub(crate) fn band_variance(
     lin: &LinearModel,
     output: FrfOutput,
     class: RoadClass,
@@ -221,7 +225,7 @@ pub fn ride_rms(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> Ride
     let rms = |o: FrfOutput, w: bool| band_variance(lin, o, class, speed_m_per_s, w, band).sqrt();
     let weighted = rms(FrfOutput::SprungAccel, true);
     let tire = rms(FrfOutput::TireForce, false);
-    let static_load = (lin.sprung_mass_kg + lin.unsprung_mass_kg) * crate::params::GRAVITY_M_PER_S2;
+    let static_load = lin.static_tire_load_n();
     RideRms {
         class,
         speed_m_per_s,
@@ -312,134 +316,5 @@ mod tests {
         assert_eq!(RoadClass::from_key("c"), Some(RoadClass::C));
         assert_eq!(comfort_band(0.2), "not uncomfortable");
         assert_eq!(comfort_band(3.0), "extremely uncomfortable");
-    }
-}
-
-/// One point of the design map: a damper coefficient and what it gives.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct DesignPoint {
-    /// Damper coefficient Cs, N·s/m (both ways).
-    pub damping_n_s_per_m: f64,
-    /// Spring rate Ks, N/m.
-    pub spring_rate_n_per_m: f64,
-    /// Weighted RMS body acceleration (comfort), m/s².
-    pub weighted_sprung_accel_m_s2: f64,
-    /// RMS dynamic tire load over the static load (road holding).
-    pub dynamic_tire_load_ratio: f64,
-    /// RMS suspension travel, m.
-    pub travel_m: f64,
-}
-
-/// The comfort–road-holding compromise as the damper sweeps, with the two optima.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct DesignMap {
-    /// The damper sweep, ascending in Cs (spring as designed).
-    pub points: Vec<DesignPoint>,
-    /// The spring sweep, ¼× to 4× the current Ks within the table's range (damper as designed).
-    pub spring_points: Vec<DesignPoint>,
-    /// The current design.
-    pub current: DesignPoint,
-    /// Cs minimising the weighted body acceleration (numerically).
-    pub comfort_optimum: DesignPoint,
-    /// Cs minimising the dynamic tire load (numerically).
-    pub road_holding_optimum: DesignPoint,
-    /// The closed-form comfort optimum for Ct = 0 and unweighted acceleration, Cs = Ks·√(M/Kt).
-    pub comfort_optimum_closed_form_n_s_per_m: f64,
-}
-
-fn design_point(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64) -> DesignPoint {
-    design_point_ks(lin, class, speed, cs, lin.spring_rate_n_per_m)
-}
-
-fn design_point_ks(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64, ks: f64) -> DesignPoint {
-    let l = LinearModel { damping_n_s_per_m: cs, spring_rate_n_per_m: ks, ..*lin };
-    let band = iso_band_hz(speed);
-    let rms = |o: FrfOutput, w: bool| band_variance(&l, o, class, speed, w, band).sqrt();
-    let static_load = (lin.sprung_mass_kg + lin.unsprung_mass_kg) * crate::params::GRAVITY_M_PER_S2;
-    DesignPoint {
-        damping_n_s_per_m: cs,
-        spring_rate_n_per_m: ks,
-        weighted_sprung_accel_m_s2: rms(FrfOutput::SprungAccel, true),
-        dynamic_tire_load_ratio: rms(FrfOutput::TireForce, false) / static_load,
-        travel_m: rms(FrfOutput::Travel, false),
-    }
-}
-
-/// The minimum of `key` over the sweep, refined by a parabola through the best point and its
-/// neighbours in ln Cs, then evaluated there.
-fn refined_minimum(
-    points: &[DesignPoint],
-    key: fn(&DesignPoint) -> f64,
-    eval: impl Fn(f64) -> DesignPoint,
-) -> DesignPoint {
-    let i = (0..points.len()).min_by(|&a, &b| key(&points[a]).total_cmp(&key(&points[b]))).unwrap_or(0);
-    if i == 0 || i + 1 >= points.len() {
-        return points[i];
-    }
-    let x = |k: usize| points[k].damping_n_s_per_m.ln();
-    let (x0, x1, x2) = (x(i - 1), x(i), x(i + 1));
-    let (y0, y1, y2) = (key(&points[i - 1]), key(&points[i]), key(&points[i + 1]));
-    let denom = (x0 - x1) * (x0 - x2) * (x1 - x2);
-    let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / denom;
-    let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / denom;
-    if a.is_nan() || a <= 0.0 {
-        return points[i];
-    }
-    let xv = (-b / (2.0 * a)).clamp(x0, x2);
-    let p = eval(xv.exp());
-    if key(&p) <= key(&points[i]) { p } else { points[i] }
-}
-
-/// Sweeps the damper over `n_points` log-spaced values from 100 to 20 000 N·s/m.
-pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_points: usize) -> DesignMap {
-    let (lo, hi) = (100f64.ln(), 20_000f64.ln());
-    let n = n_points.max(3);
-    let eval = |cs: f64| design_point(lin, class, speed_m_per_s, cs);
-    let points: Vec<DesignPoint> = (0..n).map(|i| eval((lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())).collect();
-    let m = lin.sprung_mass_kg + lin.unsprung_mass_kg;
-    let ks_spec = crate::params::CarParam::SpringRate.spec();
-    let (k_lo, k_hi) =
-        ((0.25 * lin.spring_rate_n_per_m).max(ks_spec.min).ln(), (4.0 * lin.spring_rate_n_per_m).min(ks_spec.max).ln());
-    let n_springs = n.clamp(3, 12);
-    let spring_points = (0..n_springs)
-        .map(|i| {
-            let ks = (k_lo + (k_hi - k_lo) * i as f64 / (n_springs - 1) as f64).exp();
-            design_point_ks(lin, class, speed_m_per_s, lin.damping_n_s_per_m, ks)
-        })
-        .collect();
-    DesignMap {
-        spring_points,
-        comfort_optimum: refined_minimum(&points, |p| p.weighted_sprung_accel_m_s2, eval),
-        road_holding_optimum: refined_minimum(&points, |p| p.dynamic_tire_load_ratio, eval),
-        current: eval(lin.damping_n_s_per_m),
-        comfort_optimum_closed_form_n_s_per_m: lin.spring_rate_n_per_m * (m / lin.tire_rate_n_per_m).sqrt(),
-        points,
-    }
-}
-
-#[cfg(test)]
-mod design_tests {
-    use super::*;
-    use crate::params::QuarterCar;
-
-    #[test]
-    fn unweighted_comfort_optimum_is_the_closed_form() {
-        // With Ct = 0, σ²(z̈s) ∝ (Cs² Kt + Ks² M)/Cs is least at Cs = Ks √(M/Kt).
-        let car = QuarterCar { tire_damping_n_s_per_m: 0.0, ..QuarterCar::report_car() };
-        let lin = LinearModel::from_car(&car);
-        let map = design_map(&lin, RoadClass::C, 20.0, 8);
-        let cs_star = map.comfort_optimum_closed_form_n_s_per_m;
-        let acc = |cs: f64| {
-            variance(&LinearModel { damping_n_s_per_m: cs, ..lin }, FrfOutput::SprungAccel, RoadClass::C, 20.0, false)
-        };
-        assert!(acc(cs_star) < acc(cs_star * 1.05) && acc(cs_star) < acc(cs_star / 1.05));
-        // Road holding wants more damping than comfort here; both optima lie inside the sweep.
-        assert!(map.road_holding_optimum.damping_n_s_per_m > map.comfort_optimum.damping_n_s_per_m);
-        assert!(map.points.windows(2).all(|w| w[0].damping_n_s_per_m < w[1].damping_n_s_per_m));
-        assert!(map.comfort_optimum.weighted_sprung_accel_m_s2 <= map.current.weighted_sprung_accel_m_s2);
-        // A softer spring is more comfortable at the same damper (the classic ride rule).
-        let springs = &map.spring_points;
-        assert!(springs.windows(2).all(|w| w[0].spring_rate_n_per_m < w[1].spring_rate_n_per_m));
-        assert!(springs[0].weighted_sprung_accel_m_s2 < springs[springs.len() - 1].weighted_sprung_accel_m_s2);
     }
 }

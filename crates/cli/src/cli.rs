@@ -1,0 +1,262 @@
+//! The command line as a clap `Command` (builder API). Every car, bump and record-length flag
+//! is generated from the simulation's parameter tables, so that names, ranges, units and
+//! defaults are stated once; values are checked by the table's own parser, whose message
+//! names the field and its allowed range.
+
+use clap::builder::PossibleValuesParser;
+use clap::{Arg, ArgAction, Command, value_parser};
+use qcar_plot::{BumpChart, FreqUnit};
+use qcar_sim::frf::{DEFAULT_FROM_HZ, DEFAULT_N_POINTS, DEFAULT_TO_HZ};
+use qcar_sim::random_road::RECORD_DURATION;
+use qcar_sim::ride::RoadClass;
+use qcar_sim::{BUMP_PARAMS, BumpParam, CAR_PARAMS, FrfOutput, ParamSpec, RoadShape, presets};
+
+/// A flag for one row of a parameter table: `--key <UNIT>`, checked by [`ParamSpec::parse`].
+fn param_arg(spec: &'static ParamSpec, heading: &'static str) -> Arg {
+    Arg::new(spec.key)
+        .long(spec.key)
+        .value_name(spec.unit)
+        .help(format!(
+            "{} {}, {} to {} {} [default: {}]",
+            spec.label, spec.symbol, spec.min, spec.max, spec.unit, spec.default
+        ))
+        .long_help(format!(
+            "{} {} ({}): {}\nAllowed {} to {} {}; default {}.",
+            spec.label, spec.symbol, spec.field, spec.help, spec.min, spec.max, spec.unit, spec.default
+        ))
+        .allow_negative_numbers(true)
+        .value_parser(move |text: &str| spec.parse(text).map_err(|e| e.to_string()))
+        .help_heading(heading)
+}
+
+/// `--preset` and the car flags: the preset's car (or the report car), then each flag changes it.
+fn car_args() -> Vec<Arg> {
+    let mut args = vec![preset_arg()];
+    args.extend(CAR_PARAMS.iter().map(|p| param_arg(p, "Car (SI units; default: the report car)")));
+    args
+}
+
+fn switch(name: &'static str, help: &'static str) -> Arg {
+    Arg::new(name).long(name).help(help).action(ArgAction::SetTrue)
+}
+
+fn json_arg() -> Arg {
+    switch("json", "Print JSON on stdout").conflicts_with("csv")
+}
+
+fn csv_arg() -> Arg {
+    switch("csv", "Print CSV on stdout")
+}
+
+fn choice(name: &'static str, value_name: &'static str, help: &'static str, values: Vec<&'static str>) -> Arg {
+    Arg::new(name).long(name).value_name(value_name).help(help).value_parser(PossibleValuesParser::new(values))
+}
+
+fn preset_arg() -> Arg {
+    choice(
+        "preset",
+        "NAME",
+        "Start from a named car (and, for bump, its bump); the other flags then change it",
+        presets().iter().map(|p| p.key).collect(),
+    )
+}
+
+fn bump_args() -> Vec<Arg> {
+    let heading = "Bump (default: the default bump of docs/model.md)";
+    let mut args = vec![
+        choice("shape", "SHAPE", "Road profile [default: half-sine]", RoadShape::ALL.map(RoadShape::key).to_vec())
+            .help_heading(heading),
+    ];
+    args.extend(BUMP_PARAMS.iter().map(|p| param_arg(p, heading)));
+    args
+}
+
+fn grid_args() -> Vec<Arg> {
+    let heading = "Frequency grid";
+    let hz = |name: &'static str, help: String| {
+        Arg::new(name)
+            .long(name)
+            .value_name("HZ")
+            .help(help)
+            .value_parser(value_parser!(f64))
+            .allow_negative_numbers(true)
+            .help_heading(heading)
+    };
+    vec![
+        hz("from", format!("Lowest frequency [default: {DEFAULT_FROM_HZ}]")),
+        hz("to", format!("Highest frequency [default: {DEFAULT_TO_HZ}]")),
+        Arg::new("points")
+            .long("points")
+            .value_name("N")
+            .help(format!("Log-spaced points [default: {DEFAULT_N_POINTS}]"))
+            .value_parser(value_parser!(usize))
+            .help_heading(heading),
+        Arg::new("freqs-hz")
+            .long("freqs-hz")
+            .value_name("F1,F2,...")
+            .help("Evaluate at exactly these frequencies instead")
+            .conflicts_with_all(["from", "to", "points"])
+            .help_heading(heading),
+    ]
+}
+
+const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper use the mean Cs = (cc + cr)/2.\n\
+     Damper convention: v = żs − żu; v > 0 is rebound (cr), v < 0 compression (cc).";
+
+fn modal_cmd() -> Command {
+    Command::new("modal")
+        .about("Undamped and damped natural frequencies, damping ratios and mode shapes")
+        .args(car_args())
+        .arg(switch("json", "Print JSON on stdout"))
+        .after_help(LINEAR_NOTE)
+}
+
+fn frf_cmd() -> Command {
+    Command::new("frf")
+        .about("Frequency response of body, wheel, travel, body acceleration and tire force, with peaks")
+        .args(car_args())
+        .args(grid_args())
+        .arg(json_arg())
+        .arg(csv_arg())
+        .after_help(LINEAR_NOTE)
+}
+
+fn bump_cmd() -> Command {
+    Command::new("bump")
+        .about("Nonlinear response to a road bump (asymmetric damper, the tire leaving the road)")
+        .args(car_args())
+        .args(bump_args())
+        .arg(json_arg())
+        .arg(csv_arg())
+        .after_help("Starts from static equilibrium at rest; t = 0 is when the wheel reaches the bump.")
+}
+
+fn random_cmd() -> Command {
+    let heading = "Road";
+    let speed = BumpParam::Speed.spec();
+    Command::new("random")
+        .about("Ride on an ISO 8608 random road: RMS comfort (ISO 2631-1 Wk), travel and tire load")
+        .args(car_args())
+        .arg(
+            Arg::new("class")
+                .long("class")
+                .value_name("A..H")
+                .help("ISO 8608 road class [default: C]")
+                .value_parser(PossibleValuesParser::new(RoadClass::ALL.map(RoadClass::key)))
+                .ignore_case(true)
+                .help_heading(heading),
+        )
+        .arg(param_arg(speed, heading))
+        .arg(switch("design-map", "Also sweep the damper and the spring (comfort against road holding)"))
+        .arg(switch("time-domain", "Also run the nonlinear model over a synthesised road"))
+        .arg(
+            Arg::new("seed")
+                .long("seed")
+                .value_name("N")
+                .help("Seed of the synthesised road's phases [default: 1]")
+                .value_parser(value_parser!(u64))
+                .requires("time-domain"),
+        )
+        .arg(param_arg(&RECORD_DURATION, "Time domain").requires("time-domain"))
+        .arg(switch("json", "Print JSON on stdout"))
+        .after_help("The analytic RMS values use the linear model over the ISO 8608 band 0.011–2.83 cycles/m.")
+}
+
+fn plot_args(cmd: Command) -> Command {
+    let heading = "Figure";
+    cmd.arg(
+        Arg::new("svg")
+            .long("svg")
+            .value_name("FILE")
+            .help("Write the figure as SVG to FILE")
+            .required(true)
+            .help_heading(heading),
+    )
+    .arg(
+        Arg::new("size")
+            .long("size")
+            .value_name("WxH")
+            .help("Figure size in pixels, 200x150 to 4000x4000 [default: 900x520]")
+            .help_heading(heading),
+    )
+    .arg(switch("png", "Not built in: use --svg and convert it (e.g. rsvg-convert)").hide(true))
+}
+
+fn plot_cmd() -> Command {
+    let px = |name: &'static str, help: &'static str| {
+        Arg::new(name)
+            .long(name)
+            .value_name("PX")
+            .help(help)
+            .value_parser(value_parser!(u32))
+            .conflicts_with("size")
+            .help_heading("Figure")
+    };
+    let frf = Command::new("frf")
+        .about("The frequency-response chart")
+        .args(car_args())
+        .args(grid_args())
+        .arg(choice(
+            "output",
+            "OUTPUT",
+            "Which transfer function [default: zs]",
+            FrfOutput::ALL.map(FrfOutput::key).to_vec(),
+        ))
+        .arg(choice("unit", "UNIT", "Frequency axis unit [default: hz]", FreqUnit::ALL.map(FreqUnit::key).to_vec()))
+        .arg(switch("phase", "Plot the phase instead of the magnitude"))
+        .arg(switch("lin-x", "Linear frequency axis"))
+        .arg(switch("lin-y", "Linear magnitude axis"))
+        .arg(switch("report-view", "The source report's figure (see docs/model.md)"))
+        .arg(px("width", "Figure width [default: 900]"))
+        .arg(px("height", "Figure height [default: 520]"));
+    let bump = Command::new("bump").about("One chart of the bump response").args(car_args()).args(bump_args()).arg(
+        choice("chart", "CHART", "Which chart [default: sprung-accel]", BumpChart::ALL.map(BumpChart::key).to_vec()),
+    );
+    let modes = Command::new("modes")
+        .about("The mode-shape picture")
+        .args(car_args())
+        .arg(px("width", "Figure width [default: 900]"))
+        .arg(px("height", "Figure height [default: 520]"));
+    Command::new("plot").about("Draw the web page's charts as SVG files").subcommand_required(true).subcommands([
+        plot_args(frf),
+        plot_args(bump),
+        plot_args(modes),
+    ])
+}
+
+fn completions_cmd() -> Command {
+    Command::new("completions").about("Print a shell completion script").arg(
+        Arg::new("shell")
+            .value_name("SHELL")
+            .required(true)
+            .value_parser(PossibleValuesParser::new(["bash", "zsh", "fish"])),
+    )
+}
+
+/// The whole command line.
+pub fn command() -> Command {
+    Command::new("qcar")
+        .about("The quarter-car suspension model on the command line")
+        .long_about(
+            "The quarter-car suspension model on the command line: modal analysis, frequency response, \
+             bump response, random-road ride and the web page's charts, as tables, JSON, CSV or SVG.\n\
+             All values are SI. The model and its sources: docs/model.md.",
+        )
+        .version(env!("CARGO_PKG_VERSION"))
+        .subcommand_required(true)
+        .arg_required_else_help(true)
+        .subcommands([modal_cmd(), frf_cmd(), bump_cmd(), random_cmd(), plot_cmd(), completions_cmd()])
+        .after_help(
+            "Bad flags or values: one line on stderr naming the field and its range, exit code 2.\n\
+             A file that cannot be written: exit code 1.",
+        )
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_command_is_well_formed() {
+        // clap's own consistency checks (conflicts name real arguments, no duplicate flags).
+        super::command().debug_assert();
+    }
+}

@@ -1,0 +1,57 @@
+//! `qcar plot`: the web page's charts drawn through the same `qcar-plot` code on plotters' SVG
+//! backend.
+
+use plotters::prelude::*;
+use qcar_plot::{Figure, FreqMark, bump_chart, draw_figure, frf_chart};
+use qcar_sim::{LinearModel, SimError, analyse, frequency_response, simulate};
+
+use crate::args::Plot;
+
+/// Draws a plot as SVG text of `w` × `h` pixels.
+pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
+    let figure = match plot {
+        Plot::Frf { car, grid, view } => {
+            let lin = LinearModel::from_car(car);
+            let frf = frequency_response(&lin, grid);
+            let marks: Vec<FreqMark> = analyse(&lin)
+                .undamped
+                .iter()
+                .map(|m| FreqMark { label: m.mode.label().to_string(), freq_hz: m.freq_hz })
+                .collect();
+            Figure::Xy(frf_chart(&frf, view, &marks, None))
+        }
+        Plot::Bump { input, chart } => Figure::Xy(bump_chart(*chart, &simulate(input)?, None)),
+        Plot::Modes { car } => Figure::Modes(analyse(&LinearModel::from_car(car)), 0.0),
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        draw_figure(&root, &figure, 1.0).map_err(|e| PlotError::Draw(e.to_string()))?;
+        root.present().map_err(|e| PlotError::Draw(e.to_string()))?;
+    }
+    Ok(out)
+}
+
+/// Why a figure could not be made.
+#[derive(Debug)]
+pub enum PlotError {
+    /// The simulation behind it failed.
+    Sim(SimError),
+    /// plotters could not draw it.
+    Draw(String),
+}
+
+impl From<SimError> for PlotError {
+    fn from(e: SimError) -> Self {
+        Self::Sim(e)
+    }
+}
+
+impl std::fmt::Display for PlotError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Sim(e) => write!(f, "{e}"),
+            Self::Draw(e) => write!(f, "plot: drawing failed: {e}"),
+        }
+    }
+}

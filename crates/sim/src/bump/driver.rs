@@ -1,0 +1,202 @@
+//! The driver: steps the model with Dormand–Prince 5(4) ([`crate::ode`]), stops exactly at the
+//! road's break points (each step evaluates one road segment only), locates every damper
+//! reversal, lift-off and touch-down on the dense output (Illinois method) and restarts the step
+//! there, so that no step straddles a kink of the right-hand side. Output is the dense output
+//! sampled on a uniform grid; the metrics take every step ([`super::metrics`]).
+
+use super::metrics::{MetricsCollector, Samples, THETAS};
+use super::model::Model;
+use super::problem::{MAX_OUTPUT_POINTS, SolverSettings};
+use super::response::{BumpResponse, Event, EventKind, TimeSeries};
+use crate::error::{SimError, SolverFailure};
+use crate::numeric::illinois;
+use crate::ode::{self, Step};
+
+/// The uniform output grid, filled from the dense output of each accepted step.
+struct OutputGrid {
+    series: TimeSeries,
+    dt: f64,
+    n_out: usize,
+    duration: f64,
+}
+
+impl OutputGrid {
+    fn push(&mut self, model: &Model<'_>, seg: usize, t: f64, y: &[f64; 4]) {
+        let f = model.forces(seg, t, y);
+        let s = &mut self.series;
+        s.t_s.push(t);
+        s.z0_m.push(f.z0_m);
+        s.z0_vel_m_s.push(f.z0_vel_m_s);
+        s.zs_m.push(y[0]);
+        s.zu_m.push(y[1]);
+        s.zs_vel_m_s.push(y[2]);
+        s.zu_vel_m_s.push(y[3]);
+        s.sprung_accel_m_s2.push(f.sprung_accel_m_s2);
+        s.unsprung_accel_m_s2.push(f.unsprung_accel_m_s2);
+        s.travel_m.push(y[0] - y[1]);
+        s.damper_force_n.push(f.damper_n);
+        s.tire_force_n.push(f.tire_n);
+        s.in_contact.push(f.tire_n > 0.0);
+        s.damper_coeff_n_s_per_m.push(f.damper_coeff_n_s_per_m);
+    }
+
+    /// Uniform output points in [t0, t1) of the step (and t1 itself on the last step).
+    fn take_step(&mut self, model: &Model<'_>, seg: usize, step: &Step<4>, last: bool) {
+        loop {
+            let i = self.series.t_s.len();
+            if i >= self.n_out {
+                break;
+            }
+            let t = if i + 1 == self.n_out { self.duration } else { i as f64 * self.dt };
+            if t < step.t1() || (last && t <= step.t1() + 1e-12) {
+                let theta = ((t - step.t0) / step.h).clamp(0.0, 1.0);
+                self.push(model, seg, t, &step.at(theta));
+            } else {
+                break;
+            }
+        }
+    }
+}
+
+/// Accepted steps between two calls of the progress callback.
+const PROGRESS_EVERY_N_STEPS: usize = 512;
+
+/// Runs `model` from static equilibrium at rest over `duration` seconds; `progress` hears the
+/// fraction done every [`PROGRESS_EVERY_N_STEPS`] accepted steps.
+pub(super) fn run(
+    model: &Model<'_>,
+    duration: f64,
+    settings: &SolverSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<BumpResponse, SimError> {
+    if !(2..=MAX_OUTPUT_POINTS).contains(&settings.n_output_points) {
+        return Err(SimError::Setting {
+            setting: "n_output_points",
+            value: settings.n_output_points.to_string(),
+            reason: format!("must be 2 to {MAX_OUTPUT_POINTS}"),
+        });
+    }
+    let model = *model;
+    let tol = settings.tol;
+    let n_out = settings.n_output_points;
+    let failed = |failure: SolverFailure, t_s: f64| SimError::Solver {
+        failure,
+        t_s,
+        inputs: model.describe(duration, settings),
+    };
+    let mut grid = OutputGrid { series: TimeSeries::default(), dt: duration / (n_out - 1) as f64, n_out, duration };
+    let mut metrics = MetricsCollector::new(duration);
+    let breaks: Vec<f64> = model.break_times().into_iter().filter(|t| *t < duration).collect();
+    let mut events = Vec::new();
+    let mut t = 0.0;
+    let mut y = [0.0; 4];
+    let mut seg = model.segment_at(0.0);
+    let mut f0 = model.rhs(seg, t, &y);
+    let h_max = duration / 20.0;
+    let mut h = ode::initial_step(&y, &f0, &tol, h_max);
+    let mut skip_start = [false; 2];
+    let (mut n_steps, mut n_rejected) = (0usize, 0usize);
+    let mut in_contact = true;
+    // v = 0 at rest: the damper's first direction is that of v̇ = z̈s − z̈u.
+    let mut rebound = f0[2] - f0[3] > 0.0;
+
+    while t < duration {
+        if n_steps + n_rejected >= settings.max_steps {
+            return Err(failed(SolverFailure::StepBudget { max_steps: settings.max_steps }, t));
+        }
+        let t_stop = breaks.iter().copied().find(|b| *b > t + 1e-14).unwrap_or(duration).min(duration);
+        let mut h_try = h.min(t_stop - t);
+        if t + h_try > t_stop - 1e-12 * t_stop.max(1.0) {
+            h_try = t_stop - t;
+        }
+        if h_try.is_nan() || h_try <= 1e-14 * t.max(1.0) {
+            return Err(failed(SolverFailure::StepSizeUnderflow { h_s: h_try }, t));
+        }
+        let mut rhs = |tt: f64, yy: &[f64; 4]| model.rhs(seg, tt, yy);
+        let mut s = ode::step(&mut rhs, t, &y, &f0, h_try, &tol);
+        if s.err > 1.0 {
+            n_rejected += 1;
+            h = ode::next_step_size(h_try, s.err);
+            continue;
+        }
+        let h_next = ode::next_step_size(h_try, s.err).min(h_max);
+
+        // Locate the first switch inside the step on the dense output (sampled at THETAS; a
+        // switch that comes and goes between two samples of one step is a graze too brief to matter).
+        let g_at = |st: &Step<4>, th: f64| model.switches(seg, st.t0 + th * st.h, &st.at(th));
+        let mut smp = Samples::of(&model, seg, &s);
+        let samples = smp.forces.map(|f| [f.damper_vel_m_s, f.tire_raw_n]);
+        let mut first: Option<(usize, f64)> = None;
+        for i in 0..2 {
+            let k0 = usize::from(skip_start[i]);
+            for k in (k0 + 1)..THETAS.len() {
+                let (ga, gb) = (samples[k - 1][i], samples[k][i]);
+                if (ga > 0.0 && gb <= 0.0) || (ga < 0.0 && gb >= 0.0) {
+                    let (a, b) = (THETAS[k - 1], THETAS[k]);
+                    let root = illinois(|th| g_at(&s, th)[i], a, b, ga, gb);
+                    if first.is_none_or(|(_, r)| root < r) {
+                        first = Some((i, root));
+                    }
+                    break;
+                }
+            }
+        }
+        let mut switched = [false; 2];
+        if let Some((i, theta)) = first
+            && theta < 1.0
+        {
+            // Restart exactly at the switch: redo the step up to it.
+            s = ode::step(&mut rhs, t, &y, &f0, theta * h_try, &tol);
+            smp = Samples::of(&model, seg, &s);
+            switched[i] = true;
+        } else if let Some((i, _)) = first {
+            switched[i] = true;
+        }
+        n_steps += 1;
+        if n_steps % PROGRESS_EVERY_N_STEPS == 0 {
+            progress(s.t1() / duration);
+        }
+        let reached_end = s.t1() >= duration - 1e-12 * duration.max(1.0);
+        grid.take_step(&model, seg, &s, reached_end);
+        metrics.take_step(&model, seg, &s, &smp);
+        t = if reached_end { duration } else { s.t1() };
+        y = s.y1;
+        f0 = s.f1;
+        h = h_next;
+        skip_start = switched;
+        if switched[0] {
+            rebound = !rebound;
+            events.push(damper_event(rebound, t));
+        }
+        if switched[1] {
+            in_contact = !in_contact;
+            events.push(contact_event(in_contact, t));
+        }
+        // Crossing a road break point: the road velocity may jump, and with it the tire force.
+        if (t - t_stop).abs() <= 1e-12 * t_stop.max(1.0) && t < duration {
+            seg = model.segment_at(t + 1e-12 * t.max(1.0));
+            f0 = model.rhs(seg, t, &y);
+            let g = model.switches(seg, t, &y);
+            if (g[1] > 0.0) != in_contact {
+                in_contact = g[1] > 0.0;
+                events.push(contact_event(in_contact, t));
+            }
+            if g[0] != 0.0 && (g[0] > 0.0) != rebound {
+                rebound = g[0] > 0.0;
+                events.push(damper_event(rebound, t));
+            }
+            skip_start = [false; 2];
+        }
+    }
+
+    let metrics = metrics.finish(&model, &events);
+    Ok(BumpResponse { series: grid.series, metrics, events, n_steps, n_rejected })
+}
+
+fn damper_event(rebound: bool, t_s: f64) -> Event {
+    Event { kind: if rebound { EventKind::ReboundStart } else { EventKind::CompressionStart }, t_s }
+}
+
+fn contact_event(in_contact: bool, t_s: f64) -> Event {
+    Event { kind: if in_contact { EventKind::TouchDown } else { EventKind::LiftOff }, t_s }
+}

@@ -1,0 +1,187 @@
+//! The metrics: peaks, RMS, travel extremes, the least tire force, lift-offs, airborne time and
+//! settling time, computed from every accepted step (five dense-output samples each, peaks
+//! refined by golden-section search on the dense output), not from the plotting grid.
+
+use serde::{Deserialize, Serialize};
+
+use super::model::{Forces, Model};
+use super::response::{Event, EventKind, intervals};
+use crate::numeric::{golden_max, illinois};
+use crate::ode::Step;
+
+/// Summary numbers of a bump response.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// max |z̈s|, m/s².
+    pub peak_sprung_accel_m_s2: f64,
+    /// When it occurs, s.
+    pub peak_sprung_accel_t_s: f64,
+    /// max |z̈u|, m/s².
+    pub peak_unsprung_accel_m_s2: f64,
+    /// When it occurs, s.
+    pub peak_unsprung_accel_t_s: f64,
+    /// RMS of z̈s over the simulated time, m/s².
+    pub rms_sprung_accel_m_s2: f64,
+    /// max(−travel), m (how far the suspension compresses from static).
+    pub max_compression_m: f64,
+    /// max(travel), m (how far it extends from static).
+    pub max_extension_m: f64,
+    /// min Ft, N (0 when the wheel leaves the road).
+    pub min_tire_force_n: f64,
+    /// Number of lift-offs.
+    pub n_liftoffs: usize,
+    /// Total time airborne, s.
+    pub airborne_time_s: f64,
+    /// Last time |z̈s| ≥ 0.05 m/s² ([`SETTLING_ACCEL_M_S2`]); `None` if still above at the end.
+    pub settling_time_s: Option<f64>,
+}
+
+/// Threshold of "settled": |z̈s| below this for good, m/s².
+pub const SETTLING_ACCEL_M_S2: f64 = 0.05;
+
+/// The dense-output fractions of a step at which every step is sampled.
+pub(super) const THETAS: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 1.0];
+
+/// The dense output of one step at [`THETAS`] with the forces there: shared by event
+/// detection, metrics and the RMS quadrature.
+pub(super) struct Samples {
+    pub ys: [[f64; 4]; 5],
+    pub forces: [Forces; 5],
+}
+
+impl Samples {
+    pub fn of(model: &Model<'_>, seg: usize, step: &Step<4>) -> Self {
+        let ys = THETAS.map(|th| step.at(th));
+        let mut k = 0;
+        let forces = ys.map(|y| {
+            let f = model.forces(seg, step.t0 + THETAS[k] * step.h, &y);
+            k += 1;
+            f
+        });
+        Self { ys, forces }
+    }
+}
+
+/// Running maximum of one quantity, refined by golden-section search within a step.
+#[derive(Debug, Clone, Copy)]
+struct Tracker {
+    best: f64,
+    t: f64,
+}
+
+impl Tracker {
+    fn new() -> Self {
+        Self { best: f64::NEG_INFINITY, t: 0.0 }
+    }
+
+    /// Offers the samples of one step (values at θ = 0, ¼, ½, ¾, 1). Around every sample that,
+    /// with the curvature the samples show, could hide a value above the best so far, a
+    /// golden-section search on the dense output finds the local maximum.
+    fn offer(&mut self, samples: &[f64; 5], step: &Step<4>, q: &impl Fn(f64) -> f64) {
+        // Between samples a smooth q can exceed them by about |Δ²q|/8 (quadratic model);
+        // twice that, plus rounding, is the margin.
+        let d2 = (1..4).map(|k| (samples[k - 1] - 2.0 * samples[k] + samples[k + 1]).abs()).fold(0.0, f64::max);
+        let margin = 0.25 * d2 + 1e-12 * self.best.abs().max(1e-300);
+        for (k, &v) in samples.iter().enumerate() {
+            if v > self.best {
+                self.best = v;
+                self.t = step.t0 + k as f64 / 4.0 * step.h;
+            }
+        }
+        for (k, &v) in samples.iter().enumerate() {
+            if v + margin < self.best {
+                continue;
+            }
+            let centre = k as f64 / 4.0;
+            let (th, val) = golden_max(q, (centre - 0.25).max(0.0), (centre + 0.25).min(1.0), 40);
+            if val > self.best {
+                self.best = val;
+                self.t = step.t0 + th * step.h;
+            }
+        }
+    }
+}
+
+/// Everything the metrics need, gathered from the accepted steps.
+pub(super) struct MetricsCollector {
+    duration: f64,
+    peak_s: Tracker,
+    peak_u: Tracker,
+    compression: Tracker,
+    extension: Tracker,
+    neg_tire: Tracker,
+    accel_sq_integral: f64,
+    /// The last step in which |z̈s| ≥ threshold, with the segment and the θ of that sample.
+    last_unsettled: Option<(Step<4>, usize, f64)>,
+}
+
+impl MetricsCollector {
+    pub fn new(duration: f64) -> Self {
+        Self {
+            duration,
+            peak_s: Tracker::new(),
+            peak_u: Tracker::new(),
+            compression: Tracker::new(),
+            extension: Tracker::new(),
+            neg_tire: Tracker::new(),
+            accel_sq_integral: 0.0,
+            last_unsettled: None,
+        }
+    }
+
+    /// Takes in one accepted step on road segment `seg`, sampled at [`THETAS`] in `smp`.
+    pub fn take_step(&mut self, model: &Model<'_>, seg: usize, step: &Step<4>, smp: &Samples) {
+        let at = |theta: f64| model.forces(seg, step.t0 + theta * step.h, &step.at(theta));
+        let (forces, ys) = (&smp.forces, &smp.ys);
+        self.peak_s.offer(&forces.map(|f| f.sprung_accel_m_s2.abs()), step, &|th| at(th).sprung_accel_m_s2.abs());
+        self.peak_u.offer(&forces.map(|f| f.unsprung_accel_m_s2.abs()), step, &|th| at(th).unsprung_accel_m_s2.abs());
+        self.compression.offer(&ys.map(|y| y[1] - y[0]), step, &|th| {
+            let y = step.at(th);
+            y[1] - y[0]
+        });
+        self.extension.offer(&ys.map(|y| y[0] - y[1]), step, &|th| {
+            let y = step.at(th);
+            y[0] - y[1]
+        });
+        self.neg_tire.offer(&forces.map(|f| -f.tire_n), step, &|th| -at(th).tire_n);
+        // Boole's rule on the five samples for ∫ z̈s² dt.
+        let a2 = forces.map(|f| f.sprung_accel_m_s2 * f.sprung_accel_m_s2);
+        self.accel_sq_integral +=
+            step.h / 90.0 * (7.0 * a2[0] + 32.0 * a2[1] + 12.0 * a2[2] + 32.0 * a2[3] + 7.0 * a2[4]);
+        if let Some(k) = (0..5).rev().find(|&k| forces[k].sprung_accel_m_s2.abs() >= SETTLING_ACCEL_M_S2) {
+            self.last_unsettled = Some((*step, seg, THETAS[k]));
+        }
+    }
+
+    fn settling_time(&self, model: &Model<'_>) -> Option<f64> {
+        let Some((step, seg, theta)) = self.last_unsettled else { return Some(0.0) };
+        if (step.t0 + theta * step.h) >= self.duration - 1e-12 {
+            return None; // still moving at the end
+        }
+        let excess = |th: f64| {
+            model.forces(seg, step.t0 + th * step.h, &step.at(th)).sprung_accel_m_s2.abs() - SETTLING_ACCEL_M_S2
+        };
+        let hi = (theta + 0.25).min(1.0);
+        let (ga, gb) = (excess(theta), excess(hi));
+        let th = if ga >= 0.0 && gb < 0.0 { illinois(excess, theta, hi, ga, gb) } else { theta };
+        Some(step.t0 + th * step.h)
+    }
+
+    /// The metrics of the run whose events are `events`.
+    pub fn finish(&self, model: &Model<'_>, events: &[Event]) -> Metrics {
+        let airborne = intervals(events, EventKind::LiftOff, EventKind::TouchDown, self.duration);
+        Metrics {
+            peak_sprung_accel_m_s2: self.peak_s.best,
+            peak_sprung_accel_t_s: self.peak_s.t,
+            peak_unsprung_accel_m_s2: self.peak_u.best,
+            peak_unsprung_accel_t_s: self.peak_u.t,
+            rms_sprung_accel_m_s2: (self.accel_sq_integral / self.duration).sqrt(),
+            max_compression_m: self.compression.best,
+            max_extension_m: self.extension.best,
+            min_tire_force_n: -self.neg_tire.best,
+            n_liftoffs: events.iter().filter(|e| e.kind == EventKind::LiftOff).count(),
+            airborne_time_s: airborne.iter().fold(0.0, |sum, (a, b)| sum + (b - a)),
+            settling_time_s: self.settling_time(model),
+        }
+    }
+}
