@@ -9,7 +9,7 @@ use qcar_sim::random_road::RECORD_DURATION;
 use qcar_sim::ride::RoadClass;
 use qcar_sim::{
     BumpInput, BumpParam, CarParam, FrequencyGrid, FrfOutput, ParamError, QuarterCar, RoadProfile, RoadShape, SimError,
-    preset,
+    SuspensionParam, preset,
 };
 
 /// How results are printed.
@@ -54,8 +54,8 @@ pub enum Command {
 pub enum Plot {
     /// The frequency-response chart.
     Frf { car: QuarterCar, grid: FrequencyGrid, view: FrfView },
-    /// One bump chart.
-    Bump { input: BumpInput, chart: BumpChart },
+    /// One bump chart (`None`: the damper's force–velocity chart).
+    Bump { input: BumpInput, chart: Option<BumpChart> },
     /// The mode-shape picture.
     Modes { car: QuarterCar },
 }
@@ -109,10 +109,21 @@ fn car(m: &ArgMatches, base: QuarterCar) -> Result<QuarterCar, UsageError> {
     Ok(car)
 }
 
+/// The car with the two-stage damper and stop flags given applied (where the command has them).
+fn car_with_suspension(m: &ArgMatches, base: QuarterCar) -> Result<QuarterCar, UsageError> {
+    let mut car = car(m, base)?;
+    for p in SuspensionParam::ALL {
+        if let Some(v) = value::<f64>(m, p.spec().key) {
+            car.suspension.set(p, Some(v))?;
+        }
+    }
+    Ok(car)
+}
+
 /// The bump test: the preset (if any), then the car and bump flags.
 fn bump_input(m: &ArgMatches) -> Result<BumpInput, UsageError> {
     let mut input = text(m, "preset").and_then(preset).map_or_else(BumpInput::default, |p| p.input);
-    input.car = car(m, input.car)?;
+    input.car = car_with_suspension(m, input.car)?;
     if let Some(shape) = text(m, "shape") {
         input.road.shape = RoadShape::from_key(shape)?;
     }
@@ -186,9 +197,11 @@ fn plot(kind: &str, m: &ArgMatches) -> Result<Command, UsageError> {
         "frf" => Plot::Frf { car: car(m, QuarterCar::report_car())?, grid: grid(m)?, view: frf_view(m) },
         "bump" => Plot::Bump {
             input: bump_input(m)?,
-            chart: text(m, "chart")
-                .and_then(|k| BumpChart::ALL.into_iter().find(|c| c.key() == k))
-                .unwrap_or(BumpChart::SprungAccel),
+            chart: match text(m, "chart") {
+                Some(crate::cli::DAMPER_FV) => None,
+                Some(k) => BumpChart::ALL.into_iter().find(|c| c.key() == k),
+                None => Some(BumpChart::SprungAccel),
+            },
         },
         _ => Plot::Modes { car: car(m, QuarterCar::report_car())? },
     };
@@ -207,7 +220,7 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
         "frf" => Command::Frf { car: car(sm, report)?, grid: grid(sm)?, format: format(sm) },
         "bump" => Command::Bump { input: bump_input(sm)?, format: format(sm) },
         "random" => Command::Random {
-            car: car(sm, report)?,
+            car: car_with_suspension(sm, report)?,
             class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or(RoadClass::C),
             speed_m_per_s: value(sm, "speed").unwrap_or(BumpParam::Speed.spec().default),
             format: format(sm),
@@ -303,6 +316,17 @@ mod tests {
         check("plot bump --svg b.svg --height 0.1 --size 1200x800", Ok("size: (1200, 800)"));
         check("plot bump --svg b.svg --size big", Err("size: 'big' is not WIDTHxHEIGHT"));
         check("plot modes --svg m.svg --ms 300", Ok("Modes"));
+        check("plot bump --svg b.svg --chart damper-fv --crh 200", Ok("chart: None"));
+        check("bump --knee 0.2 --crh 300 --cch 120", Ok("high_speed_rebound_damping_n_s_per_m: Some(300.0)"));
+        check("bump --stop-gap-compression 0.05 --stop-rate 3e5", Ok("stop_gap_compression_m: Some(0.05)"));
+        check(
+            "bump --stop-gap-rebound -0.01",
+            Err("Rebound-stop gap (stop-gap-rebound) = -0.01 m is out of range: allowed 0.001 to 0.5 m"),
+        );
+        check("bump --knee 0", Err("Knee velocity (knee) = 0 m/s is out of range: allowed 0.01 to 5 m/s"));
+        check("bump --crh NaN", Err("High-speed rebound damping (crh) must be a finite number"));
+        check("modal --crh 300", Err("unexpected argument '--crh'"));
+        check("random --time-domain --stop-gap-compression 0.04", Ok("stop_gap_compression_m: Some(0.04)"));
         check("plot frf", Err("--svg <FILE>"));
         check("plot wobble --svg x", Err("unrecognized subcommand 'wobble'"));
         check("plot frf --svg a --output nope", Err("invalid value 'nope' for '--output <OUTPUT>'"));

@@ -9,7 +9,10 @@ use qcar_plot::{BumpChart, FreqUnit};
 use qcar_sim::frf::{DEFAULT_FROM_HZ, DEFAULT_N_POINTS, DEFAULT_TO_HZ};
 use qcar_sim::random_road::RECORD_DURATION;
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BUMP_PARAMS, BumpParam, CAR_PARAMS, FrfOutput, ParamSpec, RoadShape, presets};
+use qcar_sim::{BUMP_PARAMS, BumpParam, CAR_PARAMS, FrfOutput, ParamSpec, RoadShape, SUSPENSION_PARAMS, presets};
+
+/// `qcar plot bump --chart damper-fv`: the force–velocity chart.
+pub const DAMPER_FV: &str = "damper-fv";
 
 /// A flag for one row of a parameter table: `--key <UNIT>`, checked by [`ParamSpec::parse`].
 fn param_arg(spec: &'static ParamSpec, heading: &'static str) -> Arg {
@@ -34,6 +37,14 @@ fn car_args() -> Vec<Arg> {
     let mut args = vec![preset_arg()];
     args.extend(CAR_PARAMS.iter().map(|p| param_arg(p, "Car (SI units; default: the report car)")));
     args
+}
+
+/// The two-stage damper and the bump stops: off unless a high-speed coefficient or a gap is given.
+fn suspension_args() -> Vec<Arg> {
+    SUSPENSION_PARAMS
+        .iter()
+        .map(|p| param_arg(p, "Two-stage damper and bump stops (off unless --crh/--cch or a gap is given)"))
+        .collect()
 }
 
 fn switch(name: &'static str, help: &'static str) -> Arg {
@@ -125,10 +136,15 @@ fn bump_cmd() -> Command {
     Command::new("bump")
         .about("Nonlinear response to a road bump (asymmetric damper, the tire leaving the road)")
         .args(car_args())
+        .args(suspension_args())
         .args(bump_args())
         .arg(json_arg())
         .arg(csv_arg())
-        .after_help("Starts from static equilibrium at rest; t = 0 is when the wheel reaches the bump.")
+        .after_help(
+            "Starts from static equilibrium at rest; t = 0 is when the wheel reaches the bump.\n\
+             Two-stage damper: F = Cr·v up to the knee vk, then Cr·vk + Crh·(v − vk) (likewise Cc, Cch in compression).\n\
+             Bump stops: Fstop = kb·e + kb3·e³ beyond the gaps (travel from static equilibrium).",
+        )
 }
 
 fn random_cmd() -> Command {
@@ -137,6 +153,7 @@ fn random_cmd() -> Command {
     Command::new("random")
         .about("Ride on an ISO 8608 random road: RMS comfort (ISO 2631-1 Wk), travel and tire load")
         .args(car_args())
+        .args(suspension_args())
         .arg(
             Arg::new("class")
                 .long("class")
@@ -209,9 +226,14 @@ fn plot_cmd() -> Command {
         .arg(switch("report-view", "The source report's figure (see docs/model.md)"))
         .arg(px("width", "Figure width [default: 900]"))
         .arg(px("height", "Figure height [default: 520]"));
-    let bump = Command::new("bump").about("One chart of the bump response").args(car_args()).args(bump_args()).arg(
-        choice("chart", "CHART", "Which chart [default: sprung-accel]", BumpChart::ALL.map(BumpChart::key).to_vec()),
-    );
+    let mut charts = BumpChart::ALL.map(BumpChart::key).to_vec();
+    charts.push(DAMPER_FV);
+    let bump = Command::new("bump")
+        .about("One chart of the bump response, or the damper's force against velocity")
+        .args(car_args())
+        .args(suspension_args())
+        .args(bump_args())
+        .arg(choice("chart", "CHART", "Which chart [default: sprung-accel]", charts));
     let modes = Command::new("modes")
         .about("The mode-shape picture")
         .args(car_args())

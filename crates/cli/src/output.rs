@@ -92,12 +92,37 @@ pub fn frf_table(frf: &Frf) -> String {
     s
 }
 
+/// The two-stage damper and the stops in words (empty when both are off).
+fn suspension_note(s: &qcar_sim::Suspension) -> String {
+    let mut out = String::new();
+    if s.is_two_stage() {
+        let or = |v: Option<f64>, base: &str| v.map_or_else(|| base.to_string(), |v| format!("{v} N·s/m"));
+        out.push_str(&format!(
+            "\nTwo-stage: above |v| = {} m/s, Crh = {}, Cch = {}",
+            s.knee_velocity_m_per_s,
+            or(s.high_speed_rebound_damping_n_s_per_m, "Cr"),
+            or(s.high_speed_compression_damping_n_s_per_m, "Cc")
+        ));
+    }
+    if s.has_stops() {
+        let gap = |g: Option<f64>| g.map_or_else(|| "none".to_string(), |g| format!("{} mm", sig(g * 1e3, 4)));
+        out.push_str(&format!(
+            "\nStops: bump stop after {} of compression, rebound stop after {} of extension, kb = {} N/m, kb3 = {} N/m³",
+            gap(s.stop_gap_compression_m),
+            gap(s.stop_gap_rebound_m),
+            s.stop_rate_n_per_m,
+            s.stop_cubic_n_per_m3
+        ));
+    }
+    out
+}
+
 /// `qcar bump` as a table: the metrics and the contact events.
 pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     let m = &r.metrics;
     let mut s = format!(
         "Road: {} h = {} m, L = {} m, V = {} m/s ({} km/h), {} s from static equilibrium\n\
-         Damper: Cc = {} N·s/m (compression, v < 0), Cr = {} N·s/m (rebound, v > 0)\n\n",
+         Damper: Cc = {} N·s/m (compression, v < 0), Cr = {} N·s/m (rebound, v > 0){}\n\n",
         input.road.shape.label(),
         input.road.height_m,
         input.road.length_m,
@@ -106,6 +131,7 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
         input.duration_s,
         input.car.compression_damping_n_s_per_m,
         input.car.rebound_damping_n_s_per_m,
+        suspension_note(&input.car.suspension),
     );
     let rows = [
         ("peak |z̈s| (m/s²)", format!("{} at {} s", sig(m.peak_sprung_accel_m_s2, 6), sig(m.peak_sprung_accel_t_s, 5))),
@@ -124,6 +150,20 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
             m.settling_time_s.map_or_else(|| format!("not settled within {} s", input.duration_s), |t| sig(t, 4)),
         ),
     ];
+    let mut rows = rows.to_vec();
+    rows.push((
+        "damper energy (J)",
+        format!(
+            "{} in compression, {} in rebound",
+            sig(m.damper_energy_compression_j, 4),
+            sig(m.damper_energy_rebound_j, 4)
+        ),
+    ));
+    if input.car.suspension.has_stops() {
+        rows.push(("stop contacts", m.stop_contacts.to_string()));
+        rows.push(("time on the stops (ms)", sig(m.stop_contact_time_s * 1e3, 5)));
+        rows.push(("peak stop force (N)", sig(m.peak_stop_force_n, 5)));
+    }
     for (k, v) in rows {
         s.push_str(&format!("  {k:<22} {v}\n"));
     }

@@ -2,7 +2,7 @@
 //! backend.
 
 use plotters::prelude::*;
-use qcar_plot::{Figure, FreqMark, bump_chart, draw_figure, frf_chart};
+use qcar_plot::{Figure, FreqMark, bump_chart, damper_fv_chart, draw_figure, frf_chart};
 use qcar_sim::{LinearModel, SimError, analyse, frequency_response, simulate};
 
 use crate::args::Plot;
@@ -20,7 +20,8 @@ pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
                 .collect();
             Figure::Xy(frf_chart(&frf, view, &marks, None))
         }
-        Plot::Bump { input, chart } => Figure::Xy(bump_chart(*chart, &simulate(input)?, None)),
+        Plot::Bump { input, chart: Some(chart) } => Figure::Xy(bump_chart(*chart, &simulate(input)?, None)),
+        Plot::Bump { input, chart: None } => Figure::Xy(damper_fv_chart(&input.car, &simulate(input)?, None, None)),
         Plot::Modes { car } => Figure::Modes(analyse(&LinearModel::from_car(car)), 0.0),
     };
     let mut out = String::new();

@@ -138,6 +138,37 @@ fn bump_json_has_metrics_series_and_events() {
 }
 
 #[test]
+fn bump_json_with_stops_and_a_two_stage_damper() {
+    let v = json(&["bump", "--json", "--stop-gap-compression", "0.03", "--crh", "300", "--knee", "0.25"]);
+    let m = &v["metrics"];
+    for key in [
+        "stop_contacts",
+        "stop_contact_time_s",
+        "peak_stop_force_n",
+        "damper_energy_compression_j",
+        "damper_energy_rebound_j",
+    ] {
+        assert!(m[key].is_number(), "metrics.{key}: {}", m[key]);
+    }
+    assert!(m["stop_contacts"].as_u64().is_some_and(|n| n >= 1));
+    assert!(num(&m["peak_stop_force_n"]) > 1000.0);
+    // The parameters carry the elements that are on, and only those.
+    assert_eq!(num(&v["parameters"]["crh"]), 300.0);
+    assert_eq!(num(&v["parameters"]["knee"]), 0.25);
+    assert_eq!(num(&v["parameters"]["stop-gap-compression"]), 0.03);
+    assert!(v["parameters"].get("stop-gap-rebound").is_none() && v["parameters"].get("cch").is_none());
+    let kinds: Vec<&str> = v["events"].as_array().expect("events").iter().filter_map(|e| e["kind"].as_str()).collect();
+    assert!(kinds.contains(&"bump_stop_contact") && kinds.contains(&"high_speed_start"), "{kinds:?}");
+    // Off by default: the parameters are the report car's seven.
+    let plain = json(&["bump", "--json"]);
+    assert_eq!(plain["parameters"].as_object().map(|o| o.len()), Some(7));
+    assert_eq!(plain["metrics"]["stop_contacts"], 0);
+    let (code, _, err) = qcar(&["bump", "--stop-gap-compression", "-0.01"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("allowed 0.001 to 0.5 m"), "{err}");
+}
+
+#[test]
 fn bump_csv_and_shapes() {
     let (code, csv, err) =
         qcar(&["bump", "--csv", "--shape", "pothole", "--height", "0.04", "--length", "0.6", "--duration", "0.5"]);
@@ -178,6 +209,10 @@ fn plot_writes_svg_with_the_charts_labels() {
         (vec!["plot", "frf", "--report-view"], vec!["Angular frequency ω (rad/s)"]),
         (vec!["plot", "bump", "--chart", "tire-force", "--speed", "12"], vec!["Time t (s)", "Ft (N)", "airborne"]),
         (vec!["plot", "modes", "--ms", "300"], vec!["body bounce", "wheel hop", "zs/zu"]),
+        (
+            vec!["plot", "bump", "--chart", "damper-fv", "--crh", "300"],
+            vec!["Damper force against velocity", "damper law F(v)", "knee vk", "run: rebound"],
+        ),
     ] {
         let path = dir.join("out.svg");
         let path_s = path.to_string_lossy().into_owned();

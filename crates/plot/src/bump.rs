@@ -3,7 +3,7 @@
 
 use qcar_sim::{BumpResponse, EventKind};
 
-use crate::chart::{Axis, Band, Chart, Marker, Series};
+use crate::chart::{Axis, Band, BandKind, Chart, Marker, Series};
 
 /// Most points per plotted series: min/max decimation keeps every peak visible.
 pub const MAX_PLOT_POINTS: usize = 800;
@@ -21,7 +21,7 @@ pub enum BumpChart {
     Travel,
     /// Tire force Ft (N).
     TireForce,
-    /// The damper coefficient acting: Cr in rebound, Cc in compression (N·s/m).
+    /// The damper coefficient acting: Cr (Crh above the knee) in rebound, Cc (Cch) in compression (N·s/m).
     DamperCoeff,
 }
 
@@ -84,8 +84,11 @@ pub fn decimate(xs: &[f64], ys: &[f64], max_points: usize) -> Vec<(f64, f64)> {
     out
 }
 
-fn airborne_bands(r: &BumpResponse) -> Vec<Band> {
-    r.airborne_intervals().into_iter().map(|(x0, x1)| Band { x0, x1 }).collect()
+/// The airborne intervals and the intervals on a stop.
+fn bands(r: &BumpResponse) -> Vec<Band> {
+    let airborne = r.airborne_intervals().into_iter().map(|(x0, x1)| Band { x0, x1, kind: BandKind::Airborne });
+    let on_stop = r.stop_intervals().into_iter().map(|(x0, x1)| Band { x0, x1, kind: BandKind::OnStop });
+    airborne.chain(on_stop).collect()
 }
 
 fn line(label: &str, t: &[f64], y: &[f64], scale: f64, color: usize, dashed: bool) -> Series {
@@ -97,6 +100,7 @@ fn line(label: &str, t: &[f64], y: &[f64], scale: f64, color: usize, dashed: boo
 pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResponse>) -> Chart {
     let t_end = r.duration_s();
     let pinned = baseline.is_some();
+    let on_stops = r.series.stop_force_n.iter().any(|f| *f != 0.0);
     let tag = |name: &str, base: bool| -> String {
         match (pinned, base) {
             (false, _) => name.to_string(),
@@ -119,7 +123,12 @@ pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResp
             BumpChart::SprungAccel => series.push(line(&tag("z̈s", base), t, &s.sprung_accel_m_s2, 1.0, 0, base)),
             BumpChart::UnsprungAccel => series.push(line(&tag("z̈u", base), t, &s.unsprung_accel_m_s2, 1.0, 1, base)),
             BumpChart::Travel => series.push(line(&tag("zs − zu", base), t, &s.travel_m, 1e3, 2, base)),
-            BumpChart::TireForce => series.push(line(&tag("Ft", base), t, &s.tire_force_n, 1.0, 4, base)),
+            BumpChart::TireForce => {
+                series.push(line(&tag("Ft", base), t, &s.tire_force_n, 1.0, 4, base));
+                if on_stops {
+                    series.push(line(&tag("Fstop (+ pushes apart)", base), t, &s.stop_force_n, 1.0, 5, base));
+                }
+            }
             BumpChart::DamperCoeff => {
                 series.push(line(&tag("c(v)", base), t, &s.damper_coeff_n_s_per_m, 1.0, 3, base));
             }
@@ -134,8 +143,9 @@ pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResp
         BumpChart::SprungAccel => ("Body acceleration", "z̈s (m/s²)"),
         BumpChart::UnsprungAccel => ("Wheel acceleration", "z̈u (m/s²)"),
         BumpChart::Travel => ("Suspension travel (+ extension)", "zs − zu (mm)"),
+        BumpChart::TireForce if on_stops => ("Tire force and stop force", "Ft, Fstop (N)"),
         BumpChart::TireForce => ("Tire force", "Ft (N)"),
-        BumpChart::DamperCoeff => ("Damper coefficient acting (Cr rebound, Cc compression)", "c (N·s/m)"),
+        BumpChart::DamperCoeff => ("Damper coefficient acting (Cr/Crh rebound, Cc/Cch compression)", "c (N·s/m)"),
     };
     let markers = r
         .events
@@ -149,8 +159,7 @@ pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResp
         y: Axis { label: y_label.into(), log: false, range: None },
         series,
         markers,
-        bands: airborne_bands(r),
-        band_label: "airborne".into(),
+        bands: bands(r),
         dots: Vec::new(),
     }
 }

@@ -55,6 +55,32 @@ pub struct Marker {
     pub label: String,
 }
 
+/// What a shaded interval means (each kind has its colour and one legend entry).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BandKind {
+    /// The wheel is airborne (orange).
+    Airborne,
+    /// The suspension is on a bump or rebound stop (reddish purple).
+    OnStop,
+}
+
+impl BandKind {
+    /// Legend text.
+    pub fn label(self) -> &'static str {
+        match self {
+            BandKind::Airborne => "airborne",
+            BandKind::OnStop => "on a stop",
+        }
+    }
+
+    fn color(self) -> RGBColor {
+        match self {
+            BandKind::Airborne => RGBColor(230, 159, 0),
+            BandKind::OnStop => RGBColor(204, 121, 167),
+        }
+    }
+}
+
 /// A shaded x interval (e.g. the wheel airborne).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Band {
@@ -62,6 +88,8 @@ pub struct Band {
     pub x0: f64,
     /// End, x data units.
     pub x1: f64,
+    /// What it means.
+    pub kind: BandKind,
 }
 
 /// Everything a chart shows.
@@ -77,10 +105,8 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Vertical markers.
     pub markers: Vec<Marker>,
-    /// Shaded intervals.
+    /// Shaded intervals, each kind with its own legend entry.
     pub bands: Vec<Band>,
-    /// Label for the shaded intervals in the legend (empty: none).
-    pub band_label: String,
     /// Labelled points (e.g. the current design and the optima on the design map).
     pub dots: Vec<Dot>,
 }
@@ -217,7 +243,7 @@ fn data_range(axis: &Axis, values: impl Iterator<Item = f64>, tight: bool) -> (f
 #[derive(Debug, Clone, Copy)]
 enum Swatch {
     Line { color: RGBColor, dashed: bool },
-    Band,
+    Band(BandKind),
 }
 
 #[derive(Debug, Clone)]
@@ -259,10 +285,10 @@ fn draw_legend<DB: DrawingBackend>(
         let cy = y0 + pad + line_h * i as i32 + line_h / 2;
         let sx = x0 + pad;
         match e.swatch {
-            Swatch::Band => {
+            Swatch::Band(kind) => {
                 root.draw(&Rectangle::new(
                     [(sx, cy - line_h / 3), (sx + sw, cy + line_h / 3)],
-                    RGBColor(230, 159, 0).mix(0.35).filled(),
+                    kind.color().mix(0.35).filled(),
                 ))?;
             }
             Swatch::Line { color, dashed } => {
@@ -338,16 +364,18 @@ pub fn draw<DB: DrawingBackend>(
         .draw()?;
 
     // Shaded intervals first, under the lines.
-    let band_color = RGBColor(230, 159, 0).mix(0.18);
     let mut legend: Vec<LegendEntry> = Vec::new();
     for b in &chart.bands {
         if let (Some(a), Some(c)) = (to_axis(b.x0, x_log), to_axis(b.x1, x_log)) {
             let a = a.clamp(ax0, ax1);
             let c = c.clamp(ax0, ax1);
             if c > a {
-                cc.draw_series(std::iter::once(Rectangle::new([(a, ay0), (c, ay1)], band_color.filled())))?;
-                if legend.is_empty() && !chart.band_label.is_empty() {
-                    legend.push(LegendEntry { label: chart.band_label.clone(), swatch: Swatch::Band });
+                cc.draw_series(std::iter::once(Rectangle::new(
+                    [(a, ay0), (c, ay1)],
+                    b.kind.color().mix(0.18).filled(),
+                )))?;
+                if !legend.iter().any(|e| matches!(e.swatch, Swatch::Band(k) if k == b.kind)) {
+                    legend.push(LegendEntry { label: b.kind.label().into(), swatch: Swatch::Band(b.kind) });
                 }
             }
         }

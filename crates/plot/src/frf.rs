@@ -126,7 +126,6 @@ pub fn frf_chart(frf: &Frf, view: &FrfView, marks: &[FreqMark], baseline: Option
         series,
         markers: marks.iter().map(|m| Marker { x: view.unit.from_hz(m.freq_hz), label: m.label.clone() }).collect(),
         bands: Vec::new(),
-        band_label: String::new(),
         dots: Vec::new(),
     }
 }

@@ -8,6 +8,7 @@
 
 pub mod bump;
 pub mod chart;
+pub mod damper;
 pub mod frf;
 pub mod modes;
 pub mod quarter_car;
@@ -18,7 +19,8 @@ use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
 
 pub use bump::{BumpChart, bump_chart, decimate};
-pub use chart::{Axis, Band, Chart, Dot, Geometry, Marker, PALETTE, Series, draw};
+pub use chart::{Axis, Band, BandKind, Chart, Dot, Geometry, Marker, PALETTE, Series, draw};
+pub use damper::{damper_fv_chart, damper_fv_csv};
 pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart};
 pub use modes::draw_modes;
 pub use quarter_car::{CarFrame, draw_quarter_car};

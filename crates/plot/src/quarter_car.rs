@@ -33,6 +33,12 @@ pub struct CarFrame {
     pub road_x_m: Vec<f64>,
     /// Vertical exaggeration factor (≥ 1).
     pub exaggeration: f64,
+    /// Whether the damper works above its knee (the high-speed coefficient acts).
+    pub damper_high_speed: bool,
+    /// The bump-stop gap gc, m (`None`: no bump stop drawn).
+    pub stop_gap_compression_m: Option<f64>,
+    /// The stop force, N (positive: on the bump stop; negative: on the rebound stop).
+    pub stop_force_n: f64,
 }
 
 /// A spring drawn as a zigzag of `coils` coils from (x, y0) to (x, y1), with straight leads.
@@ -102,11 +108,14 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
     let (lo, hi) = (y_u + hub_h, y_s - body_h);
     cc.draw_series(std::iter::once(PathElement::new(zigzag(-0.1, lo, hi, 5, 0.045), ink.stroke_width(lw))))?;
     let v = f.damper_velocity_m_s;
-    let (damper_color, acting) = if v > 0.0 {
-        (PALETTE[0], format!("rebound: Cr = {} N·s/m acts", format_number(f.damper_coeff_n_s_per_m)))
-    } else {
-        (PALETTE[3], format!("compression: Cc = {} N·s/m acts", format_number(f.damper_coeff_n_s_per_m)))
+    let (side, symbol) = match (v > 0.0, f.damper_high_speed) {
+        (true, false) => ("rebound", "Cr"),
+        (true, true) => ("rebound above the knee", "Crh"),
+        (false, false) => ("compression", "Cc"),
+        (false, true) => ("compression above the knee", "Cch"),
     };
+    let damper_color = if v > 0.0 { PALETTE[0] } else { PALETTE[3] };
+    let acting = format!("{side}: {symbol} = {} N·s/m acts", format_number(f.damper_coeff_n_s_per_m));
     let mid = 0.5 * (lo + hi);
     cc.draw_series(std::iter::once(Rectangle::new([(0.07, lo), (0.17, mid + 0.02)], damper_color.filled())))?;
     cc.draw_series(std::iter::once(PathElement::new(vec![(0.12, mid - 0.04), (0.12, hi)], ink.stroke_width(lw))))?;
@@ -114,6 +123,22 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
         vec![(0.09, mid - 0.04), (0.15, mid - 0.04)],
         ink.stroke_width(lw),
     )))?;
+
+    // Bump stop (left of the spring): a rubber block under the body over a pedestal on the
+    // wheel, sized so that they touch when the compression reaches gc (exaggerated like the rest).
+    if let Some(gc) = f.stop_gap_compression_m {
+        let open_at_rest = ((1.0 - 0.35) - body_h - hub_h - gc * ex).max(0.02);
+        let pedestal_top = (lo + 0.45 * open_at_rest).min(hi);
+        // The block hangs from the body; on contact it is squeezed against the pedestal.
+        let block_bottom = (hi - 0.55 * open_at_rest).max(pedestal_top).min(hi);
+        let engaged = f.stop_force_n > 0.0;
+        let block_color = if engaged { RGBColor(200, 30, 30) } else { RGBColor(70, 70, 70) };
+        cc.draw_series(std::iter::once(Rectangle::new(
+            [(-0.33, lo), (-0.25, pedestal_top)],
+            RGBColor(120, 120, 120).filled(),
+        )))?;
+        cc.draw_series(std::iter::once(Rectangle::new([(-0.34, block_bottom), (-0.24, hi)], block_color.filled())))?;
+    }
 
     // Body (sprung mass).
     cc.draw_series(std::iter::once(Rectangle::new(
@@ -132,11 +157,22 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
             style.clone(),
         ))?;
     }
+    let mut row = 3.0;
+    if f.stop_force_n != 0.0 {
+        let stop = if f.stop_force_n > 0.0 { "on the bump stop" } else { "on the rebound stop" };
+        let warn = ("sans-serif", 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
+        root.draw(&Text::new(
+            format!("{stop}: {} N", format_sig(f.stop_force_n.abs(), 3)),
+            ((6.0 * scale) as i32, ((6.0 + 16.0 * row) * scale) as i32),
+            warn,
+        ))?;
+        row += 1.0;
+    }
     if !f.in_contact {
         let warn = ("sans-serif", 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
         root.draw(&Text::new(
             "airborne: tire force 0".to_string(),
-            ((6.0 * scale) as i32, ((6.0 + 16.0 * 3.0) * scale) as i32),
+            ((6.0 * scale) as i32, ((6.0 + 16.0 * row) * scale) as i32),
             warn,
         ))?;
     }

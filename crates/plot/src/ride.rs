@@ -68,7 +68,6 @@ pub fn design_map_chart(map: &DesignMap, baseline: Option<&DesignMap>) -> Chart 
         series,
         markers: Vec::new(),
         bands: Vec::new(),
-        band_label: String::new(),
         dots,
     }
 }

@@ -9,11 +9,25 @@ use crate::modal::ModalAnalysis;
 use crate::params::{CarParam, QuarterCar};
 use crate::random_road::TimeDomainRun;
 use crate::ride::{DesignMap, RideRms};
+use crate::suspension::SuspensionParam;
 
-/// The car's parameters as a JSON object keyed by the table's short keys.
+/// The car's parameters as a JSON object keyed by the table's short keys; the two-stage damper
+/// and the stops appear only where they are on (knee with a high-speed coefficient, rates with
+/// a gap), so the default car's object is the seven values of the report car.
 pub fn parameters_json(car: &QuarterCar) -> Value {
-    let map: Map<String, Value> =
+    let mut map: Map<String, Value> =
         CarParam::ALL.into_iter().map(|p| (p.spec().key.to_string(), json!(car.get(p)))).collect();
+    let s = &car.suspension;
+    for p in SuspensionParam::ALL {
+        let shown = match p {
+            SuspensionParam::KneeVelocity => s.is_two_stage(),
+            SuspensionParam::StopRate | SuspensionParam::StopCubic => s.has_stops(),
+            _ => true,
+        };
+        if let (true, Some(v)) = (shown, s.get(p)) {
+            map.insert(p.spec().key.to_string(), json!(v));
+        }
+    }
     Value::Object(map)
 }
 
@@ -111,11 +125,11 @@ pub fn bump_csv(r: &BumpResponse) -> String {
     let s = &r.series;
     let mut out = String::from(
         "t_s,z0_m,z0_vel_m_s,zs_m,zu_m,zs_vel_m_s,zu_vel_m_s,sprung_accel_m_s2,unsprung_accel_m_s2,\
-         travel_m,damper_force_n,tire_force_n,in_contact,damper_coeff_n_s_per_m\n",
+         travel_m,damper_force_n,tire_force_n,in_contact,damper_coeff_n_s_per_m,stop_force_n\n",
     );
     for i in 0..s.t_s.len() {
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             s.t_s[i],
             s.z0_m[i],
             s.z0_vel_m_s[i],
@@ -129,7 +143,8 @@ pub fn bump_csv(r: &BumpResponse) -> String {
             s.damper_force_n[i],
             s.tire_force_n[i],
             u8::from(s.in_contact[i]),
-            s.damper_coeff_n_s_per_m[i]
+            s.damper_coeff_n_s_per_m[i],
+            s.stop_force_n[i]
         ));
     }
     out
@@ -151,7 +166,7 @@ mod tests {
         let csv = bump_csv(&r);
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 2002);
-        assert!(lines.iter().all(|l| l.split(',').count() == 14));
+        assert!(lines.iter().all(|l| l.split(',').count() == 15));
         let json = bump_json(&BumpInput::default(), &r);
         assert_eq!(json["series"]["t_s"].as_array().map(Vec::len), Some(2001));
         assert_eq!(json["road"]["shape"], "half-sine");

@@ -15,6 +15,7 @@
 //!   driver, metrics.
 //! - [`error`]: the simulation's own failures ([`SimError`]), apart from bad user values.
 //! - [`numeric`]: golden-section search and the Illinois root finder.
+//! - [`suspension`]: the two-stage damper and the bump stops, with their parameter table.
 //! - [`presets`]: named cars and bumps with their sources.
 //! - [`export`]: CSV text of the data sets.
 //! - [`ride`]: random-road ride (ISO 8608 classes, ISO 2631-1 Wk weighting), analytic RMS, and
@@ -34,6 +35,7 @@ pub mod presets;
 pub mod random_road;
 pub mod ride;
 pub mod road;
+pub mod suspension;
 
 #[cfg(test)]
 mod testutil;
@@ -49,3 +51,4 @@ pub use modal::{DampedMode, ModalAnalysis, ModeName, UndampedMode, analyse};
 pub use params::{CAR_PARAMS, CarParam, GRAVITY_M_PER_S2, ParamError, ParamSpec, QuarterCar};
 pub use presets::{Preset, preset, presets};
 pub use road::{RoadProfile, RoadShape};
+pub use suspension::{SUSPENSION_PARAMS, Suspension, SuspensionParam};

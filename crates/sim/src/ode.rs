@@ -233,8 +233,8 @@ mod tests {
         let (e1, e2) = (worst(0.1), worst(0.05));
         let order = (e1 / e2).log2();
         assert!(order > 4.5, "measured local order {order} (errors {e1:e}, {e2:e})");
-        // And small in absolute terms: about (ωh)⁵/1000 ≈ 2e-6 at h = 0.1.
-        assert!(e1 < 0.5 * (omega * 0.1f64).powi(5) / 100.0, "{e1:e}");
+        // And small in absolute terms: below (ωh)⁵/1000 ≈ 2.4e-6 at h = 0.1 (measured 2.9e-7).
+        assert!(e1 < (omega * 0.1f64).powi(5) / 1000.0, "{e1:e}");
     }
 
     #[test]

@@ -10,6 +10,8 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::suspension::Suspension;
+
 /// A rejected value: names the field, the value and the allowed range.
 ///
 /// The `Display` text is meant to be shown to a user as it is.
@@ -305,6 +307,10 @@ pub struct QuarterCar {
     pub compression_damping_n_s_per_m: f64,
     /// Cr, N·s/m (rebound, v > 0).
     pub rebound_damping_n_s_per_m: f64,
+    /// The two-stage damper and the bump stops (both off by default); used by the nonlinear
+    /// simulations only.
+    #[serde(default)]
+    pub suspension: Suspension,
 }
 
 impl Default for QuarterCar {
@@ -325,6 +331,7 @@ impl QuarterCar {
             tire_damping_n_s_per_m: d(CarParam::TireDamping),
             compression_damping_n_s_per_m: d(CarParam::CompressionDamping),
             rebound_damping_n_s_per_m: d(CarParam::ReboundDamping),
+            suspension: Suspension::default(),
         }
     }
 
@@ -371,7 +378,7 @@ impl QuarterCar {
         for p in CarParam::ALL {
             p.spec().check(self.get(p))?;
         }
-        Ok(())
+        self.suspension.validate()
     }
 
     /// Whether compression and rebound coefficients differ.

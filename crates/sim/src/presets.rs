@@ -51,6 +51,7 @@ fn golden_car() -> BumpInput {
         tire_damping_n_s_per_m: 0.0,
         compression_damping_n_s_per_m: 6.0 * ms,
         rebound_damping_n_s_per_m: 6.0 * ms,
+        ..QuarterCar::report_car()
     };
     BumpInput { car, ..BumpInput::default() }
 }

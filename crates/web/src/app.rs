@@ -7,13 +7,16 @@
 use std::rc::Rc;
 
 use qcar_plot::ticks::format_number;
-use qcar_plot::{BumpChart, CarFrame, Figure, FreqMark, FreqUnit, FrfView, bump_chart, design_map_chart, frf_chart};
+use qcar_plot::{
+    BumpChart, CarFrame, Figure, FreqMark, FreqUnit, FrfView, bump_chart, damper_fv_chart, damper_fv_csv,
+    design_map_chart, frf_chart,
+};
 use qcar_sim::ode::Tolerances;
 use qcar_sim::random_road::{RECORD_DURATION, TimeDomainRun, time_domain_run};
 use qcar_sim::ride::{RideRms, RoadClass, design_map, ride_rms};
 use qcar_sim::{
     BumpInput, BumpParam, BumpResponse, CarParam, FrequencyGrid, Frf, FrfOutput, LinearModel, ModalAnalysis, RoadShape,
-    SolverSettings, analyse, frequency_response, presets, simulate_with,
+    SolverSettings, SuspensionParam, analyse, frequency_response, presets, simulate_with,
 };
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlInputElement, HtmlSelectElement};
@@ -283,10 +286,27 @@ pub fn app() -> Html {
                 road_z_m,
                 road_x_m,
                 exaggeration: f64::from_bits(*ex),
+                damper_high_speed: {
+                    let v = s.zs_vel_m_s[*i] - s.zu_vel_m_s[*i];
+                    let sus = &input.car.suspension;
+                    sus.is_two_stage() && v.abs() > sus.knee_velocity_m_per_s
+                },
+                stop_gap_compression_m: input.car.suspension.stop_gap_compression_m,
+                stop_force_n: s.stop_force_n[*i],
             })))
         },
     );
     let contact_now = shown_bump.as_ref().zip(frame_index).map(|(r, i)| r.series.in_contact[i]);
+    // The damper's force against velocity, with the run's trajectory and the cursor's instant.
+    let fv_figure = use_memo(
+        (shown_bump.clone().map(Shared), car, state.baseline.map(|b| b.car), frame_index),
+        |(r, car, base, i)| {
+            r.as_ref().map(|r| {
+                let t = i.and_then(|i| r.0.series.t_s.get(i).copied());
+                Rc::new(Figure::Xy(damper_fv_chart(car, &r.0, base.as_ref(), t)))
+            })
+        },
+    );
 
     // ---- Random road: analytic RMS live, the design map once the inputs settle ----
     let speed = input.speed_m_per_s;
@@ -351,6 +371,42 @@ pub fn app() -> Html {
                 { car_slider(CarParam::ReboundDamping) }
             </>
         },
+    };
+    let suspension_slider = |p: SuspensionParam, display: Option<DisplayUnit>, value: f64| {
+        let act = act.clone();
+        let on_change = Callback::from(move |v| act(Action::SetSuspension(p, v)));
+        html! { <ParamSlider key={p.spec().key} spec={p.spec()} {display} {value} {on_change} /> }
+    };
+    let sus = car.suspension;
+    let two_stage_on =
+        sus.high_speed_rebound_damping_n_s_per_m.is_some() || sus.high_speed_compression_damping_n_s_per_m.is_some();
+    let stops_on = sus.has_stops();
+    let two_stage_controls = two_stage_on.then(|| {
+        html! {
+            <>
+                { suspension_slider(SuspensionParam::KneeVelocity, None, sus.knee_velocity_m_per_s) }
+                { suspension_slider(SuspensionParam::HighSpeedRebound, None, sus.high_speed_rebound_damping_n_s_per_m.unwrap_or(car.rebound_damping_n_s_per_m)) }
+                { suspension_slider(SuspensionParam::HighSpeedCompression, None, sus.high_speed_compression_damping_n_s_per_m.unwrap_or(car.compression_damping_n_s_per_m)) }
+            </>
+        }
+    });
+    let stop_controls = stops_on.then(|| {
+        html! {
+            <>
+                { for sus.stop_gap_compression_m.map(|g| suspension_slider(SuspensionParam::StopGapCompression, Some(MM), g)) }
+                { for sus.stop_gap_rebound_m.map(|g| suspension_slider(SuspensionParam::StopGapRebound, Some(MM), g)) }
+                { suspension_slider(SuspensionParam::StopRate, None, sus.stop_rate_n_per_m) }
+                { suspension_slider(SuspensionParam::StopCubic, None, sus.stop_cubic_n_per_m3) }
+            </>
+        }
+    });
+    let on_two_stage = {
+        let act = act.clone();
+        Callback::from(move |e: Event| act(Action::SetTwoStage(checked(&e))))
+    };
+    let on_stops = {
+        let act = act.clone();
+        Callback::from(move |e: Event| act(Action::SetStops(checked(&e))))
     };
     let on_damper_mode = {
         let act = act.clone();
@@ -455,6 +511,23 @@ pub fn app() -> Html {
             </div>
         }
     });
+    let fv_chart = fv_figure.as_ref().as_ref().zip(shown_bump.as_ref()).map(|(fig, r)| {
+        let file = format!("damper-fv-{}-{}", export::car_stem(&input), export::road_stem(&input));
+        let csv_name = format!("{file}.csv");
+        let r = Rc::clone(r);
+        let mut buttons = picture_buttons("damper-fv-chart", fig, &file);
+        buttons.push((
+            "CSV",
+            Callback::from(move |_| export::report(export::download_text(&csv_name, "text/csv", &damper_fv_csv(&r)))),
+        ));
+        html! {
+            <div class="bump-chart fv-chart">
+                <ChartCanvas id="damper-fv-chart" figure={Rc::clone(fig)}
+                    aria_label="Damper force against velocity, with the run's trajectory" />
+                { export_bar("damper-fv-chart-export", buttons) }
+            </div>
+        }
+    });
     let on_play = {
         let dispatch = playback.dispatcher();
         Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Toggle))
@@ -521,7 +594,8 @@ pub fn app() -> Html {
     });
     let metrics = shown_bump.as_ref().map(|r| {
         let base = base_bump.as_ref().map(|b| b.0.metrics);
-        html! { <MetricsTable metrics={r.metrics} baseline={base} duration_s={input.duration_s} /> }
+        let stops = car.suspension.has_stops() || state.baseline.is_some_and(|b| b.car.suspension.has_stops());
+        html! { <MetricsTable metrics={r.metrics} baseline={base} duration_s={input.duration_s} {stops} /> }
     });
     let bump_error = bump_error.map(|e| html! { <div class="notice" role="alert" id="bump-error">{ e }</div> });
     let on_animate = {
@@ -806,13 +880,20 @@ pub fn app() -> Html {
         <h2>{ "Bump response (nonlinear)" }</h2>
         { for bump_error }
         { for animation }
-        <div class="bump-grid">{ for bump_charts }</div>
+        <div class="bump-grid">{ for bump_charts }{ for fv_chart }</div>
         { for metrics }
         { bump_exports }
         { teaching("What am I looking at?", html! {
             <>
             <p>{ "The car starts at rest in static equilibrium and the wheel reaches the bump at t = 0. Accelerations are absolute (an accelerometer would read z̈ + g). Shaded: the tire has left the road (tire force zero). While airborne the wheel does not fall at −g: the suspension still pushes it down." }</p>
             <p>{ "With an asymmetric damper the acting coefficient switches with the sign of v = żs − żu (bottom chart). The source report's asymmetric numbers (~9.1 / ~77 m/s²) cannot be reproduced from equilibrium; they fit a model that started with unloaded springs and settled under gravity first." }</p>
+            </>
+        }) }
+        { teaching("The damper as engineers read it: force against velocity", html! {
+            <>
+            <p>{ "The F–v chart draws the damper law and, on it, where this run used it: orange in compression, blue in rebound, a dot at the cursor time. A real damper is not one straight line. Oil flows through small bleed orifices at low velocity; above a knee velocity vk a spring-loaded blow-off valve opens and the slope drops (Crh, Cch), so a sharp bump does not hammer the body through a stiff damper. Turn on \"two-stage damper\" to see it." }</p>
+            <p>{ "Rebound is usually two to three times stiffer than compression: in compression the damper would push the body up the bump with the road's full force, while in rebound it holds back the extension of the spring, which stored that energy, and keeps the wheel from being flung off the road." }</p>
+            <p>{ "A bump stop (\"bump stops\") is a rubber spring that the suspension meets after its travel gap: it keeps the travel within what the car has, but its high rate turns the remaining energy into a sharp force peak, so the body acceleration rises steeply once the stop is reached (try a 30 mm gap on the default bump). Shaded purple: the time on a stop." }</p>
             </>
         }) }
     </section> };
@@ -840,6 +921,18 @@ pub fn app() -> Html {
             { " separate compression and rebound" }</label>
         { damper_controls }
         <p class="note convention" id="damper-convention">{ "Damper velocity v = żs − żu: v > 0 is extension (rebound, Cr acts), v < 0 is compression (Cc acts). Linear analyses use (Cc + Cr)/2." }</p>
+        <label class="check"><input type="checkbox" id="two-stage" checked={two_stage_on} onchange={on_two_stage} />
+            { " two-stage damper (blow-off above a knee velocity)" }</label>
+        { for two_stage_controls }
+        if two_stage_on {
+            <p class="note">{ "Above |v| = vk the slope changes to Crh (rebound) or Cch (compression): the blow-off valve opens. The bump and random-road runs use it; the linear analyses keep the low-speed (Cc + Cr)/2, since small motions stay below the knee." }</p>
+        }
+        <label class="check"><input type="checkbox" id="bump-stops" checked={stops_on} onchange={on_stops} />
+            { " bump stops (travel limits)" }</label>
+        { for stop_controls }
+        if stops_on {
+            <p class="note">{ "Gaps are travel from static equilibrium: compression beyond gc meets the bump stop, extension beyond gr the rebound stop, each pushing with kb·e + kb3·e³. Shaded purple on the bump charts." }</p>
+        }
         }
         if shows_road("shape") {
         <h3>{ "Road bump" }</h3>

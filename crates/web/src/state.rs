@@ -8,7 +8,7 @@ use std::rc::Rc;
 
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, ParamError, RoadShape, preset};
+use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, ParamError, RoadShape, SuspensionParam, preset};
 use yew::Reducible;
 
 /// How the damper is set: one coefficient, or compression and rebound apart.
@@ -83,6 +83,12 @@ pub enum Action {
     SetRoad(BumpParam, Entered),
     /// The road shape.
     SetShape(RoadShape),
+    /// A two-stage damper or stop parameter, in SI units.
+    SetSuspension(SuspensionParam, Entered),
+    /// The two-stage damper on (its high-speed coefficients start equal to Cr and Cc) or off.
+    SetTwoStage(bool),
+    /// The bump and rebound stops on (at the table's default gaps) or off.
+    SetStops(bool),
     /// One or two damper coefficients.
     SetDamperMode(DamperMode),
     /// A preset by key.
@@ -164,6 +170,25 @@ impl Reducible for AppState {
                 input.road.shape = shape;
                 self.edited(Ok(input))
             }
+            Action::SetSuspension(p, value) => {
+                let r =
+                    entered(p.spec(), value).and_then(|v| Ok(input.car.suspension.set(p, Some(v))?)).map(|()| input);
+                self.edited(r)
+            }
+            Action::SetTwoStage(on) => {
+                let (cc, cr) = (input.car.compression_damping_n_s_per_m, input.car.rebound_damping_n_s_per_m);
+                let s = &mut input.car.suspension;
+                s.high_speed_rebound_damping_n_s_per_m = on.then_some(cr);
+                s.high_speed_compression_damping_n_s_per_m = on.then_some(cc);
+                self.edited(Ok(input))
+            }
+            Action::SetStops(on) => {
+                let s = &mut input.car.suspension;
+                let gap = |p: SuspensionParam| on.then_some(p.spec().default);
+                s.stop_gap_compression_m = gap(SuspensionParam::StopGapCompression);
+                s.stop_gap_rebound_m = gap(SuspensionParam::StopGapRebound);
+                self.edited(Ok(input))
+            }
             Action::SetDamperMode(mode) => {
                 let mut next = AppState { damper_mode: mode, ..(*self).clone() };
                 if mode == DamperMode::Symmetric && next.input.car.is_asymmetric() {
@@ -239,6 +264,31 @@ mod tests {
         assert!(s.notice.as_deref().is_some_and(|n| n.contains("Speed (speed)")));
         assert_eq!(s.input.speed_m_per_s, 10.0);
         assert_eq!(*s.reduce(Action::Reset), AppState::default());
+    }
+
+    #[test]
+    fn two_stage_damper_and_stops_toggle_and_refuse_bad_values() {
+        let s = apply(
+            Rc::new(AppState::default()),
+            vec![Action::SetCar(CarParam::ReboundDamping, Ok(750.0)), Action::SetTwoStage(true)],
+        );
+        let sus = s.input.car.suspension;
+        // On: the high-speed slopes start at Cr and Cc, so nothing changes until they move.
+        assert_eq!(sus.high_speed_rebound_damping_n_s_per_m, Some(750.0));
+        assert_eq!(sus.high_speed_compression_damping_n_s_per_m, Some(500.0));
+        let s = s.reduce(Action::SetSuspension(SuspensionParam::KneeVelocity, Ok(0.0)));
+        assert!(s.notice.as_deref().is_some_and(|n| n.contains("allowed 0.01 to 5 m/s")), "{:?}", s.notice);
+        assert_eq!(s.input.car.suspension.knee_velocity_m_per_s, 0.3);
+        let s = s.reduce(Action::SetSuspension(SuspensionParam::HighSpeedRebound, Ok(f64::NAN)));
+        assert!(s.notice.as_deref().is_some_and(|n| n.contains("must be a finite number")));
+        let s = apply(
+            s,
+            vec![Action::SetStops(true), Action::SetSuspension(SuspensionParam::StopGapCompression, Ok(-0.01))],
+        );
+        assert!(s.notice.as_deref().is_some_and(|n| n.contains("allowed 0.001 to 0.5 m")));
+        assert_eq!(s.input.car.suspension.stop_gap_compression_m, Some(0.06));
+        let s = apply(s, vec![Action::SetStops(false), Action::SetTwoStage(false)]);
+        assert_eq!(s.input.car.suspension, qcar_sim::Suspension::default());
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! Permalinks: the whole configurable state as a URL query, and back.
 //!
 //! Keys come from the parameter tables (`ms, mu, ks, kt, ct, cc, cr`, `height, length, speed,
-//! duration`) plus `shape`, the view (`asym`, `frf`, `phase`, `unit`, `xlog`, `ylog`, `report`),
+//! duration`, and where they are on `knee, crh, cch, stop-gap-compression, stop-gap-rebound,
+//! stop-rate, stop-cubic`) plus `shape`, the view (`asym`, `frf`, `phase`, `unit`, `xlog`, `ylog`, `report`),
 //! the baseline (`b.` + a parameter key, present only when pinned) and embedding (`embed`,
 //! `controls`). Numbers are written with Rust's shortest round-trip formatting, so
 //! state → URL → state is the identity.
@@ -13,7 +14,7 @@
 
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, ParamSpec, RoadShape};
+use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, ParamSpec, RoadShape, SuspensionParam};
 
 use crate::state::{AppState, DamperMode, default_range};
 
@@ -112,6 +113,18 @@ fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
     for p in BumpParam::ALL {
         out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.value(p))));
     }
+    // The two-stage damper and the stops only when they are on (the default link stays short).
+    let s = &input.car.suspension;
+    for p in SuspensionParam::ALL {
+        let shown = match p {
+            SuspensionParam::KneeVelocity => s.is_two_stage(),
+            SuspensionParam::StopRate | SuspensionParam::StopCubic => s.has_stops(),
+            _ => true,
+        };
+        if let (true, Some(v)) = (shown, s.get(p)) {
+            out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
+        }
+    }
 }
 
 /// The query string (without `?`) for a state and an embedding.
@@ -171,6 +184,12 @@ fn apply_param(input: &mut BumpInput, key: &str, value: &str) -> Result<bool, St
         let spec = p.spec();
         let v = spec.parse(value).map_err(|e| bad(spec, why_of(&e)))?;
         input.set(p, v).map_err(|e| bad(spec, why_of(&e)))?;
+        return Ok(true);
+    }
+    if let Some(p) = SuspensionParam::from_key(key) {
+        let spec = p.spec();
+        let v = spec.parse(value).map_err(|e| bad(spec, why_of(&e)))?;
+        input.car.suspension.set(p, Some(v)).map_err(|e| bad(spec, why_of(&e)))?;
         return Ok(true);
     }
     if key == "shape" {

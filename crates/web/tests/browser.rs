@@ -177,7 +177,7 @@ async fn scrubbing_into_the_flight_shows_airborne() {
     let scrubber: HtmlInputElement = find(&root, "#time-scrubber");
     let state = || find::<Element>(&root, "#contact-state").get_attribute("data-contact").unwrap_or_default();
     assert_eq!(state(), "in contact");
-    // docs/model.md default bump: the wheel is airborne from 0.256 s to 0.268 s.
+    // docs/model.md default bump: the wheel is airborne from 0.256 s to 0.269 s.
     scrubber.set_value("0.262");
     fire(&scrubber, "input");
     settle().await;

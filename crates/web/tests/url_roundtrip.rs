@@ -4,19 +4,51 @@
 use proptest::prelude::*;
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::ride::RoadClass;
-use qcar_sim::{BumpInput, BumpParam, CarParam, FrfOutput, QuarterCar, RoadProfile, RoadShape};
+use qcar_sim::{
+    BumpInput, BumpParam, CarParam, FrfOutput, QuarterCar, RoadProfile, RoadShape, Suspension, SuspensionParam,
+};
 use qcar_web::state::{AppState, DamperMode, RandomRoadView, default_range};
 use qcar_web::url::{Embed, Panel, decode, encode};
+
+/// A two-stage damper and stops, each on or off; the knee and the rates as a link carries them
+/// (only where the element they belong to is on).
+fn any_suspension() -> impl Strategy<Value = Suspension> {
+    let range = |p: SuspensionParam| p.spec().min..=p.spec().max;
+    (
+        prop::option::of((range(SuspensionParam::KneeVelocity), range(SuspensionParam::HighSpeedRebound))),
+        prop::option::of(range(SuspensionParam::HighSpeedCompression)),
+        prop::option::of(range(SuspensionParam::StopGapCompression)),
+        prop::option::of(range(SuspensionParam::StopGapRebound)),
+        range(SuspensionParam::StopRate),
+        range(SuspensionParam::StopCubic),
+    )
+        .prop_map(|(two_stage, cch, gc, gr, kb, kb3)| {
+            let mut s = Suspension::default();
+            if let Some((knee, crh)) = two_stage {
+                s.knee_velocity_m_per_s = knee;
+                s.high_speed_rebound_damping_n_s_per_m = Some(crh);
+                s.high_speed_compression_damping_n_s_per_m = cch;
+            }
+            s.stop_gap_compression_m = gc;
+            s.stop_gap_rebound_m = gr;
+            if s.has_stops() {
+                (s.stop_rate_n_per_m, s.stop_cubic_n_per_m3) = (kb, kb3);
+            }
+            s
+        })
+}
 
 fn any_input() -> impl Strategy<Value = BumpInput> {
     let car = CarParam::ALL.map(|p| p.spec().min..=p.spec().max);
     let road = BumpParam::ALL.map(|p| p.spec().min..=p.spec().max);
-    (car, road, prop::sample::select(RoadShape::ALL.to_vec())).prop_map(|(c, r, shape)| BumpInput {
-        car: QuarterCar::new(c).expect("in range"),
-        road: RoadProfile::new(shape, r[0], r[1]).expect("in range"),
-        speed_m_per_s: r[2],
-        duration_s: r[3],
-    })
+    (car, road, prop::sample::select(RoadShape::ALL.to_vec()), any_suspension()).prop_map(
+        |(c, r, shape, suspension)| BumpInput {
+            car: QuarterCar { suspension, ..QuarterCar::new(c).expect("in range") },
+            road: RoadProfile::new(shape, r[0], r[1]).expect("in range"),
+            speed_m_per_s: r[2],
+            duration_s: r[3],
+        },
+    )
 }
 
 fn any_view() -> impl Strategy<Value = FrfView> {

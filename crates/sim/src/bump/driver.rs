@@ -1,11 +1,12 @@
 //! The driver: steps the model with Dormand–Prince 5(4) ([`crate::ode`]), stops exactly at the
-//! road's break points (each step evaluates one road segment only), locates every damper
-//! reversal, lift-off and touch-down on the dense output (Illinois method) and restarts the step
+//! road's break points (each step evaluates one road segment only), locates every switch of the
+//! law (damper reversal, lift-off and touch-down, knee crossing, stop contact and release: the
+//! zeros of [`Model::switches`]) on the dense output (Illinois method) and restarts the step
 //! there, so that no step straddles a kink of the right-hand side. Output is the dense output
 //! sampled on a uniform grid; the metrics take every step ([`super::metrics`]).
 
 use super::metrics::{MetricsCollector, Samples, THETAS};
-use super::model::Model;
+use super::model::{Model, N_SWITCHES, Switch};
 use super::problem::{MAX_OUTPUT_POINTS, SolverSettings};
 use super::response::{BumpResponse, Event, EventKind, TimeSeries};
 use crate::error::{SimError, SolverFailure};
@@ -38,6 +39,7 @@ impl OutputGrid {
         s.tire_force_n.push(f.tire_n);
         s.in_contact.push(f.tire_n > 0.0);
         s.damper_coeff_n_s_per_m.push(f.damper_coeff_n_s_per_m);
+        s.stop_force_n.push(f.stop_n);
     }
 
     /// Uniform output points in [t0, t1) of the step (and t1 itself on the last step).
@@ -94,11 +96,14 @@ pub(super) fn run(
     let mut f0 = model.rhs(seg, t, &y);
     let h_max = duration / 20.0;
     let mut h = ode::initial_step(&y, &f0, &tol, h_max);
-    let mut skip_start = [false; 2];
+    let mut skip_start = [false; N_SWITCHES];
     let (mut n_steps, mut n_rejected) = (0usize, 0usize);
-    let mut in_contact = true;
-    // v = 0 at rest: the damper's first direction is that of v̇ = z̈s − z̈u.
-    let mut rebound = f0[2] - f0[3] > 0.0;
+    let active = model.active_switches();
+    // The side of zero each switching function is on; v = 0 at rest: the damper's first
+    // direction is that of v̇ = z̈s − z̈u.
+    let mut positive = model.switches(seg, t, &y).map(|g| g > 0.0);
+    positive[Switch::DamperDirection as usize] = f0[2] - f0[3] > 0.0;
+    positive[Switch::Contact as usize] = true;
 
     while t < duration {
         if n_steps + n_rejected >= settings.max_steps {
@@ -125,9 +130,16 @@ pub(super) fn run(
         // switch that comes and goes between two samples of one step is a graze too brief to matter).
         let g_at = |st: &Step<4>, th: f64| model.switches(seg, st.t0 + th * st.h, &st.at(th));
         let mut smp = Samples::of(&model, seg, &s);
-        let samples = smp.forces.map(|f| [f.damper_vel_m_s, f.tire_raw_n]);
+        let samples: [[f64; N_SWITCHES]; 5] = {
+            let mut k = 0;
+            smp.forces.map(|f| {
+                let g = model.switches_of(&f, &smp.ys[k]);
+                k += 1;
+                g
+            })
+        };
         let mut first: Option<(usize, f64)> = None;
-        for i in 0..2 {
+        for i in (0..N_SWITCHES).filter(|&i| active[i]) {
             let k0 = usize::from(skip_start[i]);
             for k in (k0 + 1)..THETAS.len() {
                 let (ga, gb) = (samples[k - 1][i], samples[k][i]);
@@ -141,7 +153,7 @@ pub(super) fn run(
                 }
             }
         }
-        let mut switched = [false; 2];
+        let mut switched = [false; N_SWITCHES];
         if let Some((i, theta)) = first
             && theta < 1.0
         {
@@ -164,39 +176,91 @@ pub(super) fn run(
         f0 = s.f1;
         h = h_next;
         skip_start = switched;
-        if switched[0] {
-            rebound = !rebound;
-            events.push(damper_event(rebound, t));
-        }
-        if switched[1] {
-            in_contact = !in_contact;
-            events.push(contact_event(in_contact, t));
+        for i in (0..N_SWITCHES).filter(|&i| switched[i]) {
+            positive[i] = !positive[i];
+            events.push(switch_event(Switch::ALL[i], &positive, t));
         }
         // Crossing a road break point: the road velocity may jump, and with it the tire force.
         if (t - t_stop).abs() <= 1e-12 * t_stop.max(1.0) && t < duration {
             seg = model.segment_at(t + 1e-12 * t.max(1.0));
             f0 = model.rhs(seg, t, &y);
             let g = model.switches(seg, t, &y);
-            if (g[1] > 0.0) != in_contact {
-                in_contact = g[1] > 0.0;
-                events.push(contact_event(in_contact, t));
+            // The contact first: a jump of the road velocity acts on the tire directly.
+            for which in BREAK_POINT_ORDER.into_iter().filter(|w| active[*w as usize]) {
+                let i = which as usize;
+                // At v = 0 exactly the damper keeps its direction.
+                let undecided = which == Switch::DamperDirection && g[i] == 0.0;
+                if (g[i] > 0.0) != positive[i] && !undecided {
+                    positive[i] = g[i] > 0.0;
+                    events.push(switch_event(which, &positive, t));
+                }
             }
-            if g[0] != 0.0 && (g[0] > 0.0) != rebound {
-                rebound = g[0] > 0.0;
-                events.push(damper_event(rebound, t));
-            }
-            skip_start = [false; 2];
+            skip_start = [false; N_SWITCHES];
         }
     }
 
-    let metrics = metrics.finish(&model, &events);
-    Ok(BumpResponse { series: grid.series, metrics, events, n_steps, n_rejected })
+    let (metrics, energy) = metrics.finish(&model, &events, (seg, &y));
+    Ok(BumpResponse { series: grid.series, metrics, events, energy, n_steps, n_rejected })
 }
 
-fn damper_event(rebound: bool, t_s: f64) -> Event {
-    Event { kind: if rebound { EventKind::ReboundStart } else { EventKind::CompressionStart }, t_s }
-}
+/// The order in which the switching functions are checked after a road break point.
+const BREAK_POINT_ORDER: [Switch; N_SWITCHES] = [
+    Switch::Contact,
+    Switch::DamperDirection,
+    Switch::ReboundKnee,
+    Switch::CompressionKnee,
+    Switch::BumpStop,
+    Switch::ReboundStop,
+];
 
-fn contact_event(in_contact: bool, t_s: f64) -> Event {
-    Event { kind: if in_contact { EventKind::TouchDown } else { EventKind::LiftOff }, t_s }
+/// The event of switching function `which` having just changed sides (`positive` is the new
+/// side of every function).
+fn switch_event(which: Switch, positive: &[bool; N_SWITCHES], t_s: f64) -> Event {
+    let now = positive[which as usize];
+    let kind = match which {
+        Switch::DamperDirection => {
+            if now {
+                EventKind::ReboundStart
+            } else {
+                EventKind::CompressionStart
+            }
+        }
+        Switch::Contact => {
+            if now {
+                EventKind::TouchDown
+            } else {
+                EventKind::LiftOff
+            }
+        }
+        // v − vk > 0 and v + vk < 0 are the high-speed stages.
+        Switch::ReboundKnee => {
+            if now {
+                EventKind::HighSpeedStart
+            } else {
+                EventKind::HighSpeedEnd
+            }
+        }
+        Switch::CompressionKnee => {
+            if now {
+                EventKind::HighSpeedEnd
+            } else {
+                EventKind::HighSpeedStart
+            }
+        }
+        Switch::BumpStop => {
+            if now {
+                EventKind::BumpStopContact
+            } else {
+                EventKind::BumpStopRelease
+            }
+        }
+        Switch::ReboundStop => {
+            if now {
+                EventKind::ReboundStopContact
+            } else {
+                EventKind::ReboundStopRelease
+            }
+        }
+    };
+    Event { kind, t_s }
 }

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{Forces, Model};
-use super::response::{Event, EventKind, intervals};
+use super::response::{EnergyBudget, Event, EventKind, intervals, stop_intervals};
 use crate::numeric::{golden_max, illinois};
 use crate::ode::Step;
 
@@ -34,6 +34,16 @@ pub struct Metrics {
     pub airborne_time_s: f64,
     /// Last time |z̈s| ≥ 0.05 m/s² ([`SETTLING_ACCEL_M_S2`]); `None` if still above at the end.
     pub settling_time_s: Option<f64>,
+    /// Number of contacts with either stop.
+    pub stop_contacts: usize,
+    /// Total time on either stop, s.
+    pub stop_contact_time_s: f64,
+    /// max |Fstop|, N (0 without contact).
+    pub peak_stop_force_n: f64,
+    /// Energy the damper dissipates in compression (v < 0), J.
+    pub damper_energy_compression_j: f64,
+    /// Energy the damper dissipates in rebound (v > 0), J.
+    pub damper_energy_rebound_j: f64,
 }
 
 /// Threshold of "settled": |z̈s| below this for good, m/s².
@@ -110,7 +120,9 @@ pub(super) struct MetricsCollector {
     compression: Tracker,
     extension: Tracker,
     neg_tire: Tracker,
+    stop: Tracker,
     accel_sq_integral: f64,
+    energy: EnergyBudget,
     /// The last step in which |z̈s| ≥ threshold, with the segment and the θ of that sample.
     last_unsettled: Option<(Step<4>, usize, f64)>,
 }
@@ -124,7 +136,9 @@ impl MetricsCollector {
             compression: Tracker::new(),
             extension: Tracker::new(),
             neg_tire: Tracker::new(),
+            stop: Tracker::new(),
             accel_sq_integral: 0.0,
+            energy: EnergyBudget::default(),
             last_unsettled: None,
         }
     }
@@ -144,10 +158,28 @@ impl MetricsCollector {
             y[0] - y[1]
         });
         self.neg_tire.offer(&forces.map(|f| -f.tire_n), step, &|th| -at(th).tire_n);
-        // Boole's rule on the five samples for ∫ z̈s² dt.
-        let a2 = forces.map(|f| f.sprung_accel_m_s2 * f.sprung_accel_m_s2);
-        self.accel_sq_integral +=
-            step.h / 90.0 * (7.0 * a2[0] + 32.0 * a2[1] + 12.0 * a2[2] + 32.0 * a2[3] + 7.0 * a2[4]);
+        if model.has_stops() {
+            self.stop.offer(&forces.map(|f| f.stop_n.abs()), step, &|th| at(th).stop_n.abs());
+        }
+        // Boole's rule on the five samples for ∫ z̈s² dt and the energy integrals (each step
+        // lies on one side of every kink, so each integrand is smooth on it).
+        let boole = |q: [f64; 5]| step.h / 90.0 * (7.0 * q[0] + 32.0 * q[1] + 12.0 * q[2] + 32.0 * q[3] + 7.0 * q[4]);
+        self.accel_sq_integral += boole(forces.map(|f| f.sprung_accel_m_s2 * f.sprung_accel_m_s2));
+        let damper = boole(forces.map(|f| f.damper_n * f.damper_vel_m_s));
+        if forces[2].damper_vel_m_s < 0.0 {
+            self.energy.damper_compression_j += damper;
+        } else {
+            self.energy.damper_rebound_j += damper;
+        }
+        self.energy.road_work_j += boole(forces.map(|f| f.tire_n * f.z0_vel_m_s));
+        let ct = model.tire_damping_n_s_per_m();
+        let mut tire_damping = [0.0; 5];
+        for (k, (f, y)) in forces.iter().zip(ys).enumerate() {
+            if f.tire_n > 0.0 {
+                tire_damping[k] = ct * (f.z0_vel_m_s - y[3]).powi(2);
+            }
+        }
+        self.energy.tire_damping_j += boole(tire_damping);
         if let Some(k) = (0..5).rev().find(|&k| forces[k].sprung_accel_m_s2.abs() >= SETTLING_ACCEL_M_S2) {
             self.last_unsettled = Some((*step, seg, THETAS[k]));
         }
@@ -167,10 +199,22 @@ impl MetricsCollector {
         Some(step.t0 + th * step.h)
     }
 
-    /// The metrics of the run whose events are `events`.
-    pub fn finish(&self, model: &Model<'_>, events: &[Event]) -> Metrics {
+    /// The metrics and the energy budget of the run whose events are `events`, ending in state
+    /// `y_end` on road segment `seg_end`.
+    pub fn finish(
+        &self,
+        model: &Model<'_>,
+        events: &[Event],
+        (seg_end, y_end): (usize, &[f64; 4]),
+    ) -> (Metrics, EnergyBudget) {
         let airborne = intervals(events, EventKind::LiftOff, EventKind::TouchDown, self.duration);
-        Metrics {
+        let on_stops = stop_intervals(events, self.duration);
+        let energy = EnergyBudget {
+            stored_change_j: model.stored_energy(seg_end, self.duration, y_end)
+                - model.stored_energy(model.segment_at(0.0), 0.0, &[0.0; 4]),
+            ..self.energy
+        };
+        let metrics = Metrics {
             peak_sprung_accel_m_s2: self.peak_s.best,
             peak_sprung_accel_t_s: self.peak_s.t,
             peak_unsprung_accel_m_s2: self.peak_u.best,
@@ -182,6 +226,15 @@ impl MetricsCollector {
             n_liftoffs: events.iter().filter(|e| e.kind == EventKind::LiftOff).count(),
             airborne_time_s: airborne.iter().fold(0.0, |sum, (a, b)| sum + (b - a)),
             settling_time_s: self.settling_time(model),
-        }
+            stop_contacts: events
+                .iter()
+                .filter(|e| matches!(e.kind, EventKind::BumpStopContact | EventKind::ReboundStopContact))
+                .count(),
+            stop_contact_time_s: on_stops.iter().fold(0.0, |sum, (a, b)| sum + (b - a)),
+            peak_stop_force_n: self.stop.best.max(0.0),
+            damper_energy_compression_j: self.energy.damper_compression_j,
+            damper_energy_rebound_j: self.energy.damper_rebound_j,
+        };
+        (metrics, energy)
     }
 }

@@ -1,23 +1,66 @@
-//! The model: the forces of the nonlinear quarter car at one instant (damper law, spring,
-//! tire contact) and the right-hand side of its equations of motion.
+//! The model: the forces of the nonlinear quarter car at one instant (damper law, spring, bump
+//! stops, tire contact) and the right-hand side of its equations of motion.
 //!
 //! ```text
-//! v  = żs − żu                              damper velocity (v > 0: rebound, v < 0: compression)
-//! Fd = c(v)·v,  c = Cr if v > 0, Cc if v < 0 damper force (positive in rebound)
-//! Ft = max(0, Fst + Kt(z0 − zu) + Ct(ż0 − żu))   unilateral tire force
-//! Ms z̈s = −Ks(zs − zu) − Fd
-//! Mu z̈u =  Ks(zs − zu) + Fd + Ft − Fst
+//! v  = żs − żu                  damper velocity (v > 0: rebound, v < 0: compression)
+//! Fd = F(v)                     two-stage damper law (crate::suspension), positive in rebound
+//! x  = zs − zu                  travel; Fb = Fstop(−x − gc) − Fstop(x − gr), positive pushes apart
+//! δ  = Fst/Kt + z0 − zu         tire deflection
+//! Ft = Kt δ + Ct δ̇  while δ > 0 and Kt δ + Ct δ̇ > 0;  0 otherwise (no pull, no force across a gap)
+//! Ms z̈s = −Ks x − Fd + Fb
+//! Mu z̈u =  Ks x + Fd − Fb + Ft − Fst
 //! ```
+//!
+//! Every switch of the law is a zero of one of [`N_SWITCHES`] switching functions, which the
+//! driver locates as events: the damper's direction (v), the contact (min(Kt δ, Kt δ + Ct δ̇)),
+//! the two knees (v − vk, v + vk) and the two stops (−x − gc, x − gr).
 
 use super::problem::{BumpInput, SolverSettings};
 use crate::params::QuarterCar;
 use crate::road::Road;
+use crate::suspension::{DamperStage, damper_force, stop_energy_j, stop_force_n};
+
+/// How many switching functions the model has.
+pub const N_SWITCHES: usize = 6;
+
+/// The switching functions, by index into [`Model::switches`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Switch {
+    /// v = żs − żu: rebound while positive.
+    DamperDirection = 0,
+    /// min(Kt δ, Kt δ + Ct δ̇): the tire pushes while positive.
+    Contact = 1,
+    /// v − vk: the rebound blow-off stage while positive.
+    ReboundKnee = 2,
+    /// v + vk: the compression blow-off stage while negative.
+    CompressionKnee = 3,
+    /// −x − gc: the bump stop is engaged while positive.
+    BumpStop = 4,
+    /// x − gr: the rebound stop is engaged while positive.
+    ReboundStop = 5,
+}
+
+impl Switch {
+    /// All, by index.
+    pub const ALL: [Switch; N_SWITCHES] = [
+        Switch::DamperDirection,
+        Switch::Contact,
+        Switch::ReboundKnee,
+        Switch::CompressionKnee,
+        Switch::BumpStop,
+        Switch::ReboundStop,
+    ];
+}
 
 /// The nonlinear model with its parameters unpacked.
 #[derive(Clone, Copy)]
 pub struct Model<'a> {
     car: QuarterCar,
     fst: f64,
+    /// (Cch, Crh): the high-speed coefficients, Cc and Cr where unset.
+    high_speed: (f64, f64),
+    two_stage: bool,
+    stops: bool,
     road: &'a dyn Road,
     speed: f64,
 }
@@ -31,15 +74,22 @@ pub struct Forces {
     pub z0_vel_m_s: f64,
     /// Damper velocity v = żs − żu, m/s.
     pub damper_vel_m_s: f64,
-    /// Acting damper coefficient, N·s/m.
+    /// The slope of the damper law acting, dF/dv, N·s/m (Cr, Crh, Cc or Cch).
     pub damper_coeff_n_s_per_m: f64,
-    /// Damper force c(v)·v, N (positive in rebound).
+    /// Which stage of the damper law acts.
+    pub damper_stage: DamperStage,
+    /// Damper force F(v), N (positive in rebound).
     pub damper_n: f64,
     /// Spring force Ks(zs − zu), N.
     pub spring_n: f64,
-    /// Tire force before clipping, N (negative: the road would have to pull).
+    /// Stop force, N: positive pushes the masses apart (bump stop), negative pulls them
+    /// together (rebound stop), 0 off the stops.
+    pub stop_n: f64,
+    /// Tire deflection δ = Fst/Kt + z0 − zu, m (positive: compressed).
+    pub tire_deflection_m: f64,
+    /// Kt δ + Ct δ̇, N (what the tire would push with were it in contact).
     pub tire_raw_n: f64,
-    /// Tire force max(0, tire_raw), N.
+    /// Tire force Ft, N: `tire_raw_n` while δ > 0 and it is positive, else 0.
     pub tire_n: f64,
     /// z̈s, m/s².
     pub sprung_accel_m_s2: f64,
@@ -55,14 +105,29 @@ impl<'a> Model<'a> {
 
     /// A car on any road at speed V (m/s).
     pub fn with_road(car: &QuarterCar, road: &'a dyn Road, speed_m_per_s: f64) -> Self {
-        Self { car: *car, fst: car.static_tire_load_n(), road, speed: speed_m_per_s }
+        let s = &car.suspension;
+        let low_speed = (car.compression_damping_n_s_per_m, car.rebound_damping_n_s_per_m);
+        let high_speed = (
+            s.high_speed_compression_damping_n_s_per_m.unwrap_or(low_speed.0),
+            s.high_speed_rebound_damping_n_s_per_m.unwrap_or(low_speed.1),
+        );
+        Self {
+            car: *car,
+            fst: car.static_tire_load_n(),
+            high_speed,
+            // High-speed coefficients equal to the low-speed ones make no knee: the law is bilinear.
+            two_stage: high_speed != low_speed,
+            stops: s.has_stops(),
+            road,
+            speed: speed_m_per_s,
+        }
     }
 
     /// The car and the speed in words, for error reports.
     pub fn describe(&self, duration_s: f64, settings: &SolverSettings) -> String {
         let c = &self.car;
         format!(
-            "Ms {} kg, Mu {} kg, Ks {} N/m, Kt {} N/m, Ct {} N·s/m, Cc {} N·s/m, Cr {} N·s/m, V {} m/s, T {} s, \
+            "Ms {} kg, Mu {} kg, Ks {} N/m, Kt {} N/m, Ct {} N·s/m, Cc {} N·s/m, Cr {} N·s/m, {:?}, V {} m/s, T {} s, \
              rtol {:e}, atol {:e}",
             c.sprung_mass_kg,
             c.unsprung_mass_kg,
@@ -71,6 +136,7 @@ impl<'a> Model<'a> {
             c.tire_damping_n_s_per_m,
             c.compression_damping_n_s_per_m,
             c.rebound_damping_n_s_per_m,
+            c.suspension,
             self.speed,
             duration_s,
             settings.tol.rel_tol,
@@ -88,28 +154,65 @@ impl<'a> Model<'a> {
         self.road.segment_of(self.speed * t)
     }
 
+    /// Whether the car has a stop.
+    pub fn has_stops(&self) -> bool {
+        self.stops
+    }
+
+    /// Ct, N·s/m.
+    pub fn tire_damping_n_s_per_m(&self) -> f64 {
+        self.car.tire_damping_n_s_per_m
+    }
+
+    /// The stop force for travel x, N (positive pushes the masses apart), 0 without stops.
+    fn stop_force(&self, x: f64) -> f64 {
+        let s = &self.car.suspension;
+        let (kb, kb3) = (s.stop_rate_n_per_m, s.stop_cubic_n_per_m3);
+        let bump = s.stop_gap_compression_m.map_or(0.0, |gc| stop_force_n(-x - gc, kb, kb3));
+        let rebound = s.stop_gap_rebound_m.map_or(0.0, |gr| stop_force_n(x - gr, kb, kb3));
+        bump - rebound
+    }
+
     /// Forces and accelerations at (t, y = [zs, zu, żs, żu]) with the road formula of `seg`.
     pub fn forces(&self, seg: usize, t: f64, y: &[f64; 4]) -> Forces {
         let c = &self.car;
         let (z0, slope) = self.road.eval_on(seg, self.speed * t);
         let z0_vel = self.speed * slope;
         let v = y[2] - y[3];
-        let coeff = if v > 0.0 { c.rebound_damping_n_s_per_m } else { c.compression_damping_n_s_per_m };
-        let damper = coeff * v;
-        let spring = c.spring_rate_n_per_m * (y[0] - y[1]);
-        let tire_raw = self.fst + c.tire_rate_n_per_m * (z0 - y[1]) + c.tire_damping_n_s_per_m * (z0_vel - y[3]);
-        let tire = tire_raw.max(0.0);
+        // A single-stage damper has no knee: an infinite one keeps F = c·v exactly.
+        let knee = if self.two_stage { c.suspension.knee_velocity_m_per_s } else { f64::INFINITY };
+        let (damper, coeff, stage) =
+            damper_force(v, (c.compression_damping_n_s_per_m, c.rebound_damping_n_s_per_m), self.high_speed, knee);
+        let x = y[0] - y[1];
+        let spring = c.spring_rate_n_per_m * x;
+        // Kt δ and Kt δ + Ct δ̇, each written without dividing by Kt.
+        let kt_delta = self.fst + c.tire_rate_n_per_m * (z0 - y[1]);
+        let tire_raw = kt_delta + c.tire_damping_n_s_per_m * (z0_vel - y[3]);
+        let tire = if kt_delta > 0.0 && tire_raw > 0.0 { tire_raw } else { 0.0 };
+        let (stop, accel_s, accel_u) = if self.stops {
+            let stop = self.stop_force(x);
+            (
+                stop,
+                (-spring - damper + stop) / c.sprung_mass_kg,
+                (spring + damper - stop + tire - self.fst) / c.unsprung_mass_kg,
+            )
+        } else {
+            (0.0, (-spring - damper) / c.sprung_mass_kg, (spring + damper + tire - self.fst) / c.unsprung_mass_kg)
+        };
         Forces {
             z0_m: z0,
             z0_vel_m_s: z0_vel,
             damper_vel_m_s: v,
             damper_coeff_n_s_per_m: coeff,
+            damper_stage: stage,
             damper_n: damper,
             spring_n: spring,
+            stop_n: stop,
+            tire_deflection_m: kt_delta / c.tire_rate_n_per_m,
             tire_raw_n: tire_raw,
             tire_n: tire,
-            sprung_accel_m_s2: (-spring - damper) / c.sprung_mass_kg,
-            unsprung_accel_m_s2: (spring + damper + tire - self.fst) / c.unsprung_mass_kg,
+            sprung_accel_m_s2: accel_s,
+            unsprung_accel_m_s2: accel_u,
         }
     }
 
@@ -119,10 +222,59 @@ impl<'a> Model<'a> {
         [y[2], y[3], f.sprung_accel_m_s2, f.unsprung_accel_m_s2]
     }
 
-    /// The switching functions: damper velocity and unclipped tire force.
-    pub(super) fn switches(&self, seg: usize, t: f64, y: &[f64; 4]) -> [f64; 2] {
+    /// Which switching functions can switch for this car (the knees only for a two-stage
+    /// damper, each stop only where its gap is set).
+    pub(super) fn active_switches(&self) -> [bool; N_SWITCHES] {
+        let s = &self.car.suspension;
+        [true, true, self.two_stage, self.two_stage, s.stop_gap_compression_m.is_some(), s.stop_gap_rebound_m.is_some()]
+    }
+
+    /// The switching functions at (t, y) from its forces (see [`Switch`]).
+    pub(super) fn switches_of(&self, f: &Forces, y: &[f64; 4]) -> [f64; N_SWITCHES] {
+        let s = &self.car.suspension;
+        let x = y[0] - y[1];
+        let vk = s.knee_velocity_m_per_s;
+        let kt_delta = f.tire_deflection_m * self.car.tire_rate_n_per_m;
+        [
+            f.damper_vel_m_s,
+            kt_delta.min(f.tire_raw_n),
+            f.damper_vel_m_s - vk,
+            f.damper_vel_m_s + vk,
+            s.stop_gap_compression_m.map_or(-1.0, |gc| -x - gc),
+            s.stop_gap_rebound_m.map_or(-1.0, |gr| x - gr),
+        ]
+    }
+
+    /// The switching functions at (t, y) on segment `seg`.
+    pub(super) fn switches(&self, seg: usize, t: f64, y: &[f64; 4]) -> [f64; N_SWITCHES] {
+        self.switches_of(&self.forces(seg, t, y), y)
+    }
+
+    /// Stored energy at (t, y) on segment `seg`, J: kinetic, the suspension spring, the stops,
+    /// the tire spring while compressed, and the weight's potential Fst·zu (coordinates from
+    /// static equilibrium, so the springs' preloads and gravity on the body cancel):
+    ///
+    /// ```text
+    /// E = ½Ms żs² + ½Mu żu² + ½Ks x² + V(e) + ½Kt δ²·[δ > 0] + Fst zu
+    /// ```
+    ///
+    /// With the road's power Ft ż0 in and the damper's F·v and the tire damping's Ct δ̇² out,
+    /// dE/dt balances exactly while the tire is in contact (see the energy tests).
+    pub fn stored_energy(&self, seg: usize, t: f64, y: &[f64; 4]) -> f64 {
+        let c = &self.car;
+        let s = &c.suspension;
         let f = self.forces(seg, t, y);
-        [f.damper_vel_m_s, f.tire_raw_n]
+        let x = y[0] - y[1];
+        let (kb, kb3) = (s.stop_rate_n_per_m, s.stop_cubic_n_per_m3);
+        let stops = s.stop_gap_compression_m.map_or(0.0, |gc| stop_energy_j(-x - gc, kb, kb3))
+            + s.stop_gap_rebound_m.map_or(0.0, |gr| stop_energy_j(x - gr, kb, kb3));
+        let delta = f.tire_deflection_m.max(0.0);
+        0.5 * c.sprung_mass_kg * y[2] * y[2]
+            + 0.5 * c.unsprung_mass_kg * y[3] * y[3]
+            + 0.5 * c.spring_rate_n_per_m * x * x
+            + stops
+            + 0.5 * c.tire_rate_n_per_m * delta * delta
+            + self.fst * y[1]
     }
 
     /// Mechanical energy on a flat road at rest (z0 = 0), J: kinetic + spring + the tire's and

@@ -17,6 +17,18 @@ pub enum EventKind {
     ReboundStart,
     /// The damper started compressing (Cc acts from here).
     CompressionStart,
+    /// The damper velocity passed a knee outwards: the high-speed coefficient (Crh or Cch) acts.
+    HighSpeedStart,
+    /// The damper velocity came back inside the knees: Cr or Cc acts again.
+    HighSpeedEnd,
+    /// The suspension touched the bump stop (compression travel beyond gc).
+    BumpStopContact,
+    /// It left the bump stop.
+    BumpStopRelease,
+    /// The suspension reached the rebound stop (extension beyond gr).
+    ReboundStopContact,
+    /// It left the rebound stop.
+    ReboundStopRelease,
 }
 
 /// A located event.
@@ -77,8 +89,42 @@ pub struct TimeSeries {
     pub tire_force_n: Vec<f64>,
     /// Whether the tire touches the road (Ft > 0).
     pub in_contact: Vec<bool>,
-    /// The damper coefficient acting, N·s/m (Cr in rebound, Cc in compression).
+    /// The damper coefficient acting, N·s/m: the slope of the law (Cr, Crh in rebound; Cc, Cch
+    /// in compression).
     pub damper_coeff_n_s_per_m: Vec<f64>,
+    /// Stop force, N (positive: the bump stop pushes the masses apart; negative: the rebound
+    /// stop pulls them together; 0 off the stops).
+    pub stop_force_n: Vec<f64>,
+}
+
+/// Where the energy of a run went, J: the road's work on the tire equals the change of stored
+/// energy plus what the damper and the tire damping dissipate, while the tire stays in contact.
+/// (After a lift-off with the tire still compressed, the tire spring's energy at that instant
+/// is given up without work: the balance then shows it as a residual.)
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct EnergyBudget {
+    /// ∫ Ft ż0 dt: the road's work on the tire.
+    pub road_work_j: f64,
+    /// E(T) − E(0), the stored energy of [`super::model::Model::stored_energy`].
+    pub stored_change_j: f64,
+    /// ∫ F·v dt over compression (v < 0): dissipated by the damper.
+    pub damper_compression_j: f64,
+    /// ∫ F·v dt over rebound (v > 0).
+    pub damper_rebound_j: f64,
+    /// ∫ Ct δ̇² dt while in contact: dissipated by the tire damping.
+    pub tire_damping_j: f64,
+}
+
+impl EnergyBudget {
+    /// Road work less stored change less dissipation: 0 up to the integration error while the
+    /// tire stays in contact.
+    pub fn residual_j(&self) -> f64 {
+        self.road_work_j
+            - self.stored_change_j
+            - self.damper_compression_j
+            - self.damper_rebound_j
+            - self.tire_damping_j
+    }
 }
 
 /// The result of a bump simulation.
@@ -88,8 +134,10 @@ pub struct BumpResponse {
     pub series: TimeSeries,
     /// Summary.
     pub metrics: Metrics,
-    /// Lift-offs, touch-downs and damper reversals, in time order.
+    /// Lift-offs, touch-downs, damper reversals, knee crossings and stop contacts, in time order.
     pub events: Vec<Event>,
+    /// Where the energy went.
+    pub energy: EnergyBudget,
     /// Accepted integrator steps.
     pub n_steps: usize,
     /// Rejected integrator steps.
@@ -106,6 +154,19 @@ impl BumpResponse {
     pub fn airborne_intervals(&self) -> Vec<(f64, f64)> {
         intervals(&self.events, EventKind::LiftOff, EventKind::TouchDown, self.duration_s())
     }
+
+    /// The intervals on either stop (contact to release), in time order, s.
+    pub fn stop_intervals(&self) -> Vec<(f64, f64)> {
+        stop_intervals(&self.events, self.duration_s())
+    }
+}
+
+/// The intervals on either stop (contact to release), in time order, s.
+pub fn stop_intervals(events: &[Event], t_end_s: f64) -> Vec<(f64, f64)> {
+    let mut all = intervals(events, EventKind::BumpStopContact, EventKind::BumpStopRelease, t_end_s);
+    all.extend(intervals(events, EventKind::ReboundStopContact, EventKind::ReboundStopRelease, t_end_s));
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all
 }
 
 #[cfg(test)]

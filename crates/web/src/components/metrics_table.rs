@@ -14,10 +14,13 @@ pub struct MetricsTableProps {
     pub baseline: Option<Metrics>,
     /// Simulated time, s (for "not settled within").
     pub duration_s: f64,
+    /// Show the stop rows (a stop is on in the current car or the baseline).
+    #[prop_or_default]
+    pub stops: bool,
 }
 
-fn rows(m: &Metrics, duration_s: f64) -> [(&'static str, &'static str, String); 9] {
-    [
+fn rows(m: &Metrics, duration_s: f64, stops: bool) -> Vec<(&'static str, &'static str, String)> {
+    let mut rows = vec![
         ("peak_sprung_accel", "peak |z̈s| (m/s²)", format_sig(m.peak_sprung_accel_m_s2, 4)),
         ("peak_unsprung_accel", "peak |z̈u| (m/s²)", format_sig(m.peak_unsprung_accel_m_s2, 4)),
         ("rms_sprung_accel", "RMS z̈s (m/s²)", format_sig(m.rms_sprung_accel_m_s2, 4)),
@@ -32,14 +35,22 @@ fn rows(m: &Metrics, duration_s: f64) -> [(&'static str, &'static str, String); 
             m.settling_time_s
                 .map_or_else(|| format!("> {} (not settled)", format_sig(duration_s, 3)), |t| format_sig(t, 3)),
         ),
-    ]
+        ("damper_energy_compression", "damper energy, compression (J)", format_sig(m.damper_energy_compression_j, 4)),
+        ("damper_energy_rebound", "damper energy, rebound (J)", format_sig(m.damper_energy_rebound_j, 4)),
+    ];
+    if stops {
+        rows.push(("stop_contacts", "stop contacts", m.stop_contacts.to_string()));
+        rows.push(("stop_contact_time", "time on the stops (ms)", format_sig(m.stop_contact_time_s * 1e3, 4)));
+        rows.push(("peak_stop_force", "peak stop force (N)", format_sig(m.peak_stop_force_n, 4)));
+    }
+    rows
 }
 
 /// The metrics table.
 #[function_component(MetricsTable)]
 pub fn metrics_table(props: &MetricsTableProps) -> Html {
-    let now = rows(&props.metrics, props.duration_s);
-    let base = props.baseline.map(|b| rows(&b, props.duration_s));
+    let now = rows(&props.metrics, props.duration_s, props.stops);
+    let base = props.baseline.map(|b| rows(&b, props.duration_s, props.stops));
     let body = now.iter().enumerate().map(|(i, (q, label, v))| {
         let b = base.as_ref().map(|b| b[i].2.clone());
         html! {
