@@ -21,14 +21,21 @@ const TYPES = {
   '.json': 'application/json',
 };
 
-/** Serves dist/ on an ephemeral loopback port. Returns { url, close }. */
-export async function serveDist() {
+/**
+ * Serves dist/ on an ephemeral loopback port, at the server's root or under `prefix` (e.g.
+ * '/qcar/', as a GitHub Pages project site or an LMS folder would); anything outside the
+ * prefix is a 404, and every 404 is recorded in `missing`. Returns { url, close, missing }.
+ */
+export async function serveDist({ prefix = '/' } = {}) {
+  const missing = [];
   if (!existsSync(join(DIST, 'index.html'))) {
     throw new Error('dist/index.html is missing: build first (scripts/test.sh does: trunk build --release)');
   }
   const server = createServer(async (req, res) => {
     try {
-      const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+      const full = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+      if (!full.startsWith(prefix)) { missing.push(full); res.writeHead(404).end('not found'); return; }
+      const path = '/' + full.slice(prefix.length);
       let file = normalize(join(DIST, path));
       if (!file.startsWith(DIST)) { res.writeHead(403).end(); return; }
       if (path.endsWith('/')) file = join(file, 'index.html');
@@ -36,12 +43,13 @@ export async function serveDist() {
       res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
       res.end(body);
     } catch {
+      missing.push(req.url);
       res.writeHead(404).end('not found');
     }
   });
   await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
   const { port } = server.address();
-  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(ok)) };
+  return { url: `http://127.0.0.1:${port}${prefix}`, close: () => new Promise((ok) => server.close(ok)), missing };
 }
 
 export const CHROMIUM_ARGS = [

@@ -51,7 +51,7 @@ test('stops and the two-stage damper update every chart, the F–v plot and the 
     for (const [key, text, range] of [
       ['stop-gap-compression', '-5', 'allowed 1 to 500 mm'],
       ['knee', '0', 'allowed 0.01 to 5 m/s'],
-      ['crh', 'NaN', 'High-speed rebound damping (crh)'],
+      ['crh', '', 'High-speed rebound damping (crh)'],
     ]) {
       const box = page.locator(`.param-number[data-key="${key}"]`);
       await box.fill(text);

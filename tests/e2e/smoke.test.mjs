@@ -52,6 +52,7 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       // Speed is typed in km/h and checked in km/h.
       await page.locator('input.param-number[data-key="speed"]').fill('500');
       await page.locator('input.param-number[data-key="speed"]').press('Enter');
+      await page.waitForFunction(() => document.querySelector('#notice')?.innerText.includes('Speed (speed)'));
       assert.match(await page.locator('#notice').innerText(), /Speed \(speed\).*allowed 1\.8 to 252 km\/h/);
 
       // The report's view, one click away.

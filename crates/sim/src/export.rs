@@ -9,7 +9,6 @@ use crate::modal::ModalAnalysis;
 use crate::params::{CarParam, QuarterCar};
 use crate::random_road::TimeDomainRun;
 use crate::ride::{DesignMap, RideRms};
-use crate::suspension::SuspensionParam;
 
 /// The car's parameters as a JSON object keyed by the table's short keys; the two-stage damper
 /// and the stops appear only where they are on (knee with a high-speed coefficient, rates with
@@ -17,16 +16,8 @@ use crate::suspension::SuspensionParam;
 pub fn parameters_json(car: &QuarterCar) -> Value {
     let mut map: Map<String, Value> =
         CarParam::ALL.into_iter().map(|p| (p.spec().key.to_string(), json!(car.get(p)))).collect();
-    let s = &car.suspension;
-    for p in SuspensionParam::ALL {
-        let shown = match p {
-            SuspensionParam::KneeVelocity => s.is_two_stage(),
-            SuspensionParam::StopRate | SuspensionParam::StopCubic => s.has_stops(),
-            _ => true,
-        };
-        if let (true, Some(v)) = (shown, s.get(p)) {
-            map.insert(p.spec().key.to_string(), json!(v));
-        }
+    for (p, v) in car.suspension.active_params() {
+        map.insert(p.spec().key.to_string(), json!(v));
     }
     Value::Object(map)
 }

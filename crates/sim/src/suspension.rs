@@ -239,6 +239,21 @@ impl Suspension {
         self.high_speed_rebound_damping_n_s_per_m.is_some() || self.high_speed_compression_damping_n_s_per_m.is_some()
     }
 
+    /// The parameters that matter for this suspension, with their values: each set optional
+    /// one, the knee only for a two-stage damper, the stop rates only with a stop. (What a
+    /// link, a JSON parameter list or a handout shows; the default shows none.)
+    pub fn active_params(&self) -> Vec<(SuspensionParam, f64)> {
+        SuspensionParam::ALL
+            .into_iter()
+            .filter(|p| match p {
+                SuspensionParam::KneeVelocity => self.is_two_stage(),
+                SuspensionParam::StopRate | SuspensionParam::StopCubic => self.has_stops(),
+                _ => true,
+            })
+            .filter_map(|p| self.get(p).map(|v| (p, v)))
+            .collect()
+    }
+
     /// Whether either stop is present.
     pub fn has_stops(&self) -> bool {
         self.stop_gap_compression_m.is_some() || self.stop_gap_rebound_m.is_some()

@@ -93,12 +93,36 @@ fn checked(e: &Event) -> bool {
 }
 
 /// The page's address with `query` for the state.
-fn permalink(state: &AppState, embed: &Embed) -> String {
-    let loc = web_sys::window().map(|w| w.location());
-    let base = loc
+/// The parameter values at the top of a printed handout (hidden on screen).
+fn print_summary(state: &AppState) -> Html {
+    let input = &state.input;
+    let car = &input.car;
+    let value = |spec: &qcar_sim::ParamSpec, v: f64| {
+        format!("{} {} = {} {}", spec.label, spec.symbol, format_number(v), spec.unit)
+    };
+    let mut car_items: Vec<String> = CarParam::ALL.into_iter().map(|p| value(p.spec(), car.get(p))).collect();
+    car_items.extend(car.suspension.active_params().into_iter().map(|(p, v)| value(p.spec(), v)));
+    let bump: Vec<String> = BumpParam::ALL.into_iter().map(|p| value(p.spec(), input.value(p))).collect();
+    html! {
+        <section class="print-summary" id="print-summary" aria-hidden="true">
+            <h2>{ "Quarter-Car Lab: the car and the road of these figures" }</h2>
+            <p>{ format!("Car: {}.", car_items.join(", ")) }</p>
+            <p>{ format!("Bump: {}, {}. Random road: ISO 8608 class {}.", input.road.shape.label(), bump.join(", "), state.random.class.key()) }</p>
+            <p>{ format!("Linear analyses use Cs = (Cc + Cr)/2 = {} N·s/m. Link: {}", format_number(car.equivalent_damping_n_s_per_m()), permalink(state, &Embed::default())) }</p>
+        </section>
+    }
+}
+
+/// The page's address without its query: origin and path.
+fn page_url() -> String {
+    web_sys::window()
+        .map(|w| w.location())
         .map(|l| format!("{}{}", l.origin().unwrap_or_default(), l.pathname().unwrap_or_default()))
-        .unwrap_or_default();
-    format!("{base}?{}", url::encode(state, embed))
+        .unwrap_or_default()
+}
+
+fn permalink(state: &AppState, embed: &Embed) -> String {
+    format!("{}?{}", page_url(), url::encode(state, embed))
 }
 
 /// Best effort: the clipboard may be unavailable (permissions, insecure context); the link is
@@ -243,6 +267,35 @@ pub fn app() -> Html {
         });
     }
     let link_shown = use_state(|| None::<String>);
+    // "Copy embed code": the panel and controls chosen, the code last made (shown on the page,
+    // since the clipboard may be unavailable).
+    let embed_panel = use_state(|| Panel::Frf);
+    let embed_controls = use_state(String::new);
+    let embed_shown = use_state(|| None::<String>);
+    let on_copy_embed = {
+        let (embed_shown, panel, controls) = (embed_shown.clone(), *embed_panel, (*embed_controls).clone());
+        let s = AppState { preset: None, notice: None, ..(*state).clone() };
+        Callback::from(move |_: MouseEvent| {
+            let code = crate::publish::embed_code(&s, &page_url(), panel, &crate::publish::parse_controls(&controls));
+            copy_to_clipboard(&code);
+            embed_shown.set(Some(code));
+        })
+    };
+    let on_embed_panel = {
+        let embed_panel = embed_panel.clone();
+        Callback::from(move |e: Event| {
+            if let Some(p) = Panel::ALL.into_iter().find(|p| p.key() == select_value(&e)) {
+                embed_panel.set(p);
+            }
+        })
+    };
+    let on_embed_controls = {
+        let embed_controls = embed_controls.clone();
+        Callback::from(move |e: Event| {
+            let el: HtmlInputElement = e.target_unchecked_into();
+            embed_controls.set(el.value());
+        })
+    };
     let on_copy_link = {
         let link_shown = link_shown.clone();
         let s = AppState { preset: None, notice: None, ..(*state).clone() };
@@ -957,6 +1010,26 @@ pub fn app() -> Html {
             <button type="button" id="copy-link" onclick={on_copy_link.clone()}>{ "Copy link" }</button>
         </div>
         { for link_html.clone() }
+        if !embedded {
+        <details class="embed-code" id="embed-code">
+            <summary>{ "Embed in course notes" }</summary>
+            <label class="row">{ "Panel " }
+                <select id="embed-panel" onchange={on_embed_panel}>
+                    { for Panel::ALL.into_iter().map(|p| html! {
+                        <option value={p.key()} selected={*embed_panel == p}>{ p.title() }</option>
+                    }) }
+                </select>
+            </label>
+            <label class="row">{ "Controls (keys, optional) " }
+                <input type="text" id="embed-controls" placeholder="e.g. cc, cr, speed" value={(*embed_controls).clone()} onchange={on_embed_controls} />
+            </label>
+            <button type="button" id="copy-embed" onclick={on_copy_embed}>{ "Copy embed code" }</button>
+            if let Some(code) = (*embed_shown).clone() {
+                <p class="note">{ "Embed code (also copied to the clipboard where the browser allows): an iframe with the current state, and a few lines of script that fit its height to the panel." }</p>
+                <textarea id="embed-snippet" readonly=true rows="8" value={code} />
+            }
+        </details>
+        }
         if state.baseline.is_some() {
             <p class="note">{ "Baseline pinned: shown dashed on every chart and as a second column in every table." }</p>
         }
@@ -965,6 +1038,7 @@ pub fn app() -> Html {
     match embed.panel {
         None => html! {
             <main class="layout">
+                { print_summary(&state) }
                 <header class="masthead">
                     <h1>{ "Quarter-Car Lab" }</h1>
                     <p class="tagline">{ "The two-degree-of-freedom quarter-car suspension model, live: drag a slider and everything is recomputed." }</p>

@@ -11,6 +11,7 @@ pub mod hooks;
 pub mod panic;
 pub mod perf;
 pub mod playback;
+pub mod publish;
 pub mod state;
 pub mod url;
 
@@ -19,6 +20,11 @@ pub use app::App;
 /// Installs the panic hook and mounts the app on `#app` (or `<body>` without one).
 pub fn start() {
     panic::install();
+    // An embedded panel tells its parent page its height (publish.rs documents the message).
+    let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+    if let Some(panel) = url::decode(query.trim_start_matches('?')).1.panel {
+        publish::start_height_reports(panel);
+    }
     let root = web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("app"));
     match root {
         Some(el) => {

@@ -37,6 +37,17 @@ impl Panel {
     /// All panels.
     pub const ALL: [Panel; 5] = [Panel::Equations, Panel::Modes, Panel::Frf, Panel::Bump, Panel::Random];
 
+    /// Name for people (the embed chooser, iframe titles).
+    pub fn title(self) -> &'static str {
+        match self {
+            Panel::Equations => "equations of motion",
+            Panel::Modes => "natural frequencies and modes",
+            Panel::Frf => "frequency response",
+            Panel::Bump => "bump response",
+            Panel::Random => "random road",
+        }
+    }
+
     /// URL value (`embed=frf`).
     pub fn key(self) -> &'static str {
         match self {
@@ -114,16 +125,8 @@ fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
         out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.value(p))));
     }
     // The two-stage damper and the stops only when they are on (the default link stays short).
-    let s = &input.car.suspension;
-    for p in SuspensionParam::ALL {
-        let shown = match p {
-            SuspensionParam::KneeVelocity => s.is_two_stage(),
-            SuspensionParam::StopRate | SuspensionParam::StopCubic => s.has_stops(),
-            _ => true,
-        };
-        if let (true, Some(v)) = (shown, s.get(p)) {
-            out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
-        }
+    for (p, v) in input.car.suspension.active_params() {
+        out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
     }
 }
 

@@ -1,0 +1,120 @@
+//! Publishing: the embed code an instructor pastes into course notes, and the height messages
+//! an embedded page sends its parent so that the iframe fits its content.
+//!
+//! The message an embedded page posts to `window.parent` whenever its height changes (any
+//! origin may listen: a height is no secret):
+//!
+//! ```text
+//! { "type": "qcar-lab:height", "height": <CSS pixels, integer>, "panel": "<embed key>" }
+//! ```
+//!
+//! [`RESIZE_SCRIPT`] is the parent's side: it sets the height of the iframe that sent it.
+//! Without it an embed still works at the iframe's own fixed height.
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::Closure;
+
+use crate::state::AppState;
+use crate::url::{self, Embed, Panel};
+
+/// The `type` of the height message.
+pub const HEIGHT_MESSAGE_TYPE: &str = "qcar-lab:height";
+
+/// The parent page's few lines of script: resize each Quarter-Car Lab iframe to the height it
+/// reports. Safe to include once per page, above or below the iframes.
+pub const RESIZE_SCRIPT: &str = r#"<script>
+window.addEventListener("message", function (e) {
+  var d = e.data;
+  if (!d || d.type !== "qcar-lab:height" || typeof d.height !== "number") return;
+  var frames = document.getElementsByTagName("iframe");
+  for (var i = 0; i < frames.length; i++) {
+    if (frames[i].contentWindow === e.source) frames[i].style.height = Math.ceil(d.height) + "px";
+  }
+});
+</script>"#;
+
+/// A fixed height (px) for the iframe before (or without) the resize script, per panel.
+pub fn fallback_height_px(panel: Panel) -> u32 {
+    match panel {
+        Panel::Equations => 700,
+        Panel::Modes => 800,
+        Panel::Frf => 900,
+        Panel::Bump => 1600,
+        Panel::Random => 1200,
+    }
+}
+
+fn html_escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('"', "&quot;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// The embed code for `panel` showing `controls` (parameter keys; empty: all the panel uses)
+/// of the page at `page_url` (origin and path, no query) in the current state.
+pub fn embed_code(state: &AppState, page_url: &str, panel: Panel, controls: &[String]) -> String {
+    let embed = Embed { panel: Some(panel), controls: (!controls.is_empty()).then(|| controls.to_vec()) };
+    let src = format!("{page_url}?{}", url::encode(state, &embed));
+    format!(
+        "<iframe src=\"{}\" title=\"Quarter-Car Lab: {}\" width=\"100%\" height=\"{}\" style=\"border:0\" loading=\"lazy\"></iframe>\n{RESIZE_SCRIPT}",
+        html_escape(&src),
+        panel.title(),
+        fallback_height_px(panel)
+    )
+}
+
+/// Splits a typed controls list ("cc, cr speed") into keys.
+pub fn parse_controls(text: &str) -> Vec<String> {
+    text.split([',', ' ']).map(str::trim).filter(|k| !k.is_empty()).map(|k| k.chars().take(40).collect()).collect()
+}
+
+/// In an embedded page (inside a frame), reports the document's height to the parent now and
+/// whenever it changes (a `ResizeObserver` on the root element). Does nothing at top level.
+pub fn start_height_reports(panel: Panel) {
+    let Some(window) = web_sys::window() else { return };
+    let framed = window.parent().ok().flatten().is_some_and(|p| !js_sys::Object::is(&p, &window));
+    if !framed {
+        return;
+    }
+    let Some(root) = window.document().and_then(|d| d.document_element()) else { return };
+    let last = std::cell::Cell::new(0i32);
+    let report = move || {
+        let Some(w) = web_sys::window() else { return };
+        let Some(el) = w.document().and_then(|d| d.document_element()) else { return };
+        let height = el.scroll_height();
+        if height == last.get() {
+            return;
+        }
+        last.set(height);
+        let msg = js_sys::Object::new();
+        let set = |k: &str, v: wasm_bindgen::JsValue| js_sys::Reflect::set(&msg, &k.into(), &v).is_ok();
+        if set("type", HEIGHT_MESSAGE_TYPE.into()) && set("height", height.into()) && set("panel", panel.key().into()) {
+            if let Ok(Some(parent)) = w.parent() {
+                let _ = parent.post_message(&msg, "*");
+            }
+        }
+    };
+    report();
+    let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |_entries| report());
+    if let Ok(observer) = web_sys::ResizeObserver::new(callback.as_ref().unchecked_ref()) {
+        observer.observe(&root);
+        // The observer lives as long as the page: its callback must too.
+        callback.forget();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embed_code_is_an_iframe_with_the_state_the_panel_and_the_script() {
+        let state = AppState::default();
+        let code = embed_code(&state, "https://example.org/qcar/", Panel::Frf, &parse_controls("cc, cr"));
+        assert!(code.starts_with("<iframe src=\"https://example.org/qcar/?ms=240&amp;"), "{code}");
+        assert!(code.contains("embed=frf&amp;controls=cc,cr"), "{code}");
+        assert!(code.contains("height=\"900\""));
+        assert!(code.contains("qcar-lab:height") && code.contains("</script>"));
+        let all = embed_code(&state, "/x/index.html", Panel::Bump, &[]);
+        assert!(!all.contains("controls="), "{all}");
+        assert_eq!(parse_controls(" speed  height,,"), vec!["speed", "height"]);
+    }
+}

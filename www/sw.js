@@ -1,0 +1,83 @@
+// Quarter-Car Lab's service worker: the page keeps working offline after one visit (a
+// classroom with poor Wi-Fi), and a newly published build is never hidden behind a stale page.
+//
+// - Pages (navigations): network first; the cached copy only when the network fails.
+// - Everything else of this site (Trunk's hashed .js/.wasm/.css, the icon): cache first. A
+//   hashed name never changes content, so a cached copy is never stale; a new build has new
+//   names, fetched and cached on first use.
+// - After each page fetched from the network, cached files that page no longer references
+//   are dropped, so old builds do not pile up.
+// Scope: the folder this file is served from, so the site works under any path.
+'use strict';
+
+const CACHE = 'qcar-lab';
+
+/** The site's own files a page references (href/src attributes, relative or same-origin). */
+function referenced(html, base) {
+  const out = new Set();
+  for (const m of html.matchAll(/(?:href|src)="([^"#]+)"/g)) {
+    const url = new URL(m[1], base);
+    if (url.origin === self.location.origin) out.add(url.href);
+  }
+  return out;
+}
+
+async function cachePage(request, response) {
+  const cache = await caches.open(CACHE);
+  const html = await response.clone().text();
+  await cache.put(request, response.clone());
+  const keep = referenced(html, request.url);
+  // First visit: fetch every file the page needs, so that a reload offline works.
+  await Promise.all([...keep].map(async (href) => {
+    if (!(await cache.match(href))) {
+      try { await cache.add(href); } catch (_) { /* a missing file: leave it to the network */ }
+    }
+  }));
+  for (const req of await cache.keys()) {
+    const isPage = req.mode === 'navigate' || req.url.endsWith('/') || req.url.endsWith('.html');
+    if (!isPage && !keep.has(req.url)) await cache.delete(req);
+  }
+}
+
+self.addEventListener('install', (event) => {
+  event.waitUntil((async () => {
+    const scope = self.registration.scope;
+    try {
+      const response = await fetch(scope, { cache: 'no-store' });
+      if (response.ok) await cachePage(new Request(scope), response);
+    } catch (_) { /* offline at install: the fetch handler fills the cache later */ }
+    await self.skipWaiting();
+  })());
+});
+
+self.addEventListener('activate', (event) => {
+  event.waitUntil(self.clients.claim());
+});
+
+self.addEventListener('fetch', (event) => {
+  const request = event.request;
+  if (request.method !== 'GET' || new URL(request.url).origin !== self.location.origin) return;
+  if (request.mode === 'navigate') {
+    event.respondWith((async () => {
+      try {
+        const response = await fetch(request, { cache: 'no-store' });
+        if (response.ok) event.waitUntil(cachePage(request, response.clone()));
+        return response;
+      } catch (err) {
+        const cache = await caches.open(CACHE);
+        const cached = (await cache.match(request, { ignoreSearch: true })) ?? (await cache.match(self.registration.scope));
+        if (cached) return cached;
+        throw err;
+      }
+    })());
+    return;
+  }
+  event.respondWith((async () => {
+    const cache = await caches.open(CACHE);
+    const cached = await cache.match(request);
+    if (cached) return cached;
+    const response = await fetch(request);
+    if (response.ok) event.waitUntil(cache.put(request, response.clone()));
+    return response;
+  })());
+});
