@@ -167,6 +167,14 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     for (k, v) in rows {
         s.push_str(&format!("  {k:<22} {v}\n"));
     }
+    if m.max_extension_m > input.car.spring_free_extension_m() {
+        s.push_str(&format!(
+            "\nWarning: the suspension extends {} mm, beyond the spring's free length at {} mm (Ms·g/Ks): \
+             the model's spring then pulls, a real one would lift off its seat.\n",
+            sig(m.max_extension_m * 1e3, 4),
+            sig(input.car.spring_free_extension_m() * 1e3, 4)
+        ));
+    }
     let contact: Vec<String> = r
         .events
         .iter()
@@ -218,11 +226,23 @@ pub fn random_table(
     );
     for (k, v) in [
         ("RMS body acceleration (m/s²)", sig(r.sprung_accel_m_s2, 4)),
-        ("RMS Wk-weighted (m/s²)", format!("{} — {}", sig(r.weighted_sprung_accel_m_s2, 4), r.comfort)),
+        (
+            "RMS Wk-weighted (m/s²)",
+            format!(
+                "{} — {} (ISO 2631-1 wording, indicative: no seat, pitch or roll)",
+                sig(r.weighted_sprung_accel_m_s2, 4),
+                r.comfort
+            ),
+        ),
         ("RMS suspension travel (mm)", sig(r.travel_m * 1e3, 4)),
         (
             "RMS dynamic tire load (N)",
-            format!("{} ({} of static)", sig(r.dynamic_tire_load_n, 4), sig(r.dynamic_tire_load_ratio, 3)),
+            format!(
+                "{} ({} of static; if Gaussian, unloaded {} % of the time)",
+                sig(r.dynamic_tire_load_n, 4),
+                sig(r.dynamic_tire_load_ratio, 3),
+                sig(r.airborne_share_estimate * 100.0, 2)
+            ),
         ),
     ] {
         s.push_str(&format!("  {k:<30} {v}\n"));
@@ -233,6 +253,7 @@ pub fn random_table(
              \x20 RMS body acceleration {} m/s² (linear model on the same road: {})\n\
              \x20 RMS suspension travel {} mm ({})\n\
              \x20 RMS dynamic tire load {} N ({})\n\
+             \x20 mean suspension travel {} mm (an asymmetric damper shifts it)\n\
              \x20 airborne {} % of the time\n",
             sig(rms.record_s, 3),
             sig(qcar_sim::random_road::SETTLE_S, 2),
@@ -242,6 +263,7 @@ pub fn random_table(
             sig(expected.travel_m * 1e3, 4),
             sig(rms.dynamic_tire_load_n, 4),
             sig(expected.dynamic_tire_load_n, 4),
+            sig(rms.mean_travel_m * 1e3, 3),
             sig(rms.airborne_fraction * 100.0, 3),
         ));
     }
@@ -253,8 +275,11 @@ pub fn random_table(
             p.spring_rate_n_per_m
         }));
         s.push_str(&format!(
-            "  comfort optimum Cs = {} N·s/m (closed form, Ct = 0, unweighted: {}); road-holding optimum Cs = {} N·s/m; current {}\n",
+            "  comfort optimum (Wk-weighted) Cs = {} N·s/m; unweighted body acceleration {} N·s/m \
+             (closed form Ks·√(M/Kt), M = Ms + Mu, Ct = 0, white road velocity, unbounded band: {});\n  \
+             road-holding optimum Cs = {} N·s/m; current {}\n",
             sig(m.comfort_optimum.damping_n_s_per_m, 4),
+            sig(m.comfort_optimum_unweighted.damping_n_s_per_m, 4),
             sig(m.comfort_optimum_closed_form_n_s_per_m, 4),
             sig(m.road_holding_optimum.damping_n_s_per_m, 4),
             sig(m.current.damping_n_s_per_m, 4)

@@ -2,7 +2,7 @@
 //! backend.
 
 use plotters::prelude::*;
-use qcar_plot::{Figure, FreqMark, bump_chart, damper_fv_chart, draw_figure, frf_chart};
+use qcar_plot::{Figure, FreqMark, bump_chart, damper_fv_chart, draw_figure, frf_chart, report_view_chart};
 use qcar_sim::{LinearModel, SimError, analyse, frequency_response, simulate};
 
 use crate::args::Plot;
@@ -10,6 +10,7 @@ use crate::args::Plot;
 /// Draws a plot as SVG text of `w` × `h` pixels.
 pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
     let figure = match plot {
+        Plot::Frf { car, grid, view } if view.is_report() => Figure::Xy(report_view_chart(car, grid)),
         Plot::Frf { car, grid, view } => {
             let lin = LinearModel::from_car(car);
             let frf = frequency_response(&lin, grid);

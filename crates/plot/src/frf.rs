@@ -1,9 +1,10 @@
 //! The frequency-response chart: magnitude or phase of one output against frequency in Hz or
 //! rad/s, natural frequencies marked, an optional pinned baseline dashed.
 
-use qcar_sim::{Frf, FrfOutput};
+use qcar_sim::{Frf, FrfOutput, LinearModel, frequency_response};
 
 use crate::chart::{Axis, Chart, Marker, Series};
+use crate::ticks::format_number;
 
 /// Unit of the frequency axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -72,13 +73,14 @@ impl Default for FrfView {
 }
 
 impl FrfView {
-    /// The source report's figure: |Zs/Z0| against ω in rad/s, log axes.
+    /// The source report's figure: |Zs/Z0| against ω in rad/s from 0.1 to 100, on linear axes
+    /// (its MATLAB `plot`); [`report_view_chart`] draws it with both of its curves.
     pub fn report() -> Self {
         Self {
             output: FrfOutput::Zs,
             unit: FreqUnit::RadPerS,
-            x_log: true,
-            y_log: true,
+            x_log: false,
+            y_log: false,
             phase: false,
             range: Some((0.1, 100.0)),
         }
@@ -125,6 +127,44 @@ pub fn frf_chart(frf: &Frf, view: &FrfView, marks: &[FreqMark], baseline: Option
         y: Axis { label: y_label, log: view.y_log && !view.phase, range: None },
         series,
         markers: marks.iter().map(|m| Marker { x: view.unit.from_hz(m.freq_hz), label: m.label.clone() }).collect(),
+        bands: Vec::new(),
+        dots: Vec::new(),
+    }
+}
+/// The equivalent damper coefficients of the source report's figure, N·s/m.
+pub const REPORT_CEQ_N_S_PER_M: [f64; 2] = [500.0, 750.0];
+
+/// The source report's figure for this car: |Zs/Z0| against ω (rad/s, 0.1–100, linear axes)
+/// with the damper at Ceq = 500 and 750 N·s/m (the report's two curves), and the car's own
+/// damper as a third curve when it is neither. Evaluated on `grid`.
+pub fn report_view_chart(car: &qcar_sim::QuarterCar, grid: &qcar_sim::FrequencyGrid) -> Chart {
+    let view = FrfView::report();
+    let own = LinearModel::from_car(car);
+    let mut dampers: Vec<(f64, String, bool)> = REPORT_CEQ_N_S_PER_M
+        .iter()
+        .map(|c| (*c, format!("Ceq = {} N·s/m (report)", format_number(*c)), false))
+        .collect();
+    if !REPORT_CEQ_N_S_PER_M.contains(&own.damping_n_s_per_m) {
+        dampers.push((
+            own.damping_n_s_per_m,
+            format!("this car, Cs = {} N·s/m", format_number(own.damping_n_s_per_m)),
+            true,
+        ));
+    }
+    let series = dampers
+        .into_iter()
+        .enumerate()
+        .map(|(k, (cs, label, own_curve))| {
+            let frf = frequency_response(&LinearModel { damping_n_s_per_m: cs, ..own }, grid);
+            series_of(&frf, &view, &label, if own_curve { 6 } else { k }, false)
+        })
+        .collect();
+    Chart {
+        title: "The report's figure: |Zs/Z0| against ω (its \"acceleration response\")".into(),
+        x: Axis { label: view.unit.axis_label().to_string(), log: false, range: view.range },
+        y: Axis { label: format!("{} ({})", view.output.label(), view.output.unit()), log: false, range: None },
+        series,
+        markers: Vec::new(),
         bands: Vec::new(),
         dots: Vec::new(),
     }

@@ -21,7 +21,7 @@ use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
 pub use bump::{BumpChart, bump_chart, decimate};
 pub use chart::{Axis, Band, BandKind, Chart, Dot, Geometry, Marker, PALETTE, Series, draw};
 pub use damper::{damper_fv_chart, damper_fv_csv};
-pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart};
+pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart, report_view_chart};
 pub use modes::draw_modes;
 pub use quarter_car::{CarFrame, draw_quarter_car};
 pub use ride::design_map_chart;

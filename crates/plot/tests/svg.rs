@@ -41,13 +41,32 @@ fn frf_chart_has_labels_lines_and_markers() {
 }
 
 #[test]
-fn report_view_is_in_rad_per_s_and_phase_is_linear() {
-    let lin = LinearModel::from_car(&QuarterCar::report_car());
-    let frf = frequency_response(&lin, &FrequencyGrid::log_rad_s(0.1, 100.0, 200).expect("grid"));
-    let (svg, geom) = svg_of(&frf_chart(&frf, &FrfView::report(), &[], None));
+fn report_view_is_the_reports_figure_and_phase_is_linear() {
+    // The report's MATLAB figure: `plot` (linear axes), ω in rad/s 0.1–100, Ceq 500 and 750.
+    let grid = FrequencyGrid::log_rad_s(0.1, 100.0, 200).expect("grid");
+    let chart = qcar_plot::report_view_chart(&QuarterCar::report_car(), &grid);
+    assert_eq!(chart.series.len(), 2, "the report car's 500 is one of the report's two curves");
+    let labels: Vec<&str> = chart.series.iter().map(|s| s.label.as_str()).collect();
+    assert_eq!(labels, ["Ceq = 500 N·s/m (report)", "Ceq = 750 N·s/m (report)"]);
+    // Its curves peak at docs/model.md's 5.3440 and 3.6753 (sampled on a fine grid: within 1e-3).
+    let fine = qcar_plot::report_view_chart(
+        &QuarterCar::report_car(),
+        &FrequencyGrid::log_rad_s(5.0, 12.0, 4000).expect("grid"),
+    );
+    let peak = |k: usize| fine.series[k].points.iter().map(|p| p.1).fold(0.0, f64::max);
+    assert!((peak(0) - 5.3440).abs() < 1e-3 && (peak(1) - 3.6753).abs() < 1e-3, "{} {}", peak(0), peak(1));
+    let (svg, geom) = svg_of(&chart);
     assert!(svg.contains("Angular frequency ω (rad/s)"));
-    assert!(geom.x_log && geom.y_log);
+    assert!(!geom.x_log && !geom.y_log);
     assert!((geom.x_range.0 - 0.1).abs() < 1e-9 && (geom.x_range.1 - 100.0).abs() < 1e-9, "{:?}", geom.x_range);
+    let own = QuarterCar {
+        compression_damping_n_s_per_m: 1200.0,
+        rebound_damping_n_s_per_m: 1200.0,
+        ..QuarterCar::report_car()
+    };
+    assert_eq!(qcar_plot::report_view_chart(&own, &grid).series.len(), 3, "a third curve for this car's own damper");
+    let lin = LinearModel::from_car(&QuarterCar::report_car());
+    let frf = frequency_response(&lin, &grid);
     let view = FrfView { phase: true, output: FrfOutput::TireForce, unit: FreqUnit::Hz, ..FrfView::default() };
     let (svg, geom) = svg_of(&frf_chart(&frf, &view, &[], None));
     assert!(svg.contains("Phase (°)"));

@@ -69,6 +69,27 @@ pub fn illinois(mut g: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, mut ga: f
     b.max(a)
 }
 
+/// The complementary error function erfc(x), to a fractional error below 1.2e-7 everywhere
+/// (Chebyshev fit of Press et al., *Numerical Recipes*, 2nd ed., §6.2, `erfcc`).
+pub fn erfc(x: f64) -> f64 {
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let poly = -z * z - 1.265_512_23
+        + t * (1.000_023_68
+            + t * (0.374_091_96
+                + t * (0.096_784_18
+                    + t * (-0.186_288_06
+                        + t * (0.278_868_07
+                            + t * (-1.135_203_98 + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77))))))));
+    let r = t * poly.exp();
+    if x >= 0.0 { r } else { 2.0 - r }
+}
+
+/// The standard normal distribution function Φ(x) = ½ erfc(−x/√2).
+pub fn normal_cdf(x: f64) -> f64 {
+    0.5 * erfc(-x / std::f64::consts::SQRT_2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,5 +155,17 @@ mod tests {
         let step = |x: f64| if x < 0.25 { -1.0 } else { 1.0 };
         let (x, _) = root(step, 0.0, 1.0);
         assert!((x - 0.25).abs() < 1e-13, "{x}");
+    }
+
+    #[test]
+    fn the_normal_distribution_matches_its_table() {
+        // Φ at −1, −2, −3 and 1.5 to ten digits (Abramowitz & Stegun, Table 26.1); the fit's
+        // fractional error is below 1.2e-7.
+        for (x, want) in
+            [(-1.0, 0.158_655_253_9), (-2.0, 0.022_750_131_9), (-3.0, 0.001_349_898_0), (1.5, 0.933_192_798_7)]
+        {
+            assert!((normal_cdf(x) / want - 1.0).abs() < 2e-7, "Φ({x}) = {}", normal_cdf(x));
+        }
+        assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
     }
 }

@@ -397,6 +397,13 @@ impl QuarterCar {
         static_tire_load_n(self.sprung_mass_kg, self.unsprung_mass_kg)
     }
 
+    /// The extension from static equilibrium at which the suspension spring reaches its free
+    /// length, Ms·g/Ks, m (118 mm for the report car). The model's spring is linear both ways:
+    /// beyond this extension it pulls (a real coil spring would lift off its seat).
+    pub fn spring_free_extension_m(&self) -> f64 {
+        self.sprung_mass_kg * GRAVITY_M_PER_S2 / self.spring_rate_n_per_m
+    }
+
     /// Static tire deflection Fst / Kt, m.
     pub fn static_tire_deflection_m(&self) -> f64 {
         self.static_tire_load_n() / self.tire_rate_n_per_m
@@ -459,5 +466,7 @@ mod tests {
         let car = QuarterCar::report_car();
         assert!((car.static_tire_load_n() - 2766.42).abs() < 1e-9);
         assert!((car.static_tire_deflection_m() * 1e3 - 15.37).abs() < 0.005);
+        // 240 × 9.81 / 20 000 = 0.11772 m.
+        assert!((car.spring_free_extension_m() - 0.11772).abs() < 1e-12);
     }
 }

@@ -189,6 +189,9 @@ pub struct RandomRideRms {
     pub sprung_accel_m_s2: f64,
     /// RMS suspension travel, m.
     pub travel_m: f64,
+    /// Mean suspension travel, m (negative: the car sits lower than its static height). An
+    /// asymmetric damper "jacks" the car: a rebound-stiff one pulls it down on a rough road.
+    pub mean_travel_m: f64,
     /// RMS dynamic tire load (Ft − Fst), N.
     pub dynamic_tire_load_n: f64,
     /// Fraction of the record with the wheel airborne.
@@ -225,6 +228,7 @@ pub fn random_ride(
     let rms = RandomRideRms {
         sprung_accel_m_s2: ms(&|i| s.sprung_accel_m_s2[i]),
         travel_m: ms(&|i| s.travel_m[i]),
+        mean_travel_m: idx.iter().map(|&i| s.travel_m[i]).sum::<f64>() / idx.len() as f64,
         dynamic_tire_load_n: ms(&|i| s.tire_force_n[i] - fst),
         airborne_fraction: idx.iter().filter(|&&i| !s.in_contact[i]).count() as f64 / idx.len() as f64,
         record_s: duration_s - skip_s,
@@ -342,5 +346,26 @@ mod tests {
             let want = road.linear_variance(&lin, out, v).sqrt();
             assert!((got / want - 1.0).abs() < 0.05, "{out:?}: time domain {got} vs linear {want}");
         }
+    }
+
+    #[test]
+    fn a_rebound_stiff_damper_jacks_the_car_down_a_symmetric_one_does_not() {
+        // Class D at 72 km/h, the same seeded road: the equivalent damper (Cc + Cr)/2 = 500 is
+        // the same, so every linear result is, but the asymmetric damper pulls the body down
+        // (it resists extension more than compression, so the suspension extends more slowly
+        // than it compresses and sits compressed on average). Measured over 40 s after 5 s.
+        let v = 20.0;
+        let road = RandomRoad::iso8608(RoadClass::D, 5, v, iso_band_hz(v), N_COMPONENTS).expect("valid");
+        let mean = |cc: f64, cr: f64| {
+            let car = QuarterCar {
+                compression_damping_n_s_per_m: cc,
+                rebound_damping_n_s_per_m: cr,
+                ..QuarterCar::report_car()
+            };
+            random_ride(&car, &road, v, 45.0, SETTLE_S, &mut |_| {}).expect("runs").1.mean_travel_m
+        };
+        let (sym, asym) = (mean(500.0, 500.0), mean(250.0, 750.0));
+        assert!(sym.abs() < 1.5e-3, "symmetric: mean travel {} mm", sym * 1e3);
+        assert!(asym < -4e-3, "rebound-stiff: mean travel {} mm", asym * 1e3);
     }
 }

@@ -234,6 +234,20 @@ fn settling_time_is_found_when_the_body_comes_to_rest() {
 }
 
 #[test]
+fn a_zero_crossing_near_the_end_is_not_settling() {
+    // docs/model.md: the default car settles at 5.403 s (last |z̈s| ≥ 0.05 m/s²). A record that
+    // ends at 1.875 s, just after a zero crossing of z̈s, would have reported 1.869 s with a
+    // settling test on the last sample only; so would one ending within a body period (0.73 s)
+    // after 5.403 s.
+    let at = |duration_s: f64| run(&BumpInput { duration_s, ..BumpInput::default() }).metrics.settling_time_s;
+    assert_eq!(at(1.875), None);
+    assert_eq!(at(5.9), None, "5.9 − 5.403 < one body period");
+    let t = at(6.5).expect("settled, with a body period of record after it");
+    assert!((t - 5.403).abs() < 0.0005, "{t}");
+    assert_eq!(at(8.0), Some(t), "the same settling time from a longer record");
+}
+
+#[test]
 fn bad_inputs_name_the_field() {
     let ok = BumpInput::default();
     let cases: [(BumpInput, &str); 5] = [

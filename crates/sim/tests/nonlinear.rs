@@ -243,6 +243,13 @@ fn without_the_new_elements_runs_in_contact_give_the_previous_numbers() {
         assert!(want.len() >= 11);
         assert_eq!(want["n_liftoffs"], 0, "{}", case["args"]);
         for (key, w) in want {
+            if key == "settling_time_s" {
+                // Redefined since (docs/model.md): reported only with at least one body period of
+                // record after it. These 2 s records end within a period of their last |z̈s| ≥
+                // 0.05 m/s² (1.81 s and 1.9988 s before): not settled within the record now.
+                assert!(got[key].is_null() || &got[key] == w, "{}: {key}", case["args"]);
+                continue;
+            }
             match w.as_f64() {
                 Some(w) => {
                     let g = num(&got[key]);

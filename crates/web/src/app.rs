@@ -213,8 +213,11 @@ pub fn app() -> Html {
     let base_bump = baseline.as_ref().as_ref().and_then(|(_, b)| b.clone()).map(Shared);
 
     let frf_figure = use_memo(
-        (Shared(Rc::clone(&linear)), base_linear.clone(), state.frf_view),
-        |(lin, base, view): &(Shared<Linear>, Option<Shared<Linear>>, FrfView)| {
+        (Shared(Rc::clone(&linear)), base_linear.clone(), state.frf_view, car),
+        |(lin, base, view, car): &(Shared<Linear>, Option<Shared<Linear>>, FrfView, qcar_sim::QuarterCar)| {
+            if view.is_report() {
+                return Figure::Xy(qcar_plot::report_view_chart(car, &web_grid()));
+            }
             let marks: Vec<FreqMark> = lin
                 .0
                 .modal
@@ -414,7 +417,7 @@ pub fn app() -> Html {
             let on_change = Callback::from(move |v| act(Action::SetSymmetricDamping(v)));
             html! {
                 <ParamSlider spec={CarParam::CompressionDamping.spec()} id_key="cs"
-                    label={AttrValue::from("Damper coefficient (both ways)")}
+                    label={AttrValue::from("Damper coefficient (both ways)")} symbol="Cs"
                     value={car.compression_damping_n_s_per_m} {on_change} />
             }
         }
@@ -648,7 +651,21 @@ pub fn app() -> Html {
     let metrics = shown_bump.as_ref().map(|r| {
         let base = base_bump.as_ref().map(|b| b.0.metrics);
         let stops = car.suspension.has_stops() || state.baseline.is_some_and(|b| b.car.suspension.has_stops());
-        html! { <MetricsTable metrics={r.metrics} baseline={base} duration_s={input.duration_s} {stops} /> }
+        let free = car.spring_free_extension_m();
+        let m = r.metrics;
+        html! {
+            <>
+            <MetricsTable metrics={m} baseline={base} duration_s={input.duration_s} {stops} />
+            if m.settling_time_s.is_none() {
+                <p class="note" id="settling-note">{ "Settled means |z̈s| stays below 0.05 m/s² to the end of a record that goes on at least one body period past it. A lightly damped body (the report car: ζ ≈ 0.1) needs about 6 s (5.4 s for the default bump): set the duration to 7 s to see it. The default 2 s keeps the bump itself readable." }</p>
+            }
+            if m.max_extension_m > free {
+                <div class="notice" role="status" id="spring-tension">{ format!(
+                    "The suspension extends {} mm, beyond the spring's free length at {} mm (Ms·g/Ks): from there the model's spring pulls the wheel up, while a real coil spring would lift off its seat. Treat the rest of this run with care.",
+                    qcar_plot::ticks::format_sig(m.max_extension_m * 1e3, 3), qcar_plot::ticks::format_sig(free * 1e3, 3)) }</div>
+            }
+            </>
+        }
     });
     let bump_error = bump_error.map(|e| html! { <div class="notice" role="alert" id="bump-error">{ e }</div> });
     let on_animate = {
@@ -778,7 +795,12 @@ pub fn app() -> Html {
             (
                 "tire",
                 "RMS dynamic tire load (N)",
-                format!("{} ({} of static)", fmt(r.dynamic_tire_load_n, 4), fmt(r.dynamic_tire_load_ratio, 3)),
+                format!(
+                    "{} ({} of static; if Gaussian, unloaded {} % of the time)",
+                    fmt(r.dynamic_tire_load_n, 4),
+                    fmt(r.dynamic_tire_load_ratio, 3),
+                    fmt(r.airborne_share_estimate * 100.0, 2)
+                ),
             ),
         ]
     };
@@ -800,7 +822,8 @@ pub fn app() -> Html {
                     <tr><th scope="row">{ "body acceleration (m/s²)" }</th><td class="num" data-q="td-accel">{ fmt(rms.sprung_accel_m_s2, 4) }</td><td class="num">{ fmt(expected.sprung_accel_m_s2, 4) }</td></tr>
                     <tr><th scope="row">{ "suspension travel (mm)" }</th><td class="num">{ fmt(rms.travel_m * 1e3, 4) }</td><td class="num">{ fmt(expected.travel_m * 1e3, 4) }</td></tr>
                     <tr><th scope="row">{ "dynamic tire load (N)" }</th><td class="num">{ fmt(rms.dynamic_tire_load_n, 4) }</td><td class="num">{ fmt(expected.dynamic_tire_load_n, 4) }</td></tr>
-                    <tr><th scope="row">{ "time airborne" }</th><td class="num" data-q="td-airborne">{ format!("{} %", fmt(rms.airborne_fraction * 100.0, 3)) }</td><td class="num">{ "—" }</td></tr>
+                    <tr><th scope="row">{ "mean suspension travel (mm)" }</th><td class="num" data-q="td-mean-travel">{ fmt(rms.mean_travel_m * 1e3, 3) }</td><td class="num">{ "0" }</td></tr>
+                    <tr><th scope="row">{ "time airborne" }</th><td class="num" data-q="td-airborne">{ format!("{} %", fmt(rms.airborne_fraction * 100.0, 3)) }</td><td class="num">{ format!("{} % (Gaussian estimate)", fmt(ride.airborne_share_estimate * 100.0, 2)) }</td></tr>
                 </tbody>
             </table>
         },
@@ -866,14 +889,17 @@ pub fn app() -> Html {
         <ChartCanvas id="design-map" figure={Rc::clone(&design_figure)} aria_label="Design map: comfort against road holding as the damper sweeps" />
         { design_exports }
         <p class="note">{ format!(
-            "Comfort is best near Cs = {} N·s/m, road holding near {} N·s/m (closed form for comfort with Ct = 0, unweighted: Ks·√(M/Kt) = {} N·s/m).",
+            "Comfort (Wk-weighted) is best near Cs = {} N·s/m; the unweighted body acceleration near {} N·s/m (closed form Ks·√(M/Kt) = {} N·s/m with M = Ms + Mu, for a linear symmetric damper, a road of white velocity over an unbounded band, Ct = 0 and no weighting); road holding near {} N·s/m. The gap between the first two is the Wk weighting, which discounts the body-bounce frequency (~1.4 Hz) against 4–8 Hz; Ct moves the optimum little.",
             fmt(design.0.comfort_optimum.damping_n_s_per_m, 3),
-            fmt(design.0.road_holding_optimum.damping_n_s_per_m, 3),
-            fmt(design.0.comfort_optimum_closed_form_n_s_per_m, 3)) }</p>
+            fmt(design.0.comfort_optimum_unweighted.damping_n_s_per_m, 3),
+            fmt(design.0.comfort_optimum_closed_form_n_s_per_m, 3),
+            fmt(design.0.road_holding_optimum.damping_n_s_per_m, 3)) }</p>
+        <p class="note" id="comfort-indicative">{ "The ISO 2631-1 wording (Annex C) is for the overall vibration total value at a passenger's seat; here it is the body acceleration of a quarter car with no seat, pitch or roll: read it as indicative." }</p>
+        <p class="note" id="road-holding-note">{ "Road holding: for a Gaussian tire load the share of time it is unloaded is Φ(−Fst/σ): a ratio σ/Fst of 1/3 already means about 0.1 %, and beyond it the linear results stop holding (the wheel leaves the road). Run the nonlinear model to measure the airborne share." }</p>
         { teaching("What am I looking at?", html! {
             <>
             <p>{ "A single bump shows a transient; ride engineers judge a suspension on random roads by three numbers: comfort (body acceleration weighted by the ISO 2631-1 filter Wk, which stresses 4–8 Hz), suspension working space (travel) and road holding (how much the tire load varies). ISO 8608 classes roads A (very good) to H by the roughness of their profile; each class up quadruples the roughness and doubles every RMS value." }</p>
-            <p>{ "The design map sweeps the damper: too soft and the body floats (poor comfort and poor road holding), too hard and the road's harshness goes straight to the body. Comfort and road holding want different dampers; the curve between the two optima is the compromise. The time-domain run uses the nonlinear model: on a rough road at speed the wheel leaves the road and the linear numbers no longer hold." }</p>
+            <p>{ "The design map sweeps the damper: too soft and the body floats (poor comfort and poor road holding), too hard and the road's harshness goes straight to the body while the wheel, tied to it, hops harder on the tire: road holding worsens too. Comfort and road holding want different dampers; the curve between the two optima is the compromise. The time-domain run uses the nonlinear model: on a rough road at speed the wheel leaves the road and the linear numbers no longer hold." }</p>
             </>
         }) }
     </section> };
@@ -924,8 +950,9 @@ pub fn app() -> Html {
         <ul class="peaks" id="frf-peaks">{ for peaks }</ul>
         { teaching("What am I looking at?", html! {
             <>
-            <p>{ "How much of a sinusoidal road input of each frequency reaches the body, the wheel, the suspension and the tire. The dashed lines mark the undamped natural frequencies. More damping lowers the body-bounce peak but raises the response between the peaks: comfort against road holding." }</p>
-            <p>{ "The source report's \"acceleration response\" figure actually plots the displacement transmissibility |Zs/Z0| against ω in rad/s (its MATLAB variable f is ω). \"Report view\" shows exactly that. Its Zs/Zo = 13068 values are undamped responses at a rounded resonance, where the true undamped response is infinite." }</p>
+            <p>{ "How much of a sinusoidal road input of each frequency reaches the body, the wheel, the suspension and the tire. The dashed lines mark the undamped natural frequencies. More damping lowers the resonance peaks but raises the response between and above them: resonance control against isolation. (Road holding gains where the wheel-hop peak falls.)" }</p>
+            <p>{ "The source report's \"acceleration response\" figure actually plots the displacement transmissibility |Zs/Z0| against ω in rad/s (its MATLAB variable f is ω), on linear axes, for Ceq = 500 and 750 N·s/m. \"Report view\" draws that figure for this car's masses and springs (and this car's own damper as a third curve when it is neither)." }</p>
+            <p>{ "The report's \"Zs/Zo = 13068, Zu/Zo = 11013\" (body mode) and \"−0.3356, 3.025\" (wheel hop) are not mode shapes and not frequency responses: a forced response is not a mode shape, the undamped response at a natural frequency is unbounded, and at any ω the ratio of the two numbers must be the mode's zs/zu (9.84 and −0.0178), while 13068/11013 = 1.19 and −0.3356/3.025 = −0.11. Its formulas also carry a stray factor Mu (units of kg)." }</p>
             </>
         }) }
     </section> };
@@ -938,8 +965,9 @@ pub fn app() -> Html {
         { bump_exports }
         { teaching("What am I looking at?", html! {
             <>
-            <p>{ "The car starts at rest in static equilibrium and the wheel reaches the bump at t = 0. Accelerations are absolute (an accelerometer would read z̈ + g). Shaded: the tire has left the road (tire force zero). While airborne the wheel does not fall at −g: the suspension still pushes it down." }</p>
-            <p>{ "With an asymmetric damper the acting coefficient switches with the sign of v = żs − żu (bottom chart). The source report's asymmetric numbers (~9.1 / ~77 m/s²) cannot be reproduced from equilibrium; they fit a model that started with unloaded springs and settled under gravity first." }</p>
+            <p>{ "The car starts at rest in static equilibrium and the wheel reaches the bump at t = 0. Accelerations are absolute (an accelerometer reads z̈ + g: 9.81 m/s² at rest). Shaded: the tire has left the road (tire force zero). While airborne the wheel does not fall at −g: the suspension still pushes it down." }</p>
+            <p id="model-limits">{ "What the model hides: the tire touches the road at one point and follows any profile, while a real tire envelopes obstacles shorter than its contact patch (some 0.1–0.2 m), so short bumps and potholes hit harder here than on a car; the suspension spring is linear both ways, so beyond Ms·g/Ks of extension (118 mm for the report car) it would pull; there is no pitch, roll or seat." }</p>
+            <p>{ "With an asymmetric damper the acting coefficient switches with the sign of v = żs − żu (bottom chart). The source report's asymmetric numbers (~9.1 / ~77 m/s²) cannot be reproduced from equilibrium; one hypothesis that fits them is a model that started with unloaded springs and settled under gravity first." }</p>
             </>
         }) }
         { teaching("The damper as engineers read it: force against velocity", html! {

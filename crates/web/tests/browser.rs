@@ -118,7 +118,12 @@ async fn every_panel_renders() {
     assert_eq!(text(&root, "#bump-metrics td[data-q='n_liftoffs']"), "1");
     assert_eq!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
     assert!(text(&root, "#damper-convention").contains("v = żs − żu"));
-    assert!(text(&root, "#random-rms td[data-q='weighted']").contains("uncomfortable"), "ISO 2631 wording");
+    // ISO 2631-1 Annex C: between 0.63 and 0.8 m/s² the only band is "fairly uncomfortable";
+    // the default car on class C at 36 km/h lies there (docs/model.md, "Random road").
+    let weighted = text(&root, "#random-rms td[data-q='weighted']");
+    let aw: f64 = weighted.split(' ').next().and_then(|n| n.parse().ok()).expect("a number first");
+    assert!(aw > 0.63 && aw < 0.8, "{weighted}");
+    assert!(weighted.ends_with("(fairly uncomfortable)"), "ISO 2631 wording: {weighted}");
     let map: HtmlCanvasElement = find(&root, "#design-map");
     assert!(draws(&map) >= 1, "design map drawn");
 }

@@ -32,7 +32,10 @@ pub struct Metrics {
     pub n_liftoffs: usize,
     /// Total time airborne, s.
     pub airborne_time_s: f64,
-    /// Last time |z̈s| ≥ 0.05 m/s² ([`SETTLING_ACCEL_M_S2`]); `None` if still above at the end.
+    /// Settling time, s from t = 0 (the wheel reaches the road input): the last time
+    /// |z̈s| ≥ 0.05 m/s² ([`SETTLING_ACCEL_M_S2`]), provided |z̈s| stays below it to the end of
+    /// a record that goes on at least one longest natural period past it; `None`: not settled
+    /// within the simulated time.
     pub settling_time_s: Option<f64>,
     /// Number of contacts with either stop.
     pub stop_contacts: usize,
@@ -185,6 +188,10 @@ impl MetricsCollector {
         }
     }
 
+    /// The settling time, or `None` when the record cannot show it: |z̈s| must stay below the
+    /// threshold from it to the end, and the record must go on for at least one longest
+    /// natural period past it (otherwise a zero crossing of z̈s near the end would pass for
+    /// rest).
     fn settling_time(&self, model: &Model<'_>) -> Option<f64> {
         let Some((step, seg, theta)) = self.last_unsettled else { return Some(0.0) };
         if (step.t0 + theta * step.h) >= self.duration - 1e-12 {
@@ -196,7 +203,8 @@ impl MetricsCollector {
         let hi = (theta + 0.25).min(1.0);
         let (ga, gb) = (excess(theta), excess(hi));
         let th = if ga >= 0.0 && gb < 0.0 { illinois(excess, theta, hi, ga, gb) } else { theta };
-        Some(step.t0 + th * step.h)
+        let t_settled = step.t0 + th * step.h;
+        (self.duration - t_settled >= model.longest_natural_period_s()).then_some(t_settled)
     }
 
     /// The metrics and the energy budget of the run whose events are `events`, ending in state

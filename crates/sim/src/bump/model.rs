@@ -154,6 +154,14 @@ impl<'a> Model<'a> {
         self.road.segment_of(self.speed * t)
     }
 
+    /// The longest undamped natural period 2π/ω of the linear car, s (body bounce for any
+    /// ordinary car): how long a record must go on past a settling time to show it.
+    pub fn longest_natural_period_s(&self) -> f64 {
+        let modes = crate::modal::undamped_modes(&crate::linear::LinearModel::from_car(&self.car));
+        let omega = modes.iter().map(|m| m.omega_rad_s).fold(f64::INFINITY, f64::min);
+        std::f64::consts::TAU / omega
+    }
+
     /// Whether the car has a stop.
     pub fn has_stops(&self) -> bool {
         self.stops

@@ -28,6 +28,8 @@ pub struct DesignPoint {
     pub dynamic_tire_load_ratio: f64,
     /// RMS suspension travel, m.
     pub travel_m: f64,
+    /// Unweighted RMS body acceleration, m/s².
+    pub sprung_accel_m_s2: f64,
 }
 
 /// The comfort–road-holding compromise as the damper sweeps, with the two optima.
@@ -39,11 +41,16 @@ pub struct DesignMap {
     pub spring_points: Vec<DesignPoint>,
     /// The current design.
     pub current: DesignPoint,
-    /// Cs minimising the weighted body acceleration (numerically).
+    /// Cs minimising the Wk-weighted body acceleration (numerically): the comfort optimum.
     pub comfort_optimum: DesignPoint,
+    /// Cs minimising the unweighted body acceleration (numerically, with the car's Ct over the
+    /// ISO 8608 band): what the closed form approximates.
+    pub comfort_optimum_unweighted: DesignPoint,
     /// Cs minimising the dynamic tire load (numerically).
     pub road_holding_optimum: DesignPoint,
-    /// The closed-form comfort optimum for Ct = 0 and unweighted acceleration, Cs = Ks·√(M/Kt).
+    /// The closed-form optimum of the unweighted body acceleration, Cs = Ks·√(M/Kt) with
+    /// M = Ms + Mu, for a linear symmetric damper, a road of white velocity spectrum (ISO 8608's
+    /// n⁻² profile) over an unbounded band, no tire damping (Ct = 0) and no frequency weighting.
     pub comfort_optimum_closed_form_n_s_per_m: f64,
 }
 
@@ -62,6 +69,7 @@ fn design_point_ks(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64, ks:
         weighted_sprung_accel_m_s2: rms(FrfOutput::SprungAccel, true),
         dynamic_tire_load_ratio: rms(FrfOutput::TireForce, false) / static_load,
         travel_m: rms(FrfOutput::Travel, false),
+        sprung_accel_m_s2: rms(FrfOutput::SprungAccel, false),
     }
 }
 
@@ -113,6 +121,7 @@ pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_poi
     DesignMap {
         spring_points,
         comfort_optimum: refined_minimum(&points, |p| p.weighted_sprung_accel_m_s2, eval),
+        comfort_optimum_unweighted: refined_minimum(&points, |p| p.sprung_accel_m_s2, eval),
         road_holding_optimum: refined_minimum(&points, |p| p.dynamic_tire_load_ratio, eval),
         current: eval(lin.damping_n_s_per_m),
         comfort_optimum_closed_form_n_s_per_m: lin.spring_rate_n_per_m * (m / lin.tire_rate_n_per_m).sqrt(),
@@ -127,6 +136,20 @@ mod tests {
     use crate::ride::variance;
 
     #[test]
+    fn for_the_report_car_the_weighting_not_ct_moves_the_comfort_optimum() {
+        // The report car (Ct = 200) on class C at 36 km/h: unweighted optimum near the closed
+        // form 792 N·s/m (Ct changes little), the Wk-weighted one far lower (about 464).
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        let map = design_map(&lin, RoadClass::C, 10.0, 20);
+        let (unweighted, weighted) =
+            (map.comfort_optimum_unweighted.damping_n_s_per_m, map.comfort_optimum.damping_n_s_per_m);
+        let closed = map.comfort_optimum_closed_form_n_s_per_m;
+        assert!((closed - 791.6).abs() < 0.1, "{closed}");
+        assert!((unweighted / closed - 1.0).abs() < 0.1, "Ct moves it little: {unweighted} vs {closed}");
+        assert!(weighted < 0.7 * unweighted, "the weighting moves it a lot: {weighted} vs {unweighted}");
+    }
+
+    #[test]
     fn unweighted_comfort_optimum_is_the_closed_form() {
         // With Ct = 0, σ²(z̈s) ∝ (Cs² Kt + Ks² M)/Cs is least at Cs = Ks √(M/Kt).
         let car = QuarterCar { tire_damping_n_s_per_m: 0.0, ..QuarterCar::report_car() };
@@ -137,6 +160,10 @@ mod tests {
             variance(&LinearModel { damping_n_s_per_m: cs, ..lin }, FrfOutput::SprungAccel, RoadClass::C, 20.0, false)
         };
         assert!(acc(cs_star) < acc(cs_star * 1.05) && acc(cs_star) < acc(cs_star / 1.05));
+        // The map's own unweighted optimum finds it too (over the ISO band instead of an
+        // unbounded one: within 5 %, the band's share of the integral).
+        let found = map.comfort_optimum_unweighted.damping_n_s_per_m;
+        assert!((found / cs_star - 1.0).abs() < 0.05, "{found} vs closed form {cs_star}");
         // Road holding wants more damping than comfort here; both optima lie inside the sweep.
         assert!(map.road_holding_optimum.damping_n_s_per_m > map.comfort_optimum.damping_n_s_per_m);
         assert!(map.points.windows(2).all(|w| w[0].damping_n_s_per_m < w[1].damping_n_s_per_m));

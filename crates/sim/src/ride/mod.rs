@@ -109,25 +109,40 @@ pub fn wk(f_hz: f64) -> Complex<f64> {
     hh * hl * ht * hs
 }
 
-/// The ISO 2631-1 (Annex C) comfort wording for a weighted RMS acceleration, m/s². The
-/// standard's bands overlap; the wording of every band that contains the value is returned.
-pub fn comfort_band(aw_m_s2: f64) -> &'static str {
-    match aw_m_s2 {
-        a if a < 0.315 => "not uncomfortable",
-        a if a < 0.5 => "a little uncomfortable",
-        a if a < 0.63 => "a little uncomfortable / fairly uncomfortable",
-        a if a < 0.8 => "fairly uncomfortable",
-        a if a < 1.0 => "fairly uncomfortable / uncomfortable",
-        a if a < 1.25 => "uncomfortable",
-        a if a < 1.6 => "uncomfortable / very uncomfortable",
-        a if a < 2.0 => "very uncomfortable",
-        a if a < 2.5 => "very uncomfortable / extremely uncomfortable",
-        _ => "extremely uncomfortable",
-    }
+/// The ISO 2631-1:1997 (Annex C) comfort bands: (lower, upper) m/s² and wording. The standard
+/// states them as overlapping, inclusive ranges: "less than 0.315 m/s²: not uncomfortable;
+/// 0.315 to 0.63: a little uncomfortable; 0.5 to 1: fairly uncomfortable; 0.8 to 1.6:
+/// uncomfortable; 1.25 to 2.5: very uncomfortable; greater than 2: extremely uncomfortable".
+pub const COMFORT_BANDS: [(f64, f64, &str); 6] = [
+    (0.0, 0.315, "not uncomfortable"),
+    (0.315, 0.63, "a little uncomfortable"),
+    (0.5, 1.0, "fairly uncomfortable"),
+    (0.8, 1.6, "uncomfortable"),
+    (1.25, 2.5, "very uncomfortable"),
+    (2.0, f64::INFINITY, "extremely uncomfortable"),
+];
+
+/// The ISO 2631-1 (Annex C) comfort wording for a weighted RMS acceleration, m/s²: the
+/// wording of every band that contains the value, joined by " / ". The bands are inclusive
+/// at both ends except the open ends the standard words as "less than 0.315" and "greater
+/// than 2" ([`COMFORT_BANDS`]). Indicative only: the standard's wording is for the overall
+/// vibration total value at a passenger's seat, not a quarter car's body.
+pub fn comfort_band(aw_m_s2: f64) -> String {
+    let words: Vec<&str> = COMFORT_BANDS
+        .iter()
+        .enumerate()
+        .filter(|(i, (lo, hi, _))| {
+            let above = if *i == COMFORT_BANDS.len() - 1 { aw_m_s2 > *lo } else { aw_m_s2 >= *lo };
+            let below = if *i == 0 { aw_m_s2 < *hi } else { aw_m_s2 <= *hi };
+            above && below
+        })
+        .map(|(_, (_, _, w))| *w)
+        .collect();
+    words.join(" / ")
 }
 
 /// RMS responses on a random road (linear model).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RideRms {
     /// Road class.
     pub class: RoadClass,
@@ -137,14 +152,18 @@ pub struct RideRms {
     pub sprung_accel_m_s2: f64,
     /// RMS body acceleration weighted by Wk (ISO 2631-1 comfort), m/s².
     pub weighted_sprung_accel_m_s2: f64,
-    /// The ISO 2631-1 wording for the weighted value.
-    pub comfort: &'static str,
+    /// The ISO 2631-1 wording for the weighted value (indicative: see [`comfort_band`]).
+    pub comfort: String,
     /// RMS suspension travel, m (suspension working space).
     pub travel_m: f64,
     /// RMS dynamic tire load, N (road holding).
     pub dynamic_tire_load_n: f64,
-    /// RMS dynamic tire load over the static load (> 1/3 means frequent lift-off).
+    /// RMS dynamic tire load over the static load σ/Fst (road holding).
     pub dynamic_tire_load_ratio: f64,
+    /// The share of time the tire would be unloaded were the load Gaussian, Φ(−Fst/σ): the
+    /// linear model's own estimate of airborne time (≈ 0.1 % at a ratio of 1/3; beyond that
+    /// the linear results stop holding).
+    pub airborne_share_estimate: f64,
 }
 
 /// Integrates `g(f)` over f ∈ [f_lo, f_hi] Hz as ∫ g(f)·f d(ln f) by composite Simpson with
@@ -235,6 +254,7 @@ pub fn ride_rms(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> Ride
         travel_m: rms(FrfOutput::Travel, false),
         dynamic_tire_load_n: tire,
         dynamic_tire_load_ratio: tire / static_load,
+        airborne_share_estimate: crate::numeric::normal_cdf(-static_load / tire),
     }
 }
 
@@ -314,7 +334,31 @@ mod tests {
         assert!((d.sprung_accel_m_s2 / c.sprung_accel_m_s2 - 2.0).abs() < 1e-12, "σ ∝ √Gd");
         assert!(c.weighted_sprung_accel_m_s2 < c.sprung_accel_m_s2, "|Wk| ≤ ~1.05 and small at body bounce");
         assert_eq!(RoadClass::from_key("c"), Some(RoadClass::C));
-        assert_eq!(comfort_band(0.2), "not uncomfortable");
-        assert_eq!(comfort_band(3.0), "extremely uncomfortable");
+    }
+
+    #[test]
+    fn comfort_wording_holds_at_every_band_edge() {
+        // ISO 2631-1:1997 Annex C, read as written: inclusive ranges, overlapping, with
+        // "less than 0.315" and "greater than 2" at the open ends.
+        for (aw, want) in [
+            (0.2, "not uncomfortable"),
+            (0.315, "a little uncomfortable"),
+            (0.4, "a little uncomfortable"),
+            (0.5, "a little uncomfortable / fairly uncomfortable"),
+            (0.63, "a little uncomfortable / fairly uncomfortable"),
+            (0.7, "fairly uncomfortable"),
+            (0.8, "fairly uncomfortable / uncomfortable"),
+            (1.0, "fairly uncomfortable / uncomfortable"),
+            (1.1, "uncomfortable"),
+            (1.25, "uncomfortable / very uncomfortable"),
+            (1.6, "uncomfortable / very uncomfortable"),
+            (1.8, "very uncomfortable"),
+            (2.0, "very uncomfortable"),
+            (2.1, "very uncomfortable / extremely uncomfortable"),
+            (2.5, "very uncomfortable / extremely uncomfortable"),
+            (2.6, "extremely uncomfortable"),
+        ] {
+            assert_eq!(comfort_band(aw), want, "aw = {aw}");
+        }
     }
 }

@@ -150,6 +150,7 @@ pub fn equations(props: &EquationsProps) -> Html {
         <div class="equations" id="equations-math">
             { Html::from_html_unchecked(AttrValue::from((*markup).clone())) }
             <p class="note">{ note }</p>
+            <p class="note" id="omega-numbering">{ "ω1 is the lower root here (body bounce for ordinary cars); the source report numbers them the other way round (its ω1 = 69.06 rad/s is the wheel hop)." }</p>
             <p class="note">{ "Bump (nonlinear): the damper force is c(v)·v with c = Cr for v > 0, Cc for v < 0, and the tire force is max(0, Fst + Kt(z0 − zu) + Ct(ż0 − żu)), Fst = (Ms + Mu)g." }</p>
         </div>
     }

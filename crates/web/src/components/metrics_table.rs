@@ -23,7 +23,7 @@ fn rows(m: &Metrics, duration_s: f64, stops: bool) -> Vec<(&'static str, &'stati
     let mut rows = vec![
         ("peak_sprung_accel", "peak |z̈s| (m/s²)", format_sig(m.peak_sprung_accel_m_s2, 4)),
         ("peak_unsprung_accel", "peak |z̈u| (m/s²)", format_sig(m.peak_unsprung_accel_m_s2, 4)),
-        ("rms_sprung_accel", "RMS z̈s (m/s²)", format_sig(m.rms_sprung_accel_m_s2, 4)),
+        ("rms_sprung_accel", "RMS z̈s over the record (m/s²)", format_sig(m.rms_sprung_accel_m_s2, 4)),
         ("max_compression", "max compression (mm)", format_sig(m.max_compression_m * 1e3, 4)),
         ("max_extension", "max extension (mm)", format_sig(m.max_extension_m * 1e3, 4)),
         ("min_tire_force", "min tire force (N)", format_sig(m.min_tire_force_n, 4)),
@@ -31,9 +31,9 @@ fn rows(m: &Metrics, duration_s: f64, stops: bool) -> Vec<(&'static str, &'stati
         ("airborne_time", "airborne time (ms)", format_sig(m.airborne_time_s * 1e3, 4)),
         (
             "settling_time",
-            "settling time (s), |z̈s| < 0.05",
+            "settling time (s from t = 0), |z̈s| < 0.05 m/s²",
             m.settling_time_s
-                .map_or_else(|| format!("> {} (not settled)", format_sig(duration_s, 3)), |t| format_sig(t, 3)),
+                .map_or_else(|| format!("not settled within {} s", format_sig(duration_s, 3)), |t| format_sig(t, 3)),
         ),
         ("damper_energy_compression", "damper energy, compression (J)", format_sig(m.damper_energy_compression_j, 4)),
         ("damper_energy_rebound", "damper energy, rebound (J)", format_sig(m.damper_energy_rebound_j, 4)),

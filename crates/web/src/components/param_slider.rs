@@ -30,6 +30,9 @@ pub struct ParamSliderProps {
     /// Label override (e.g. the symmetric damper coefficient).
     #[prop_or_default]
     pub label: Option<AttrValue>,
+    /// Symbol override (e.g. Cs for the symmetric damper, whose table entry is Cc's).
+    #[prop_or_default]
+    pub symbol: Option<&'static str>,
     /// Key used for the element ids (default: the spec's key).
     #[prop_or_default]
     pub id_key: Option<&'static str>,
@@ -83,7 +86,7 @@ pub fn param_slider(props: &ParamSliderProps) -> Html {
         <div class="param" title={spec.help}>
             <label for={id.clone()}>
                 <span class="param-label">{ label }</span>
-                <span class="param-symbol">{ spec.symbol }</span>
+                <span class="param-symbol">{ props.symbol.unwrap_or(spec.symbol) }</span>
             </label>
             <input type="range" id={id.clone()} name={key}
                 min={show.min.to_string()} max={show.max.to_string()} step={show.step.to_string()}
