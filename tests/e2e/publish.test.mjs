@@ -55,7 +55,7 @@ test('"Copy embed code" gives an iframe that loads, sizes itself and shows the c
     const code = await page.locator('#embed-snippet').inputValue();
     assert.match(code, /^<iframe src="http:\/\/127\.0\.0\.1:\d+\/qcar\/\?ms=240&amp;/);
     assert.match(code, /cr=900/);
-    assert.match(code, /embed=bump&amp;controls=speed,height/);
+    assert.match(code, /embed=bump&amp;controls=speed%2Cheight/);
     assert.match(code, /qcar-lab:height/);
     // Pasted into a page of notes (another origin here: the message works across origins).
     await page.setContent(`<!DOCTYPE html><html><body><h1>Notes</h1>${code}</body></html>`);

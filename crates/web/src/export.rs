@@ -11,9 +11,13 @@ fn num(x: f64) -> String {
     qcar_plot::ticks::format_number(x)
 }
 
-/// `ms240-cs500` (or `ms240-cc250-cr750` for an asymmetric damper).
+/// `ms240-cs500` (or `ms240-cc250-cr750` for an asymmetric damper) of the input's car.
 pub fn car_stem(input: &BumpInput) -> String {
-    let c = &input.car;
+    car_stem_of(&input.car)
+}
+
+/// `ms240-cs500` (or `ms240-cc250-cr750` for an asymmetric damper).
+pub fn car_stem_of(c: &qcar_sim::QuarterCar) -> String {
     if c.is_asymmetric() {
         format!(
             "ms{}-cc{}-cr{}",

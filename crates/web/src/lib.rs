@@ -1,17 +1,21 @@
 //! `qcar-web`: Quarter-Car Lab in the browser.
 //!
-//! The only crate that knows Yew, web-sys and display units. Parameters come from the
-//! simulation crate's table; results are memoised on the parameters; charts are drawn after
-//! mount through a `NodeRef`.
+//! The only crate that knows Yew and web-sys. The shell (`app.rs`) holds the reducer
+//! (`state.rs`) and lays out one component per panel (`panels/`); results come from memoising
+//! hooks (`results.rs`); charts are drawn after mount through a `NodeRef`
+//! (`components/chart_canvas.rs`).
 
 pub mod app;
 pub mod components;
+pub mod dom;
 pub mod export;
 pub mod hooks;
+pub mod panels;
 pub mod panic;
 pub mod perf;
 pub mod playback;
 pub mod publish;
+pub mod results;
 pub mod state;
 pub mod url;
 

@@ -1,4 +1,5 @@
-//! Timing hooks for the browser benchmark: `window.__qcarFrameDone` holds the
+//! Instrumentation. Render counts per component (for the render-count tests), and a timing
+//! hook for the browser benchmark: `window.__qcarFrameDone` holds the
 //! `performance.now()` of the latest finished render effect or chart draw. A plain number, so
 //! it costs nothing and never grows.
 
@@ -9,4 +10,25 @@ pub fn stamp_frame_done() {
     let Some(w) = web_sys::window() else { return };
     let now = w.performance().map_or(0.0, |p| p.now());
     js_sys::Reflect::set(&w, &JsValue::from_str("__qcarFrameDone"), &JsValue::from_f64(now)).ok();
+}
+
+thread_local! {
+    static RENDERS: std::cell::RefCell<Vec<(&'static str, u32)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Counts a render of the component `name` (called at the top of each panel's function): the
+/// render-count tests read it to check that a change re-renders only what it must.
+pub fn count_render(name: &'static str) {
+    RENDERS.with(|r| {
+        let mut r = r.borrow_mut();
+        match r.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, k)) => *k += 1,
+            None => r.push((name, 1)),
+        }
+    });
+}
+
+/// How often `name` has rendered so far.
+pub fn render_count(name: &str) -> u32 {
+    RENDERS.with(|r| r.borrow().iter().find(|(n, _)| *n == name).map_or(0, |(_, k)| *k))
 }

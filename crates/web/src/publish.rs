@@ -110,7 +110,7 @@ mod tests {
         let state = AppState::default();
         let code = embed_code(&state, "https://example.org/qcar/", Panel::Frf, &parse_controls("cc, cr"));
         assert!(code.starts_with("<iframe src=\"https://example.org/qcar/?ms=240&amp;"), "{code}");
-        assert!(code.contains("embed=frf&amp;controls=cc,cr"), "{code}");
+        assert!(code.contains("embed=frf&amp;controls=cc%2Ccr"), "{code}");
         assert!(code.contains("height=\"900\""));
         assert!(code.contains("qcar-lab:height") && code.contains("</script>"));
         let all = embed_code(&state, "/x/index.html", Panel::Bump, &[]);

@@ -72,42 +72,6 @@ pub struct Embed {
 /// Longest query accepted; longer input is cut (and noticed).
 pub const MAX_QUERY_LEN: usize = 4096;
 
-fn percent_decode(s: &str) -> String {
-    let bytes = s.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        match bytes[i] {
-            b'+' => out.push(b' '),
-            b'%' if i + 2 < bytes.len() => {
-                let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).ok().and_then(|h| u8::from_str_radix(h, 16).ok());
-                match hex {
-                    Some(b) => {
-                        out.push(b);
-                        i += 2;
-                    }
-                    None => out.push(b'%'),
-                }
-            }
-            b => out.push(b),
-        }
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
-fn percent_encode(s: &str) -> String {
-    let mut out = String::new();
-    for b in s.bytes() {
-        if b.is_ascii_alphanumeric() || b"-_.~,".contains(&b) {
-            out.push(b as char);
-        } else {
-            out.push_str(&format!("%{b:02X}"));
-        }
-    }
-    out
-}
-
 fn short(s: &str) -> String {
     let mut t: String = s.chars().take(24).collect();
     if s.chars().count() > 24 {
@@ -158,7 +122,11 @@ pub fn encode(state: &AppState, embed: &Embed) -> String {
     if let Some(c) = &embed.controls {
         pairs.push(("controls".into(), c.join(",")));
     }
-    pairs.iter().map(|(k, v)| format!("{k}={}", percent_encode(v))).collect::<Vec<_>>().join("&")
+    let mut query = form_urlencoded::Serializer::new(String::new());
+    for (k, v) in &pairs {
+        query.append_pair(k, v);
+    }
+    query.finish()
 }
 
 fn range_text(spec: &ParamSpec) -> String {
@@ -238,17 +206,26 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
     let mut has_base = false;
     let mut seen: Vec<String> = Vec::new();
     let mut view = state.frf_view;
-    for pair in query.split('&').filter(|p| !p.is_empty()) {
-        let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
-        let (key, value) = (percent_decode(k), percent_decode(v));
+    for (key, value) in form_urlencoded::parse(query.as_bytes()) {
+        let (key, value) = (key.into_owned(), value.into_owned());
         if seen.contains(&key) {
             notices.push(format!("URL parameter {} is given more than once; using the first", short(&key)));
             continue;
         }
         seen.push(key.clone());
         let result: Result<(), String> = if let Some(bkey) = key.strip_prefix("b.") {
-            has_base = true;
-            apply_param(&mut base, bkey, &value).map(|_| ())
+            // Only a known parameter key pins a baseline (an unknown `b.x` is ignored like any
+            // unknown key).
+            match apply_param(&mut base, bkey, &value) {
+                Ok(known) => {
+                    has_base |= known;
+                    Ok(())
+                }
+                Err(e) => {
+                    has_base = true;
+                    Err(e)
+                }
+            }
         } else {
             match apply_param(&mut state.input, &key, &value) {
                 Ok(true) => Ok(()),
@@ -374,6 +351,29 @@ mod tests {
         assert!(notices.iter().any(|n| n.contains("characters long")));
         let (s, _, _) = decode("%zz=%ff&%E2%82%AC=1&=&&&ms=%32%34%30");
         assert_eq!(s.input.car.sprung_mass_kg, 240.0);
+    }
+
+    #[test]
+    fn only_a_known_baseline_key_pins_a_baseline() {
+        let (s, _, n) = decode("b.x=1&b.utm=2");
+        assert_eq!(s.baseline, None, "unknown b. keys pin nothing");
+        assert!(n.is_empty(), "{n:?}");
+        let (s, _, _) = decode("b.ms=300");
+        assert_eq!(s.baseline.map(|b| b.car.sprung_mass_kg), Some(300.0));
+        let (s, _, n) = decode("b.ms=abc");
+        assert!(s.baseline.is_some() && n.iter().any(|m| m.contains("b.ms") || m.contains("ms=abc")), "{n:?}");
+    }
+
+    #[test]
+    fn queries_are_form_urlencoded_both_ways() {
+        let e = Embed { panel: Some(Panel::Bump), controls: Some(vec!["speed".into(), "height".into()]) };
+        let q = encode(&AppState::default(), &e);
+        assert!(q.contains("controls=speed%2Cheight"), "{q}");
+        let (_, back, _) = decode(&q);
+        assert_eq!(back, e);
+        // A plus is a space in a query, as browsers write it.
+        let (_, e, _) = decode("embed=bump&controls=speed,+height");
+        assert_eq!(e.controls, Some(vec!["speed".to_string(), "height".to_string()]));
     }
 
     #[test]

@@ -10,8 +10,6 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use qcar_plot::ticks::format_sig;
 use qcar_plot::{Figure, Geometry};
-use wasm_bindgen::JsCast;
-use wasm_bindgen::closure::Closure;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
@@ -110,18 +108,13 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     let measured: Rc<RefCell<Option<Measured>>> = use_mut_ref(|| None);
     let readout = use_state(|| None::<Readout>);
     {
+        // One window listener per chart (gloo-events: removed when the chart goes).
         let resize_tick = resize_tick.clone();
         use_effect_with((), move |_| {
             let listener = web_sys::window().map(|w| {
-                let cb = Closure::<dyn Fn()>::new(move || resize_tick.set(resize_tick.wrapping_add(1)));
-                w.add_event_listener_with_callback("resize", cb.as_ref().unchecked_ref()).ok();
-                (w, cb)
+                gloo_events::EventListener::new(&w, "resize", move |_| resize_tick.set(resize_tick.wrapping_add(1)))
             });
-            move || {
-                if let Some((w, cb)) = listener {
-                    w.remove_event_listener_with_callback("resize", cb.as_ref().unchecked_ref()).ok();
-                }
-            }
+            move || drop(listener)
         });
     }
     {
@@ -165,7 +158,7 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
         let geometry = geometry.clone();
         let readout = readout.clone();
         let figure = props.figure.clone();
-        Callback::from(move |e: MouseEvent| {
+        Callback::from(move |e: PointerEvent| {
             let dpr = device_pixel_ratio();
             let (cx, cy) = (f64::from(e.offset_x()), f64::from(e.offset_y()));
             let Some(g) = *geometry.borrow() else { return };
@@ -184,7 +177,7 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     let pick_at = {
         let geometry = geometry.clone();
         let on_pick = props.on_pick.clone();
-        move |e: &MouseEvent| {
+        move |e: &PointerEvent| {
             let Some(cb) = on_pick.as_ref() else { return };
             let dpr = device_pixel_ratio();
             let Some(g) = *geometry.borrow() else { return };
@@ -193,21 +186,25 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
             }
         }
     };
+    // Pointer events: mouse, pen and touch alike. A press shows the read-out (and, on a chart
+    // that seeks, moves the time cursor); with `touch-action: pan-y` a horizontal drag seeks
+    // while a vertical one still scrolls the page.
     let on_down = {
-        let (dragging, pick_at) = (dragging.clone(), pick_at.clone());
-        Callback::from(move |e: MouseEvent| {
+        let (dragging, pick_at, on_move) = (dragging.clone(), pick_at.clone(), on_move.clone());
+        Callback::from(move |e: PointerEvent| {
             *dragging.borrow_mut() = true;
             pick_at(&e);
+            on_move.emit(e);
         })
     };
     let on_up = {
         let dragging = dragging.clone();
-        Callback::from(move |_: MouseEvent| *dragging.borrow_mut() = false)
+        Callback::from(move |_: PointerEvent| *dragging.borrow_mut() = false)
     };
     let on_move = {
         let dragging = dragging.clone();
-        Callback::from(move |e: MouseEvent| {
-            if *dragging.borrow() && e.buttons() & 1 == 1 {
+        Callback::from(move |e: PointerEvent| {
+            if *dragging.borrow() && (e.buttons() & 1 == 1 || e.pointer_type() == "touch") {
                 pick_at(&e);
             }
             on_move.emit(e);
@@ -215,7 +212,7 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     };
     let on_leave = {
         let readout = readout.clone();
-        Callback::from(move |_: MouseEvent| {
+        Callback::from(move |_: PointerEvent| {
             *dragging.borrow_mut() = false;
             readout.set(None);
         })
@@ -249,7 +246,9 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
         <div class="chart-wrap">
             <canvas ref={canvas_ref} id={props.id.clone()} class={classes!("chart", props.class.clone())} role="img"
                 aria-label={props.aria_label.clone()} data-draws="0" data-series={n_series.to_string()}
-                onmousemove={on_move} onmouseleave={on_leave} onmousedown={on_down} onmouseup={on_up} />
+                style={props.on_pick.is_some().then_some("touch-action: pan-y")}
+                onpointermove={on_move} onpointerleave={on_leave.clone()} onpointercancel={on_leave}
+                onpointerdown={on_down} onpointerup={on_up} />
             <div class="time-cursor" style={cursor_style.clone().unwrap_or_default()} hidden={cursor_style.is_none()}></div>
             <div class="crosshair" style={line_style} hidden={idle}></div>
             <div class="readout" style={tip_style} hidden={idle}>{ for lines.iter().map(|l| html! { <div>{ l }</div> }) }</div>

@@ -2,6 +2,8 @@
 
 pub mod chart_canvas;
 pub mod equations;
+pub mod export_bar;
 pub mod metrics_table;
 pub mod modal_table;
 pub mod param_slider;
+pub mod print_summary;

@@ -1,0 +1,48 @@
+//! Small DOM helpers: reading controls at the edge, the page's address, the clipboard.
+
+use web_sys::{HtmlInputElement, HtmlSelectElement};
+use yew::prelude::*;
+
+use crate::state::AppState;
+use crate::url::{self, Embed};
+
+/// The value of the `<select>` an event came from.
+pub fn select_value(e: &Event) -> String {
+    let el: HtmlSelectElement = e.target_unchecked_into();
+    el.value()
+}
+
+/// Whether the checkbox an event came from is checked.
+pub fn checked(e: &Event) -> bool {
+    let el: HtmlInputElement = e.target_unchecked_into();
+    el.checked()
+}
+
+/// The text of the `<input>` an event came from.
+pub fn input_value(e: &Event) -> String {
+    let el: HtmlInputElement = e.target_unchecked_into();
+    el.value()
+}
+
+/// The page's address without its query: origin and path.
+pub fn page_url() -> String {
+    web_sys::window()
+        .map(|w| w.location())
+        .map(|l| format!("{}{}", l.origin().unwrap_or_default(), l.pathname().unwrap_or_default()))
+        .unwrap_or_default()
+}
+
+/// The page's address with the query of `state` and `embed`.
+pub fn permalink(state: &AppState, embed: &Embed) -> String {
+    format!("{}?{}", page_url(), url::encode(state, embed))
+}
+
+/// Best effort: the clipboard may be unavailable (permissions, insecure context); what was
+/// copied is shown on the page as well.
+pub fn copy_to_clipboard(text: &str) {
+    let Some(w) = web_sys::window() else { return };
+    let promise = w.navigator().clipboard().write_text(text);
+    let ignore = wasm_bindgen::closure::Closure::<dyn FnMut(wasm_bindgen::JsValue)>::new(|_| {});
+    let _ = promise.catch(&ignore);
+    ignore.forget(); // one tiny closure per click
+}

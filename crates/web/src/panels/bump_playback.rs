@@ -1,0 +1,192 @@
+//! The part of the bump panel that follows the time cursor: the animated schematic with its
+//! playback controls, the six bump charts and the damper's force–velocity chart, each with the
+//! cursor. It owns the playback: a tick or a scrubber move re-renders this component (and the
+//! charts' cursor overlays) only, never the rest of the page.
+
+use std::rc::Rc;
+
+use qcar_plot::ticks::{format_number, format_sig};
+use qcar_plot::{BumpChart, CarFrame, Figure, bump_chart, damper_fv_chart, damper_fv_csv};
+use qcar_sim::{BumpInput, BumpResponse, QuarterCar};
+use web_sys::HtmlInputElement;
+use yew::prelude::*;
+
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons, text_button};
+use crate::dom::select_value;
+use crate::export::{car_stem, road_stem};
+use crate::hooks::use_frame_loop;
+use crate::playback::{PlayAction, Playback, SPEEDS, sample_index};
+use crate::results::Shared;
+
+/// Properties of [`BumpPlayback`].
+#[derive(Properties, PartialEq)]
+pub struct BumpPlaybackProps {
+    /// The car and the bump.
+    pub input: BumpInput,
+    /// Their response.
+    pub response: Shared<BumpResponse>,
+    /// The pinned design's response.
+    #[prop_or_default]
+    pub baseline: Option<Shared<BumpResponse>>,
+    /// The pinned car (its damper law is drawn dashed on the F–v chart).
+    #[prop_or_default]
+    pub baseline_car: Option<QuarterCar>,
+}
+
+/// The schematic of the car at sample `i` of the response.
+fn car_frame(r: &BumpResponse, i: usize, exaggeration: f64, input: &BumpInput) -> CarFrame {
+    let s = &r.series;
+    let t = s.t_s[i];
+    // ±5 m of road around the wheel: wider than any schematic.
+    let road_x_m: Vec<f64> = (0..=200).map(|k| -5.0 + 0.05 * f64::from(k)).collect();
+    let road_z_m = road_x_m.iter().map(|dx| input.road.eval(input.speed_m_per_s * t + dx).0).collect();
+    let v = s.zs_vel_m_s[i] - s.zu_vel_m_s[i];
+    let sus = &input.car.suspension;
+    CarFrame {
+        t_s: t,
+        zs_m: s.zs_m[i],
+        zu_m: s.zu_m[i],
+        damper_velocity_m_s: v,
+        damper_coeff_n_s_per_m: s.damper_coeff_n_s_per_m[i],
+        in_contact: s.in_contact[i],
+        static_tire_deflection_m: input.car.static_tire_deflection_m(),
+        road_z_m,
+        road_x_m,
+        exaggeration,
+        damper_high_speed: sus.is_two_stage() && v.abs() > sus.knee_velocity_m_per_s,
+        stop_gap_compression_m: sus.stop_gap_compression_m,
+        stop_force_n: s.stop_force_n[i],
+    }
+}
+
+/// The schematic, the playback controls and the cursor-following charts.
+#[function_component(BumpPlayback)]
+pub fn bump_playback(props: &BumpPlaybackProps) -> Html {
+    crate::perf::count_render("bump-playback");
+    let input = props.input;
+    let playback = use_reducer(Playback::default);
+    {
+        let dispatch = playback.dispatcher();
+        use_effect_with(input.duration_s.to_bits(), move |_| dispatch.dispatch(PlayAction::Duration(input.duration_s)));
+    }
+    {
+        let dispatch = playback.dispatcher();
+        use_frame_loop(playback.playing, Callback::from(move |dt| dispatch.dispatch(PlayAction::Tick(dt))));
+    }
+    let exaggeration = use_state(|| 3.0f64);
+    let r = &props.response;
+    let index = sample_index(playback.t_s, input.duration_s, r.series.t_s.len());
+    let figures = use_memo((r.clone(), props.baseline.clone()), |(now, base)| {
+        BumpChart::ALL.map(|which| Rc::new(Figure::Xy(bump_chart(which, now, base.as_ref().map(|b| &*b.0))))).to_vec()
+    });
+    let car_figure = use_memo((r.clone(), index, exaggeration.to_bits(), input), |(r, i, ex, input)| {
+        Figure::Car(car_frame(r, *i, f64::from_bits(*ex), input))
+    });
+    let fv_figure = use_memo((r.clone(), input.car, props.baseline_car, index), |(r, car, base, i)| {
+        Figure::Xy(damper_fv_chart(car, r, base.as_ref(), r.series.t_s.get(*i).copied()))
+    });
+    let in_contact = r.series.in_contact.get(index).copied().unwrap_or(true);
+
+    let seek = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |t: f64| dispatch.dispatch(PlayAction::Seek(t)))
+    };
+    let (stem, road) = (car_stem(&input), road_stem(&input));
+    let charts = figures.iter().zip(BumpChart::ALL).map(|(fig, which)| {
+        let short = matches!(which, BumpChart::DamperCoeff);
+        let id = format!("bump-{}", which.key());
+        let file = format!("bump-{}-{stem}-{road}", which.key());
+        let bar = export_bar(&format!("{id}-export"), picture_buttons(&id, fig, &file));
+        html! {
+            <div key={which.key()} class="bump-chart">
+                <ChartCanvas id={id.clone()} figure={Rc::clone(fig)}
+                    class={classes!(short.then_some("short"))} aria_label={format!("Bump response: {}", which.key())}
+                    cursor={Some(playback.t_s)} on_pick={seek.clone()} />
+                { bar }
+            </div>
+        }
+    });
+    let fv_chart = {
+        let file = format!("damper-fv-{stem}-{road}");
+        let mut buttons = picture_buttons("damper-fv-chart", &fv_figure, &file);
+        let run = r.clone();
+        buttons.push(text_button("CSV", format!("{file}.csv"), "text/csv", move || damper_fv_csv(&run)));
+        html! {
+            <div class="bump-chart fv-chart">
+                <ChartCanvas id="damper-fv-chart" figure={Rc::clone(&fv_figure)}
+                    aria_label="Damper force against velocity, with the run's trajectory" />
+                { export_bar("damper-fv-chart-export", buttons) }
+            </div>
+        }
+    };
+    let dispatch_of = |action: fn(f64) -> PlayAction| {
+        let dispatch = playback.dispatcher();
+        move |v: f64| dispatch.dispatch(action(v))
+    };
+    let dt_step = input.duration_s / 2000.0;
+    let on_play = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Toggle))
+    };
+    let on_back = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Step(-1, dt_step)))
+    };
+    let on_fwd = {
+        let dispatch = playback.dispatcher();
+        Callback::from(move |_: MouseEvent| dispatch.dispatch(PlayAction::Step(1, dt_step)))
+    };
+    let on_speed = {
+        let speed = dispatch_of(PlayAction::Speed);
+        Callback::from(move |e: Event| {
+            if let Ok(v) = select_value(&e).parse::<f64>() {
+                speed(v);
+            }
+        })
+    };
+    let on_scrub = {
+        let seek = seek.clone();
+        Callback::from(move |e: InputEvent| {
+            let el: HtmlInputElement = e.target_unchecked_into();
+            seek.emit(el.value_as_number());
+        })
+    };
+    let on_exaggeration = {
+        let exaggeration = exaggeration.clone();
+        Callback::from(move |e: InputEvent| {
+            let el: HtmlInputElement = e.target_unchecked_into();
+            let v = el.value_as_number();
+            if v.is_finite() {
+                exaggeration.set(v.clamp(1.0, 10.0));
+            }
+        })
+    };
+    let state_text = if in_contact { "in contact" } else { "airborne" };
+    html! {
+        <>
+            <div class="animation" id="car-animation">
+                <ChartCanvas id="car-chart" figure={Rc::clone(&car_figure)} class={classes!("car")}
+                    aria_label="Quarter-car schematic at the cursor time" />
+                <div class="controls">
+                    <button type="button" id="step-back" onclick={on_back} aria-label="Step back">{ "◀" }</button>
+                    <button type="button" id="play" onclick={on_play}>{ if playback.playing { "Pause" } else { "Play" } }</button>
+                    <button type="button" id="step-fwd" onclick={on_fwd} aria-label="Step forward">{ "▶" }</button>
+                    <select id="play-speed" onchange={on_speed} aria-label="Playback speed">
+                        { for SPEEDS.iter().map(|(v, label)| html! {
+                            <option value={v.to_string()} selected={playback.speed == *v}>{ *label }</option>
+                        }) }
+                    </select>
+                    <label>{ "vertical ×" }
+                        <input type="range" id="exaggeration" min="1" max="10" step="0.5" value={exaggeration.to_string()} oninput={on_exaggeration} />
+                        { format_number(*exaggeration) }</label>
+                    <span class="note" id="contact-state" data-contact={state_text}>{ format!("t = {} s · {state_text}", format_sig(playback.t_s, 3)) }</span>
+                </div>
+                <input type="range" id="time-scrubber" class="scrubber" min="0" max={input.duration_s.to_string()}
+                    step={(input.duration_s / 2000.0).to_string()} value={playback.t_s.to_string()} oninput={on_scrub}
+                    aria-label="Time cursor (also: press and drag on any bump chart)" />
+            </div>
+            <div class="bump-grid">{ for charts }{ fv_chart }</div>
+        </>
+    }
+}

@@ -1,0 +1,32 @@
+//! The equations panel: the equations of motion with the current numbers.
+
+use qcar_sim::QuarterCar;
+use qcar_sim::modal::UndampedMode;
+use yew::prelude::*;
+
+use crate::components::equations::Equations;
+use crate::components::export_bar::teaching;
+
+/// Properties of [`EquationsPanel`].
+#[derive(Properties, PartialEq)]
+pub struct EquationsPanelProps {
+    /// The car.
+    pub car: QuarterCar,
+    /// Its undamped modes (the roots of the characteristic equation).
+    pub undamped: [UndampedMode; 2],
+}
+
+/// The equations panel.
+#[function_component(EquationsPanel)]
+pub fn equations_panel(props: &EquationsPanelProps) -> Html {
+    crate::perf::count_render("equations-panel");
+    html! {
+        <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
+            <h2>{ "Equations of motion" }</h2>
+            <Equations car={props.car} undamped={props.undamped} />
+            { teaching("What am I looking at?", html! {
+                <p>{ "The two equations balance forces on the body (top) and on the wheel, written with your numbers. The characteristic equation comes from det(K − ω²M) = 0; its two roots are the undamped natural frequencies squared." }</p>
+            }) }
+        </section>
+    }
+}

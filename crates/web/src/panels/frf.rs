@@ -1,0 +1,130 @@
+//! The frequency-response panel: output, magnitude or phase, unit and axes, the report's view,
+//! the chart with the natural frequencies marked, the peaks, the downloads.
+
+use std::rc::Rc;
+
+use qcar_plot::ticks::{format_number, format_sig};
+use qcar_plot::{Figure, FreqMark, FreqUnit, FrfView, frf_chart, report_view_chart};
+use qcar_sim::{FrfOutput, QuarterCar};
+use yew::prelude::*;
+
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons, teaching, text_button};
+use crate::dom::{checked, select_value};
+use crate::results::{Linear, Shared, web_grid};
+use crate::state::{Action, AppState, default_range};
+
+/// Properties of [`FrfPanel`].
+#[derive(Properties, PartialEq)]
+pub struct FrfPanelProps {
+    /// The car.
+    pub car: QuarterCar,
+    /// Its linear results.
+    pub linear: Shared<Linear>,
+    /// The pinned design's.
+    #[prop_or_default]
+    pub baseline: Option<Shared<Linear>>,
+    /// How the response is shown.
+    pub view: FrfView,
+    /// The reducer's dispatcher.
+    pub dispatch: UseReducerDispatcher<AppState>,
+}
+
+/// The frequency-response panel.
+#[function_component(FrfPanel)]
+pub fn frf_panel(props: &FrfPanelProps) -> Html {
+    crate::perf::count_render("frf-panel");
+    let view = props.view;
+    let figure = use_memo((props.linear.clone(), props.baseline.clone(), view, props.car), |(lin, base, view, car)| {
+        if view.is_report() {
+            return Figure::Xy(report_view_chart(car, &web_grid()));
+        }
+        let marks: Vec<FreqMark> = lin
+            .modal
+            .undamped
+            .iter()
+            .map(|m| FreqMark { label: m.mode.label().to_string(), freq_hz: m.freq_hz })
+            .collect();
+        Figure::Xy(frf_chart(&lin.frf, view, &marks, base.as_ref().map(|b| &b.frf)))
+    });
+    let set_view = {
+        let dispatch = props.dispatch.clone();
+        move |v: FrfView| dispatch.dispatch(Action::SetFrfView(v))
+    };
+    let on_output = {
+        let set_view = set_view.clone();
+        Callback::from(move |e: Event| {
+            if let Some(o) = FrfOutput::from_key(&select_value(&e)) {
+                set_view(FrfView { output: o, ..view });
+            }
+        })
+    };
+    let on_quantity = {
+        let set_view = set_view.clone();
+        Callback::from(move |e: Event| set_view(FrfView { phase: select_value(&e) == "phase", ..view }))
+    };
+    let on_unit = {
+        let set_view = set_view.clone();
+        Callback::from(move |e: Event| {
+            let unit = FreqUnit::from_key(&select_value(&e)).unwrap_or(FreqUnit::Hz);
+            set_view(FrfView { unit, range: Some(default_range(unit)), ..view });
+        })
+    };
+    let on_xlog = {
+        let set_view = set_view.clone();
+        Callback::from(move |e: Event| set_view(FrfView { x_log: checked(&e), ..view }))
+    };
+    let on_ylog = Callback::from(move |e: Event| set_view(FrfView { y_log: checked(&e), ..view }));
+    let on_report = {
+        let dispatch = props.dispatch.clone();
+        Callback::from(move |_| dispatch.dispatch(Action::ReportView))
+    };
+    let peaks = props.linear.frf.peaks_of(view.output).map(|p| {
+        let at = match view.unit {
+            FreqUnit::Hz => format!("{} Hz", format_number((p.freq_hz * 1e4).round() / 1e4)),
+            FreqUnit::RadPerS => format!("{} rad/s", format_number((p.omega_rad_s * 1e4).round() / 1e4)),
+        };
+        html! { <li>{ format!("{} {} at {at}", format_sig(p.mag, 5), view.output.unit()) }</li> }
+    });
+    let name = format!("frf-{}-{}", view.output.key(), crate::export::car_stem_of(&props.car));
+    let mut buttons = picture_buttons("frf-chart", &figure, &name);
+    let (lin, car) = (props.linear.clone(), props.car);
+    buttons.push(text_button("CSV", format!("{name}.csv"), "text/csv", move || qcar_sim::export::frf_csv(&lin.frf)));
+    let (lin, car) = (props.linear.clone(), car);
+    buttons.push(text_button("JSON", format!("{name}.json"), "application/json", move || {
+        qcar_sim::export::frf_json(&car, &lin.frf).to_string()
+    }));
+    html! {
+        <section class="panel frf-panel" id="frf-panel" aria-label="Frequency response">
+            <h2>{ "Frequency response" }</h2>
+            <div class="controls" id="frf-controls">
+                <select id="frf-output" onchange={on_output} aria-label="Output">
+                    { for FrfOutput::ALL.into_iter().map(|o| html! {
+                        <option value={o.key()} selected={view.output == o}>{ o.label() }</option>
+                    }) }
+                </select>
+                <select id="frf-quantity" onchange={on_quantity} aria-label="Magnitude or phase">
+                    <option value="mag" selected={!view.phase}>{ "magnitude" }</option>
+                    <option value="phase" selected={view.phase}>{ "phase" }</option>
+                </select>
+                <select id="frf-unit" onchange={on_unit} aria-label="Frequency unit">
+                    <option value={FreqUnit::Hz.key()} selected={view.unit == FreqUnit::Hz}>{ "Hz" }</option>
+                    <option value={FreqUnit::RadPerS.key()} selected={view.unit == FreqUnit::RadPerS}>{ "rad/s" }</option>
+                </select>
+                <label><input type="checkbox" id="frf-xlog" checked={view.x_log} onchange={on_xlog} />{ " log f" }</label>
+                <label><input type="checkbox" id="frf-ylog" checked={view.y_log} onchange={on_ylog} />{ " log |H|" }</label>
+                <button type="button" id="report-view" onclick={on_report} class={classes!(view.is_report().then_some("active"))}>{ "Report view" }</button>
+            </div>
+            <ChartCanvas id="frf-chart" figure={Rc::clone(&figure)} aria_label="Frequency response" />
+            { export_bar("frf-export", buttons) }
+            <ul class="peaks" id="frf-peaks">{ for peaks }</ul>
+            { teaching("What am I looking at?", html! {
+                <>
+                <p>{ "How much of a sinusoidal road input of each frequency reaches the body, the wheel, the suspension and the tire. The dashed lines mark the undamped natural frequencies. More damping lowers the resonance peaks but raises the response between and above them: resonance control against isolation. (Road holding gains where the wheel-hop peak falls.)" }</p>
+                <p>{ "The source report's \"acceleration response\" figure actually plots the displacement transmissibility |Zs/Z0| against ω in rad/s (its MATLAB variable f is ω), on linear axes, for Ceq = 500 and 750 N·s/m. \"Report view\" draws that figure for this car's masses and springs (and this car's own damper as a third curve when it is neither)." }</p>
+                <p>{ "The report's \"Zs/Zo = 13068, Zu/Zo = 11013\" (body mode) and \"−0.3356, 3.025\" (wheel hop) are not mode shapes and not frequency responses: a forced response is not a mode shape, the undamped response at a natural frequency is unbounded, and at any ω the ratio of the two numbers must be the mode's zs/zu (9.84 and −0.0178), while 13068/11013 = 1.19 and −0.3356/3.025 = −0.11. Its formulas also carry a stray factor Mu (units of kg)." }</p>
+                </>
+            }) }
+        </section>
+    }
+}

@@ -1,0 +1,89 @@
+//! The modes panel: the modal tables, and the mode-shape picture, animated on request. The
+//! picture is its own component: a frame of the mode animation re-renders it alone.
+
+use std::rc::Rc;
+
+use qcar_plot::Figure;
+use qcar_sim::{ModalAnalysis, QuarterCar};
+use yew::prelude::*;
+
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons, teaching, text_button};
+use crate::components::modal_table::ModalTable;
+use crate::dom::checked;
+use crate::hooks::use_animation_clock;
+use crate::results::Shared;
+
+/// The mode animation runs this many seconds of modal time per real second.
+pub const MODE_SLOWDOWN: f64 = 0.2;
+
+/// Properties of [`ModesPanel`].
+#[derive(Properties, PartialEq)]
+pub struct ModesPanelProps {
+    /// The car (for the downloads).
+    pub car: QuarterCar,
+    /// Its modal analysis.
+    pub modal: Shared<ModalAnalysis>,
+    /// The pinned design's.
+    #[prop_or_default]
+    pub baseline: Option<Shared<ModalAnalysis>>,
+}
+
+/// The modes panel.
+#[function_component(ModesPanel)]
+pub fn modes_panel(props: &ModesPanelProps) -> Html {
+    crate::perf::count_render("modes-panel");
+    let animate = use_state(|| false);
+    let on_animate = {
+        let animate = animate.clone();
+        Callback::from(move |e: Event| animate.set(checked(&e)))
+    };
+    html! {
+        <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
+            <h2>{ "Natural frequencies and modes" }</h2>
+            <ModalTable modal={Rc::clone(&props.modal.0)} baseline={props.baseline.as_ref().map(|b| Rc::clone(&b.0))} />
+            <label class="check"><input type="checkbox" id="animate-modes" checked={*animate} onchange={on_animate} />
+                { " animate the mode shapes: each at its natural frequency, shown 5× slower than real" }</label>
+            <ModesPicture car={props.car} modal={props.modal.clone()} animate={*animate} />
+            { teaching("What am I looking at?", html! {
+                <>
+                <p>{ "Body bounce: body and wheel move together, the body much more (zs/zu ≫ 1); it sets ride comfort. Wheel hop: the wheel bounces on the tire with the body nearly still (zs/zu ≈ 0, opposite sign); it sets road holding. Modes are named by shape, not by frequency order." }</p>
+                <p>{ "The source report quotes zs/zu = 9.8717 for body bounce; 9.8428 is right (it used a rounded ω)." }</p>
+                </>
+            }) }
+        </section>
+    }
+}
+
+/// Properties of [`ModesPicture`].
+#[derive(Properties, PartialEq)]
+pub struct ModesPictureProps {
+    /// The car (for the downloads).
+    pub car: QuarterCar,
+    /// Its modal analysis.
+    pub modal: Shared<ModalAnalysis>,
+    /// Whether the modes move.
+    pub animate: bool,
+}
+
+/// The mode-shape picture and its downloads; ticks on its own while animated.
+#[function_component(ModesPicture)]
+pub fn modes_picture(props: &ModesPictureProps) -> Html {
+    crate::perf::count_render("modes-picture");
+    // Each mode at its own natural frequency, five times slower than real.
+    let phase = use_animation_clock(props.animate, MODE_SLOWDOWN);
+    let figure = use_memo((props.modal.clone(), phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
+    let name = format!("modes-{}", crate::export::car_stem_of(&props.car));
+    let (modal, car) = (props.modal.clone(), props.car);
+    let mut buttons = picture_buttons("modes-chart", &figure, &name);
+    buttons.push(text_button("JSON", format!("{name}.json"), "application/json", move || {
+        qcar_sim::export::modal_json(&car, &modal).to_string()
+    }));
+    html! {
+        <>
+            <ChartCanvas id="modes-chart" figure={Rc::clone(&figure)} class={classes!("modes")}
+                aria_label="Mode shapes: body and wheel displaced by each undamped mode" />
+            { export_bar("modes-export", buttons) }
+        </>
+    }
+}

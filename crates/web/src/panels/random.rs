@@ -1,0 +1,180 @@
+//! The random-road panel: the ISO 8608 class and the seed, the analytic RMS values (live), the
+//! design map (once the sliders rest), and the nonlinear run on a synthesised road on request.
+
+use std::rc::Rc;
+
+use qcar_plot::ticks::{format_number, format_sig as fmt};
+use qcar_plot::{Figure, design_map_chart};
+use qcar_sim::random_road::{RECORD_DURATION, time_domain_run};
+use qcar_sim::ride::{RideRms, RoadClass, design_map, ride_rms};
+use qcar_sim::{BumpInput, LinearModel, QuarterCar};
+use yew::prelude::*;
+
+use super::time_domain::{RunOutcome, TimeDomainTable};
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons, teaching, text_button};
+use crate::dom::{input_value, select_value};
+use crate::export::car_stem;
+use crate::hooks::use_debounced;
+use crate::results::Shared;
+use crate::state::{Action, AppState};
+
+/// Properties of [`RandomPanel`].
+#[derive(Properties, PartialEq)]
+pub struct RandomPanelProps {
+    /// The car and the bump (the speed is shared with the bump).
+    pub input: BumpInput,
+    /// The ISO 8608 class.
+    pub class: RoadClass,
+    /// The seed of the synthesised road.
+    pub seed: u64,
+    /// The pinned car.
+    #[prop_or_default]
+    pub baseline_car: Option<QuarterCar>,
+    /// The reducer's dispatcher.
+    pub dispatch: UseReducerDispatcher<AppState>,
+}
+
+/// What a time-domain run was made for: a run for other settings is marked as such.
+type RunKey = (QuarterCar, RoadClass, u64, u64);
+
+fn rows(r: &RideRms) -> [(&'static str, &'static str, String); 4] {
+    [
+        ("accel", "RMS body acceleration (m/s²)", fmt(r.sprung_accel_m_s2, 4)),
+        (
+            "weighted",
+            "Wk-weighted RMS, ISO 2631-1 (m/s²)",
+            format!("{} ({})", fmt(r.weighted_sprung_accel_m_s2, 4), r.comfort),
+        ),
+        ("travel", "RMS suspension travel (mm)", fmt(r.travel_m * 1e3, 4)),
+        (
+            "tire",
+            "RMS dynamic tire load (N)",
+            format!(
+                "{} ({} of static; if Gaussian, unloaded {} % of the time)",
+                fmt(r.dynamic_tire_load_n, 4),
+                fmt(r.dynamic_tire_load_ratio, 3),
+                fmt(r.airborne_share_estimate * 100.0, 2)
+            ),
+        ),
+    ]
+}
+
+/// The random-road panel.
+#[function_component(RandomPanel)]
+pub fn random_panel(props: &RandomPanelProps) -> Html {
+    crate::perf::count_render("random-panel");
+    let (car, class, seed) = (props.input.car, props.class, props.seed);
+    let speed = props.input.speed_m_per_s;
+    let ride =
+        use_memo((car, class, speed.to_bits()), |(car, class, _)| ride_rms(&LinearModel::from_car(car), *class, speed));
+    let base_ride = use_memo((props.baseline_car, class, speed.to_bits()), |(b, class, _)| {
+        b.map(|car| ride_rms(&LinearModel::from_car(&car), *class, speed))
+    });
+    let settled = use_debounced((car, class, speed.to_bits(), props.baseline_car), 200);
+    let design = use_memo(settled, |(car, class, s, base)| {
+        let v = f64::from_bits(*s);
+        let map = design_map(&LinearModel::from_car(car), *class, v, 20);
+        let base_map = base.map(|b| design_map(&LinearModel::from_car(&b), *class, v, 20));
+        (map, base_map)
+    });
+    let design_figure = use_memo(Shared(Rc::clone(&design)), |d| Figure::Xy(design_map_chart(&d.0.0, d.0.1.as_ref())));
+    let outcome = use_state(|| None::<(RunKey, Shared<RunOutcome>)>);
+    let key: RunKey = (car, class, speed.to_bits(), seed);
+
+    let on_class = {
+        let dispatch = props.dispatch.clone();
+        Callback::from(move |e: Event| {
+            if let Some(c) = RoadClass::from_key(&select_value(&e)) {
+                dispatch.dispatch(Action::SetRoadClass(c));
+            }
+        })
+    };
+    let on_seed = {
+        let dispatch = props.dispatch.clone();
+        Callback::from(move |e: Event| dispatch.dispatch(Action::SetSeed(input_value(&e))))
+    };
+    let on_run = {
+        let (outcome, estimate) = (outcome.clone(), ride.airborne_share_estimate);
+        Callback::from(move |_: MouseEvent| {
+            let result = time_domain_run(&car, class, seed, speed, RECORD_DURATION.default, &mut |_| {})
+                .map_err(|e| e.to_string());
+            outcome.set(Some((key, Shared(Rc::new(RunOutcome { class, result, airborne_estimate: estimate })))));
+        })
+    };
+    let base_rows = base_ride.as_ref().as_ref().map(rows);
+    let table = rows(&ride).into_iter().enumerate().map(|(i, (q, label, v))| {
+        let b = base_rows.as_ref().map(|b| b[i].2.clone());
+        html! {
+            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ v }</td>
+                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
+            </tr>
+        }
+    });
+    let run = (*outcome).clone().map(|(k, o)| {
+        html! {
+            <>
+            if k != key {
+                <p class="note" id="random-stale">{ "This run was made for other settings: run it again to see the current car on this road." }</p>
+            }
+            <TimeDomainTable outcome={o} />
+            </>
+        }
+    });
+    let kmh = format_number((speed * 36.0).round() / 10.0);
+    let name = format!("design-map-class{}-{}-v{kmh}kmh", class.key(), car_stem(&props.input));
+    let mut buttons = picture_buttons("design-map", &design_figure, &name);
+    let d = Rc::clone(&design);
+    buttons.push(text_button("CSV", format!("{name}.csv"), "text/csv", move || {
+        let mut csv = String::from("damping_n_s_per_m,weighted_sprung_accel_m_s2,dynamic_tire_load_ratio,travel_m\n");
+        for p in &d.0.points {
+            csv.push_str(&format!(
+                "{},{},{},{}\n",
+                p.damping_n_s_per_m, p.weighted_sprung_accel_m_s2, p.dynamic_tire_load_ratio, p.travel_m
+            ));
+        }
+        csv
+    }));
+    let map = &design.0;
+    html! {
+        <section class="panel random-panel" id="random-panel" aria-label="Random road">
+            <h2>{ "Random road (ISO 8608) and ride comfort (ISO 2631-1)" }</h2>
+            <div class="controls">
+                <label>{ "Road class " }
+                    <select id="random-class" onchange={on_class}>
+                        { for RoadClass::ALL.into_iter().map(|c| html! {
+                            <option value={c.key()} selected={c == class}>{ format!("{} (Gd(n0) = {} × 10⁻⁶ m³)", c.key(), format_number(c.gd_n0_m3() * 1e6)) }</option>
+                        }) }
+                    </select>
+                </label>
+                <span class="note">{ format!("at {kmh} km/h (the speed slider)") }</span>
+                <label>{ "seed " }<input type="number" id="random-seed" min="0" step="1" value={seed.to_string()} onchange={on_seed} /></label>
+                <button type="button" id="run-random" onclick={on_run}>{ format!("Run the nonlinear model on this road ({} s record)", format_number(RECORD_DURATION.default - qcar_sim::random_road::SETTLE_S)) }</button>
+            </div>
+            <table id="random-rms">
+                <caption>{ "Linear model, analytic: σ² = ∫ |H(f)|² Gz(f) df over 0.011–2.83 cycles/m" }</caption>
+                <thead><tr><th>{ "measure" }</th><th>{ "current" }</th>
+                    if base_rows.is_some() { <th class="baseline">{ "baseline" }</th> }
+                </tr></thead>
+                <tbody>{ for table }</tbody>
+            </table>
+            { for run }
+            <ChartCanvas id="design-map" figure={Rc::clone(&design_figure)} aria_label="Design map: comfort against road holding as the damper sweeps" />
+            { export_bar("design-export", buttons) }
+            <p class="note">{ format!(
+                "Comfort (Wk-weighted) is best near Cs = {} N·s/m; the unweighted body acceleration near {} N·s/m (closed form Ks·√(M/Kt) = {} N·s/m with M = Ms + Mu, for a linear symmetric damper, a road of white velocity over an unbounded band, Ct = 0 and no weighting); road holding near {} N·s/m. The gap between the first two is the Wk weighting, which discounts the body-bounce frequency (~1.4 Hz) against 4–8 Hz; Ct moves the optimum little.",
+                fmt(map.comfort_optimum.damping_n_s_per_m, 3),
+                fmt(map.comfort_optimum_unweighted.damping_n_s_per_m, 3),
+                fmt(map.comfort_optimum_closed_form_n_s_per_m, 3),
+                fmt(map.road_holding_optimum.damping_n_s_per_m, 3)) }</p>
+            <p class="note" id="comfort-indicative">{ "The ISO 2631-1 wording (Annex C) is for the overall vibration total value at a passenger's seat; here it is the body acceleration of a quarter car with no seat, pitch or roll: read it as indicative." }</p>
+            <p class="note" id="road-holding-note">{ "Road holding: for a Gaussian tire load the share of time it is unloaded is Φ(−Fst/σ): a ratio σ/Fst of 1/3 already means about 0.1 %, and beyond it the linear results stop holding (the wheel leaves the road). Run the nonlinear model to measure the airborne share." }</p>
+            { teaching("What am I looking at?", html! {
+                <>
+                <p>{ "A single bump shows a transient; ride engineers judge a suspension on random roads by three numbers: comfort (body acceleration weighted by the ISO 2631-1 filter Wk, which stresses 4–8 Hz), suspension working space (travel) and road holding (how much the tire load varies). ISO 8608 classes roads A (very good) to H by the roughness of their profile; each class up quadruples the roughness and doubles every RMS value." }</p>
+                <p>{ "The design map sweeps the damper: too soft and the body floats (poor comfort and poor road holding), too hard and the road's harshness goes straight to the body while the wheel, tied to it, hops harder on the tire: road holding worsens too. Comfort and road holding want different dampers; the curve between the two optima is the compromise. The time-domain run uses the nonlinear model: on a rough road at speed the wheel leaves the road and the linear numbers no longer hold." }</p>
+                </>
+            }) }
+        </section>
+    }
+}

@@ -1,0 +1,138 @@
+//! Re-render only what changed (wasm-bindgen-test in Chromium): each panel counts its renders
+//! (`qcar_web::perf::render_count`), and a change must re-render only the panels whose inputs
+//! it changes.
+#![cfg(target_arch = "wasm32")]
+
+use std::time::Duration;
+
+use qcar_web::App;
+use qcar_web::perf::render_count;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+use web_sys::{Element, HtmlElement, HtmlInputElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+async fn wait(ms: u64) {
+    yew::platform::time::sleep(Duration::from_millis(ms)).await;
+}
+
+async fn mount() -> Element {
+    let doc = web_sys::window().and_then(|w| w.document()).expect("a document");
+    let root = doc.create_element("div").expect("div");
+    root.set_attribute("style", "width: 1200px").expect("style");
+    doc.body().expect("body").append_child(&root).expect("append");
+    yew::Renderer::<App>::with_root(root.clone()).render();
+    quiet().await;
+    root
+}
+
+/// Waits until no component has rendered for 300 ms (the first render and the design map's
+/// debounce are over), at most 10 s.
+async fn quiet() {
+    for _ in 0..40 {
+        let before = counts();
+        wait(300).await;
+        if rerendered(&before).is_empty() {
+            return;
+        }
+    }
+}
+
+fn find<T: JsCast>(root: &Element, selector: &str) -> T {
+    root.query_selector(selector)
+        .ok()
+        .flatten()
+        .unwrap_or_else(|| panic!("no element matches {selector}"))
+        .dyn_into::<T>()
+        .unwrap_or_else(|_| panic!("{selector} has another type"))
+}
+
+fn fire(target: &HtmlInputElement, kind: &str) {
+    let init = web_sys::EventInit::new();
+    init.set_bubbles(true); // Yew listens at the root
+    let ev = web_sys::Event::new_with_event_init_dict(kind, &init).expect("event");
+    target.dispatch_event(&ev).expect("dispatch");
+}
+
+const PANELS: [&str; 10] = [
+    "app",
+    "params-panel",
+    "equations-panel",
+    "modes-panel",
+    "modes-picture",
+    "frf-panel",
+    "bump-panel",
+    "bump-playback",
+    "random-panel",
+    "random-time-domain",
+];
+
+fn counts() -> Vec<(&'static str, u32)> {
+    PANELS.iter().map(|p| (*p, render_count(p))).collect()
+}
+
+/// The panels that re-rendered between two snapshots.
+fn rerendered(before: &[(&'static str, u32)]) -> Vec<&'static str> {
+    before.iter().filter(|(p, n)| render_count(p) > *n).map(|(p, _)| *p).collect()
+}
+
+// One test, one app, the checks in sequence: the counts are per component name, so no other
+// app may render meanwhile.
+#[wasm_bindgen_test]
+async fn each_change_rerenders_only_what_it_changes() {
+    let root = mount().await;
+
+    // A time-scrubber move, then playback ticks: the playback component only.
+    let scrubber: HtmlInputElement = find(&root, "#time-scrubber");
+    let before = counts();
+    scrubber.set_value("0.3");
+    fire(&scrubber, "input");
+    wait(60).await;
+    assert_eq!(rerendered(&before), ["bump-playback"], "scrubber");
+    find::<HtmlElement>(&root, "#play").click();
+    wait(60).await;
+    let before = counts();
+    wait(300).await; // some 18 frames of playback
+    assert!(render_count("bump-playback") > before[7].1 + 3, "playback ticks");
+    assert_eq!(rerendered(&before), ["bump-playback"], "playback");
+    find::<HtmlElement>(&root, "#play").click();
+    wait(60).await;
+
+    // A frame of the mode animation: the picture only.
+    find::<HtmlElement>(&root, "#animate-modes").click();
+    wait(60).await;
+    let before = counts();
+    wait(300).await;
+    assert!(render_count("modes-picture") > before[4].1 + 3, "the picture moves");
+    assert_eq!(rerendered(&before), ["modes-picture"], "mode animation");
+    find::<HtmlElement>(&root, "#animate-modes").click();
+    wait(60).await;
+
+    // A road slider: none of the linear panels.
+    let speed: HtmlInputElement = find(&root, "#param-speed");
+    let before = counts();
+    speed.set_value("54");
+    fire(&speed, "input");
+    wait(100).await;
+    let changed = rerendered(&before);
+    for untouched in ["equations-panel", "modes-panel", "modes-picture", "frf-panel"] {
+        assert!(!changed.contains(&untouched), "road slider: {untouched} re-rendered: {changed:?}");
+    }
+    assert!(changed.contains(&"bump-panel") && changed.contains(&"random-panel"), "{changed:?}");
+    quiet().await; // the design map's debounce
+
+    // A car slider after a time-domain run: not the run's table (the run is marked as stale).
+    find::<HtmlElement>(&root, "#run-random").click();
+    wait(100).await;
+    assert!(root.query_selector("#random-time-domain").ok().flatten().is_some(), "the run's table");
+    let before = counts();
+    let ms: HtmlInputElement = find(&root, "#param-ms");
+    ms.set_value("300");
+    fire(&ms, "input");
+    wait(100).await;
+    let changed = rerendered(&before);
+    assert!(!changed.contains(&"random-time-domain"), "car slider: {changed:?}");
+    assert!(changed.contains(&"random-panel") && changed.contains(&"frf-panel"), "{changed:?}");
+    assert!(root.query_selector("#random-stale").ok().flatten().is_some(), "the old run is marked as such");
+}
