@@ -26,13 +26,15 @@ cargo test -p qcar-web --locked --target wasm32-unknown-unknown
 
 step "release build (trunk build --release)"
 trunk build --release --offline
-wasm="$(ls dist/*.wasm)"
-gz=$(gzip -9 -c "$wasm" | wc -c)
-printf 'release wasm: %s bytes, %s bytes gzip (budget %s)\n' "$(wc -c <"$wasm")" "$gz" "$WASM_GZIP_BUDGET_BYTES"
-if [ "$gz" -gt "$WASM_GZIP_BUDGET_BYTES" ]; then
-  echo "release wasm is over the gzip budget" >&2
-  exit 1
-fi
+# The page's wasm and the worker's (which the page loads only for a long run), each in budget.
+for wasm in dist/*.wasm; do
+  gz=$(gzip -9 -c "$wasm" | wc -c)
+  printf 'release wasm %s: %s bytes, %s bytes gzip (budget %s)\n' "$(basename "$wasm")" "$(wc -c <"$wasm")" "$gz" "$WASM_GZIP_BUDGET_BYTES"
+  if [ "$gz" -gt "$WASM_GZIP_BUDGET_BYTES" ]; then
+    echo "release wasm $wasm is over the gzip budget" >&2
+    exit 1
+  fi
+done
 
 step "end-to-end tests (Playwright, Chromium)"
 node --test tests/e2e/

@@ -2,9 +2,10 @@
 // classroom with poor Wi-Fi), and a newly published build is never hidden behind a stale page.
 //
 // - Pages (navigations): network first; the cached copy only when the network fails.
-// - Everything else of this site (Trunk's hashed .js/.wasm/.css, the icon): cache first. A
-//   hashed name never changes content, so a cached copy is never stale; a new build has new
-//   names, fetched and cached on first use.
+// - Trunk's hashed files (name-<16 hex>.js/.wasm/.css/.svg): cache first. A hashed name never
+//   changes content, so a cached copy is never stale; a new build has new names, fetched and
+//   cached on first use.
+// - Everything else of this site (the worker's unhashed files): network first, like pages.
 // - After each page fetched from the network, cached files that page no longer references
 //   are dropped, so old builds do not pile up.
 // Scope: the folder this file is served from, so the site works under any path.
@@ -72,12 +73,21 @@ self.addEventListener('fetch', (event) => {
     })());
     return;
   }
+  const hashed = /-[0-9a-f]{16}(_bg)?\.(js|wasm|css|svg)$/.test(new URL(request.url).pathname);
   event.respondWith((async () => {
     const cache = await caches.open(CACHE);
-    const cached = await cache.match(request);
-    if (cached) return cached;
-    const response = await fetch(request);
-    if (response.ok) event.waitUntil(cache.put(request, response.clone()));
-    return response;
+    if (hashed) {
+      const cached = await cache.match(request);
+      if (cached) return cached;
+    }
+    try {
+      const response = await fetch(request);
+      if (response.ok) event.waitUntil(cache.put(request, response.clone()));
+      return response;
+    } catch (err) {
+      const cached = await cache.match(request);
+      if (cached) return cached;
+      throw err;
+    }
   })());
 });

@@ -1,11 +1,16 @@
-// Random input in a real browser: a few thousand slider moves, typed values (valid, out of
-// range, junk), selects and toggles. Fails on any console error or page error, on any NaN or
-// Infinity shown, and if the page stops responding. Seeded: FUZZ_SEED=… reproduces a run.
+// Random input in a real browser, to every control: sliders (car, road, two-stage damper,
+// stops, the time scrubber, the exaggeration), typed values (valid, out of range, junk), every
+// select (shape, FRF view, preset, road class, playback speed, embed panel), every toggle and
+// button (damper modes, two-stage, stops, FRF axes, report view, pin/unpin, reset, play/step,
+// mode animation, random-road run and cancel, copy link and embed code), the seed box, and
+// random URL loads. Fails on any console error or page error, on any NaN or Infinity shown, a
+// panic banner, or a page that stops responding. Seeded: FUZZ_SEED=… reproduces a run;
+// FUZZ_ACTIONS=10000 (./scripts/bench.sh) for the long run.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveDist, launch, waitForDraws } from './harness.mjs';
 
-const N_ACTIONS = Number(process.env.FUZZ_ACTIONS ?? 2000);
+const N_ACTIONS = Number(process.env.FUZZ_ACTIONS ?? 1500);
 const SEED = Number(process.env.FUZZ_SEED ?? 20261212);
 
 function mulberry32(a) {
@@ -53,14 +58,41 @@ test(`fuzz: ${N_ACTIONS} random changes (seed ${SEED})`, { timeout: 15 * 60 * 10
           el.value = t;
           el.dispatchEvent(new Event('change', { bubbles: true }));
         }, text);
-      } else if (kind < 0.95) {
-        const sel = pick(['#shape', '#frf-output', '#frf-quantity', '#frf-unit', '#preset']);
+      } else if (kind < 0.92) {
+        const sel = pick(['#shape', '#frf-output', '#frf-quantity', '#frf-unit', '#preset', '#random-class', '#play-speed', '#embed-panel']);
         const values = await page.locator(`${sel} option:not([disabled])`).evaluateAll((os) => os.map((o) => o.value));
-        await page.locator(sel).selectOption(pick(values));
-      } else {
-        const target = pick(['#asymmetric', '#frf-xlog', '#frf-ylog', '#report-view', '#pin', '#unpin', '#reset']);
+        if (values.length && (await page.locator(sel).isVisible())) await page.locator(sel).selectOption(pick(values));
+      } else if (kind < 0.985) {
+        const target = pick([
+          '#asymmetric', '#two-stage', '#bump-stops', '#frf-xlog', '#frf-ylog', '#report-view', '#pin', '#unpin',
+          '#reset', '#play', '#step-back', '#step-fwd', '#animate-modes', '#run-random', '#cancel-random',
+          '#copy-link', '#embed-code summary', '#copy-embed',
+        ]);
         const loc = page.locator(target);
-        if (await loc.count()) await loc.click();
+        if ((await loc.count()) && (await loc.isVisible()) && (await loc.isEnabled())) await loc.click();
+      } else if (kind < 0.993) {
+        const text = rnd() < 0.5 ? pick(junk) : String(Math.floor(rnd() * 1e6));
+        await page.locator('#random-seed').evaluate((el, t) => {
+          el.value = t;
+          el.dispatchEvent(new Event('change', { bubbles: true }));
+        }, text);
+      } else {
+        // A random link: known keys with good and bad values, unknown keys, junk.
+        const keys = ['ms', 'mu', 'ks', 'kt', 'ct', 'cc', 'cr', 'crh', 'cch', 'knee', 'stop-gap-compression', 'stop-gap-rebound',
+          'stop-rate', 'stop-cubic', 'height', 'length', 'speed', 'duration', 'shape', 'asym', 'frf', 'unit', 'report', 'class',
+          'seed', 'b.ms', 'b.x', 'embed', 'controls', 'zz'];
+        const parts = [];
+        for (let k = 0; k < 1 + Math.floor(rnd() * 6); k++) {
+          const v = rnd() < 0.4 ? pick(junk) : String(+(rnd() * 1000).toFixed(3));
+          parts.push(`${encodeURIComponent(pick(keys))}=${encodeURIComponent(v)}`);
+        }
+        await page.goto(`${server.url}?${parts.join('&')}`);
+        await page.locator('canvas.chart').first().waitFor();
+        if (await page.locator('.layout.embed').count()) {
+          // An embed has fewer controls: back to the whole page for what follows.
+          await page.goto(server.url);
+          await page.locator('canvas.chart').first().waitFor();
+        }
       }
       if (i % 50 === 49) {
         const text = await page.evaluate(() => document.body.innerText);

@@ -61,7 +61,7 @@ export const CHROMIUM_ARGS = [
  * Launches Chromium in a fresh profile. Every console error and page error is collected in
  * `errors`; tests assert it stays empty.
  */
-export async function launch({ width = 1440, height = 900 } = {}) {
+export async function launch({ width = 1440, height = 900, touch = false } = {}) {
   const profile = await mkdtemp(join(tmpdir(), 'qcar-e2e-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
@@ -69,6 +69,15 @@ export async function launch({ width = 1440, height = 900 } = {}) {
     args: CHROMIUM_ARGS,
     viewport: { width, height },
     deviceScaleFactor: 1,
+    ...(touch ? { hasTouch: true, isMobile: true } : {}),
+  });
+  // Every long task (over 50 ms on the main thread) from the first script on.
+  await context.addInitScript(() => {
+    window.__longTasks = [];
+    try {
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__longTasks.push({ start: e.startTime, ms: e.duration }); })
+        .observe({ type: 'longtask', buffered: true });
+    } catch (_) { /* not supported: nothing recorded */ }
   });
   const page = context.pages()[0] ?? (await context.newPage());
   const errors = [];
@@ -94,3 +103,11 @@ export async function waitForDraws(page, selector, n = 1) {
     { timeout: 20000 },
   );
 }
+
+/** The long tasks since `since` ms (performance.now()), longest first. */
+export async function longTasks(page, since = 0) {
+  return page.evaluate((t) => (window.__longTasks ?? []).filter((e) => e.start >= t).sort((a, b) => b.ms - a.ms), since);
+}
+
+/** The page's clock, ms (to measure long tasks from a point of a flow on). */
+export const pageNow = (page) => page.evaluate(() => performance.now());

@@ -2,7 +2,7 @@
 // the class and seed go into the link; no console errors.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, waitForDraws, screenshot } from './harness.mjs';
+import { serveDist, launch, waitForDraws, screenshot, longTasks, pageNow } from './harness.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -22,13 +22,27 @@ test('random road: classes, the nonlinear run and the link', async () => {
     assert.ok(Math.abs(d / c - 2) < 0.01, `one class up doubles the RMS: ${c} → ${d}`);
     await page.locator('#random-seed').fill('42');
     await page.locator('#random-seed').press('Enter');
+    // The nonlinear run goes to a Web Worker: the page shows its progress and never blocks
+    // for long (no task over 200 ms from the click to the result).
+    const t0 = await pageNow(page);
     await page.locator('#run-random').click();
-    await page.locator('#random-time-domain').waitFor();
+    await page.locator('#random-progress').waitFor();
+    await page.locator('#random-time-domain').waitFor({ timeout: 60000 });
+    const long = await longTasks(page, t0);
+    assert.ok(long.length === 0 || long[0].ms < 200, `longest task during the run: ${JSON.stringify(long[0])}`);
     assert.match(await page.locator('#random-time-domain caption').innerText(), /class D road, seed 42/);
     assert.match(await page.locator('#random-time-domain td[data-q="td-airborne"]').innerText(), /%$/);
     await page.waitForFunction(() => location.search.includes('class=D') && location.search.includes('seed=42'));
     await page.locator('#random-panel').scrollIntoViewIfNeeded();
     await screenshot(page, 'random');
+    // Cancel: a new run, stopped; the page takes the next one.
+    await page.locator('#random-class').selectOption('E');
+    await page.locator('#run-random').click();
+    await page.locator('#cancel-random').click();
+    assert.equal(await page.locator('#random-progress').count(), 0, 'the progress is gone');
+    assert.ok(await page.locator('#random-stale').isVisible(), 'the last table is marked as for other settings');
+    await page.locator('#run-random').click();
+    await page.waitForFunction(() => document.querySelector('#random-time-domain caption')?.innerText.includes('class E'), null, { timeout: 60000 });
     assert.deepEqual(errors, []);
   } finally {
     await close();

@@ -18,6 +18,7 @@ pub mod publish;
 pub mod results;
 pub mod state;
 pub mod url;
+pub mod worker;
 
 pub use app::App;
 

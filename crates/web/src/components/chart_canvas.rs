@@ -10,6 +10,8 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use qcar_plot::ticks::format_sig;
 use qcar_plot::{Figure, Geometry};
+use wasm_bindgen::JsCast;
+use wasm_bindgen::closure::Closure;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
@@ -98,6 +100,108 @@ fn readout_lines(figure: &Figure, x: f64) -> Vec<String> {
     lines
 }
 
+/// One draw of a figure on a canvas, with what it updates.
+struct DrawJob {
+    canvas: HtmlCanvasElement,
+    figure: Rc<Figure>,
+    tick: u32,
+    geometry: Rc<RefCell<Option<Geometry>>>,
+    measured: Rc<RefCell<Option<Measured>>>,
+}
+
+impl DrawJob {
+    fn run(self) {
+        let Self { canvas, figure, tick, geometry, measured } = self;
+        let cached = measured.borrow().filter(|(t, _)| *t == tick).map(|(_, s)| s);
+        let size = cached.or_else(|| {
+            let s = css_size(&canvas);
+            if let Some(s) = s {
+                *measured.borrow_mut() = Some((tick, s));
+            }
+            s
+        });
+        let perf = web_sys::window().and_then(|w| w.performance());
+        let t0 = perf.as_ref().map_or(0.0, |p| p.now());
+        match draw_on_canvas(&canvas, &figure, size) {
+            Ok(geom) => {
+                // How long this draw took, for the browser benchmark's per-chart table.
+                let ms = perf.as_ref().map_or(0.0, |p| p.now()) - t0;
+                canvas.set_attribute("data-draw-ms", &format!("{ms:.3}")).ok();
+                *geometry.borrow_mut() = geom;
+                let n: u64 = canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
+                canvas.set_attribute("data-draws", &(n + 1).to_string()).ok();
+                canvas.remove_attribute("data-error").ok();
+                crate::perf::stamp_frame_done();
+            }
+            Err(e) => {
+                canvas.set_attribute("data-error", &e).ok();
+                web_sys::console::warn_1(&e.into());
+            }
+        }
+    }
+}
+
+/// A draw waiting for the browser to be idle (at most [`IDLE_TIMEOUT_MS`]); dropping it
+/// cancels it.
+struct IdleDraw {
+    handle: u32,
+    _callback: Closure<dyn FnMut()>,
+}
+
+/// The longest an off-screen chart waits for its redraw, ms.
+const IDLE_TIMEOUT_MS: u32 = 1000;
+
+impl IdleDraw {
+    fn schedule(job: DrawJob) -> Option<Self> {
+        let window = web_sys::window()?;
+        let mut job = Some(job);
+        let callback = Closure::<dyn FnMut()>::new(move || {
+            if let Some(job) = job.take() {
+                job.run();
+            }
+        });
+        let options = web_sys::IdleRequestOptions::new();
+        options.set_timeout(IDLE_TIMEOUT_MS);
+        let handle = window.request_idle_callback_with_options(callback.as_ref().unchecked_ref(), &options).ok()?;
+        Some(Self { handle, _callback: callback })
+    }
+}
+
+impl Drop for IdleDraw {
+    fn drop(&mut self) {
+        if let Some(w) = web_sys::window() {
+            w.cancel_idle_callback(self.handle);
+        }
+    }
+}
+
+/// Keeps `on_screen` up to date for one canvas; disconnects when dropped.
+struct Observer {
+    observer: web_sys::IntersectionObserver,
+    _callback: Closure<dyn FnMut(js_sys::Array)>,
+}
+
+impl Observer {
+    fn new(canvas: &HtmlCanvasElement, on_screen: Rc<RefCell<bool>>) -> Option<Self> {
+        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+            for entry in entries.iter() {
+                if let Ok(e) = entry.dyn_into::<web_sys::IntersectionObserverEntry>() {
+                    *on_screen.borrow_mut() = e.is_intersecting();
+                }
+            }
+        });
+        let observer = web_sys::IntersectionObserver::new(callback.as_ref().unchecked_ref()).ok()?;
+        observer.observe(canvas);
+        Some(Self { observer, _callback: callback })
+    }
+}
+
+impl Drop for Observer {
+    fn drop(&mut self) {
+        self.observer.disconnect();
+    }
+}
+
 /// A figure on a canvas; redraws when the figure or the window size changes.
 #[function_component(ChartCanvas)]
 pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
@@ -117,38 +221,35 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
             move || drop(listener)
         });
     }
+    // Whether the canvas is on screen (an IntersectionObserver, no layout reads): a change while
+    // it is off screen is drawn at idle time instead of in the frame, so that dragging a slider
+    // redraws only what can be seen; the rest catches up as soon as the page rests.
+    let on_screen = use_mut_ref(|| true);
+    let observer = use_mut_ref(|| None::<Observer>);
+    {
+        let (canvas_ref, on_screen, observer) = (canvas_ref.clone(), on_screen.clone(), observer.clone());
+        use_effect_with((), move |_| {
+            if let Some(canvas) = canvas_ref.cast::<HtmlCanvasElement>() {
+                *observer.borrow_mut() = Observer::new(&canvas, on_screen);
+            }
+            move || drop(observer.borrow_mut().take())
+        });
+    }
+    let idle = use_mut_ref(|| None::<IdleDraw>);
     {
         let canvas_ref = canvas_ref.clone();
         let geometry = geometry.clone();
         let measured = measured.clone();
+        let (on_screen, idle) = (on_screen.clone(), idle.clone());
         use_effect_with((props.figure.clone(), *resize_tick), move |(figure, tick)| {
+            // A newer figure replaces a pending idle draw (dropping it cancels it).
+            idle.borrow_mut().take();
             if let Some(canvas) = canvas_ref.cast::<HtmlCanvasElement>() {
-                let cached = measured.borrow().filter(|(t, _)| t == tick).map(|(_, s)| s);
-                let size = cached.or_else(|| {
-                    let s = css_size(&canvas);
-                    if let Some(s) = s {
-                        *measured.borrow_mut() = Some((*tick, s));
-                    }
-                    s
-                });
-                let perf = web_sys::window().and_then(|w| w.performance());
-                let t0 = perf.as_ref().map_or(0.0, |p| p.now());
-                match draw_on_canvas(&canvas, figure, size) {
-                    Ok(geom) => {
-                        // How long this draw took, for the browser benchmark's per-chart table.
-                        let ms = perf.as_ref().map_or(0.0, |p| p.now()) - t0;
-                        canvas.set_attribute("data-draw-ms", &format!("{ms:.3}")).ok();
-                        *geometry.borrow_mut() = geom;
-                        let n: u64 =
-                            canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
-                        canvas.set_attribute("data-draws", &(n + 1).to_string()).ok();
-                        canvas.remove_attribute("data-error").ok();
-                        crate::perf::stamp_frame_done();
-                    }
-                    Err(e) => {
-                        canvas.set_attribute("data-error", &e).ok();
-                        web_sys::console::warn_1(&e.into());
-                    }
+                let job = DrawJob { canvas, figure: figure.clone(), tick: *tick, geometry, measured };
+                if *on_screen.borrow() {
+                    job.run();
+                } else {
+                    *idle.borrow_mut() = IdleDraw::schedule(job);
                 }
             }
             || ()
@@ -186,14 +287,22 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
             }
         }
     };
-    // Pointer events: mouse, pen and touch alike. A press shows the read-out (and, on a chart
-    // that seeks, moves the time cursor); with `touch-action: pan-y` a horizontal drag seeks
-    // while a vertical one still scrolls the page.
+    // Pointer events: mouse, pen and touch alike. A press shows the read-out (a mouse or pen
+    // press on a chart that seeks also moves the time cursor); with `touch-action: pan-y` a
+    // horizontal drag seeks while a vertical one still scrolls the page.
+    // Where a finger went down, until its drag is known to be sideways (then `None`).
+    let touch_from = use_mut_ref(|| None::<(i32, i32)>);
     let on_down = {
-        let (dragging, pick_at, on_move) = (dragging.clone(), pick_at.clone(), on_move.clone());
+        let (dragging, pick_at, on_move, touch_from) =
+            (dragging.clone(), pick_at.clone(), on_move.clone(), touch_from.clone());
         Callback::from(move |e: PointerEvent| {
             *dragging.borrow_mut() = true;
-            pick_at(&e);
+            *touch_from.borrow_mut() = (e.pointer_type() == "touch").then(|| (e.client_x(), e.client_y()));
+            // A mouse or pen press seeks at once; a finger only once it moves sideways (a
+            // vertical swipe is the browser's: it scrolls, and cancels the pointer).
+            if e.pointer_type() != "touch" {
+                pick_at(&e);
+            }
             on_move.emit(e);
         })
     };
@@ -204,7 +313,18 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     let on_move = {
         let dragging = dragging.clone();
         Callback::from(move |e: PointerEvent| {
-            if *dragging.borrow() && (e.buttons() & 1 == 1 || e.pointer_type() == "touch") {
+            let sideways = match *touch_from.borrow() {
+                // A finger seeks once it has moved at least 8 px, more across than down.
+                Some((x0, y0)) => {
+                    let (dx, dy) = ((e.client_x() - x0).abs(), (e.client_y() - y0).abs());
+                    dx >= 8 && dx > dy
+                }
+                None => true,
+            };
+            if sideways {
+                touch_from.borrow_mut().take();
+            }
+            if *dragging.borrow() && sideways && (e.buttons() & 1 == 1 || e.pointer_type() == "touch") {
                 pick_at(&e);
             }
             on_move.emit(e);

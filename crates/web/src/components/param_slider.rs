@@ -67,11 +67,25 @@ pub fn param_slider(props: &ParamSliderProps) -> Html {
         let cb = props.on_change.clone();
         move |text: String| cb.emit(show.parse(&text).map(|v| v / scale).map_err(|e| e.to_string()))
     };
+    // Slider input coalesced to one change per animation frame, for the latest value: a mouse
+    // reports every 8 ms, a frame is 16 ms, and each change recomputes the page's results.
+    let pending = use_mut_ref(|| None::<String>);
+    let frame = use_mut_ref(|| None::<gloo_render::AnimationFrame>);
     let on_slide = {
         let emit = emit.clone();
         Callback::from(move |e: InputEvent| {
             let input: HtmlInputElement = e.target_unchecked_into();
-            emit(input.value());
+            *pending.borrow_mut() = Some(input.value());
+            if frame.borrow().is_none() {
+                let (pending, frame_slot, emit) = (pending.clone(), frame.clone(), emit.clone());
+                let handle = gloo_render::request_animation_frame(move |_| {
+                    frame_slot.borrow_mut().take();
+                    if let Some(text) = pending.borrow_mut().take() {
+                        emit(text);
+                    }
+                });
+                *frame.borrow_mut() = Some(handle);
+            }
         })
     };
     let on_type = Callback::from(move |e: Event| {

@@ -5,7 +5,7 @@ use std::rc::Rc;
 
 use qcar_plot::ticks::{format_number, format_sig as fmt};
 use qcar_plot::{Figure, design_map_chart};
-use qcar_sim::random_road::{RECORD_DURATION, time_domain_run};
+use qcar_sim::random_road::RECORD_DURATION;
 use qcar_sim::ride::{RideRms, RoadClass, design_map, ride_rms};
 use qcar_sim::{BumpInput, LinearModel, QuarterCar};
 use yew::prelude::*;
@@ -18,6 +18,7 @@ use crate::export::car_stem;
 use crate::hooks::use_debounced;
 use crate::results::Shared;
 use crate::state::{Action, AppState};
+use crate::worker::{Job, Reply, Runner};
 
 /// Properties of [`RandomPanel`].
 #[derive(Properties, PartialEq)]
@@ -81,6 +82,38 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
     let design_figure = use_memo(Shared(Rc::clone(&design)), |d| Figure::Xy(design_map_chart(&d.0.0, d.0.1.as_ref())));
     let outcome = use_state(|| None::<(RunKey, Shared<RunOutcome>)>);
     let key: RunKey = (car, class, speed.to_bits(), seed);
+    // The run goes to a Web Worker (crate::worker): the page stays interactive, shows the
+    // progress and can cancel. `job` is the run under way: its id, what it is for, the
+    // linear estimate to compare with, and the progress.
+    let progress = use_state(|| None::<f64>);
+    let job = use_mut_ref(|| None::<(u32, RunKey, f64)>);
+    let next_id = use_mut_ref(|| 0u32);
+    let on_reply: Rc<dyn Fn(Reply)> = {
+        let (outcome, progress, job) = (outcome.clone(), progress.clone(), job.clone());
+        Rc::new(move |reply: Reply| match reply {
+            Reply::Ready => {}
+            Reply::Progress { id, fraction } => {
+                if job.borrow().is_some_and(|(j, _, _)| j == id) {
+                    progress.set(Some(fraction));
+                }
+            }
+            Reply::Done { id, result } => {
+                let finished = job.borrow_mut().take_if(|(j, _, _)| *j == id);
+                if let Some((_, key, airborne_estimate)) = finished {
+                    progress.set(None);
+                    outcome.set(Some((key, Shared(Rc::new(RunOutcome { class: key.1, result, airborne_estimate })))));
+                }
+            }
+        })
+    };
+    let runner = use_mut_ref(|| None::<Runner>);
+    {
+        let (runner, on_reply) = (runner.clone(), on_reply.clone());
+        use_effect_with((), move |_| {
+            *runner.borrow_mut() = Some(Runner::new(on_reply));
+            move || drop(runner.borrow_mut().take())
+        });
+    }
 
     let on_class = {
         let dispatch = props.dispatch.clone();
@@ -95,13 +128,42 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
         Callback::from(move |e: Event| dispatch.dispatch(Action::SetSeed(input_value(&e))))
     };
     let on_run = {
-        let (outcome, estimate) = (outcome.clone(), ride.airborne_share_estimate);
+        let (runner, job, next_id, progress, estimate) =
+            (runner.clone(), job.clone(), next_id.clone(), progress.clone(), ride.airborne_share_estimate);
         Callback::from(move |_: MouseEvent| {
-            let result = time_domain_run(&car, class, seed, speed, RECORD_DURATION.default, &mut |_| {})
-                .map_err(|e| e.to_string());
-            outcome.set(Some((key, Shared(Rc::new(RunOutcome { class, result, airborne_estimate: estimate })))));
+            let id = {
+                let mut n = next_id.borrow_mut();
+                *n = n.wrapping_add(1);
+                *n
+            };
+            *job.borrow_mut() = Some((id, key, estimate));
+            progress.set(Some(0.0));
+            let request = Job { id, car, class, seed, speed_m_per_s: speed, duration_s: RECORD_DURATION.default };
+            if let Some(r) = runner.borrow().as_ref() {
+                r.start(&request);
+            }
         })
     };
+    let on_cancel = {
+        let (runner, job, progress, on_reply) = (runner.clone(), job.clone(), progress.clone(), on_reply.clone());
+        Callback::from(move |_: MouseEvent| {
+            job.borrow_mut().take();
+            progress.set(None);
+            // Terminating the worker is the cancel; a fresh one takes the next run.
+            let fresh = Runner::new(on_reply.clone());
+            *runner.borrow_mut() = Some(fresh);
+        })
+    };
+    let running = (*progress).map(|f| {
+        html! {
+            <p class="note" id="random-running" role="status">
+                { "Running the nonlinear model in the background… " }
+                <progress id="random-progress" max="1" value={f.to_string()}></progress>
+                { format!(" {} %", (f * 100.0).round()) }
+                <button type="button" class="small" id="cancel-random" onclick={on_cancel}>{ "Cancel" }</button>
+            </p>
+        }
+    });
     let base_rows = base_ride.as_ref().as_ref().map(rows);
     let table = rows(&ride).into_iter().enumerate().map(|(i, (q, label, v))| {
         let b = base_rows.as_ref().map(|b| b[i].2.clone());
@@ -149,7 +211,7 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
                 </label>
                 <span class="note">{ format!("at {kmh} km/h (the speed slider)") }</span>
                 <label>{ "seed " }<input type="number" id="random-seed" min="0" step="1" value={seed.to_string()} onchange={on_seed} /></label>
-                <button type="button" id="run-random" onclick={on_run}>{ format!("Run the nonlinear model on this road ({} s record)", format_number(RECORD_DURATION.default - qcar_sim::random_road::SETTLE_S)) }</button>
+                <button type="button" id="run-random" onclick={on_run} disabled={progress.is_some()}>{ format!("Run the nonlinear model on this road ({} s record)", format_number(RECORD_DURATION.default - qcar_sim::random_road::SETTLE_S)) }</button>
             </div>
             <table id="random-rms">
                 <caption>{ "Linear model, analytic: σ² = ∫ |H(f)|² Gz(f) df over 0.011–2.83 cycles/m" }</caption>
@@ -158,6 +220,7 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
                 </tr></thead>
                 <tbody>{ for table }</tbody>
             </table>
+            { for running }
             { for run }
             <ChartCanvas id="design-map" figure={Rc::clone(&design_figure)} aria_label="Design map: comfort against road holding as the damper sweeps" />
             { export_bar("design-export", buttons) }

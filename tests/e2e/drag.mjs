@@ -1,0 +1,114 @@
+// The drag benchmark (not a test): what a user feels while dragging a slider. Against the
+// release build in dist/, 1440×1000, all panels open. For every slider: press its thumb, move
+// the mouse across the track and back in two seconds with trusted input (CDP
+// Input.dispatchMouseEvent, one move every 8 ms — an ordinary USB mouse — fired on a timer,
+// not waiting for the page), release. Meanwhile the page records every animation frame's
+// interval (requestAnimationFrame), the Event Timing API's input-to-next-paint durations and
+// the long tasks. Reports per slider p50/p95/max frame interval, frames over 17 ms and 100 ms,
+// event durations, and the longest task; writes target/bench/drag.json.
+//
+//   node tests/e2e/drag.mjs            (uses the existing dist/; MOVE_MS=16 for a slower mouse)
+import { mkdir, writeFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import os from 'node:os';
+import { serveDist, launch, waitForDraws, ROOT } from './harness.mjs';
+
+const MOVE_MS = Number(process.env.MOVE_MS ?? 8);
+const DRAG_MS = Number(process.env.DRAG_MS ?? 2000);
+const pct = (xs, p) => {
+  if (xs.length === 0) return 0;
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor((p / 100) * s.length))];
+};
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+const server = await serveDist();
+const { page, errors, close } = await launch({ width: 1440, height: 1000 });
+const report = { date: new Date().toISOString(), move_ms: MOVE_MS, drag_ms: DRAG_MS, sliders: {} };
+try {
+  await page.goto(`${server.url}?asym=1`);
+  await waitForDraws(page, '#bump-tire-force');
+  await waitForDraws(page, '#design-map');
+  const cdp = await page.context().newCDPSession(page);
+  // The page-side recorder: frame times, event timings and long tasks, from start() to stop().
+  await page.evaluate(() => {
+    const rec = { on: false, frames: [], events: [], long: [] };
+    window.__rec = rec;
+    const loop = (t) => { if (rec.on) rec.frames.push(t); requestAnimationFrame(loop); };
+    requestAnimationFrame(loop);
+    new PerformanceObserver((l) => { if (rec.on) for (const e of l.getEntries()) rec.events.push(e.duration); })
+      .observe({ type: 'event', durationThreshold: 16, buffered: false });
+    new PerformanceObserver((l) => { if (rec.on) for (const e of l.getEntries()) rec.long.push(e.duration); })
+      .observe({ type: 'longtask', buffered: false });
+  });
+  const sliders = await page.locator('.params input[type=range]').evaluateAll((els) => els.map((e) => e.id));
+  for (const id of sliders) {
+    const el = page.locator(`#${id}`);
+    await el.scrollIntoViewIfNeeded();
+    await sleep(300);
+    const box = await el.boundingBox();
+    if (!box) continue;
+    const y = box.y + box.height / 2;
+    const [x0, x1] = [box.x + 4, box.x + box.width - 4];
+    // Start from the thumb's position.
+    const start = await el.evaluate((e) => (Number(e.value) - Number(e.min)) / (Number(e.max) - Number(e.min)));
+    const xs = x0 + start * (x1 - x0);
+    await page.evaluate(() => { Object.assign(window.__rec, { on: true, frames: [], events: [], long: [] }); });
+    await cdp.send('Input.dispatchMouseEvent', { type: 'mousePressed', x: xs, y, button: 'left', buttons: 1, clickCount: 1 });
+    const n = Math.round(DRAG_MS / MOVE_MS);
+    const sent = [];
+    const t0 = Date.now();
+    for (let i = 1; i <= n; i++) {
+      // Across to the far end and back, as a hand would.
+      const f = i / n;
+      const x = f < 0.5 ? xs + (x1 - xs) * (2 * f) : x1 + (x0 - x1) * (2 * f - 1);
+      sent.push(cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y, button: 'left', buttons: 1 }));
+      const due = t0 + i * MOVE_MS;
+      await sleep(Math.max(0, due - Date.now()));
+    }
+    await Promise.all(sent);
+    await cdp.send('Input.dispatchMouseEvent', { type: 'mouseReleased', x: x0, y, button: 'left', buttons: 0, clickCount: 1 });
+    await sleep(300);
+    const rec = await page.evaluate(() => { window.__rec.on = false; return window.__rec; });
+    const gaps = rec.frames.slice(1).map((t, i) => t - rec.frames[i]);
+    report.sliders[id] = {
+      frames: rec.frames.length,
+      frame_p50_ms: +pct(gaps, 50).toFixed(1),
+      frame_p95_ms: +pct(gaps, 95).toFixed(1),
+      frame_max_ms: +Math.max(0, ...gaps).toFixed(1),
+      frames_over_17_ms: gaps.filter((g) => g > 17.5).length,
+      frames_over_100_ms: gaps.filter((g) => g > 100).length,
+      event_p95_ms: +pct(rec.events, 95).toFixed(1),
+      event_max_ms: +Math.max(0, ...rec.events).toFixed(1),
+      longest_task_ms: +Math.max(0, ...rec.long).toFixed(1),
+    };
+  }
+  // The random road's nonlinear run: the longest task while it runs.
+  await page.locator('#random-panel').scrollIntoViewIfNeeded();
+  await page.evaluate(() => { Object.assign(window.__rec, { on: true, frames: [], events: [], long: [] }); });
+  await page.locator('#run-random').click();
+  await page.locator('#random-time-domain').waitFor({ timeout: 60000 });
+  await sleep(300);
+  const run = await page.evaluate(() => { window.__rec.on = false; return window.__rec; });
+  report.random_run_longest_task_ms = +Math.max(0, ...run.long).toFixed(1);
+  const all = Object.values(report.sliders);
+  report.overall = {
+    frame_p95_ms_worst: Math.max(...all.map((s) => s.frame_p95_ms)),
+    frame_max_ms_worst: Math.max(...all.map((s) => s.frame_max_ms)),
+    longest_task_ms: Math.max(...all.map((s) => s.longest_task_ms)),
+  };
+  report.machine = { cpus: os.cpus().length, model: os.cpus()[0]?.model, mem_gib: +(os.totalmem() / 2 ** 30).toFixed(1) };
+  report.console_errors = errors;
+  await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
+  await writeFile(join(ROOT, 'target', 'bench', 'drag.json'), JSON.stringify(report, null, 2));
+  console.log(`machine: ${report.machine.cpus} × ${report.machine.model}; a move every ${MOVE_MS} ms for ${DRAG_MS} ms`);
+  console.log('slider                      frames  p50   p95   max  >17ms >100ms  event p95/max  longest task');
+  for (const [id, s] of Object.entries(report.sliders)) {
+    console.log(`${id.padEnd(28)}${String(s.frames).padStart(5)} ${String(s.frame_p50_ms).padStart(5)} ${String(s.frame_p95_ms).padStart(5)} ${String(s.frame_max_ms).padStart(5)} ${String(s.frames_over_17_ms).padStart(5)} ${String(s.frames_over_100_ms).padStart(5)}  ${s.event_p95_ms}/${s.event_max_ms}  ${s.longest_task_ms}`);
+  }
+  console.log(`random-road run: longest task ${report.random_run_longest_task_ms} ms`);
+  console.log('(JSON: target/bench/drag.json)');
+} finally {
+  await close();
+  await server.close();
+}

@@ -1,0 +1,59 @@
+// Touch as well as the mouse (a 390×844 phone): a press on a chart shows the read-out; a
+// horizontal drag on a bump chart seeks the time cursor; a vertical one still
+// scrolls the page (touch-action: pan-y). Trusted touch input through CDP.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveDist, launch, waitForDraws } from './harness.mjs';
+
+let server;
+before(async () => { server = await serveDist(); });
+after(async () => { await server?.close(); });
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const scrubber = (page) => page.locator('#time-scrubber').evaluate((e) => Number(e.value));
+
+test('touch: press shows the read-out, a sideways drag seeks, an upward drag scrolls', async () => {
+  const { page, errors, close } = await launch({ width: 390, height: 844, touch: true });
+  try {
+    await page.goto(server.url);
+    await waitForDraws(page, '#bump-sprung-accel');
+    const chart = page.locator('#bump-sprung-accel');
+    await chart.scrollIntoViewIfNeeded();
+    await sleep(300);
+    assert.equal(await chart.evaluate((c) => getComputedStyle(c).touchAction), 'pan-y');
+    const box = await chart.boundingBox();
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+    const [x, y] = [box.x + box.width * 0.3, box.y + box.height * 0.5];
+
+    // A press: the read-out appears; the cursor stays (a finger seeks only by moving).
+    const t1 = await scrubber(page);
+    await touch('touchStart', x, y);
+    await sleep(100);
+    assert.equal(await chart.locator('xpath=..').locator('.readout').isHidden(), false, 'read-out shown');
+    await touch('touchEnd', x, y);
+    assert.equal(await scrubber(page), t1, 'a press alone does not seek');
+
+    // A sideways drag seeks further right.
+    await touch('touchStart', x, y);
+    for (let i = 1; i <= 10; i++) { await touch('touchMove', x + 12 * i, y); await sleep(16); }
+    await touch('touchEnd', x + 120, y);
+    await sleep(100);
+    const t2 = await scrubber(page);
+    assert.ok(t2 > t1 + 0.2, `a sideways drag seeks: ${t1} → ${t2}`);
+
+    // An upward drag scrolls the page and leaves the cursor where it was.
+    const scrollBefore = await page.evaluate(() => window.scrollY);
+    await touch('touchStart', x, y + 40);
+    for (let i = 1; i <= 10; i++) { await touch('touchMove', x, y + 40 - 20 * i); await sleep(16); }
+    await touch('touchEnd', x, y - 160);
+    await sleep(400);
+    const scrollAfter = await page.evaluate(() => window.scrollY);
+    assert.ok(scrollAfter > scrollBefore + 50, `the page scrolled: ${scrollBefore} → ${scrollAfter}`);
+    const t3 = await scrubber(page);
+    assert.ok(Math.abs(t3 - t2) < 0.05, `a vertical drag does not seek: ${t2} → ${t3}`);
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
