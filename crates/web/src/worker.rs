@@ -163,59 +163,91 @@ fn from_js(v: &wasm_bindgen::JsValue) -> Option<Wire> {
 /// Runs jobs in a worker when one can be had, else on the page; replies go to `on_reply`.
 pub struct Runner {
     worker: Option<web_sys::Worker>,
-    ready: Rc<RefCell<bool>>,
-    seed: Rc<RefCell<u64>>,
-    queued: Rc<RefCell<Option<String>>>,
-    on_reply: Rc<dyn Fn(Reply)>,
+    shared: Rc<Shared>,
     _onmessage: Option<Closure<dyn FnMut(web_sys::MessageEvent)>>,
+    _onerror: Option<Closure<dyn FnMut(web_sys::Event)>>,
+}
+
+/// What the worker's handlers and the runner share.
+struct Shared {
+    /// The worker's wasm has started.
+    ready: RefCell<bool>,
+    /// The worker could not start (its files missing, say): jobs run on the page.
+    broken: RefCell<bool>,
+    /// A job sent before the worker was ready.
+    queued: RefCell<Option<Job>>,
+    /// The seed of the job under way (the wire does not carry it).
+    seed: RefCell<u64>,
+    on_reply: Rc<dyn Fn(Reply)>,
+}
+
+impl Shared {
+    fn run_here(&self, job: &Job) {
+        let result = job.run(&mut |_| {});
+        (self.on_reply)(Reply::Done { id: job.id, result });
+    }
 }
 
 impl Runner {
     /// Starts a worker (or prepares to run on the page).
     pub fn new(on_reply: Rc<dyn Fn(Reply)>) -> Self {
-        let ready = Rc::new(RefCell::new(false));
-        let seed = Rc::new(RefCell::new(0u64));
-        let queued: Rc<RefCell<Option<String>>> = Rc::new(RefCell::new(None));
+        let shared = Rc::new(Shared {
+            ready: RefCell::new(false),
+            broken: RefCell::new(false),
+            queued: RefCell::new(None),
+            seed: RefCell::new(0),
+            on_reply,
+        });
         let Ok(worker) = web_sys::Worker::new(WORKER_URL) else {
-            return Self { worker: None, ready, seed, queued, on_reply, _onmessage: None };
+            *shared.broken.borrow_mut() = true;
+            return Self { worker: None, shared, _onmessage: None, _onerror: None };
         };
-        let (r, q, w, cb, s) = (ready.clone(), queued.clone(), worker.clone(), on_reply.clone(), seed.clone());
+        let (sh, w) = (shared.clone(), worker.clone());
         let onmessage = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
-            let Some(reply) = from_js(&e.data()).and_then(|wire| Reply::from_wire(&wire, *s.borrow())) else { return };
+            let seed = *sh.seed.borrow();
+            let Some(reply) = from_js(&e.data()).and_then(|wire| Reply::from_wire(&wire, seed)) else { return };
             if reply == Reply::Ready {
-                *r.borrow_mut() = true;
+                *sh.ready.borrow_mut() = true;
                 // A job sent before the worker's wasm started would be lost: send it now.
-                if let Some(job) = q.borrow_mut().take() {
-                    w.post_message(&job.into()).ok();
+                let queued = sh.queued.borrow_mut().take();
+                if let Some(job) = queued
+                    && let Ok(text) = serde_json::to_string(&job)
+                {
+                    w.post_message(&text.into()).ok();
                 }
             }
-            cb(reply);
+            (sh.on_reply)(reply);
         });
         worker.set_onmessage(Some(onmessage.as_ref().unchecked_ref()));
-        Self { worker: Some(worker), ready, seed, queued, on_reply, _onmessage: Some(onmessage) }
-    }
-
-    /// Whether jobs go to a worker.
-    pub fn in_worker(&self) -> bool {
-        self.worker.is_some()
+        let sh = shared.clone();
+        let onerror = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+            // No worker after all (its script did not load or start): the page runs the jobs.
+            e.prevent_default();
+            *sh.broken.borrow_mut() = true;
+            let queued = sh.queued.borrow_mut().take();
+            if let Some(job) = queued {
+                sh.run_here(&job);
+            }
+        });
+        worker.set_onerror(Some(onerror.as_ref().unchecked_ref()));
+        Self { worker: Some(worker), shared, _onmessage: Some(onmessage), _onerror: Some(onerror) }
     }
 
     /// Starts `job`; its replies come through `on_reply`.
     pub fn start(&self, job: &Job) {
+        let sh = &self.shared;
         match &self.worker {
-            Some(w) => {
-                *self.seed.borrow_mut() = job.seed;
-                let Ok(text) = serde_json::to_string(job) else { return };
-                if *self.ready.borrow() {
-                    w.post_message(&text.into()).ok();
+            Some(w) if !*sh.broken.borrow() => {
+                *sh.seed.borrow_mut() = job.seed;
+                if *sh.ready.borrow() {
+                    if let Ok(text) = serde_json::to_string(job) {
+                        w.post_message(&text.into()).ok();
+                    }
                 } else {
-                    *self.queued.borrow_mut() = Some(text);
+                    *sh.queued.borrow_mut() = Some(job.clone());
                 }
             }
-            None => {
-                let result = job.run(&mut |_| {});
-                (self.on_reply)(Reply::Done { id: job.id, result });
-            }
+            _ => sh.run_here(job),
         }
     }
 }

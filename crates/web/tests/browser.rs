@@ -16,6 +16,17 @@ async fn settle() {
     yew::platform::time::sleep(Duration::from_millis(60)).await;
 }
 
+/// Waits until `done()` holds, at most 3 s: an off-screen chart redraws when the page is idle
+/// (within a second), a slider change lands on the next animation frame.
+async fn until(done: impl Fn() -> bool) {
+    for _ in 0..60 {
+        if done() {
+            return;
+        }
+        yew::platform::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
 /// Mounts the app as if the page were opened with `query` (the app reads the URL at mount and
 /// keeps it in step with its state).
 async fn mount_with(query: &str) -> Element {
@@ -78,6 +89,7 @@ async fn slider_input_recomputes_and_redraws() {
     slider.set_value("40000");
     fire(&slider, "input");
     settle().await;
+    until(|| draws(&canvas) > n0).await;
 
     let body: f64 = text(&root, BODY_HZ).parse().expect("a number");
     assert!(body > 1.8 && body < 2.0, "stiffer spring raises body bounce: {body}");
@@ -138,6 +150,7 @@ async fn bump_speed_reruns_the_bump_but_not_the_frf() {
     speed.set_value("54"); // km/h
     fire(&speed, "input");
     settle().await;
+    until(|| draws(&bump) > b0).await;
     assert!(draws(&bump) > b0, "bump charts redrew");
     assert_eq!(draws(&frf), f0, "the FRF does not depend on the speed: not redrawn");
     assert_ne!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
@@ -154,14 +167,16 @@ async fn pin_as_baseline_overlays_every_chart_and_table() {
     slider.set_value("1500");
     fire(&slider, "input");
     settle().await;
-    assert_eq!(frf.get_attribute("data-series").as_deref(), Some("2"), "baseline overlaid on the FRF");
     let travel: HtmlCanvasElement = find(&root, "#bump-travel");
+    until(|| travel.get_attribute("data-series").as_deref() == Some("2")).await;
+    assert_eq!(frf.get_attribute("data-series").as_deref(), Some("2"), "baseline overlaid on the FRF");
     assert_eq!(travel.get_attribute("data-series").as_deref(), Some("2"), "and on the bump charts");
     assert_eq!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel-baseline']"), "7.456");
     assert_ne!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel']"), "7.456");
     assert!(root.query_selector("#undamped-modes td[data-q='freq_hz-baseline']").ok().flatten().is_some());
     find::<web_sys::HtmlElement>(&root, "#unpin").click();
     settle().await;
+    until(|| frf.get_attribute("data-series").as_deref() == Some("1")).await;
     assert_eq!(frf.get_attribute("data-series").as_deref(), Some("1"));
 }
 
@@ -188,6 +203,7 @@ async fn scrubbing_into_the_flight_shows_airborne() {
     settle().await;
     assert_eq!(state(), "airborne");
     let car: HtmlCanvasElement = find(&root, "#car-chart");
+    until(|| draws(&car) >= 2).await;
     assert!(draws(&car) >= 2, "the schematic redrew");
     scrubber.set_value("0.5");
     fire(&scrubber, "input");
