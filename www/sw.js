@@ -2,7 +2,7 @@
 // classroom with poor Wi-Fi), and a newly published build is never hidden behind a stale page.
 //
 // - Pages (navigations): network first; the cached copy only when the network fails.
-// - Trunk's hashed files (name-<16 hex>.js/.wasm/.css/.svg): cache first. A hashed name never
+// - Trunk's hashed files (name-<hex hash>.js/.wasm/.css/.svg): cache first. A hashed name never
 //   changes content, so a cached copy is never stale; a new build has new names, fetched and
 //   cached on first use.
 // - Everything else of this site (the worker's unhashed files): network first, like pages.
@@ -12,6 +12,9 @@
 'use strict';
 
 const CACHE = 'qcar-lab';
+
+/** The Web Worker's files (Trunk names them without a hash; no page links them). */
+const WORKER_FILES = ['qcar-worker_loader.js', 'qcar-worker.js', 'qcar-worker_bg.wasm'];
 
 /** The site's own files a page references (href/src attributes, relative or same-origin). */
 function referenced(html, base) {
@@ -28,6 +31,7 @@ async function cachePage(request, response) {
   const html = await response.clone().text();
   await cache.put(request, response.clone());
   const keep = referenced(html, request.url);
+  for (const f of WORKER_FILES) keep.add(new URL(f, self.registration.scope).href);
   // First visit: fetch every file the page needs, so that a reload offline works.
   await Promise.all([...keep].map(async (href) => {
     if (!(await cache.match(href))) {
@@ -73,7 +77,7 @@ self.addEventListener('fetch', (event) => {
     })());
     return;
   }
-  const hashed = /-[0-9a-f]{16}(_bg)?\.(js|wasm|css|svg)$/.test(new URL(request.url).pathname);
+  const hashed = /-[0-9a-f]{12,20}(_bg)?\.(js|wasm|css|svg)$/.test(new URL(request.url).pathname);
   event.respondWith((async () => {
     const cache = await caches.open(CACHE);
     if (hashed) {

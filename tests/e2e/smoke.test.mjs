@@ -4,7 +4,7 @@
 // damper, pin a baseline and compare, hover a chart. No console error allowed at any point.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, screenshot, waitForDraws } from './harness.mjs';
+import { serveDist, launch, screenshot, waitForDraws, longTasks, pageNow } from './harness.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -24,11 +24,14 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       await waitForDraws(page, '#bump-tire-force');
       // docs/model.md: body bounce 1.37710 Hz, wheel hop 10.9925 Hz (shown to 5 significant digits).
       assert.equal(await cell(page, 'undamped-modes', 'body bounce', 'freq_hz'), '1.3771');
+      // docs/model.md: 10.9925 Hz (69.0679 rad/s / 2π = 10.99249…), shown to 5 significant digits.
       assert.equal(await cell(page, 'undamped-modes', 'wheel hop', 'freq_hz'), '10.992');
       assert.equal(await cell(page, 'damped-modes', 'body bounce', 'zeta'), '0.09763');
       assert.equal(await metric(page, 'peak_sprung_accel'), '7.456');
       assert.equal(await metric(page, 'n_liftoffs'), '1');
       await screenshot(page, `flow-${width}-initial`);
+      // From here on, no task on the main thread may take 200 ms or more.
+      const flowStart = await pageNow(page);
       for (const panel of ['equations-panel', 'modes-panel', 'frf-panel', 'bump-panel']) {
         await page.locator(`#${panel}`).screenshot({ path: `${process.cwd()}/target/e2e-screenshots/panel-${width}-${panel}.png` });
       }
@@ -36,8 +39,11 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       // Stiffer spring: body bounce rises, every chart redraws.
       const before = await page.locator('#frf-chart').evaluate((c) => c.toDataURL());
       const bumpDraws = await draws(page, '#bump-sprung-accel');
+      const frfDraws = await draws(page, '#frf-chart');
       await page.locator('#param-ks').fill('40000');
-      await waitForDraws(page, '#frf-chart', 2);
+      // Charts off screen (the FRF below the controls at 360 px) redraw once the page is idle.
+      await waitForDraws(page, '#frf-chart', frfDraws + 1);
+      await waitForDraws(page, '#bump-sprung-accel', bumpDraws + 1);
       const body = await cell(page, 'undamped-modes', 'body bounce', 'freq_hz');
       assert.ok(Number(body) > 1.8 && Number(body) < 2.0, `body bounce ${body} Hz`);
       assert.notEqual(await page.locator('#frf-chart').evaluate((c) => c.toDataURL()), before, 'FRF redrew');
@@ -84,6 +90,8 @@ for (const [width, height] of [[1440, 900], [360, 800]]) {
       await page.locator('.chart-wrap:has(#bump-sprung-accel) .readout').waitFor();
       assert.match(await page.locator('.chart-wrap:has(#bump-sprung-accel) .readout').innerText(), /Time t \(s\) = /);
       await screenshot(page, `flow-${width}-compare`);
+      const long = await longTasks(page, flowStart);
+      assert.ok(long.length === 0 || long[0].ms < 200, `longest task in the flow: ${JSON.stringify(long[0])}`);
       assert.deepEqual(errors, []);
     } finally {
       await close();

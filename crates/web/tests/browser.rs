@@ -185,7 +185,13 @@ async fn a_bad_url_parameter_shows_a_notice_and_the_default() {
     let root = mount_with("?ms=abc&kt=250000&zz=1").await;
     let notice = text(&root, "#notice");
     assert!(notice.contains("URL parameter ms=abc: not a number; using the default 240 kg"), "{notice}");
-    assert_eq!(text(&root, BODY_HZ), "1.3974", "kt=250000 from the link applies, ms falls back to 240");
+    // Independent reference: the lower root of det(K − ω²M) = 0 for the report car with
+    // Kt = 250 000 N/m (docs/model.md, "Undamped modes"), shown to 5 significant digits.
+    let (ms, mu, ks, kt) = (240.0f64, 42.0f64, 20_000.0f64, 250_000.0f64);
+    let (a, b, c) = (ms * mu, ms * (ks + kt) + mu * ks, ks * kt);
+    let omega_sq = 2.0 * c / (b + (b * b - 4.0 * a * c).sqrt());
+    let want = format!("{:.4}", omega_sq.sqrt() / std::f64::consts::TAU);
+    assert_eq!(text(&root, BODY_HZ), want, "kt=250000 from the link applies, ms falls back to 240");
     yew::platform::time::sleep(Duration::from_millis(400)).await; // the URL follows after 250 ms
     let search = web_sys::window().expect("window").location().search().expect("search");
     assert!(search.contains("ms=240") && search.contains("kt=250000"), "the URL now carries the state: {search}");
