@@ -145,7 +145,7 @@ pub fn bump_chart(which: BumpChart, r: &BumpResponse, baseline: Option<&BumpResp
         BumpChart::Travel => ("Suspension travel (+ extension)", "zs − zu (mm)"),
         BumpChart::TireForce if on_stops => ("Tire force and stop force", "Ft, Fstop (N)"),
         BumpChart::TireForce => ("Tire force", "Ft (N)"),
-        BumpChart::DamperCoeff => ("Damper coefficient acting (Cr/Crh rebound, Cc/Cch compression)", "c (N·s/m)"),
+        BumpChart::DamperCoeff => ("Damper coefficient acting", "c = dF/dv (N·s/m)"),
     };
     let markers = r
         .events

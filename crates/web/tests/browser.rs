@@ -6,9 +6,12 @@
 use std::time::Duration;
 
 use qcar_web::App;
-use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlCanvasElement, HtmlInputElement};
+
+mod common;
+
+use common::{find, fire};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -50,28 +53,12 @@ async fn mount() -> Element {
     mount_with("").await
 }
 
-fn find<T: JsCast>(root: &Element, selector: &str) -> T {
-    root.query_selector(selector)
-        .ok()
-        .flatten()
-        .unwrap_or_else(|| panic!("no element matches {selector}"))
-        .dyn_into::<T>()
-        .unwrap_or_else(|_| panic!("{selector} has another type"))
-}
-
 fn text(root: &Element, selector: &str) -> String {
     find::<Element>(root, selector).text_content().unwrap_or_default()
 }
 
 fn draws(canvas: &HtmlCanvasElement) -> u32 {
     canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or(0)
-}
-
-fn fire(target: &HtmlInputElement, kind: &str) {
-    let init = web_sys::EventInit::new();
-    init.set_bubbles(true); // Yew listens at the root
-    let ev = web_sys::Event::new_with_event_init_dict(kind, &init).expect("event");
-    target.dispatch_event(&ev).expect("dispatch");
 }
 
 const BODY_HZ: &str = "#undamped-modes tr[data-mode='body bounce'] td[data-q='freq_hz']";

@@ -7,9 +7,12 @@ use std::time::Duration;
 
 use qcar_web::App;
 use qcar_web::perf::render_count;
-use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlElement, HtmlInputElement};
+
+mod common;
+
+use common::{find, fire};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -37,22 +40,6 @@ async fn quiet() {
             return;
         }
     }
-}
-
-fn find<T: JsCast>(root: &Element, selector: &str) -> T {
-    root.query_selector(selector)
-        .ok()
-        .flatten()
-        .unwrap_or_else(|| panic!("no element matches {selector}"))
-        .dyn_into::<T>()
-        .unwrap_or_else(|_| panic!("{selector} has another type"))
-}
-
-fn fire(target: &HtmlInputElement, kind: &str) {
-    let init = web_sys::EventInit::new();
-    init.set_bubbles(true); // Yew listens at the root
-    let ev = web_sys::Event::new_with_event_init_dict(kind, &init).expect("event");
-    target.dispatch_event(&ev).expect("dispatch");
 }
 
 const PANELS: [&str; 10] = [
