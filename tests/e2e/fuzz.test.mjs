@@ -40,9 +40,9 @@ test(`fuzz: ${N_ACTIONS} random changes (seed ${SEED})`, { timeout: 15 * 60 * 10
         // A slider to a random position within its range (what dragging does).
         const id = await page.evaluate((r) => {
           const s = [...document.querySelectorAll('input[type=range]')];
-          const el = s[Math.floor(r * s.length)];
-          return el.id;
+          return s.length ? s[Math.floor(r * s.length)].id : null;
         }, rnd());
+        if (!id) continue;
         const { min, max, step } = await page.locator(`#${id}`).evaluate((el) => ({ min: +el.min, max: +el.max, step: +el.step }));
         const v = min + Math.round((rnd() * (max - min)) / step) * step;
         await page.locator(`#${id}`).fill(String(+v.toFixed(6)));
@@ -50,8 +50,9 @@ test(`fuzz: ${N_ACTIONS} random changes (seed ${SEED})`, { timeout: 15 * 60 * 10
         // Type into a number box: sometimes in range, sometimes junk.
         const key = await page.evaluate((r) => {
           const s = [...document.querySelectorAll('input.param-number')];
-          return s[Math.floor(r * s.length)].dataset.key;
+          return s.length ? s[Math.floor(r * s.length)].dataset.key : null;
         }, rnd());
+        if (!key) continue;
         const box = page.locator(`input.param-number[data-key="${key}"]`);
         const text = rnd() < 0.5 ? pick(junk) : String(+(rnd() * 1000).toFixed(3));
         await box.evaluate((el, t) => {

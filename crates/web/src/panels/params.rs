@@ -40,9 +40,11 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
     let embed_shown = use_state(|| None::<String>);
 
     let embedded = embed.panel.is_some();
-    let shows = |key: &str| embed.controls.as_ref().is_none_or(|c| c.iter().any(|k| k == key));
+    // A controls list applies to an embedded panel only: the whole page shows every control.
+    let controls = embed.controls.as_ref().filter(|_| embedded);
+    let shows = |key: &str| controls.is_none_or(|c| c.iter().any(|k| k == key));
     let bump_embed = matches!(embed.panel, None | Some(Panel::Bump));
-    let shows_road = |key: &str| if embed.controls.is_some() { shows(key) } else { bump_embed };
+    let shows_road = |key: &str| if controls.is_some() { shows(key) } else { bump_embed };
     let shows_damper = ["cc", "cr", "cs"].iter().any(|k| shows(k));
     let shows_car = ["ms", "mu", "ks", "kt", "ct"].iter().any(|k| shows(k));
 
