@@ -3,7 +3,6 @@
 //! trajectory (v(t), F(t)) drawn on it, compression and rebound coloured, and the animation's
 //! current instant marked.
 
-use qcar_sim::suspension::damper_force;
 use qcar_sim::{BumpResponse, QuarterCar};
 
 use crate::bump::{MAX_PLOT_POINTS, decimate};
@@ -14,17 +13,10 @@ const CURVE_POINTS: usize = 201;
 
 /// The car's damper law F(v) at `n` velocities from −v_max to v_max.
 fn characteristic(car: &QuarterCar, v_max: f64, n: usize) -> Vec<(f64, f64)> {
-    let s = &car.suspension;
-    let (cc, cr) = (car.compression_damping_n_s_per_m, car.rebound_damping_n_s_per_m);
-    let high = (
-        s.high_speed_compression_damping_n_s_per_m.unwrap_or(cc),
-        s.high_speed_rebound_damping_n_s_per_m.unwrap_or(cr),
-    );
-    let knee = if s.is_two_stage() { s.knee_velocity_m_per_s } else { f64::INFINITY };
     (0..n)
         .map(|i| {
             let v = -v_max + 2.0 * v_max * i as f64 / (n - 1) as f64;
-            (v, damper_force(v, (cc, cr), high, knee).0)
+            (v, car.damper_force(v).0)
         })
         .collect()
 }
@@ -40,8 +32,8 @@ pub fn damper_fv_chart(
     let s = &r.series;
     let v: Vec<f64> = s.zs_vel_m_s.iter().zip(&s.zu_vel_m_s).map(|(a, b)| a - b).collect();
     let v_run = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let knee = car.suspension.knee_velocity_m_per_s;
-    let v_max = (1.15 * v_run).max(if car.suspension.is_two_stage() { 1.5 * knee } else { 0.1 });
+    let knee = car.damper_knee_m_per_s();
+    let v_max = (1.15 * v_run).max(if knee.is_finite() { 1.5 * knee } else { 0.1 });
     let mut series = vec![Series {
         label: "damper law F(v)".into(),
         points: characteristic(car, v_max, CURVE_POINTS),
@@ -84,7 +76,7 @@ pub fn damper_fv_chart(
     // The schematic's colours: orange in compression, blue in rebound.
     series.push(Series { label: "run: compression".into(), points: side(false), color: 3, dashed: false });
     series.push(Series { label: "run: rebound".into(), points: side(true), color: 0, dashed: false });
-    let markers = if car.suspension.is_two_stage() {
+    let markers = if knee.is_finite() {
         vec![Marker { x: -knee, label: "knee −vk".into() }, Marker { x: knee, label: "knee vk".into() }]
     } else {
         Vec::new()
@@ -138,7 +130,7 @@ mod tests {
         assert_eq!(c.markers.len(), 2);
         assert_eq!(c.dots.len(), 1);
         // Every trajectory point is a point of the law (the run uses the same F(v)).
-        let law = |v: f64| damper_force(v, (250.0, 750.0), (250.0, 200.0), 0.3).0;
+        let law = |v: f64| qcar_sim::suspension::damper_force(v, (250.0, 750.0), (250.0, 200.0), 0.3).0;
         let traj: Vec<&(f64, f64)> = c.series[2..].iter().flat_map(|s| &s.points).filter(|p| p.0.is_finite()).collect();
         assert!(traj.len() > 100);
         for (v, f) in traj {

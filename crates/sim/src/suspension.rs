@@ -20,7 +20,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::params::{ParamError, ParamSpec};
+use crate::params::{ParamError, ParamSpec, QuarterCar};
 
 /// The nonlinear suspension parameters of the table, in table order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -257,6 +257,35 @@ impl Suspension {
     /// Whether either stop is present.
     pub fn has_stops(&self) -> bool {
         self.stop_gap_compression_m.is_some() || self.stop_gap_rebound_m.is_some()
+    }
+}
+
+impl QuarterCar {
+    /// The high-speed damper slopes (Cch, Crh), N·s/m: Cc and Cr where unset.
+    pub fn high_speed_damping_n_s_per_m(&self) -> (f64, f64) {
+        let s = &self.suspension;
+        (
+            s.high_speed_compression_damping_n_s_per_m.unwrap_or(self.compression_damping_n_s_per_m),
+            s.high_speed_rebound_damping_n_s_per_m.unwrap_or(self.rebound_damping_n_s_per_m),
+        )
+    }
+
+    /// The knee of this car's damper law, m/s: vk when a high-speed slope differs from its
+    /// low-speed one, +∞ otherwise (no knee: the law is F = c·v exactly, c = Cr or Cc).
+    pub fn damper_knee_m_per_s(&self) -> f64 {
+        let low = (self.compression_damping_n_s_per_m, self.rebound_damping_n_s_per_m);
+        if self.high_speed_damping_n_s_per_m() != low { self.suspension.knee_velocity_m_per_s } else { f64::INFINITY }
+    }
+
+    /// This car's damper law at damper velocity v (m/s): [`damper_force`] with its own
+    /// coefficients and knee.
+    pub fn damper_force(&self, v_m_per_s: f64) -> (f64, f64, DamperStage) {
+        damper_force(
+            v_m_per_s,
+            (self.compression_damping_n_s_per_m, self.rebound_damping_n_s_per_m),
+            self.high_speed_damping_n_s_per_m(),
+            self.damper_knee_m_per_s(),
+        )
     }
 }
 

@@ -59,7 +59,8 @@ pub struct Model<'a> {
     fst: f64,
     /// (Cch, Crh): the high-speed coefficients, Cc and Cr where unset.
     high_speed: (f64, f64),
-    two_stage: bool,
+    /// The damper law's knee, m/s (+∞ for a single-stage damper).
+    knee: f64,
     stops: bool,
     road: &'a dyn Road,
     speed: f64,
@@ -105,19 +106,12 @@ impl<'a> Model<'a> {
 
     /// A car on any road at speed V (m/s).
     pub fn with_road(car: &QuarterCar, road: &'a dyn Road, speed_m_per_s: f64) -> Self {
-        let s = &car.suspension;
-        let low_speed = (car.compression_damping_n_s_per_m, car.rebound_damping_n_s_per_m);
-        let high_speed = (
-            s.high_speed_compression_damping_n_s_per_m.unwrap_or(low_speed.0),
-            s.high_speed_rebound_damping_n_s_per_m.unwrap_or(low_speed.1),
-        );
         Self {
             car: *car,
             fst: car.static_tire_load_n(),
-            high_speed,
-            // High-speed coefficients equal to the low-speed ones make no knee: the law is bilinear.
-            two_stage: high_speed != low_speed,
-            stops: s.has_stops(),
+            high_speed: car.high_speed_damping_n_s_per_m(),
+            knee: car.damper_knee_m_per_s(),
+            stops: car.suspension.has_stops(),
             road,
             speed: speed_m_per_s,
         }
@@ -187,10 +181,9 @@ impl<'a> Model<'a> {
         let (z0, slope) = self.road.eval_on(seg, self.speed * t);
         let z0_vel = self.speed * slope;
         let v = y[2] - y[3];
-        // A single-stage damper has no knee: an infinite one keeps F = c·v exactly.
-        let knee = if self.two_stage { c.suspension.knee_velocity_m_per_s } else { f64::INFINITY };
+        // The car's law (`QuarterCar::damper_force`) with its coefficients unpacked once.
         let (damper, coeff, stage) =
-            damper_force(v, (c.compression_damping_n_s_per_m, c.rebound_damping_n_s_per_m), self.high_speed, knee);
+            damper_force(v, (c.compression_damping_n_s_per_m, c.rebound_damping_n_s_per_m), self.high_speed, self.knee);
         let x = y[0] - y[1];
         let spring = c.spring_rate_n_per_m * x;
         // Kt δ and Kt δ + Ct δ̇, each written without dividing by Kt.
@@ -234,7 +227,8 @@ impl<'a> Model<'a> {
     /// damper, each stop only where its gap is set).
     pub(super) fn active_switches(&self) -> [bool; N_SWITCHES] {
         let s = &self.car.suspension;
-        [true, true, self.two_stage, self.two_stage, s.stop_gap_compression_m.is_some(), s.stop_gap_rebound_m.is_some()]
+        let two_stage = self.knee.is_finite();
+        [true, true, two_stage, two_stage, s.stop_gap_compression_m.is_some(), s.stop_gap_rebound_m.is_some()]
     }
 
     /// The switching functions at (t, y) from its forces (see [`Switch`]).

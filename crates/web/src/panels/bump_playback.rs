@@ -54,7 +54,7 @@ fn car_frame(r: &BumpResponse, i: usize, exaggeration: f64, input: &BumpInput) -
         road_z_m,
         road_x_m,
         exaggeration,
-        damper_high_speed: sus.is_two_stage() && v.abs() > sus.knee_velocity_m_per_s,
+        damper_high_speed: v.abs() > input.car.damper_knee_m_per_s(),
         stop_gap_compression_m: sus.stop_gap_compression_m,
         stop_force_n: s.stop_force_n[i],
     }

@@ -81,15 +81,15 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
         },
     };
     let sus = car.suspension;
-    let two_stage_on =
-        sus.high_speed_rebound_damping_n_s_per_m.is_some() || sus.high_speed_compression_damping_n_s_per_m.is_some();
+    let two_stage_on = sus.is_two_stage();
     let stops_on = sus.has_stops();
+    let (cch, crh) = car.high_speed_damping_n_s_per_m();
     let two_stage_controls = two_stage_on.then(|| {
         html! {
             <>
                 { suspension_slider(SuspensionParam::KneeVelocity, None, sus.knee_velocity_m_per_s) }
-                { suspension_slider(SuspensionParam::HighSpeedRebound, None, sus.high_speed_rebound_damping_n_s_per_m.unwrap_or(car.rebound_damping_n_s_per_m)) }
-                { suspension_slider(SuspensionParam::HighSpeedCompression, None, sus.high_speed_compression_damping_n_s_per_m.unwrap_or(car.compression_damping_n_s_per_m)) }
+                { suspension_slider(SuspensionParam::HighSpeedRebound, None, crh) }
+                { suspension_slider(SuspensionParam::HighSpeedCompression, None, cch) }
             </>
         }
     });
