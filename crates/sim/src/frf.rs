@@ -18,7 +18,7 @@ use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
 use crate::linear::LinearModel;
-use crate::numeric::golden_max;
+use crate::numeric::brent_max;
 use crate::params::ParamError;
 
 /// An output of the frequency response (all per unit road displacement).
@@ -274,11 +274,12 @@ fn unwrap_degrees(phase: &mut [f64]) {
     }
 }
 
-/// The maximum of |H(ω)| between `lo_hz` and `hi_hz`, by golden-section search in log ω.
+/// The maximum of |H(ω)| between `lo_hz` and `hi_hz`, by Brent's search in log ω.
 fn refine_peak(lin: &LinearModel, output: FrfOutput, lo_hz: f64, hi_hz: f64) -> Peak {
     let mag = |lf: f64| transfer(lin, output, lf.exp() * std::f64::consts::TAU).norm();
-    // 70 reductions take a bracket of one grid cell far below rounding of ln f.
-    let (lf, m) = golden_max(mag, lo_hz.ln(), hi_hz.ln(), 70);
+    // 1e-10 in ln f is a frequency to 1e-10 relative; the magnitude is flat to second order
+    // there, so it is found to rounding.
+    let (lf, m) = brent_max(mag, lo_hz.ln(), hi_hz.ln(), 1e-10);
     let f = lf.exp();
     Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: m }
 }

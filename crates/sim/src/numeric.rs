@@ -1,29 +1,76 @@
-//! Small numerical helpers shared by the analyses: a golden-section search (FRF peaks, bump
+//! Small numerical helpers shared by the analyses: Brent's maximum search (FRF peaks, bump
 //! metrics) and the Illinois root finder (event location, settling time).
 
-/// Golden-section search for the maximum of a unimodal `f` on [a, b] with `iters` reductions
-/// (each shrinks the bracket by 0.618; Press et al., *Numerical Recipes*, §10.2). Returns the
-/// best point evaluated and its value.
-pub fn golden_max(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, iters: usize) -> (f64, f64) {
-    let r = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut c, mut d) = (b - r * (b - a), a + r * (b - a));
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..iters {
-        if fc > fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - r * (b - a);
-            fc = f(c);
+/// The maximum of `f` on [a, b] by Brent's method: parabolic interpolation through the best
+/// three points, with a golden-section step wherever the parabola would not shrink the bracket
+/// fast enough (R. P. Brent, *Algorithms for Minimization without Derivatives*, 1973, ch. 5;
+/// Press et al., *Numerical Recipes*, 2nd ed., §10.2, `brent`). Stops when the bracket around
+/// the best point is within `x_tol` (absolute) of it; on a smooth peak that takes some 6 to 12
+/// evaluations where golden section alone takes 40. Returns the best point and its value.
+pub fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64, x_tol: f64) -> (f64, f64) {
+    const CGOLD: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let g = |x: f64| -f(x);
+    let mut x = a + CGOLD * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = g(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let xm = 0.5 * (a + b);
+        let tol1 = x_tol + 3e-16 * x.abs();
+        let tol2 = 2.0 * tol1;
+        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol1 {
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let e_prev = e;
+            e = d;
+            if p.abs() < (0.5 * q * e_prev).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol1.copysign(xm - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= xm { a - x } else { b - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
+        let fu = g(u);
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
         } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + r * (b - a);
-            fd = f(d);
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
         }
     }
-    if fc > fd { (c, fc) } else { (d, fd) }
+    (x, -fx)
 }
 
 /// Illinois (modified regula falsi) root of `g` on [a, b], given g(a) = `ga` and g(b) = `gb`
@@ -94,11 +141,46 @@ pub fn normal_cdf(x: f64) -> f64 {
 mod tests {
     use super::*;
 
+    fn count_max(f: impl Fn(f64) -> f64, a: f64, b: f64, x_tol: f64) -> (f64, f64, usize) {
+        let calls = std::cell::Cell::new(0);
+        let (x, y) = brent_max(
+            |x| {
+                calls.set(calls.get() + 1);
+                f(x)
+            },
+            a,
+            b,
+            x_tol,
+        );
+        (x, y, calls.get())
+    }
+
     #[test]
-    fn finds_the_top_of_a_parabola() {
-        let (x, y) = golden_max(|x| 3.0 - (x - 0.3) * (x - 0.3), -1.0, 2.0, 60);
-        // Near a maximum f is flat to second order: x is found to about √ε, the value to ε.
-        assert!((x - 0.3).abs() < 1e-7 && (y - 3.0).abs() < 1e-15, "{x} {y}");
+    fn brent_finds_known_maxima() {
+        // A parabola (one parabolic step lands on it), a smooth asymmetric peak x·e^(−x) (top
+        // at x = 1, value 1/e), a resonance-like 1/((1 − x²)² + 0.04x²) (top at
+        // x = √(1 − 0.02), value 1/(0.04 − 0.0004)).
+        type Case = (fn(f64) -> f64, f64, f64, f64, f64);
+        let cases: [Case; 3] = [
+            (|x| 3.0 - (x - 0.3) * (x - 0.3), -1.0, 2.0, 0.3, 3.0),
+            (|x| x * (-x).exp(), 0.0, 3.0, 1.0, (-1f64).exp()),
+            (|x| 1.0 / ((1.0 - x * x).powi(2) + 0.04 * x * x), 0.8, 1.2, 0.98f64.sqrt(), 1.0 / 0.0396),
+        ];
+        for (f, a, b, x_want, y_want) in cases {
+            let (x, y, calls) = count_max(f, a, b, 1e-10);
+            // Near a maximum f is flat to second order: x is found to about √ε (here to
+            // 1e-7), the value to a few ε.
+            assert!((x - x_want).abs() < 1e-7, "x {x}, want {x_want}");
+            assert!((y - y_want).abs() <= 4e-15 * y_want.abs(), "y {y}, want {y_want}");
+            // Far fewer calls than golden section's ~50 for the same bracket.
+            assert!(calls < 45, "{calls} calls");
+        }
+        // A monotone function: the top is the end, found to within a few x_tol.
+        let (x, y, _) = count_max(f64::sin, 0.0, 1.0, 1e-10);
+        assert!((1.0 - x) < 1e-9 && (1f64.sin() - y) < 1e-9, "{x} {y}");
+        // On a smooth interior peak, parabolic steps do most of the work.
+        let (_, _, calls) = count_max(|x| x * (-x).exp(), 0.0, 3.0, 1e-9);
+        assert!(calls < 25, "{calls} calls (golden section: 45)");
     }
 
     fn root(g: impl Fn(f64) -> f64 + Copy, a: f64, b: f64) -> (f64, usize) {

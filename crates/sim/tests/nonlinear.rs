@@ -252,6 +252,14 @@ fn without_the_new_elements_runs_in_contact_give_the_previous_numbers() {
                 continue;
             }
             match w.as_f64() {
+                Some(w) if key.starts_with("peak_") && key.ends_with("_t_s") => {
+                    // The time of a maximum is found only to where the peak is flat within
+                    // rounding: |t − t*| ≈ √(2ε|a|/|ä|) ≈ 1e-8/ω, some 1e-9 s here (ä ≈ −ω²a
+                    // near a peak, ω ≥ 10 rad/s); how a search reaches it (golden section
+                    // then, Brent now) moves it within that.
+                    let g = num(&got[key]);
+                    assert!((g - w).abs() <= 1e-9, "{}: {key} {g} vs {w}", case["args"]);
+                }
                 Some(w) => {
                     let g = num(&got[key]);
                     assert!((g - w).abs() <= 1e-12 * w.abs().max(1e-12), "{}: {key} {g} vs {w}", case["args"]);

@@ -6,7 +6,9 @@
 //! sampled on a uniform grid; the metrics take every step ([`super::metrics`]).
 
 use super::metrics::{MetricsCollector, Samples, THETAS};
-use super::model::{Model, N_SWITCHES, Switch};
+use std::cell::Cell;
+
+use super::model::{Forces, Model, N_SWITCHES, Switch};
 use super::problem::{MAX_OUTPUT_POINTS, SolverSettings};
 use super::response::{BumpResponse, Event, EventKind, TimeSeries};
 use crate::error::{SimError, SolverFailure};
@@ -87,7 +89,8 @@ pub(super) fn run(
         t_s,
         inputs: model.describe(duration, settings),
     };
-    let mut grid = OutputGrid { series: TimeSeries::default(), dt: duration / (n_out - 1) as f64, n_out, duration };
+    let mut grid =
+        OutputGrid { series: TimeSeries::with_capacity(n_out), dt: duration / (n_out - 1) as f64, n_out, duration };
     let mut metrics = MetricsCollector::new(duration, y0);
     let mut breaks: Vec<f64> = model.break_times().into_iter().filter(|t| *t < duration).collect();
     breaks.sort_by(f64::total_cmp);
@@ -107,6 +110,10 @@ pub(super) fn run(
     let mut positive = model.switches(seg, t, &y).map(|g| g > 0.0);
     positive[Switch::DamperDirection as usize] = f0[2] - f0[3] > 0.0;
     positive[Switch::Contact as usize] = true;
+    // The forces at the end of the last accepted step, while on the same segment (the next
+    // step's start), and those of the integrator's latest evaluation of the right-hand side.
+    let mut start_forces: Option<Forces> = None;
+    let latest = Cell::new(None::<Forces>);
 
     while t < duration {
         if n_steps + n_rejected >= settings.max_steps {
@@ -124,8 +131,14 @@ pub(super) fn run(
         if h_try.is_nan() || h_try <= 1e-14 * t.max(1.0) {
             return Err(failed(SolverFailure::StepSizeUnderflow { h_s: h_try }, t));
         }
-        let mut rhs = |tt: f64, yy: &[f64; 4]| model.rhs(seg, tt, yy);
+        let mut rhs = |tt: f64, yy: &[f64; 4]| {
+            let f = model.forces(seg, tt, yy);
+            latest.set(Some(f));
+            [yy[2], yy[3], f.sprung_accel_m_s2, f.unsprung_accel_m_s2]
+        };
+        // The step's last stage is f(t1, y1): the forces at its end.
         let mut s = ode::step(&mut rhs, t, &y, &f0, h_try, &tol);
+        let end_forces = |s: &Step<4>| latest.get().unwrap_or_else(|| model.forces(seg, s.t1(), &s.y1));
         if s.err > 1.0 {
             n_rejected += 1;
             h = ode::next_step_size(h_try, s.err);
@@ -136,7 +149,7 @@ pub(super) fn run(
         // Locate the first switch inside the step on the dense output (sampled at THETAS; a
         // switch that comes and goes between two samples of one step is a graze too brief to matter).
         let g_at = |st: &Step<4>, th: f64| model.switches(seg, st.t0 + th * st.h, &st.at(th));
-        let mut smp = Samples::of(&model, seg, &s);
+        let mut smp = Samples::of(&model, seg, &s, start_forces, end_forces(&s));
         let samples: [[f64; N_SWITCHES]; 5] = {
             let mut k = 0;
             smp.forces.map(|f| {
@@ -166,7 +179,7 @@ pub(super) fn run(
         {
             // Restart exactly at the switch: redo the step up to it.
             s = ode::step(&mut rhs, t, &y, &f0, theta * h_try, &tol);
-            smp = Samples::of(&model, seg, &s);
+            smp = Samples::of(&model, seg, &s, start_forces, end_forces(&s));
             switched[i] = true;
         } else if let Some((i, _)) = first {
             switched[i] = true;
@@ -181,6 +194,7 @@ pub(super) fn run(
         t = if reached_end { duration } else { s.t1() };
         y = s.y1;
         f0 = s.f1;
+        start_forces = Some(smp.forces[4]);
         h = h_next;
         skip_start = switched;
         for i in (0..N_SWITCHES).filter(|&i| switched[i]) {
@@ -191,6 +205,7 @@ pub(super) fn run(
         if (t - t_stop).abs() <= 1e-12 * t_stop.max(1.0) && t < duration {
             seg = model.segment_at(t + 1e-12 * t.max(1.0));
             f0 = model.rhs(seg, t, &y);
+            start_forces = None;
             let g = model.switches(seg, t, &y);
             // The contact first: a jump of the road velocity acts on the tire directly.
             for which in BREAK_POINT_ORDER.into_iter().filter(|w| active[*w as usize]) {

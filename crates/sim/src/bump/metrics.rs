@@ -1,12 +1,12 @@
 //! The metrics: peaks, RMS, travel extremes, the least tire force, lift-offs, airborne time and
 //! settling time, computed from every accepted step (five dense-output samples each, peaks
-//! refined by golden-section search on the dense output), not from the plotting grid.
+//! refined by Brent's search on the dense output), not from the plotting grid.
 
 use serde::{Deserialize, Serialize};
 
 use super::model::{Forces, Model};
 use super::response::{EnergyBudget, Event, EventKind, intervals, stop_intervals};
-use crate::numeric::{golden_max, illinois};
+use crate::numeric::{brent_max, illinois};
 use crate::ode::Step;
 
 /// Summary numbers of a bump response.
@@ -63,19 +63,19 @@ pub(super) struct Samples {
 }
 
 impl Samples {
-    pub fn of(model: &Model<'_>, seg: usize, step: &Step<4>) -> Self {
-        let ys = THETAS.map(|th| step.at(th));
-        let mut k = 0;
-        let forces = ys.map(|y| {
-            let f = model.forces(seg, step.t0 + THETAS[k] * step.h, &y);
-            k += 1;
-            f
-        });
+    /// The samples of `step` on segment `seg`, given the forces at its end (the integrator's
+    /// last stage evaluated them at (t1, y1)) and, where known, at its start (the previous
+    /// step's end on the same segment): three new evaluations a step instead of five.
+    pub fn of(model: &Model<'_>, seg: usize, step: &Step<4>, start: Option<Forces>, end: Forces) -> Self {
+        let mut ys = THETAS.map(|th| step.at(th));
+        ys[4] = step.y1;
+        let at = |k: usize| model.forces(seg, step.t0 + THETAS[k] * step.h, &ys[k]);
+        let forces = [start.unwrap_or_else(|| at(0)), at(1), at(2), at(3), end];
         Self { ys, forces }
     }
 }
 
-/// Running maximum of one quantity, refined by golden-section search within a step.
+/// Running maximum of one quantity, refined by Brent's search within a step.
 #[derive(Debug, Clone, Copy)]
 struct Tracker {
     best: f64,
@@ -89,7 +89,7 @@ impl Tracker {
 
     /// Offers the samples of one step (values at θ = 0, ¼, ½, ¾, 1). Around every sample that,
     /// with the curvature the samples show, could hide a value above the best so far, a
-    /// golden-section search on the dense output finds the local maximum.
+    /// Brent search on the dense output finds the local maximum.
     fn offer(&mut self, samples: &[f64; 5], step: &Step<4>, q: &impl Fn(f64) -> f64) {
         // Between samples a smooth q can exceed them by about |Δ²q|/8 (quadratic model);
         // twice that, plus rounding, is the margin.
@@ -101,12 +101,18 @@ impl Tracker {
                 self.t = step.t0 + k as f64 / 4.0 * step.h;
             }
         }
+        // The slope at each end of the step, from the parabola through its three samples: a
+        // step's end sample that is a maximum and still rising (or, at the start, falling
+        // away) is the maximum near it, no search needed.
+        let rising_at_end = 3.0 * samples[4] - 4.0 * samples[3] + samples[2] > 0.0;
+        let falling_from_start = -3.0 * samples[0] + 4.0 * samples[1] - samples[2] < 0.0;
         for (k, &v) in samples.iter().enumerate() {
-            if v + margin < self.best {
+            if v + margin < self.best || (k == 4 && rising_at_end) || (k == 0 && falling_from_start) {
                 continue;
             }
             let centre = k as f64 / 4.0;
-            let (th, val) = golden_max(q, (centre - 0.25).max(0.0), (centre + 0.25).min(1.0), 40);
+            // θ to 1e-9 of the step: the time to well under a nanosecond, the value to rounding.
+            let (th, val) = brent_max(q, (centre - 0.25).max(0.0), (centre + 0.25).min(1.0), 1e-9);
             if val > self.best {
                 self.best = val;
                 self.t = step.t0 + th * step.h;

@@ -97,6 +97,30 @@ pub struct TimeSeries {
     pub stop_force_n: Vec<f64>,
 }
 
+impl TimeSeries {
+    /// Empty series with room for `n` points each.
+    pub fn with_capacity(n: usize) -> Self {
+        let v = || Vec::with_capacity(n);
+        Self {
+            t_s: v(),
+            z0_m: v(),
+            z0_vel_m_s: v(),
+            zs_m: v(),
+            zu_m: v(),
+            zs_vel_m_s: v(),
+            zu_vel_m_s: v(),
+            sprung_accel_m_s2: v(),
+            unsprung_accel_m_s2: v(),
+            travel_m: v(),
+            damper_force_n: v(),
+            tire_force_n: v(),
+            in_contact: Vec::with_capacity(n),
+            damper_coeff_n_s_per_m: v(),
+            stop_force_n: v(),
+        }
+    }
+}
+
 /// Where the energy of a run went, J: the road's work on the tire equals the change of stored
 /// energy plus what the damper and the tire damping dissipate, while the tire stays in contact.
 /// (After a lift-off with the tire still compressed, the tire spring's energy at that instant
