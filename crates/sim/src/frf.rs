@@ -105,8 +105,9 @@ impl Transfers {
         let wheel = s2 * mu + s * (cs + ct) + ks + kt;
         let coupling = s * cs + ks;
         let tire_in = s * ct + kt;
-        let delta = body * wheel - coupling * coupling;
-        Self { s, zs: coupling * tire_in / delta, zu: body * tire_in / delta, tire_in }
+        // One reciprocal of Δ serves both transfer functions.
+        let per_delta = tire_in / (body * wheel - coupling * coupling);
+        Self { s, zs: coupling * per_delta, zu: body * per_delta, tire_in }
     }
 
     fn get(&self, output: FrfOutput) -> Complex<f64> {
@@ -276,12 +277,20 @@ fn unwrap_degrees(phase: &mut [f64]) {
 
 /// The maximum of |H(ω)| between `lo_hz` and `hi_hz`, by Brent's search in log ω.
 fn refine_peak(lin: &LinearModel, output: FrfOutput, lo_hz: f64, hi_hz: f64) -> Peak {
-    let mag = |lf: f64| transfer(lin, output, lf.exp() * std::f64::consts::TAU).norm();
+    // |H|² peaks where |H| does, and needs no square root.
+    let mag_sq = |lf: f64| transfer(lin, output, lf.exp() * std::f64::consts::TAU).norm_sqr();
     // 1e-10 in ln f is a frequency to 1e-10 relative; the magnitude is flat to second order
     // there, so it is found to rounding.
-    let (lf, m) = brent_max(mag, lo_hz.ln(), hi_hz.ln(), 1e-10);
+    let (lf, m_sq) = brent_max(mag_sq, lo_hz.ln(), hi_hz.ln(), 1e-10);
     let f = lf.exp();
-    Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: m }
+    Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: m_sq.sqrt() }
+}
+
+/// arg z in degrees, by the `libm` crate's atan2 (musl's, to within an ulp): what the
+/// WebAssembly build's `f64::atan2` uses anyway, so the page and the CLI print the same phases,
+/// and several times faster than the C library's natively.
+fn arg_deg(z: Complex<f64>) -> f64 {
+    libm::atan2(z.im, z.re).to_degrees()
 }
 
 /// Evaluates every output over the grid and locates their peaks.
@@ -293,10 +302,19 @@ pub fn frequency_response(lin: &LinearModel, grid: &FrequencyGrid) -> Frf {
         .collect();
     for &f in &grid.freq_hz {
         let t = Transfers::at(lin, f * std::f64::consts::TAU);
+        let zs_phase = arg_deg(t.zs);
         for curve in &mut curves {
             let h = t.get(curve.output);
-            curve.mag.push(h.norm());
-            curve.phase_deg.push(h.arg().to_degrees());
+            // √(re² + im²): no overflow or underflow is possible at these magnitudes (1e-12
+            // to 1e9), and it is several times cheaper than `hypot`.
+            curve.mag.push(h.norm_sqr().sqrt());
+            curve.phase_deg.push(match curve.output {
+                FrfOutput::Zs => zs_phase,
+                // −ω²·Zs/Z0: the body displacement's phase plus 180°, as a principal value.
+                FrfOutput::SprungAccel if zs_phase > 0.0 => zs_phase - 180.0,
+                FrfOutput::SprungAccel => zs_phase + 180.0,
+                _ => arg_deg(h),
+            });
         }
     }
     let mut peaks = Vec::new();
