@@ -30,6 +30,23 @@ mod benches {
         bencher.bench(|| simulate(divan::black_box(&input)));
     }
 
+    /// The design map: 40 dampers and 12 springs (plus the optima and the current design),
+    /// four variances each, over the ISO 8608 band at 10 m/s.
+    #[divan::bench]
+    fn design_map_40_points(bencher: divan::Bencher) {
+        use qcar_sim::ride::{RoadClass, design_map};
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        bencher.bench(|| design_map(divan::black_box(&lin), RoadClass::C, 10.0, 40));
+    }
+
+    /// A 20 s random-road record (class C at 10 m/s: the web page's default run, 5 s shorter) through the nonlinear model.
+    #[divan::bench(sample_count = 10)]
+    fn random_road_20_s(bencher: divan::Bencher) {
+        use qcar_sim::ride::RoadClass;
+        let car = QuarterCar::report_car();
+        bencher.bench(|| qcar_sim::random_road::time_domain_run(&car, RoadClass::C, 1, 10.0, 20.0, &mut |_| {}));
+    }
+
     /// The IRI of 100 km of profile at 0.25 m (400 001 samples): the recursion alone.
     #[divan::bench]
     fn iri_100_km_at_0_25_m(bencher: divan::Bencher) {

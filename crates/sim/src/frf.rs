@@ -85,6 +85,13 @@ pub fn transfer(lin: &LinearModel, output: FrfOutput, omega_rad_s: f64) -> Compl
     t.get(output)
 }
 
+/// All five transfer functions at angular frequency ω (rad/s), in [`FrfOutput::ALL`] order,
+/// sharing one Δ.
+pub fn transfers(lin: &LinearModel, omega_rad_s: f64) -> [Complex<f64>; 5] {
+    let t = Transfers::at(lin, omega_rad_s);
+    FrfOutput::ALL.map(|o| t.get(o))
+}
+
 /// All five transfer functions at one frequency, sharing Δ.
 #[derive(Debug, Clone, Copy)]
 struct Transfers {

@@ -5,8 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{RoadClass, band_variance, iso_band_hz};
-use crate::frf::FrfOutput;
+use super::{BandQuadrature, RoadClass, iso_band_hz};
 use crate::linear::LinearModel;
 
 /// The damper sweep of the design map, N·s/m (log-spaced, both ends included).
@@ -54,22 +53,16 @@ pub struct DesignMap {
     pub comfort_optimum_closed_form_n_s_per_m: f64,
 }
 
-fn design_point(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64) -> DesignPoint {
-    design_point_ks(lin, class, speed, cs, lin.spring_rate_n_per_m)
-}
-
-fn design_point_ks(lin: &LinearModel, class: RoadClass, speed: f64, cs: f64, ks: f64) -> DesignPoint {
+fn design_point(lin: &LinearModel, band: &BandQuadrature, cs: f64, ks: f64) -> DesignPoint {
     let l = LinearModel { damping_n_s_per_m: cs, spring_rate_n_per_m: ks, ..*lin };
-    let band = iso_band_hz(speed);
-    let rms = |o: FrfOutput, w: bool| band_variance(&l, o, class, speed, w, band).sqrt();
-    let static_load = lin.static_tire_load_n();
+    let v = band.variances(&l);
     DesignPoint {
         damping_n_s_per_m: cs,
         spring_rate_n_per_m: ks,
-        weighted_sprung_accel_m_s2: rms(FrfOutput::SprungAccel, true),
-        dynamic_tire_load_ratio: rms(FrfOutput::TireForce, false) / static_load,
-        travel_m: rms(FrfOutput::Travel, false),
-        sprung_accel_m_s2: rms(FrfOutput::SprungAccel, false),
+        weighted_sprung_accel_m_s2: v.weighted_sprung_accel.sqrt(),
+        dynamic_tire_load_ratio: v.tire_load.sqrt() / lin.static_tire_load_n(),
+        travel_m: v.travel.sqrt(),
+        sprung_accel_m_s2: v.sprung_accel.sqrt(),
     }
 }
 
@@ -103,7 +96,8 @@ fn refined_minimum(
 pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_points: usize) -> DesignMap {
     let (lo, hi) = (DAMPER_SWEEP_N_S_PER_M.0.ln(), DAMPER_SWEEP_N_S_PER_M.1.ln());
     let n = n_points.max(3);
-    let eval = |cs: f64| design_point(lin, class, speed_m_per_s, cs);
+    let band = BandQuadrature::new(class, speed_m_per_s, iso_band_hz(speed_m_per_s));
+    let eval = |cs: f64| design_point(lin, &band, cs, lin.spring_rate_n_per_m);
     let points: Vec<DesignPoint> = (0..n).map(|i| eval((lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())).collect();
     let m = lin.sprung_mass_kg + lin.unsprung_mass_kg;
     let ks_spec = crate::params::CarParam::SpringRate.spec();
@@ -115,7 +109,7 @@ pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_poi
     let spring_points = (0..n_springs)
         .map(|i| {
             let ks = (k_lo + (k_hi - k_lo) * i as f64 / (n_springs - 1) as f64).exp();
-            design_point_ks(lin, class, speed_m_per_s, lin.damping_n_s_per_m, ks)
+            design_point(lin, &band, lin.damping_n_s_per_m, ks)
         })
         .collect();
     DesignMap {
@@ -132,6 +126,7 @@ pub fn design_map(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64, n_poi
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::frf::FrfOutput;
     use crate::params::QuarterCar;
     use crate::ride::variance;
 

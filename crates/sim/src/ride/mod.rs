@@ -214,6 +214,70 @@ pub fn variance_band(
     band_variance(lin, output, class, speed_m_per_s, false, band_hz)
 }
 
+/// The variances [`ride_rms`] and the design map need, by one quadrature over the band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RideVariances {
+    /// σ²(z̈s), (m/s²)².
+    pub sprung_accel: f64,
+    /// σ²(Wk·z̈s), (m/s²)².
+    pub weighted_sprung_accel: f64,
+    /// σ²(zs − zu), m².
+    pub travel: f64,
+    /// σ²(Ft − Fst), N².
+    pub tire_load: f64,
+}
+
+/// [`band_variance`]'s Simpson rule over a band, set up once for many designs: the nodes'
+/// angular frequencies, their weights with the road spectrum and the Jacobian of ln f folded in,
+/// and |Wk|². A design then costs one evaluation of the transfer functions a node (the design
+/// map's 56 designs × 4 variances share 600 nodes).
+pub(crate) struct BandQuadrature {
+    omega: Vec<f64>,
+    weight: Vec<f64>,
+    wk_sq: Vec<f64>,
+}
+
+impl BandQuadrature {
+    pub fn new(class: RoadClass, speed_m_per_s: f64, band_hz: (f64, f64)) -> Self {
+        let n = simpson_intervals(band_hz);
+        let (a, b) = (band_hz.0.ln(), band_hz.1.ln());
+        let h = (b - a) / n as f64;
+        let mut q = Self { omega: Vec::with_capacity(n + 1), weight: Vec::with_capacity(n + 1), wk_sq: Vec::new() };
+        for i in 0..=n {
+            let f = (a + h * i as f64).exp();
+            let w = if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            q.omega.push(TAU * f);
+            q.weight.push(w * h / 3.0 * f * road_psd_time(class, speed_m_per_s, f));
+            q.wk_sq.push(wk(f).norm_sqr());
+        }
+        q
+    }
+
+    pub fn variances(&self, lin: &LinearModel) -> RideVariances {
+        let mut v = RideVariances { sprung_accel: 0.0, weighted_sprung_accel: 0.0, travel: 0.0, tire_load: 0.0 };
+        for ((&omega, &weight), &wk_sq) in self.omega.iter().zip(&self.weight).zip(&self.wk_sq) {
+            let h = crate::frf::transfers(lin, omega);
+            let accel = weight * h[FrfOutput::SprungAccel as usize].norm_sqr();
+            v.sprung_accel += accel;
+            v.weighted_sprung_accel += accel * wk_sq;
+            v.travel += weight * h[FrfOutput::Travel as usize].norm_sqr();
+            v.tire_load += weight * h[FrfOutput::TireForce as usize].norm_sqr();
+        }
+        v
+    }
+}
+
+/// Simpson intervals over a band: [`INTERVALS_PER_DECADE`], an even count, at least 100.
+fn simpson_intervals(band_hz: (f64, f64)) -> usize {
+    2 * ((INTERVALS_PER_DECADE * (band_hz.1 / band_hz.0).log10() / 2.0).ceil() as usize).max(50)
+}
+
 pub(crate) fn band_variance(
     lin: &LinearModel,
     output: FrfOutput,
@@ -229,8 +293,7 @@ pub(crate) fn band_variance(
             h * w * road_psd_time(class, speed_m_per_s, f)
         },
         band_hz,
-        // An even count, at least 100.
-        2 * ((INTERVALS_PER_DECADE * (band_hz.1 / band_hz.0).log10() / 2.0).ceil() as usize).max(50),
+        simpson_intervals(band_hz),
     )
 }
 
@@ -247,18 +310,17 @@ pub fn iso_band_hz(speed_m_per_s: f64) -> (f64, f64) {
 /// tire damping Ct > 0 its spectrum on a road of white velocity does not decay, so an
 /// unbounded integral would grow without limit.
 pub fn ride_rms(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> RideRms {
-    let band = iso_band_hz(speed_m_per_s);
-    let rms = |o: FrfOutput, w: bool| band_variance(lin, o, class, speed_m_per_s, w, band).sqrt();
-    let weighted = rms(FrfOutput::SprungAccel, true);
-    let tire = rms(FrfOutput::TireForce, false);
+    let v = BandQuadrature::new(class, speed_m_per_s, iso_band_hz(speed_m_per_s)).variances(lin);
+    let weighted = v.weighted_sprung_accel.sqrt();
+    let tire = v.tire_load.sqrt();
     let static_load = lin.static_tire_load_n();
     RideRms {
         class,
         speed_m_per_s,
-        sprung_accel_m_s2: rms(FrfOutput::SprungAccel, false),
+        sprung_accel_m_s2: v.sprung_accel.sqrt(),
         weighted_sprung_accel_m_s2: weighted,
         comfort: comfort_band(weighted),
-        travel_m: rms(FrfOutput::Travel, false),
+        travel_m: v.travel.sqrt(),
         dynamic_tire_load_n: tire,
         dynamic_tire_load_ratio: tire / static_load,
         airborne_share_estimate: crate::numeric::normal_cdf(-static_load / tire),
@@ -306,6 +368,27 @@ mod tests {
             let got_travel = variance(&lin, FrfOutput::Travel, class, v, false);
             assert!((got_acc - acc).abs() <= 1e-3 * acc, "Cs={cs}: accel {got_acc} vs {acc}");
             assert!((got_travel - travel).abs() <= 1e-3 * travel, "Cs={cs}: travel {got_travel} vs {travel}");
+        }
+    }
+
+    #[test]
+    fn the_shared_quadrature_gives_each_variance_as_its_own_integral() {
+        // One pass over the band for four variances (the design map's and ride_rms's) against
+        // band_variance integrating each output alone: the same Simpson rule, summed in
+        // another order, so equal to rounding.
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        for (class, speed) in [(RoadClass::A, 5.0), (RoadClass::C, 20.0), (RoadClass::E, 35.0)] {
+            let band = iso_band_hz(speed);
+            let v = BandQuadrature::new(class, speed, band).variances(&lin);
+            let alone = |o: FrfOutput, w: bool| band_variance(&lin, o, class, speed, w, band);
+            for (got, want) in [
+                (v.sprung_accel, alone(FrfOutput::SprungAccel, false)),
+                (v.weighted_sprung_accel, alone(FrfOutput::SprungAccel, true)),
+                (v.travel, alone(FrfOutput::Travel, false)),
+                (v.tire_load, alone(FrfOutput::TireForce, false)),
+            ] {
+                assert!((got / want - 1.0).abs() < 1e-13, "{got} vs {want}");
+            }
         }
     }
 
