@@ -17,6 +17,8 @@
 
 use std::f64::consts::{PI, TAU};
 
+pub mod table;
+
 use serde::{Deserialize, Serialize};
 
 use crate::bump::{BumpResponse, SolverSettings, simulate_road};
@@ -128,7 +130,7 @@ impl RandomRoad {
         Ok(Self { class, seed, components, fade_m: 20.0 })
     }
 
-    fn fade(&self, x: f64) -> (f64, f64) {
+    pub(crate) fn fade(&self, x: f64) -> (f64, f64) {
         if x <= 0.0 {
             (0.0, 0.0)
         } else if x >= self.fade_m {
@@ -213,7 +215,9 @@ pub fn random_ride(
 ) -> Result<(BumpResponse, RandomRideRms), SimError> {
     let n_out = ((duration_s / OUTPUT_DT_S).round() as usize + 1).clamp(2, 300_001);
     let settings = SolverSettings { n_output_points: n_out, max_steps: 2_000_000, ..SolverSettings::default() };
-    let r = simulate_road(car, road, speed_m_per_s, (duration_s, &RECORD_DURATION), &settings, progress)?;
+    // The road from a table: within 1e-9 of the sum of cosines, at a fraction of its cost.
+    let table = table::TabulatedRoad::new(road);
+    let r = simulate_road(car, &table, speed_m_per_s, (duration_s, &RECORD_DURATION), &settings, progress)?;
     let s = &r.series;
     let idx: Vec<usize> = (0..s.t_s.len()).filter(|&i| s.t_s[i] >= skip_s).collect();
     if idx.len() < 2 {
