@@ -7,6 +7,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 cd "$QCAR_ROOT"
 step "native benchmarks (cargo bench -p qcar-sim)"
 cargo bench -p qcar-sim --locked
+step "the solver in headless Chromium (cargo bench --bench browser, wasm32)"
+WASM_BINDGEN_TEST_TIMEOUT=300 cargo bench -p qcar-sim --locked --bench browser --target wasm32-unknown-unknown
 step "release build"
 trunk build --release --offline
 step "browser benchmark (tests/e2e/bench.mjs)"
