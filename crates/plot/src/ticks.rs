@@ -75,7 +75,7 @@ pub fn ticks((lo, hi): (f64, f64), log: bool) -> Ticks {
                 }
             }
         }
-        major.sort_by(f64::total_cmp);
+        major.sort_unstable_by(f64::total_cmp);
         Ticks { axis_lo: a, axis_hi: b, major, minor }
     } else {
         let step = nice_step(hi - lo, 6.0);

@@ -16,8 +16,12 @@ use crate::ride::{DesignMap, RideRms};
 /// and the stops appear only where they are on (knee with a high-speed coefficient, rates with
 /// a gap), so the default car's object is the seven values of the report car.
 pub fn parameters_json(car: &QuarterCar) -> Value {
-    let mut map: Map<String, Value> =
-        CarParam::ALL.into_iter().map(|p| (p.spec().key.to_string(), json!(car.get(p)))).collect();
+    // Inserted one by one: collecting into the (sorted) map would sort the pairs first, and
+    // that sort's code is some 4 KB of the page's WebAssembly.
+    let mut map = Map::new();
+    for p in CarParam::ALL {
+        map.insert(p.spec().key.to_string(), json!(car.get(p)));
+    }
     for (p, v) in car.suspension.active_params() {
         map.insert(p.spec().key.to_string(), json!(v));
     }
@@ -40,13 +44,11 @@ pub fn modal_json(car: &QuarterCar, modal: &ModalAnalysis) -> Value {
 
 /// The frequency response (`qcar frf --json`, the FRF download).
 pub fn frf_json(car: &QuarterCar, frf: &Frf) -> Value {
-    let outputs: Map<String, Value> = FrfOutput::ALL
-        .into_iter()
-        .map(|o| {
-            let c = frf.curve(o);
-            (o.key().to_string(), json!({"mag": c.mag, "phase_deg": c.phase_deg, "unit": o.unit()}))
-        })
-        .collect();
+    let mut outputs = Map::new();
+    for o in FrfOutput::ALL {
+        let c = frf.curve(o);
+        outputs.insert(o.key().to_string(), json!({"mag": c.mag, "phase_deg": c.phase_deg, "unit": o.unit()}));
+    }
     json!({
         "parameters": parameters_json(car),
         "freq_hz": frf.freq_hz,

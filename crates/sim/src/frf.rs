@@ -201,7 +201,7 @@ impl FrequencyGrid {
         for f in &freq_hz {
             check_freq("freqs-hz", *f)?;
         }
-        freq_hz.sort_by(f64::total_cmp);
+        freq_hz.sort_unstable_by(f64::total_cmp);
         Ok(Self { freq_hz })
     }
 
@@ -293,11 +293,16 @@ fn refine_peak(lin: &LinearModel, output: FrfOutput, lo_hz: f64, hi_hz: f64) -> 
     Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: m_sq.sqrt() }
 }
 
-/// arg z in degrees, by the `libm` crate's atan2 (musl's, to within an ulp): what the
-/// WebAssembly build's `f64::atan2` uses anyway, so the page and the CLI print the same phases,
-/// and several times faster than the C library's natively.
+/// arg z in degrees. Natively by the `libm` crate's atan2 (musl's, to within an ulp), several
+/// times faster than the C library's; on wasm32 `f64::atan2` is that same routine already (the
+/// compiler's built-in maths), so the page and the CLI print the same phases and the page
+/// carries one copy.
 fn arg_deg(z: Complex<f64>) -> f64 {
-    libm::atan2(z.im, z.re).to_degrees()
+    #[cfg(not(target_arch = "wasm32"))]
+    let a = libm::atan2(z.im, z.re);
+    #[cfg(target_arch = "wasm32")]
+    let a = z.im.atan2(z.re);
+    a.to_degrees()
 }
 
 /// Evaluates every output over the grid and locates their peaks.

@@ -198,7 +198,7 @@ fn damped_modes(lin: &LinearModel, undamped: &[UndampedMode; 2]) -> (Vec<DampedM
             pairs.push(lam);
         }
     }
-    reals.sort_by(f64::total_cmp);
+    reals.sort_unstable_by(f64::total_cmp);
     let mut modes: Vec<DampedMode> = pairs
         .into_iter()
         .map(|lam| {

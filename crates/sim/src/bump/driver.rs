@@ -93,7 +93,7 @@ pub(super) fn run(
         OutputGrid { series: TimeSeries::with_capacity(n_out), dt: duration / (n_out - 1) as f64, n_out, duration };
     let mut metrics = MetricsCollector::new(duration, y0);
     let mut breaks: Vec<f64> = model.break_times().into_iter().filter(|t| *t < duration).collect();
-    breaks.sort_by(f64::total_cmp);
+    breaks.sort_unstable_by(f64::total_cmp);
     let mut next_break = 0usize;
     let mut events = Vec::new();
     let mut t = 0.0;

@@ -90,7 +90,9 @@ impl Tracker {
     /// Offers the samples of one step (values at θ = 0, ¼, ½, ¾, 1). Around every sample that,
     /// with the curvature the samples show, could hide a value above the best so far, a
     /// Brent search on the dense output finds the local maximum.
-    fn offer(&mut self, samples: &[f64; 5], step: &Step<4>, q: &impl Fn(f64) -> f64) {
+    /// (`q` is a trait object: one copy of the search serves the six trackers, which keeps the
+    /// page's WebAssembly small.)
+    fn offer(&mut self, samples: &[f64; 5], step: &Step<4>, q: &dyn Fn(f64) -> f64) {
         // Between samples a smooth q can exceed them by about |Δ²q|/8 (quadratic model);
         // twice that, plus rounding, is the margin.
         let d2 = (1..4).map(|k| (samples[k - 1] - 2.0 * samples[k] + samples[k + 1]).abs()).fold(0.0, f64::max);

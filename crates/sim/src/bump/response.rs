@@ -187,9 +187,19 @@ impl BumpResponse {
 
 /// The intervals on either stop (contact to release), in time order, s.
 pub fn stop_intervals(events: &[Event], t_end_s: f64) -> Vec<(f64, f64)> {
-    let mut all = intervals(events, EventKind::BumpStopContact, EventKind::BumpStopRelease, t_end_s);
-    all.extend(intervals(events, EventKind::ReboundStopContact, EventKind::ReboundStopRelease, t_end_s));
-    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Each list is in time order already: merged, not sorted (a sort's code would cost the
+    // page ~2 KB of WebAssembly).
+    let bump = intervals(events, EventKind::BumpStopContact, EventKind::BumpStopRelease, t_end_s);
+    let rebound = intervals(events, EventKind::ReboundStopContact, EventKind::ReboundStopRelease, t_end_s);
+    let mut all = Vec::with_capacity(bump.len() + rebound.len());
+    let (mut a, mut b) = (bump.into_iter().peekable(), rebound.into_iter().peekable());
+    while let Some(next) = match (a.peek(), b.peek()) {
+        (Some(x), Some(y)) if y.0 < x.0 => b.next(),
+        (Some(_), _) => a.next(),
+        _ => b.next(),
+    } {
+        all.push(next);
+    }
     all
 }
 
@@ -208,5 +218,22 @@ mod tests {
             [ev(CompressionStart, 0.1), ev(LiftOff, 0.2), ev(TouchDown, 0.25), ev(TouchDown, 0.3), ev(LiftOff, 0.9)];
         assert_eq!(intervals(&events, LiftOff, TouchDown, 2.0), vec![(0.2, 0.25), (0.9, 2.0)]);
         assert_eq!(intervals(&[], LiftOff, TouchDown, 2.0), Vec::<(f64, f64)>::new());
+    }
+
+    #[test]
+    fn stop_intervals_merge_both_stops_in_time_order() {
+        use EventKind::{BumpStopContact, BumpStopRelease, ReboundStopContact, ReboundStopRelease};
+        let events = [
+            ev(BumpStopContact, 0.1),
+            ev(BumpStopRelease, 0.2),
+            ev(ReboundStopContact, 0.3),
+            ev(ReboundStopRelease, 0.4),
+            ev(BumpStopContact, 0.5),
+            ev(BumpStopRelease, 0.6),
+            ev(ReboundStopContact, 0.7),
+        ];
+        assert_eq!(stop_intervals(&events, 2.0), vec![(0.1, 0.2), (0.3, 0.4), (0.5, 0.6), (0.7, 2.0)]);
+        assert_eq!(stop_intervals(&events[2..4], 2.0), vec![(0.3, 0.4)]);
+        assert_eq!(stop_intervals(&[], 2.0), Vec::<(f64, f64)>::new());
     }
 }

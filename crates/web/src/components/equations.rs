@@ -104,7 +104,7 @@ pub fn equations_mathml(car: &QuarterCar, undamped: &[UndampedMode; 2]) -> Strin
     // Characteristic equation of the undamped system: a ω⁴ − b ω² + c = 0.
     let (a, b, c) = (ms * mu, ms * (ks + kt) + mu * ks, ks * kt);
     let mut omegas = undamped.map(|m| m.omega_rad_s);
-    omegas.sort_by(f64::total_cmp);
+    omegas.sort_unstable_by(f64::total_cmp);
     let w = "<mi>ω</mi>";
     let charac = format!(
         "{}<msup>{w}<mn>4</mn></msup>{}{}<msup>{w}<mn>2</mn></msup>{}{}<mo>=</mo><mn>0</mn>",
