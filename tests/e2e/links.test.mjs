@@ -116,8 +116,21 @@ test('downloads have names that say what they are', async () => {
     // Named for screen readers with their chart; the name contains the visible label.
     assert.equal(await page.locator('#frf-export button[data-export="PNG"]').getAttribute('aria-label'), 'Download Body displacement |Zs/Z0| as PNG');
     assert.match(await page.locator('#frf-export button[data-export="CSV"]').getAttribute('aria-label'), /^Download frf-zs-ms240-cs500\.csv$/);
-    const png = await grab('#frf-export button[data-export="PNG"]');
-    assert.equal(png.name, 'frf-zs-ms240-cs500.png');
+    // The caption under the figure: the car (every parameter, from the tables) and the app.
+    assert.match(svg.text, /Ms 240 kg · Mu 42 kg · Ks 20000 N\/m · Kt 180000 N\/m · Ct 200 N·s\/m · Cc 500 N·s\/m · Cr 500 N·s\/m/);
+    assert.match(svg.text, /Quarter-Car Lab/);
+    const bumpSvg = await grab('#bump-sprung-accel-export button[data-export="SVG"]');
+    assert.match(bumpSvg.text, /Half-sine bump, 70 mm × 1.95 m, at 36 km\/h/);
+    // The PNG: drawn again at twice the chart's on-screen size (device pixel ratio 1 here),
+    // the caption's lines below it.
+    const [d] = await Promise.all([page.waitForEvent('download'), page.locator('#frf-export button[data-export="PNG"]').click()]);
+    assert.equal(d.suggestedFilename(), 'frf-zs-ms240-cs500.png');
+    const png = await readFile(await d.path());
+    assert.equal(png.subarray(1, 4).toString('latin1'), 'PNG');
+    const [pw, ph] = [png.readUInt32BE(16), png.readUInt32BE(20)];
+    const box = await page.locator('#frf-chart').boundingBox();
+    assert.equal(pw, Math.round(box.width * 2), `PNG ${pw}×${ph}, chart ${box.width}×${box.height} CSS px`);
+    assert.ok(ph >= Math.round(box.height * 2) + 2 * 21 && ph <= Math.round(box.height * 2) + 2 * 70, `PNG ${pw}×${ph}, chart ${box.width}×${box.height}`);
     const bump = await grab('#bump-export button[data-export="JSON"]');
     assert.equal(bump.name, 'bump-ms240-cs500-half-sine-h70mm-v36kmh.json');
     const parsed = JSON.parse(bump.text);

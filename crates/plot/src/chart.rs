@@ -292,7 +292,7 @@ struct LegendEntry {
 
 /// Width of `text` in pixels at `size_px`, estimated (≈ 0.56 em per character for sans-serif;
 /// combining marks take no room). Used instead of plotters' DOM measurement.
-fn estimate_text_width(text: &str, size_px: f64) -> f64 {
+pub(crate) fn estimate_text_width(text: &str, size_px: f64) -> f64 {
     let n = text.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count();
     n as f64 * 0.56 * size_px
 }

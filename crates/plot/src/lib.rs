@@ -7,6 +7,7 @@
 //! Architecture invariant: this crate knows plotters and `qcar-sim`, nothing of the DOM.
 
 pub mod bump;
+pub mod caption;
 pub mod chart;
 pub mod damper;
 pub mod designs;

@@ -2,6 +2,7 @@
 //! backend), data as CSV and JSON, with file names that say what they are.
 
 use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
 use qcar_plot::Figure;
 use qcar_sim::BumpInput;
 use wasm_bindgen::JsCast;
@@ -40,6 +41,36 @@ pub fn road_stem(input: &BumpInput) -> String {
     )
 }
 
+/// The caption of a figure of `car` alone: "Ms 240 kg · Mu 36 kg · … · Quarter-Car Lab" (every
+/// car parameter, and the damper's second stage and the stops where set, from the parameter
+/// tables' symbols and units), parts separated by [`qcar_plot::caption::SEPARATOR`].
+pub fn car_caption(car: &qcar_sim::QuarterCar) -> String {
+    let mut parts: Vec<String> = qcar_sim::CarParam::ALL
+        .into_iter()
+        .map(|p| (p.spec(), car.get(p)))
+        .chain(car.suspension.active_params().into_iter().map(|(p, v)| (p.spec(), v)))
+        .map(|(spec, v)| format!("{} {} {}", spec.symbol, num(v), spec.unit))
+        .collect();
+    parts.push("Quarter-Car Lab".into());
+    parts.join(qcar_plot::caption::SEPARATOR)
+}
+
+/// The caption of a figure of `car` on `road` (in words: "Half-sine bump 70 mm × 1.95 m at 36 km/h").
+pub fn caption(car: &qcar_sim::QuarterCar, road: &str) -> String {
+    format!("{road}{}{}", qcar_plot::caption::SEPARATOR, car_caption(car))
+}
+
+/// The bump test in words: "Half-sine bump, 70 mm × 1.95 m, at 36 km/h".
+pub fn bump_words(input: &BumpInput) -> String {
+    format!(
+        "{}, {} mm × {} m, at {} km/h",
+        input.road.shape.label(),
+        num((input.road.height_m * 1e4).round() / 10.0),
+        num(input.road.length_m),
+        num((input.speed_m_per_s * 36.0).round() / 10.0)
+    )
+}
+
 fn click_link(href: &str, file_name: &str) -> Result<(), String> {
     let doc = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
     let a = doc.create_element("a").map_err(|_| "cannot create a link")?;
@@ -56,31 +87,55 @@ pub fn download_text(file_name: &str, mime: &str, text: &str) -> Result<(), Stri
     click_link(&href, file_name)
 }
 
-/// Offers the canvas with DOM id `canvas_id` as a PNG.
-pub fn download_png(canvas_id: &str, file_name: &str) -> Result<(), String> {
-    let canvas: HtmlCanvasElement = web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.get_element_by_id(canvas_id))
-        .and_then(|e| e.dyn_into().ok())
-        .ok_or("no such chart")?;
+/// How many times the on-screen size a PNG download is drawn at: 2, or 3 on a screen of
+/// more than two device pixels per CSS pixel.
+pub fn png_scale(device_pixel_ratio: f64) -> f64 {
+    if device_pixel_ratio > 2.0 { 3.0 } else { 2.0 }
+}
+
+/// Offers `figure`, shown on the canvas with DOM id `canvas_id`, as a PNG: drawn afresh on an
+/// off-screen canvas at [`png_scale`] times the chart's on-screen size, with `caption` under it.
+pub fn download_png(canvas_id: &str, figure: &Figure, caption: &str, file_name: &str) -> Result<(), String> {
+    let doc = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    let shown: HtmlCanvasElement =
+        doc.get_element_by_id(canvas_id).and_then(|e| e.dyn_into().ok()).ok_or("no such chart")?;
+    let (w, h) = crate::components::chart_canvas::css_size(&shown).ok_or("the chart is not shown")?;
+    let scale = png_scale(web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()));
+    let lines = qcar_plot::caption::wrap(caption, w);
+    let full_h = h + qcar_plot::caption::height_px(lines.len());
+    let canvas: HtmlCanvasElement =
+        doc.create_element("canvas").ok().and_then(|e| e.dyn_into().ok()).ok_or("cannot make a canvas")?;
+    canvas.set_width((w * scale).round() as u32);
+    canvas.set_height((full_h * scale).round() as u32);
+    {
+        let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas has no 2d context")?;
+        let root = backend.into_drawing_area();
+        qcar_plot::caption::draw_with_caption(&root, figure, scale, &lines)
+            .map_err(|e| format!("PNG drawing failed: {e}"))?;
+        root.present().map_err(|e| format!("PNG drawing failed: {e}"))?;
+    }
     let url = canvas.to_data_url().map_err(|_| "the chart cannot be read")?;
     click_link(&url, file_name)
 }
 
-/// The figure as SVG text, `width` × `height` px (the worker's side of the SVG downloads).
-pub fn figure_svg(figure: &Figure, width: u32, height: u32) -> Result<String, String> {
+/// The figure as SVG text, `width` px wide and `height` px for the figure, with `caption`
+/// under it (the worker's side of the SVG downloads).
+pub fn figure_svg(figure: &Figure, (width, height): (u32, u32), caption: &str) -> Result<String, String> {
+    let lines = qcar_plot::caption::wrap(caption, f64::from(width));
+    let full_h = height + qcar_plot::caption::height_px(lines.len()).round() as u32;
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
-        qcar_plot::draw_figure(&root, figure, 1.0).map_err(|e| format!("SVG drawing failed: {e}"))?;
+        let root = SVGBackend::with_string(&mut out, (width, full_h)).into_drawing_area();
+        qcar_plot::caption::draw_with_caption(&root, figure, 1.0, &lines)
+            .map_err(|e| format!("SVG drawing failed: {e}"))?;
         root.present().map_err(|e| format!("SVG drawing failed: {e}"))?;
     }
     Ok(out)
 }
 
-/// Offers the figure as an SVG file (drawn by the worker: [`crate::offload`]).
-pub fn download_svg(figure: &Figure, file_name: &str) -> Result<(), String> {
-    crate::offload::download_svg(figure, file_name)
+/// Offers the figure with its caption as an SVG file (drawn by the worker: [`crate::offload`]).
+pub fn download_svg(figure: &Figure, caption: &str, file_name: &str) -> Result<(), String> {
+    crate::offload::download_svg(figure, caption, file_name)
 }
 
 /// Reports a failed download without breaking the page.

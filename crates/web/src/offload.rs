@@ -5,7 +5,7 @@
 //! parsed in the worker, streaming line by line; the page receives the samples only).
 //!
 //! ```text
-//! page → worker   "svg\n<id>\n<width>\n<height>\n<figure JSON>"
+//! page → worker   "svg\n<id>\n<width>\n<height>\n<caption>\n<figure JSON>"
 //!                 ["profile", id, unit key, File]
 //! worker → page   "svg\n<id>\n<svg text>"   or   "svg-error\n<id>\n<message>"
 //!                 ["profile", id, [names…], start_m, interval_m, Float64Array of every
@@ -36,7 +36,7 @@ enum Pending {
 
 /// The SVG request text for `figure` with id `id`. Points that are not finite are dropped (the
 /// charts skip them anyway; JSON has no NaN).
-pub fn svg_request(id: u32, figure: &Figure, (w, h): (u32, u32)) -> Result<String, String> {
+pub fn svg_request(id: u32, figure: &Figure, (w, h): (u32, u32), caption: &str) -> Result<String, String> {
     let figure = match figure {
         Figure::Xy(chart) => {
             let mut c = chart.clone();
@@ -49,18 +49,20 @@ pub fn svg_request(id: u32, figure: &Figure, (w, h): (u32, u32)) -> Result<Strin
         other => other.clone(),
     };
     let json = serde_json::to_string(&figure).map_err(|e| format!("the figure cannot be sent: {e}"))?;
-    Ok(format!("svg\n{id}\n{w}\n{h}\n{json}"))
+    let caption = caption.replace('\n', " ");
+    Ok(format!("svg\n{id}\n{w}\n{h}\n{caption}\n{json}"))
 }
 
 /// The worker's answer to an SVG request text, `None` if the text is none.
 pub fn svg_answer(text: &str) -> Option<String> {
     let rest = text.strip_prefix("svg\n")?;
-    let mut parts = rest.splitn(4, '\n');
+    let mut parts = rest.splitn(5, '\n');
     let id = parts.next()?;
     let size = (parts.next()?.parse::<u32>().ok()?, parts.next()?.parse::<u32>().ok()?);
+    let caption = parts.next()?;
     let reply = serde_json::from_str::<Figure>(parts.next()?)
         .map_err(|e| format!("the figure did not arrive whole: {e}"))
-        .and_then(|figure| crate::export::figure_svg(&figure, size.0, size.1));
+        .and_then(|figure| crate::export::figure_svg(&figure, size, caption));
     Some(match reply {
         Ok(svg) => format!("svg\n{id}\n{svg}"),
         Err(e) => format!("svg-error\n{id}\n{e}"),
@@ -213,8 +215,8 @@ fn send(message: impl FnOnce(u32) -> Result<JsValue, String>, pending: Pending) 
 }
 
 /// Offers `figure` as an SVG file named `file_name`, drawn by the worker.
-pub fn download_svg(figure: &Figure, file_name: &str) -> Result<(), String> {
-    send(|id| svg_request(id, figure, SVG_SIZE).map(JsValue::from), Pending::Svg(file_name.to_string()))
+pub fn download_svg(figure: &Figure, caption: &str, file_name: &str) -> Result<(), String> {
+    send(|id| svg_request(id, figure, SVG_SIZE, caption).map(JsValue::from), Pending::Svg(file_name.to_string()))
 }
 
 /// Reads and parses `file` in the worker (elevations in `unit` where the file states none);
@@ -254,11 +256,18 @@ mod tests {
             bands: Vec::new(),
             dots: Vec::new(),
         };
-        let text = svg_request(4, &Figure::Xy(chart), (400, 300)).expect("serialises");
+        let caption = "Ms 240 kg · Mu 36 kg · Ks 16 000 N/m · Kt 160 000 N/m · Ct 0 N·s/m · Quarter-Car Lab";
+        let text = svg_request(4, &Figure::Xy(chart), (400, 300), caption).expect("serialises");
         let reply = svg_answer(&text).expect("an SVG request");
         assert!(reply.starts_with("svg\n4\n<svg"), "{}", &reply[..40.min(reply.len())]);
         assert!(reply.contains("Distance (m)"));
+        // The caption, wrapped to 400 px, under the 300 px figure: the file is taller.
+        assert!(reply.contains("Ms 240 kg") && reply.contains("Quarter-Car Lab"), "caption missing");
+        let lines = qcar_plot::caption::wrap(caption, 400.0).len();
+        assert!(lines >= 2);
+        let full_h = 300 + qcar_plot::caption::height_px(lines).round() as u32;
+        assert!(reply.contains(&format!("height=\"{full_h}\"")), "{}", &reply[..200.min(reply.len())]);
         assert_eq!(svg_answer("{\"id\":1}"), None);
-        assert!(svg_answer("svg\n5\n400\n300\n{broken").expect("answered").starts_with("svg-error\n5\n"));
+        assert!(svg_answer("svg\n5\n400\n300\ncap\n{broken").expect("answered").starts_with("svg-error\n5\n"));
     }
 }

@@ -11,10 +11,13 @@ use crate::export;
 /// as PNG") and what it does.
 pub type Button = (&'static str, String, Callback<MouseEvent>);
 
-/// PNG (the canvas `canvas_id`) and SVG (the same figure on plotters' SVG backend) buttons for
-/// the file name `file` (without extension).
-pub fn picture_buttons(canvas_id: &str, figure: &Rc<Figure>, file: &str) -> Vec<Button> {
-    let (id, png, svg, fig) = (canvas_id.to_string(), format!("{file}.png"), format!("{file}.svg"), Rc::clone(figure));
+/// PNG (the figure shown on the canvas `canvas_id`, drawn again at twice its size or more) and
+/// SVG (on plotters' SVG backend) buttons for the file name `file` (without extension); both
+/// files carry `caption` (the car and road: [`export::caption`]) under the figure.
+pub fn picture_buttons(canvas_id: &str, figure: &Rc<Figure>, file: &str, caption: String) -> Vec<Button> {
+    let (id, png, svg) = (canvas_id.to_string(), format!("{file}.png"), format!("{file}.svg"));
+    let (fig, fig_png) = (Rc::clone(figure), Rc::clone(figure));
+    let caption_png = caption.clone();
     let what = match &**figure {
         Figure::Xy(c) => c.title.clone(),
         Figure::Modes(..) => "the mode shapes".to_string(),
@@ -24,12 +27,12 @@ pub fn picture_buttons(canvas_id: &str, figure: &Rc<Figure>, file: &str) -> Vec<
         (
             "PNG",
             format!("Download {what} as PNG"),
-            Callback::from(move |_| export::report(export::download_png(&id, &png))),
+            Callback::from(move |_| export::report(export::download_png(&id, &fig_png, &caption_png, &png))),
         ),
         (
             "SVG",
             format!("Download {what} as SVG"),
-            Callback::from(move |_| export::report(export::download_svg(&fig, &svg))),
+            Callback::from(move |_| export::report(export::download_svg(&fig, &caption, &svg))),
         ),
     ]
 }

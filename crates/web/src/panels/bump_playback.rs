@@ -43,6 +43,9 @@ pub struct BumpPlaybackProps {
     /// The road's part of the download names (default: the bump's).
     #[prop_or_default]
     pub road_stem: Option<AttrValue>,
+    /// The road in words for the figures' captions (default: the bump, [`export::bump_words`]).
+    #[prop_or_default]
+    pub road_words: Option<AttrValue>,
 }
 
 /// The schematic of the car at sample `i` of the response.
@@ -118,12 +121,16 @@ pub fn bump_playback(props: &BumpPlaybackProps) -> Html {
     };
     let (stem, road) =
         (car_stem(&input), props.road_stem.as_ref().map_or_else(|| road_stem(&input), |s| s.to_string()));
+    let caption = crate::export::caption(
+        &input.car,
+        &props.road_words.as_ref().map_or_else(|| crate::export::bump_words(&input), |s| s.to_string()),
+    );
     let p = props.id_prefix.clone();
     let charts = figures.iter().zip(BumpChart::ALL).map(|(fig, which)| {
         let short = matches!(which, BumpChart::DamperCoeff);
         let id = format!("{p}bump-{}", which.key());
         let file = format!("bump-{}-{stem}-{road}", which.key());
-        let bar = export_bar(&format!("{id}-export"), picture_buttons(&id, fig, &file));
+        let bar = export_bar(&format!("{id}-export"), picture_buttons(&id, fig, &file, caption.clone()));
         html! {
             <div key={which.key()} class="bump-chart">
                 <ChartCanvas id={id.clone()} figure={Rc::clone(fig)}
@@ -136,7 +143,7 @@ pub fn bump_playback(props: &BumpPlaybackProps) -> Html {
     let fv_chart = {
         let file = format!("damper-fv-{stem}-{road}");
         let fv_id = format!("{p}damper-fv-chart");
-        let mut buttons = picture_buttons(&fv_id, &fv_figure, &file);
+        let mut buttons = picture_buttons(&fv_id, &fv_figure, &file, caption.clone());
         let run = r.clone();
         buttons.push(text_button("CSV", format!("{file}.csv"), "text/csv", move || damper_fv_csv(&run)));
         html! {

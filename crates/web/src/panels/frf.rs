@@ -107,7 +107,7 @@ pub fn frf_panel(props: &FrfPanelProps) -> Html {
     let peaks =
         peak_items.into_iter().map(|(t, base)| html! { <li class={classes!(base.then_some("baseline"))}>{ t }</li> });
     let name = format!("frf-{}-{}", view.output.key(), crate::export::car_stem_of(&props.car));
-    let mut buttons = picture_buttons("frf-chart", &figure, &name);
+    let mut buttons = picture_buttons("frf-chart", &figure, &name, crate::export::car_caption(&props.car));
     let (lin, car) = (props.linear.clone(), props.car);
     buttons.push(text_button("CSV", format!("{name}.csv"), "text/csv", move || qcar_sim::export::frf_csv(&lin.frf)));
     let (lin, car) = (props.linear.clone(), car);

@@ -79,7 +79,7 @@ pub fn modes_picture(props: &ModesPictureProps) -> Html {
     let figure = use_memo((props.modal.clone(), phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
     let name = format!("modes-{}", crate::export::car_stem_of(&props.car));
     let (modal, car) = (props.modal.clone(), props.car);
-    let mut buttons = picture_buttons("modes-chart", &figure, &name);
+    let mut buttons = picture_buttons("modes-chart", &figure, &name, crate::export::car_caption(&props.car));
     buttons.push(text_button("JSON", format!("{name}.json"), "application/json", move || {
         qcar_sim::export::modal_json(&car, &modal).to_string()
     }));

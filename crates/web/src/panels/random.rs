@@ -189,7 +189,9 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
     });
     let kmh = format_number((speed * 36.0).round() / 10.0);
     let name = format!("design-map-class{}-{}-v{kmh}kmh", class.key(), car_stem(&props.input));
-    let mut buttons = picture_buttons("design-map", &design_figure, &name);
+    let road = format!("ISO 8608 class {} road, at {kmh} km/h", class.key());
+    let mut buttons =
+        picture_buttons("design-map", &design_figure, &name, crate::export::caption(&props.input.car, &road));
     let d = Rc::clone(&design);
     buttons.push(text_button("CSV", format!("{name}.csv"), "text/csv", move || {
         let mut csv = String::from("damping_n_s_per_m,weighted_sprung_accel_m_s2,dynamic_tire_load_ratio,travel_m\n");

@@ -319,13 +319,15 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
     };
     let mut profile_buttons = Vec::new();
     if let (Some(fig), Some(l)) = (profile_figure.as_ref(), loaded_now.as_ref()) {
-        profile_buttons = picture_buttons("profile-chart", fig, &format!("profile-{stem}"));
+        let caption = format!("Profile {name}{}Quarter-Car Lab", qcar_plot::caption::SEPARATOR);
+        profile_buttons = picture_buttons("profile-chart", fig, &format!("profile-{stem}"), caption);
         let l = l.clone();
         profile_buttons.push(text_button("CSV", format!("profile-{stem}.csv"), "text/csv", move || to_csv(&l.profile)));
     }
     let mut iri_buttons = Vec::new();
     if let (Some(fig), Some(Ok((r, _)))) = (iri_figure.as_ref(), report.as_ref()) {
-        iri_buttons = picture_buttons("iri-chart", fig, &format!("iri-{stem}"));
+        let caption = format!("IRI of profile {name}{}Quarter-Car Lab", qcar_plot::caption::SEPARATOR);
+        iri_buttons = picture_buttons("iri-chart", fig, &format!("iri-{stem}"), caption);
         let (r1, r2) = (r.clone(), r.clone());
         iri_buttons
             .push(text_button("CSV", format!("iri-{stem}.csv"), "text/csv", move || qcar_sim::export::iri_csv(&r1)));
@@ -338,6 +340,13 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
     let ride_html = shown_ride.map(|(r, s, road, car)| {
         let input = BumpInput { car, speed_m_per_s: s.speed_m_per_s, duration_s: s.duration_s, ..BumpInput::default() };
         let road_stem = format!("{stem}-from{}m-v{}kmh", format_number(s.from_m.round()), format_number(kmh));
+        let road_words = format!(
+            "Profile {name}, channel {}, {}–{} m, at {} km/h",
+            s.channel,
+            format_number(s.from_m.round()),
+            format_number((s.from_m + s.length_m).round()),
+            format_number(kmh)
+        );
         let name = format!("ride-{}-{road_stem}", car_stem_of(&car));
         let (r1, r2, s2) = (r.clone(), r.clone(), s.clone());
         let buttons = vec![
@@ -350,7 +359,7 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
             <>
             { ride_table(&s) }
             { export_bar("ride-export", buttons) }
-            <BumpPlayback {input} response={r} real_road={Some(road)} id_prefix="ride-" road_stem={AttrValue::from(road_stem)} />
+            <BumpPlayback {input} response={r} real_road={Some(road)} id_prefix="ride-" road_stem={AttrValue::from(road_stem)} road_words={AttrValue::from(road_words)} />
             </>
         }
     });
