@@ -286,9 +286,10 @@ fn unwrap_degrees(phase: &mut [f64]) {
 fn refine_peak(lin: &LinearModel, output: FrfOutput, lo_hz: f64, hi_hz: f64) -> Peak {
     // |H|² peaks where |H| does, and needs no square root.
     let mag_sq = |lf: f64| transfer(lin, output, lf.exp() * std::f64::consts::TAU).norm_sqr();
-    // 1e-10 in ln f is a frequency to 1e-10 relative; the magnitude is flat to second order
-    // there, so it is found to rounding.
-    let (lf, m_sq) = brent_max(mag_sq, lo_hz.ln(), hi_hz.ln(), 1e-10);
+    // 1e-9 in ln f is a frequency to 1e-9 relative (near √ε: a flat top is not resolved more
+    // finely in double precision); the magnitude is flat to second order there, so it is
+    // found to rounding.
+    let (lf, m_sq) = brent_max(mag_sq, lo_hz.ln(), hi_hz.ln(), 1e-9);
     let f = lf.exp();
     Peak { output, freq_hz: f, omega_rad_s: f * std::f64::consts::TAU, mag: m_sq.sqrt() }
 }

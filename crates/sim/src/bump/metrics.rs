@@ -108,13 +108,27 @@ impl Tracker {
         // away) is the maximum near it, no search needed.
         let rising_at_end = 3.0 * samples[4] - 4.0 * samples[3] + samples[2] > 0.0;
         let falling_from_start = -3.0 * samples[0] + 4.0 * samples[1] - samples[2] < 0.0;
+        // Around an inner sample, the parabola through it and its neighbours: unless it is
+        // concave with its top between them, the samples are the highest values there.
+        let top_between = |k: usize| {
+            let (a, b, c) = (samples[k - 1], samples[k], samples[k + 1]);
+            let curvature = a - 2.0 * b + c;
+            curvature < 0.0 && (a - c).abs() < -2.0 * curvature
+        };
         for (k, &v) in samples.iter().enumerate() {
-            if v + margin < self.best || (k == 4 && rising_at_end) || (k == 0 && falling_from_start) {
+            let no_top = match k {
+                0 => falling_from_start,
+                4 => rising_at_end,
+                _ => !top_between(k),
+            };
+            if v + margin < self.best || no_top {
                 continue;
             }
             let centre = k as f64 / 4.0;
-            // θ to 1e-9 of the step: the time to well under a nanosecond, the value to rounding.
-            let (th, val) = brent_max(q, (centre - 0.25).max(0.0), (centre + 0.25).min(1.0), 1e-9);
+            // θ to 1e-7 of the step (about √ε, below which a flat top cannot be told apart
+            // from its neighbours in double precision): the time to 1e-9 s, the value to
+            // rounding (it is flat to second order there).
+            let (th, val) = brent_max(q, (centre - 0.25).max(0.0), (centre + 0.25).min(1.0), 1e-7);
             if val > self.best {
                 self.best = val;
                 self.t = step.t0 + th * step.h;
