@@ -20,7 +20,22 @@ test('random road: classes, the nonlinear run and the link', async () => {
     await page.waitForFunction((c) => Number(document.querySelector('#random-rms td[data-q="accel"]').innerText) > 1.5 * c, c);
     const d = await rms(page);
     assert.ok(Math.abs(d / c - 2) < 0.01, `one class up doubles the RMS: ${c} → ${d}`);
+    // What is being typed survives a re-render of the panel (here a class change made
+    // while the box keeps the focus) and is committed by Enter.
     await page.locator('#random-seed').fill('42');
+    await page.evaluate(() => {
+      const s = document.querySelector('#random-class');
+      s.value = 'C';
+      s.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await page.waitForFunction((c) => Number(document.querySelector('#random-rms td[data-q="accel"]').innerText) < 1.2 * c, c);
+    assert.equal(await page.locator('#random-seed').inputValue(), '42', 'the typed seed is kept');
+    await page.evaluate(() => {
+      const s = document.querySelector('#random-class');
+      s.value = 'D';
+      s.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await page.waitForFunction((c) => Number(document.querySelector('#random-rms td[data-q="accel"]').innerText) > 1.5 * c, c);
     await page.locator('#random-seed').press('Enter');
     // The seed is in the state (and the link) before the run starts.
     await page.waitForFunction(() => location.search.includes('seed=42'));
@@ -37,10 +52,19 @@ test('random road: classes, the nonlinear run and the link', async () => {
     await page.waitForFunction(() => location.search.includes('class=D') && location.search.includes('seed=42'));
     await page.locator('#random-panel').scrollIntoViewIfNeeded();
     await screenshot(page, 'random');
-    // Cancel: a new run, stopped; the page takes the next one.
+    // Cancel: a new run, stopped; the page takes the next one. A run takes some 20 ms in the
+    // worker, so Cancel is pressed the moment it appears (a mutation observer), not by a
+    // Playwright click that would arrive after the result.
     await page.locator('#random-class').selectOption('E');
-    await page.locator('#run-random').click();
-    await page.locator('#cancel-random').click();
+    await page.evaluate(() => new Promise((resolve) => {
+      const obs = new MutationObserver(() => {
+        const cancel = document.querySelector('#cancel-random');
+        if (cancel) { obs.disconnect(); cancel.click(); resolve(); }
+      });
+      obs.observe(document.body, { childList: true, subtree: true });
+      document.querySelector('#run-random').click();
+    }));
+    await page.waitForFunction(() => !document.querySelector('#random-progress'));
     assert.equal(await page.locator('#random-progress').count(), 0, 'the progress is gone');
     assert.ok(await page.locator('#random-stale').isVisible(), 'the last table is marked as for other settings');
     await page.locator('#run-random').click();

@@ -1,6 +1,9 @@
-//! Small building blocks written once: a labelled `<select>`, a run of paragraphs, a table of
-//! labelled values. (Each `html!` element costs code in the wasm: a helper called many times
+//! Small building blocks written once: a labelled `<select>`, a number box that keeps what is
+//! being typed, a run of paragraphs, a table of labelled values. (Each `html!` element costs code in the wasm: a helper called many times
 //! costs it once.)
+
+use std::cell::RefCell;
+use std::rc::Rc;
 
 use yew::prelude::*;
 
@@ -22,6 +25,41 @@ pub fn select_field(
             </select>
         </label>
     }
+}
+
+/// What the user is typing in a number box, kept until it is committed ([`number_input`]).
+pub type Draft = Rc<RefCell<Option<String>>>;
+
+/// A [`Draft`] for one number box of a component.
+#[hook]
+pub fn use_draft() -> Draft {
+    use_mut_ref(|| None)
+}
+
+/// A number box showing `value`, or what the user is typing in it until the change is
+/// committed (Enter, or leaving the box). Yew sets an input's value from its vnode at every
+/// re-render of the component that draws it, so a box drawn by a panel that re-renders
+/// meanwhile (say for a debounced recalculation) would otherwise lose the keys typed so far.
+pub fn number_input(
+    id: &'static str,
+    (min, step): (&'static str, &'static str),
+    value: String,
+    draft: &Draft,
+    onchange: Callback<Event>,
+) -> Html {
+    let value = draft.borrow().clone().unwrap_or(value);
+    let oninput = {
+        let draft = draft.clone();
+        Callback::from(move |e: InputEvent| *draft.borrow_mut() = Some(crate::dom::input_value(&e)))
+    };
+    let onchange = {
+        let draft = draft.clone();
+        Callback::from(move |e: Event| {
+            *draft.borrow_mut() = None;
+            onchange.emit(e);
+        })
+    };
+    html! { <input type="number" {id} {min} {step} {value} {oninput} {onchange} /> }
 }
 
 /// Paragraphs of text.

@@ -13,6 +13,7 @@ use yew::prelude::*;
 use super::time_domain::{RunOutcome, TimeDomainTable};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching, text_button};
+use crate::components::form::{number_input, use_draft};
 use crate::dom::{input_value, select_value};
 use crate::export::car_stem;
 use crate::hooks::use_debounced;
@@ -123,6 +124,7 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
             }
         })
     };
+    let seed_draft = use_draft();
     let on_seed = {
         let dispatch = props.dispatch.clone();
         Callback::from(move |e: Event| dispatch.dispatch(Action::SetSeed(input_value(&e))))
@@ -216,7 +218,7 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
                     </select>
                 </label>
                 <span class="note">{ format!("at {kmh} km/h (the speed slider)") }</span>
-                <label>{ "seed " }<input type="number" id="random-seed" min="0" step="1" value={seed.to_string()} onchange={on_seed} /></label>
+                <label>{ "seed " }{ number_input("random-seed", ("0", "1"), seed.to_string(), &seed_draft, on_seed) }</label>
                 <button type="button" id="run-random" onclick={on_run} disabled={progress.is_some()}>{ format!("Run the nonlinear model on this road ({} s record)", format_number(RECORD_DURATION.default - qcar_sim::random_road::SETTLE_S)) }</button>
             </div>
             <table id="random-rms">

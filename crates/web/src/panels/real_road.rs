@@ -20,7 +20,7 @@ use super::bump_playback::BumpPlayback;
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching, text_button};
 use crate::components::file_drop::FileDrop;
-use crate::components::form::{paragraphs, select_field, value_table};
+use crate::components::form::{number_input, paragraphs, select_field, use_draft, value_table};
 use crate::dom::{input_value, select_value};
 use crate::export::car_stem_of;
 use crate::hooks::use_debounced;
@@ -247,6 +247,7 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
             }
         })
     };
+    let seed_draft = use_draft();
     let on_seed = {
         let seed = seed.clone();
         Callback::from(move |e: Event| {
@@ -293,6 +294,7 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
             }
         })
     };
+    let from_draft = use_draft();
     let on_from = {
         let (from, error) = (from.clone(), error.clone());
         Callback::from(move |e: Event| match input_value(&e).trim().parse::<f64>() {
@@ -380,7 +382,7 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
                 { select_field("synthetic-class", "or a synthetic ISO 8608 road: class ",
                     RoadClass::ALL.iter().map(|c| (c.key().to_string(), format!("{}{}", c.key(), c.name().map(|n| format!(" {n}")).unwrap_or_default()))).collect(), class.key(), on_class) }
                 { select_field("synthetic-length", "length ", metres(&SYNTH_LENGTHS), &synth_len.to_string(), on_synth_len) }
-                <label>{ "seed " }<input type="number" id="synthetic-seed" min="0" step="1" value={seed.to_string()} onchange={on_seed} /></label>
+                <label>{ "seed " }{ number_input("synthetic-seed", ("0", "1"), seed.to_string(), &seed_draft, on_seed) }</label>
                 <button type="button" id="synthetic-generate" onclick={on_generate}>{ "Make this road" }</button>
             </div>
             if let Some(e) = (*error).clone() { <div class="notice" role="alert" id="real-road-error">{ e }</div> }
@@ -410,7 +412,7 @@ pub fn real_road_panel(props: &RealRoadPanelProps) -> Html {
                     { select_field("ride-channel", "wheel path ",
                         channels.iter().enumerate().map(|(i, c)| (i.to_string(), c.clone())).collect(), &channel.to_string(), on_channel) }
                 }
-                <label>{ "from (m) " }<input type="number" id="ride-from" min="0" step="10" value={from.to_string()} onchange={on_from} /></label>
+                <label>{ "from (m) " }{ number_input("ride-from", ("0", "10"), from.to_string(), &from_draft, on_from) }</label>
                 { select_field("ride-length", "stretch ", metres(&RIDE_LENGTHS), &ride_len.to_string(), on_ride_len) }
                 <label>{ "speed " }
                     <input type="range" id="ride-speed" min="10" max="150" step="1" value={kmh.to_string()} oninput={on_speed}
