@@ -11,6 +11,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use serde::{Deserialize, Serialize};
 
+use crate::labels::{LabelBox, label_size, place_label};
 use crate::ticks::{self, Ticks};
 
 /// Okabe–Ito colour-blind-safe palette (Okabe & Ito, "Color Universal Design", 2008).
@@ -248,42 +249,6 @@ enum Swatch {
     Band(BandKind),
 }
 
-/// A label's box in backend pixels.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct LabelBox {
-    x0: i32,
-    y0: i32,
-    x1: i32,
-    y1: i32,
-}
-
-impl LabelBox {
-    fn overlaps(&self, o: &LabelBox) -> bool {
-        self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
-    }
-}
-
-/// A label's size in pixels, estimated without measuring text (the canvas would force a
-/// layout): 0.6 em a character, 1.25 em a line; generous for the sans-serif fonts drawn.
-fn label_size(label: &str, font_px: f64) -> (i32, i32) {
-    ((label.chars().count() as f64 * 0.6 * font_px).ceil() as i32, (1.25 * font_px).ceil() as i32)
-}
-
-/// The first of four places beside the dot at `(px, py)` (above right, below right, above left,
-/// below left) where a label of `size` stays inside `plot` and overlaps none of `placed`.
-fn place_label(
-    (px, py): (i32, i32),
-    (w, h): (i32, i32),
-    r: i32,
-    (left, top, right, bottom): (i32, i32, i32, i32),
-    placed: &[LabelBox],
-) -> Option<LabelBox> {
-    let candidates = [(px + r, py - r - h), (px + r, py + r), (px - r - w, py - r - h), (px - r - w, py + r)];
-    candidates.into_iter().map(|(x0, y0)| LabelBox { x0, y0, x1: x0 + w, y1: y0 + h }).find(|b| {
-        b.x0 >= left && b.x1 <= right && b.y0 >= top && b.y1 <= bottom && !placed.iter().any(|p| p.overlaps(b))
-    })
-}
-
 #[derive(Debug, Clone)]
 struct LegendEntry {
     label: String,
@@ -505,33 +470,4 @@ pub fn draw<DB: DrawingBackend>(
         x_log,
         y_log,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn dot_labels_never_overlap_and_stay_in_the_plot() {
-        // Five dots almost on top of each other (the design map's optima can be): each label
-        // takes a free place beside its dot or none (then it goes to the legend).
-        let plot = (0, 0, 600, 400);
-        let size = label_size("road holding best 2017 N·s/m", 11.0);
-        let mut placed: Vec<LabelBox> = Vec::new();
-        let mut fell_back = 0;
-        for k in 0..5 {
-            match place_label((300 + 3 * k, 200 + 2 * k), size, 4, plot, &placed) {
-                Some(b) => {
-                    assert!(b.x0 >= 0 && b.x1 <= 600 && b.y0 >= 0 && b.y1 <= 400, "{b:?}");
-                    assert!(placed.iter().all(|p| !p.overlaps(&b)), "{b:?} overlaps");
-                    placed.push(b);
-                }
-                None => fell_back += 1,
-            }
-        }
-        assert_eq!((placed.len(), fell_back), (4, 1), "four places around a point, then the legend");
-        // Near the right edge the label goes left of its dot.
-        let b = place_label((590, 200), size, 4, plot, &[]).expect("a place");
-        assert!(b.x1 <= 590, "{b:?}");
-    }
 }

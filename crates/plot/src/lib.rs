@@ -12,6 +12,7 @@ pub mod chart;
 pub mod damper;
 pub mod designs;
 pub mod frf;
+mod labels;
 pub mod modes;
 pub mod profile;
 pub mod quarter_car;
