@@ -173,15 +173,14 @@ pub struct RideRms {
     pub airborne_share_estimate: f64,
 }
 
-/// Integrates `g(f)` over f ∈ [f_lo, f_hi] Hz as ∫ g(f)·f d(ln f) by composite Simpson with
-/// `n` (even) intervals.
-fn integrate_log(g: impl Fn(f64) -> f64, (f_lo, f_hi): (f64, f64), n: usize) -> f64 {
+/// The nodes of composite Simpson in ln f over [f_lo, f_hi] Hz with `n` (even) intervals: each
+/// frequency f with its weight, the Jacobian f of d(ln f) included, so that
+/// ∫ g(f) df ≈ Σ weight·g(f).
+fn log_simpson_nodes((f_lo, f_hi): (f64, f64), n: usize) -> impl Iterator<Item = (f64, f64)> {
     let (a, b) = (f_lo.ln(), f_hi.ln());
     let h = (b - a) / n as f64;
-    let mut sum = 0.0;
-    for i in 0..=n {
-        let u = a + h * i as f64;
-        let f = u.exp();
+    (0..=n).map(move |i| {
+        let f = (a + h * i as f64).exp();
         let w = if i == 0 || i == n {
             1.0
         } else if i % 2 == 1 {
@@ -189,9 +188,14 @@ fn integrate_log(g: impl Fn(f64) -> f64, (f_lo, f_hi): (f64, f64), n: usize) -> 
         } else {
             2.0
         };
-        sum += w * g(f) * f;
-    }
-    sum * h / 3.0
+        (f, w * h / 3.0 * f)
+    })
+}
+
+/// Integrates `g(f)` over f ∈ [f_lo, f_hi] Hz as ∫ g(f)·f d(ln f) by composite Simpson with
+/// `n` (even) intervals.
+fn integrate_log(g: impl Fn(f64) -> f64, band_hz: (f64, f64), n: usize) -> f64 {
+    log_simpson_nodes(band_hz, n).map(|(f, w)| w * g(f)).sum()
 }
 
 /// Simpson intervals per decade of the band: the body resonance (ζ ≈ 0.1) spans some 15 of
@@ -240,20 +244,10 @@ pub(crate) struct BandQuadrature {
 impl BandQuadrature {
     pub fn new(class: RoadClass, speed_m_per_s: f64, band_hz: (f64, f64)) -> Self {
         let n = simpson_intervals(band_hz);
-        let (a, b) = (band_hz.0.ln(), band_hz.1.ln());
-        let h = (b - a) / n as f64;
         let mut q = Self { omega: Vec::with_capacity(n + 1), weight: Vec::with_capacity(n + 1), wk_sq: Vec::new() };
-        for i in 0..=n {
-            let f = (a + h * i as f64).exp();
-            let w = if i == 0 || i == n {
-                1.0
-            } else if i % 2 == 1 {
-                4.0
-            } else {
-                2.0
-            };
+        for (f, w) in log_simpson_nodes(band_hz, n) {
             q.omega.push(TAU * f);
-            q.weight.push(w * h / 3.0 * f * road_psd_time(class, speed_m_per_s, f));
+            q.weight.push(w * road_psd_time(class, speed_m_per_s, f));
             q.wk_sq.push(wk(f).norm_sqr());
         }
         q
