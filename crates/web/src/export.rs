@@ -31,14 +31,19 @@ pub fn car_stem_of(c: &qcar_sim::QuarterCar) -> String {
     }
 }
 
+/// A speed in km/h to 0.1, as text: `36`, `72.5`.
+pub fn kmh_text(speed_m_per_s: f64) -> String {
+    num((speed_m_per_s * 36.0).round() / 10.0)
+}
+
+/// A height in mm to 0.1, as text: `70`, `12.5`.
+fn mm_text(height_m: f64) -> String {
+    num((height_m * 1e4).round() / 10.0)
+}
+
 /// `half-sine-h70mm-v36kmh`.
 pub fn road_stem(input: &BumpInput) -> String {
-    format!(
-        "{}-h{}mm-v{}kmh",
-        input.road.shape.key(),
-        num((input.road.height_m * 1e3 * 10.0).round() / 10.0),
-        num((input.speed_m_per_s * 3.6 * 10.0).round() / 10.0)
-    )
+    format!("{}-h{}mm-v{}kmh", input.road.shape.key(), mm_text(input.road.height_m), kmh_text(input.speed_m_per_s))
 }
 
 /// The caption of a figure of `car` alone: "Ms 240 kg · Mu 36 kg · … · Quarter-Car Lab" (every
@@ -65,9 +70,9 @@ pub fn bump_words(input: &BumpInput) -> String {
     format!(
         "{}, {} mm × {} m, at {} km/h",
         input.road.shape.label(),
-        num((input.road.height_m * 1e4).round() / 10.0),
+        mm_text(input.road.height_m),
         num(input.road.length_m),
-        num((input.speed_m_per_s * 36.0).round() / 10.0)
+        kmh_text(input.speed_m_per_s)
     )
 }
 

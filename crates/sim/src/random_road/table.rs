@@ -88,7 +88,7 @@ impl<'a> TabulatedRoad<'a> {
         Chunk { index, nodes }
     }
 
-    /// The undfaded sum of cosines and its slope at x ≥ 0, interpolated.
+    /// The unfaded sum of cosines and its slope at x ≥ 0, interpolated.
     fn sum_at(&self, x: f64) -> (f64, f64) {
         let u = x / self.dx;
         let i = u.floor().max(0.0) as usize;

@@ -189,7 +189,7 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
             </>
         }
     });
-    let kmh = format_number((speed * 36.0).round() / 10.0);
+    let kmh = crate::export::kmh_text(speed);
     let name = format!("design-map-class{}-{}-v{kmh}kmh", class.key(), car_stem(&props.input));
     let road = format!("ISO 8608 class {} road, at {kmh} km/h", class.key());
     let mut buttons =

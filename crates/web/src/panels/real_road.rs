@@ -118,7 +118,7 @@ fn ride_table(s: &RideSummary) -> Html {
         s.channel,
         format_number((s.from_m * 100.0).round() / 100.0),
         format_number((s.length_m * 100.0).round() / 100.0),
-        format_number((s.speed_m_per_s * 36.0).round() / 10.0),
+        crate::export::kmh_text(s.speed_m_per_s),
         fmt(s.duration_s, 3)
     );
     value_table("ride-table", caption, rows)
