@@ -52,8 +52,10 @@ pub fn draw_with_caption<DB: DrawingBackend>(
     let (upper, lower) = root.split_vertically(h.saturating_sub(caption_h));
     crate::draw_figure(&upper, figure, scale)?;
     lower.fill(&WHITE)?;
-    let style =
-        ("sans-serif", FONT_PX * scale).into_font().color(&RGBColor(70, 70, 70)).pos(Pos::new(HPos::Left, VPos::Top));
+    let style = (FontFamily::SansSerif, FONT_PX * scale)
+        .into_font()
+        .color(&RGBColor(70, 70, 70))
+        .pos(Pos::new(HPos::Left, VPos::Top));
     for (i, line) in lines.iter().enumerate() {
         let y = (2.0 + i as f64 * LINE_PX) * scale;
         lower.draw_text(line, &style, ((MARGIN_PX * scale) as i32, y as i32))?;

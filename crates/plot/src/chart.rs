@@ -283,7 +283,7 @@ fn draw_legend<DB: DrawingBackend>(
     let (x0, y0) = (right - w - pad, top + pad);
     root.draw(&Rectangle::new([(x0, y0), (x0 + w, y0 + h)], WHITE.mix(0.85).filled()))?;
     root.draw(&Rectangle::new([(x0, y0), (x0 + w, y0 + h)], RGBColor(180, 180, 180).stroke_width(1)))?;
-    let style = ("sans-serif", size).into_font().color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
+    let style = (FontFamily::SansSerif, size).into_font().color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
     for (i, e) in entries.iter().enumerate() {
         let cy = y0 + pad + line_h * i as i32 + line_h / 2;
         let sx = x0 + pad;
@@ -321,7 +321,7 @@ pub fn draw<DB: DrawingBackend>(
     // Narrow charts (phones) get smaller text so that titles and labels fit.
     let css_width = root.dim_in_pixel().0 as f64 / scale;
     let text_scale = scale * if css_width < 520.0 { 0.85 } else { 1.0 };
-    let font = |size: f64| ("sans-serif", size * text_scale);
+    let font = |size: f64| (FontFamily::SansSerif, size * text_scale);
     root.fill(&WHITE)?;
 
     let x_range = data_range(

@@ -27,7 +27,8 @@ pub fn draw_modes<DB: DrawingBackend>(
         let title = format!("{} {} Hz", mode.mode.label(), format_sig(mode.freq_hz, 4));
         // Title drawn with the canvas's own alignment: no DOM text measurement on wasm.
         let (w_px, _) = panel.dim_in_pixel();
-        let title_style = ("sans-serif", 14.0 * text).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Top));
+        let title_style =
+            (FontFamily::SansSerif, 14.0 * text).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Top));
         panel.draw(&Text::new(title, ((w_px / 2) as i32, (4.0 * scale) as i32), title_style))?;
         let mut cc = ChartBuilder::on(panel)
             .margin((6.0 * scale) as u32)
@@ -66,7 +67,7 @@ pub fn draw_modes<DB: DrawingBackend>(
             [(0.3, body - 0.275), (0.7, body + 0.275)],
             PALETTE[0].filled(),
         )))?;
-        let font = ("sans-serif", 12.0 * text).into_font();
+        let font = (FontFamily::SansSerif, 12.0 * text).into_font();
         cc.draw_series([
             Text::new("body".to_string(), (0.72, body + 0.05), font.clone()),
             Text::new("wheel".to_string(), (0.72, wheel + 0.05), font.clone()),

@@ -148,7 +148,7 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
 
     let size = 12.0 * scale;
     let left = Pos::new(HPos::Left, VPos::Top);
-    let style = ("sans-serif", size).into_font().color(&BLACK).pos(left);
+    let style = (FontFamily::SansSerif, size).into_font().color(&BLACK).pos(left);
     let lines = [format!("t = {} s", format_sig(f.t_s, 3)), format!("vertical motion ×{}", format_sig(ex, 2)), acting];
     for (i, text) in lines.iter().enumerate() {
         root.draw(&Text::new(
@@ -160,7 +160,7 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
     let mut row = 3.0;
     if f.stop_force_n != 0.0 {
         let stop = if f.stop_force_n > 0.0 { "on the bump stop" } else { "on the rebound stop" };
-        let warn = ("sans-serif", 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
+        let warn = (FontFamily::SansSerif, 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
         root.draw(&Text::new(
             format!("{stop}: {} N", format_sig(f.stop_force_n.abs(), 3)),
             ((6.0 * scale) as i32, ((6.0 + 16.0 * row) * scale) as i32),
@@ -169,7 +169,7 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
         row += 1.0;
     }
     if !f.in_contact {
-        let warn = ("sans-serif", 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
+        let warn = (FontFamily::SansSerif, 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
         root.draw(&Text::new(
             "airborne: tire force 0".to_string(),
             ((6.0 * scale) as i32, ((6.0 + 16.0 * row) * scale) as i32),

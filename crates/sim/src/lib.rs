@@ -10,7 +10,7 @@
 //! - [`modal`]: undamped and damped modal analysis, modes named by shape.
 //! - [`frf`]: frequency response of displacement, travel, acceleration and tire force.
 //! - [`road`]: road profiles with exact slopes, and the [`road::Road`] trait every road implements.
-//! - [`ode`]: the Dormand–Prince 5(4) step with dense output.
+//! - [`ode`]: the Dormand–Prince 8(5,3) step (DOP853) with dense output.
 //! - [`bump`]: the nonlinear bump simulation (asymmetric damper, tire lift-off): problem, model,
 //!   driver, metrics.
 //! - [`error`]: the simulation's own failures ([`SimError`]), apart from bad user values.

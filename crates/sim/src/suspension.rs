@@ -306,27 +306,47 @@ pub enum DamperStage {
 /// The damper force F(v) (positive in rebound), the slope acting dF/dv and the stage, for
 /// coefficients Cc, Cr below the knee and Cch, Crh above it. At v = 0 exactly the force is 0
 /// and the compression coefficient is reported.
-pub fn damper_force(
-    v_m_per_s: f64,
+pub fn damper_force(v_m_per_s: f64, low: (f64, f64), high: (f64, f64), knee_m_per_s: f64) -> (f64, f64, DamperStage) {
+    let v = v_m_per_s;
+    let stage = if v > knee_m_per_s {
+        DamperStage::ReboundHigh
+    } else if v > 0.0 {
+        DamperStage::Rebound
+    } else if v >= -knee_m_per_s {
+        DamperStage::Compression
+    } else {
+        DamperStage::CompressionHigh
+    };
+    let (force, slope) = damper_force_on(stage, v, low, high, knee_m_per_s);
+    (force, slope, stage)
+}
+
+/// The force and slope of one stage's straight line of the damper law at v, whichever side of
+/// its knee v is (the integrator extends a stage past its end up to the switch it locates).
+pub fn damper_force_on(
+    stage: DamperStage,
+    v: f64,
     (cc, cr): (f64, f64),
     (cch, crh): (f64, f64),
     knee_m_per_s: f64,
-) -> (f64, f64, DamperStage) {
-    let v = v_m_per_s;
-    if v > knee_m_per_s {
-        (cr * knee_m_per_s + crh * (v - knee_m_per_s), crh, DamperStage::ReboundHigh)
-    } else if v > 0.0 {
-        (cr * v, cr, DamperStage::Rebound)
-    } else if v >= -knee_m_per_s {
-        (cc * v, cc, DamperStage::Compression)
-    } else {
-        (-cc * knee_m_per_s + cch * (v + knee_m_per_s), cch, DamperStage::CompressionHigh)
+) -> (f64, f64) {
+    match stage {
+        DamperStage::ReboundHigh => (cr * knee_m_per_s + crh * (v - knee_m_per_s), crh),
+        DamperStage::Rebound => (cr * v, cr),
+        DamperStage::Compression => (cc * v, cc),
+        DamperStage::CompressionHigh => (-cc * knee_m_per_s + cch * (v + knee_m_per_s), cch),
     }
 }
 
 /// The stop force for penetration e (m): kb·e + kb3·e³ for e > 0, else 0, N.
 pub fn stop_force_n(e_m: f64, kb: f64, kb3: f64) -> f64 {
-    if e_m > 0.0 { kb * e_m + kb3 * e_m * e_m * e_m } else { 0.0 }
+    if e_m > 0.0 { stop_law_n(e_m, kb, kb3) } else { 0.0 }
+}
+
+/// The engaged stop's law kb·e + kb3·e³, for any e (the integrator extends it past release up to
+/// the switch it locates), N.
+pub fn stop_law_n(e_m: f64, kb: f64, kb3: f64) -> f64 {
+    kb * e_m + kb3 * e_m * e_m * e_m
 }
 
 /// The stop's stored energy ½kb e² + ¼kb3 e⁴ for e > 0, else 0, J.

@@ -207,7 +207,11 @@ fn the_energy_balance_holds() {
 fn without_the_new_elements_runs_in_contact_give_the_previous_numbers() {
     // Runs that never leave the road, recorded with the version before these elements and the
     // contact correction; repeated with Crh = Cr and Cch = Cc given explicitly (a linear
-    // damper above the knee), no stops: within 1e-12 relative.
+    // damper above the knee), no stops. The fixture was computed by Dormand–Prince 5(4) at
+    // rtol 1e-8, the runs now by DOP853 at the same tolerance: each is an independent solution
+    // to that tolerance, not the same sequence of steps, so they agree to what the tolerance
+    // promises, 1e-6 relative (the bound of the tolerance-halving tests). Both were measured
+    // against rtol 1e-12 runs: 4.7e-7 (old) and 2.5e-7 (new) at most, the least tire force.
     let fixture: serde_json::Value =
         serde_json::from_str(include_str!("fixtures/pre_nonlinear_metrics.json")).expect("fixture parses");
     let cases = fixture["cases"].as_array().expect("cases");
@@ -253,16 +257,15 @@ fn without_the_new_elements_runs_in_contact_give_the_previous_numbers() {
             }
             match w.as_f64() {
                 Some(w) if key.starts_with("peak_") && key.ends_with("_t_s") => {
-                    // The time of a maximum is found only to where the peak is flat within
-                    // rounding: |t − t*| ≈ √(2ε|a|/|ä|) ≈ 1e-8/ω, some 1e-9 s here (ä ≈ −ω²a
-                    // near a peak, ω ≥ 10 rad/s); how a search reaches it (golden section
-                    // then, Brent now) moves it within that.
+                    // Within the events' tolerance, 1e-7 s (measured: 2.3e-9 s at most).
                     let g = num(&got[key]);
-                    assert!((g - w).abs() <= 1e-9, "{}: {key} {g} vs {w}", case["args"]);
+                    assert!((g - w).abs() <= 1e-7, "{}: {key} {g} vs {w}", case["args"]);
                 }
                 Some(w) => {
+                    // Within 1e-6 relative (measured: 7.2e-7 for the least tire force, a small
+                    // difference of large forces; 2.3e-8 at most for the rest).
                     let g = num(&got[key]);
-                    assert!((g - w).abs() <= 1e-12 * w.abs().max(1e-12), "{}: {key} {g} vs {w}", case["args"]);
+                    assert!((g - w).abs() <= 1e-6 * w.abs().max(1e-12), "{}: {key} {g} vs {w}", case["args"]);
                 }
                 None => assert_eq!(&got[key], w, "{}: {key}", case["args"]),
             }

@@ -1,12 +1,15 @@
-//! The driver: steps the model with Dormand–Prince 5(4) ([`crate::ode`]), stops exactly at the
-//! road's break points (each step evaluates one road segment only), locates every switch of the
-//! law (damper reversal, lift-off and touch-down, knee crossing, stop contact and release: the
-//! zeros of [`Model::switches`]) on the dense output (Illinois method) and restarts the step
-//! there, so that no step straddles a kink of the right-hand side. Output is the dense output
-//! sampled on a uniform grid; the metrics take every step ([`super::metrics`]).
+//! The driver: steps the model with DOP853 ([`crate::ode`]), stops exactly at the road's break
+//! points (each step evaluates one road segment only), locates every switch of the law (damper
+//! reversal, lift-off and touch-down, knee crossing, stop contact and release: the zeros of
+//! [`Model::switches`]) on the dense output (Illinois method) and restarts the step there, so
+//! that no step straddles a kink of the right-hand side. Each step is taken with the branches
+//! of every piecewise law frozen ([`Model::forces_on`]): the right-hand side the integrator sees
+//! is smooth even where a step overshoots a switch, so the error controller does not shrink
+//! the steps towards each kink, and the switch is then found on an accurate dense output.
+//! Output is the dense output sampled on a uniform grid; the metrics take every step
+//! ([`super::metrics`]).
 
 use super::metrics::{MetricsCollector, Samples, THETAS};
-use std::cell::Cell;
 
 use super::model::{Forces, Model, N_SWITCHES, Switch};
 use super::problem::{MAX_OUTPUT_POINTS, SolverSettings};
@@ -99,7 +102,8 @@ pub(super) fn run(
     let mut t = 0.0;
     let mut y = y0;
     let mut seg = model.segment_at(0.0);
-    let mut f0 = model.rhs(seg, t, &y);
+    let start = model.forces(seg, t, &y);
+    let mut f0 = [y[2], y[3], start.sprung_accel_m_s2, start.unsprung_accel_m_s2];
     let h_max = duration / 20.0;
     let mut h = ode::initial_step(&y, &f0, &tol, h_max);
     let mut skip_start = [false; N_SWITCHES];
@@ -110,10 +114,10 @@ pub(super) fn run(
     let mut positive = model.switches(seg, t, &y).map(|g| g > 0.0);
     positive[Switch::DamperDirection as usize] = f0[2] - f0[3] > 0.0;
     positive[Switch::Contact as usize] = true;
+    f0 = model.rhs(seg, t, &y, &positive);
     // The forces at the end of the last accepted step, while on the same segment (the next
-    // step's start), and those of the integrator's latest evaluation of the right-hand side.
+    // step's start).
     let mut start_forces: Option<Forces> = None;
-    let latest = Cell::new(None::<Forces>);
 
     while t < duration {
         if n_steps + n_rejected >= settings.max_steps {
@@ -131,17 +135,30 @@ pub(super) fn run(
         if h_try.is_nan() || h_try <= 1e-14 * t.max(1.0) {
             return Err(failed(SolverFailure::StepSizeUnderflow { h_s: h_try }, t));
         }
-        let mut rhs = |tt: f64, yy: &[f64; 4]| {
-            let f = model.forces(seg, tt, yy);
-            latest.set(Some(f));
-            [yy[2], yy[3], f.sprung_accel_m_s2, f.unsprung_accel_m_s2]
+        // A switch the samples missed (a graze between two of them that left the function on
+        // its other side): change branch here.
+        let g_start = match start_forces {
+            Some(f) => model.switches_of(&f, &y),
+            None => model.switches(seg, t, &y),
         };
-        // The step's last stage is f(t1, y1): the forces at its end.
+        let mut missed = false;
+        for i in (0..N_SWITCHES).filter(|&i| active[i] && !skip_start[i]) {
+            if g_start[i] != 0.0 && (g_start[i] > 0.0) != positive[i] {
+                positive[i] = !positive[i];
+                events.push(switch_event(Switch::ALL[i], &positive, t));
+                missed = true;
+            }
+        }
+        if missed {
+            f0 = model.rhs(seg, t, &y, &positive);
+        }
+        let branches = positive;
+        let mut rhs = |tt: f64, yy: &[f64; 4]| model.rhs(seg, tt, yy, &branches);
         let mut s = ode::step(&mut rhs, t, &y, &f0, h_try, &tol);
-        let end_forces = |s: &Step<4>| latest.get().unwrap_or_else(|| model.forces(seg, s.t1(), &s.y1));
+        let end_forces = |s: &Step<4>| model.forces(seg, s.t1(), &s.y1);
         if s.err > 1.0 {
             n_rejected += 1;
-            h = ode::next_step_size(h_try, s.err);
+            h = ode::next_step_size(h_try, s.err).min(h_try);
             continue;
         }
         let h_next = ode::next_step_size(h_try, s.err).min(h_max);
@@ -200,11 +217,11 @@ pub(super) fn run(
         for i in (0..N_SWITCHES).filter(|&i| switched[i]) {
             positive[i] = !positive[i];
             events.push(switch_event(Switch::ALL[i], &positive, t));
+            f0 = model.rhs(seg, t, &y, &positive);
         }
         // Crossing a road break point: the road velocity may jump, and with it the tire force.
         if (t - t_stop).abs() <= 1e-12 * t_stop.max(1.0) && t < duration {
             seg = model.segment_at(t + 1e-12 * t.max(1.0));
-            f0 = model.rhs(seg, t, &y);
             start_forces = None;
             let g = model.switches(seg, t, &y);
             // The contact first: a jump of the road velocity acts on the tire directly.
@@ -217,6 +234,7 @@ pub(super) fn run(
                     events.push(switch_event(which, &positive, t));
                 }
             }
+            f0 = model.rhs(seg, t, &y, &positive);
             skip_start = [false; N_SWITCHES];
         }
     }

@@ -18,10 +18,13 @@
 use super::problem::{BumpInput, SolverSettings};
 use crate::params::QuarterCar;
 use crate::road::Road;
-use crate::suspension::{DamperStage, damper_force, stop_energy_j, stop_force_n};
+use crate::suspension::{DamperStage, damper_force, damper_force_on, stop_energy_j, stop_force_n, stop_law_n};
 
 /// How many switching functions the model has.
 pub const N_SWITCHES: usize = 6;
+
+/// Which branch of each piecewise law acts: whether each switching function is positive.
+pub type Branches = [bool; N_SWITCHES];
 
 /// The switching functions, by index into [`Model::switches`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -166,32 +169,65 @@ impl<'a> Model<'a> {
         self.car.tire_damping_n_s_per_m
     }
 
-    /// The stop force for travel x, N (positive pushes the masses apart), 0 without stops.
-    fn stop_force(&self, x: f64) -> f64 {
+    /// The stop force for travel x, N (positive pushes the masses apart), 0 without stops; on
+    /// the branches `frozen`, each stop's law holds while it is flagged engaged, past release too.
+    fn stop_force(&self, x: f64, frozen: Option<&Branches>) -> f64 {
         let s = &self.car.suspension;
         let (kb, kb3) = (s.stop_rate_n_per_m, s.stop_cubic_n_per_m3);
-        let bump = s.stop_gap_compression_m.map_or(0.0, |gc| stop_force_n(-x - gc, kb, kb3));
-        let rebound = s.stop_gap_rebound_m.map_or(0.0, |gr| stop_force_n(x - gr, kb, kb3));
+        let law = |e: f64, which: Switch| match frozen {
+            None => stop_force_n(e, kb, kb3),
+            Some(b) if b[which as usize] => stop_law_n(e, kb, kb3),
+            Some(_) => 0.0,
+        };
+        let bump = s.stop_gap_compression_m.map_or(0.0, |gc| law(-x - gc, Switch::BumpStop));
+        let rebound = s.stop_gap_rebound_m.map_or(0.0, |gr| law(x - gr, Switch::ReboundStop));
         bump - rebound
+    }
+
+    /// The damper stage the branches `b` select.
+    fn stage_of(&self, b: &Branches) -> DamperStage {
+        let high = self.knee.is_finite();
+        match (b[Switch::DamperDirection as usize], high) {
+            (true, true) if b[Switch::ReboundKnee as usize] => DamperStage::ReboundHigh,
+            (true, _) => DamperStage::Rebound,
+            (false, true) if !b[Switch::CompressionKnee as usize] => DamperStage::CompressionHigh,
+            (false, _) => DamperStage::Compression,
+        }
     }
 
     /// Forces and accelerations at (t, y = [zs, zu, żs, żu]) with the road formula of `seg`.
     pub fn forces(&self, seg: usize, t: f64, y: &[f64; 4]) -> Forces {
+        self.forces_on(seg, t, y, None)
+    }
+
+    /// [`Model::forces`] with every piecewise law held on the branch `frozen` selects, whatever
+    /// side of its switch the state is on (`None`: the branch the state is on). The integrator
+    /// steps with the branches frozen, so each step sees a smooth right-hand side; the driver
+    /// locates the switch on the step's dense output and changes branch there.
+    pub(super) fn forces_on(&self, seg: usize, t: f64, y: &[f64; 4], frozen: Option<&Branches>) -> Forces {
         let c = &self.car;
         let (z0, slope) = self.road.eval_on(seg, self.speed * t);
         let z0_vel = self.speed * slope;
         let v = y[2] - y[3];
         // The car's law (`QuarterCar::damper_force`) with its coefficients unpacked once.
-        let (damper, coeff, stage) =
-            damper_force(v, (c.compression_damping_n_s_per_m, c.rebound_damping_n_s_per_m), self.high_speed, self.knee);
+        let low = (c.compression_damping_n_s_per_m, c.rebound_damping_n_s_per_m);
+        let (damper, coeff, stage) = match frozen {
+            None => damper_force(v, low, self.high_speed, self.knee),
+            Some(b) => {
+                let stage = self.stage_of(b);
+                let (force, slope) = damper_force_on(stage, v, low, self.high_speed, self.knee);
+                (force, slope, stage)
+            }
+        };
         let x = y[0] - y[1];
         let spring = c.spring_rate_n_per_m * x;
         // Kt δ and Kt δ + Ct δ̇, each written without dividing by Kt.
         let kt_delta = self.fst + c.tire_rate_n_per_m * (z0 - y[1]);
         let tire_raw = kt_delta + c.tire_damping_n_s_per_m * (z0_vel - y[3]);
-        let tire = if kt_delta > 0.0 && tire_raw > 0.0 { tire_raw } else { 0.0 };
+        let contact = frozen.map_or(kt_delta > 0.0 && tire_raw > 0.0, |b| b[Switch::Contact as usize]);
+        let tire = if contact { tire_raw } else { 0.0 };
         let (stop, accel_s, accel_u) = if self.stops {
-            let stop = self.stop_force(x);
+            let stop = self.stop_force(x, frozen);
             (
                 stop,
                 (-spring - damper + stop) / c.sprung_mass_kg,
@@ -217,9 +253,9 @@ impl<'a> Model<'a> {
         }
     }
 
-    /// The right-hand side ẏ = f(t, y) on segment `seg`.
-    pub fn rhs(&self, seg: usize, t: f64, y: &[f64; 4]) -> [f64; 4] {
-        let f = self.forces(seg, t, y);
+    /// The right-hand side ẏ = f(t, y) on segment `seg` with the branches `frozen`.
+    pub(super) fn rhs(&self, seg: usize, t: f64, y: &[f64; 4], frozen: &Branches) -> [f64; 4] {
+        let f = self.forces_on(seg, t, y, Some(frozen));
         [y[2], y[3], f.sprung_accel_m_s2, f.unsprung_accel_m_s2]
     }
 
@@ -310,5 +346,69 @@ impl<'a> Model<'a> {
             + 0.5 * c.unsprung_mass_kg * y[3] * y[3]
             + 0.5 * c.spring_rate_n_per_m * (y[0] - y[1]).powi(2)
             + u
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::QuarterCar;
+    use crate::road::RoadProfile;
+    use crate::suspension::Suspension;
+
+    /// The report car with a two-stage damper and both stops.
+    fn car() -> QuarterCar {
+        QuarterCar {
+            compression_damping_n_s_per_m: 250.0,
+            rebound_damping_n_s_per_m: 750.0,
+            suspension: Suspension {
+                knee_velocity_m_per_s: 0.3,
+                high_speed_rebound_damping_n_s_per_m: Some(300.0),
+                high_speed_compression_damping_n_s_per_m: Some(100.0),
+                stop_gap_compression_m: Some(0.04),
+                stop_gap_rebound_m: Some(0.05),
+                stop_rate_n_per_m: 200_000.0,
+                stop_cubic_n_per_m3: 5e7,
+            },
+            ..QuarterCar::report_car()
+        }
+    }
+
+    #[test]
+    fn frozen_branches_are_the_law_on_their_side_and_its_extension_past_it() {
+        let car = car();
+        let road = RoadProfile::default();
+        let model = Model::with_road(&car, &road, 10.0);
+        // States on every side of every switch: damper velocities across both knees, travel
+        // across both stops, the wheel pressed in and lifted.
+        for v in [-0.6, -0.2, 0.1, 0.5] {
+            for x in [-0.06, 0.0, 0.07] {
+                for zu in [-0.01, 0.03] {
+                    let y = [x + zu, zu, v + 0.1, 0.1];
+                    let free = model.forces(1, 0.05, &y);
+                    let b = model.switches(1, 0.05, &y).map(|g| g > 0.0);
+                    // On the state's own branches the frozen law is the law.
+                    assert_eq!(model.forces_on(1, 0.05, &y, Some(&b)), free, "v {v}, x {x}, zu {zu}");
+                    // Each branch held on the other side of its switch: that branch's formula.
+                    let mut flipped = b;
+                    flipped[Switch::DamperDirection as usize] = !b[0];
+                    let f = model.forces_on(1, 0.05, &y, Some(&flipped));
+                    let c = if v > 0.0 { car.compression_damping_n_s_per_m } else { car.rebound_damping_n_s_per_m };
+                    // (the other direction's low-speed line: its knee flag is on the low side)
+                    assert!((f.damper_n - c * v).abs() < 1e-9, "v {v}: {} vs {}", f.damper_n, c * v);
+                    let mut lifted = b;
+                    lifted[Switch::Contact as usize] = !b[1];
+                    let f = model.forces_on(1, 0.05, &y, Some(&lifted));
+                    let want = if lifted[1] { free.tire_raw_n } else { 0.0 };
+                    assert_eq!(f.tire_n, want, "zu {zu}");
+                    let mut engaged = b;
+                    engaged[Switch::BumpStop as usize] = true;
+                    engaged[Switch::ReboundStop as usize] = false;
+                    let f = model.forces_on(1, 0.05, &y, Some(&engaged));
+                    let e = -x - 0.04;
+                    assert!((f.stop_n - (200_000.0 * e + 5e7 * e * e * e)).abs() < 1e-9, "x {x}: {}", f.stop_n);
+                }
+            }
+        }
     }
 }

@@ -241,7 +241,7 @@ mod tests {
     #[test]
     fn the_state_transition_recursion_agrees_with_the_integrator() {
         // The Golden Car (scaled to Ms = 250 kg, no tire damping) as a QuarterCar, riding the
-        // same smoothed profile as a Road at 80 km/h with this app's event-located Dormand–Prince
+        // same smoothed profile as a Road at 80 km/h with this app's event-located DOP853
         // solver (rtol 1e-8). Its stroke rate (żs − żu)/V at every sample time must equal
         // z₁ − z₃ of the recursion: the recursion is exact for a piecewise-linear profile, the
         // solver accurate to ~1e-8; allow 1e-6 of the largest rate. The profile starts with 11 m
