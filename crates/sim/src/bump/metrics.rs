@@ -103,6 +103,9 @@ impl Tracker {
                 self.t = step.t0 + k as f64 / 4.0 * step.h;
             }
         }
+        if samples.iter().all(|&v| v + margin < self.best) {
+            return; // nothing here can reach the best so far
+        }
         // The slope at each end of the step, from the parabola through its three samples: a
         // step's end sample that is a maximum and still rising (or, at the start, falling
         // away) is the maximum near it, no search needed.

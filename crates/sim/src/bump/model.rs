@@ -60,6 +60,9 @@ impl Switch {
 pub struct Model<'a> {
     car: QuarterCar,
     fst: f64,
+    /// 1/Ms and 1/Mu, 1/kg (a multiplication is cheaper than a division, and this is the
+    /// integrator's innermost function).
+    inv_mass: (f64, f64),
     /// (Cch, Crh): the high-speed coefficients, Cc and Cr where unset.
     high_speed: (f64, f64),
     /// The damper law's knee, m/s (+∞ for a single-stage damper).
@@ -112,6 +115,7 @@ impl<'a> Model<'a> {
         Self {
             car: *car,
             fst: car.static_tire_load_n(),
+            inv_mass: (1.0 / car.sprung_mass_kg, 1.0 / car.unsprung_mass_kg),
             high_speed: car.high_speed_damping_n_s_per_m(),
             knee: car.damper_knee_m_per_s(),
             stops: car.suspension.has_stops(),
@@ -230,11 +234,11 @@ impl<'a> Model<'a> {
             let stop = self.stop_force(x, frozen);
             (
                 stop,
-                (-spring - damper + stop) / c.sprung_mass_kg,
-                (spring + damper - stop + tire - self.fst) / c.unsprung_mass_kg,
+                (-spring - damper + stop) * self.inv_mass.0,
+                (spring + damper - stop + tire - self.fst) * self.inv_mass.1,
             )
         } else {
-            (0.0, (-spring - damper) / c.sprung_mass_kg, (spring + damper + tire - self.fst) / c.unsprung_mass_kg)
+            (0.0, (-spring - damper) * self.inv_mass.0, (spring + damper + tire - self.fst) * self.inv_mass.1)
         };
         Forces {
             z0_m: z0,

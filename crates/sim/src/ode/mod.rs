@@ -76,13 +76,11 @@ pub fn next_step_size(h: f64, err: f64) -> f64 {
 
 /// Σ_j w_j k_j over the stages with a nonzero weight (the stage index runs outside, the
 /// component inside: four components are one vector operation).
-fn combine<const N: usize, const M: usize>(w: &[f64; M], k: &[[f64; N]; STAGES_DENSE], upto: usize) -> [f64; N] {
+fn combine<const N: usize>(w: &[(usize, f64)], k: &[[f64; N]; STAGES_DENSE]) -> [f64; N] {
     let mut sum = [0.0; N];
-    for (j, &c) in w.iter().enumerate().take(upto) {
-        if c != 0.0 {
-            for i in 0..N {
-                sum[i] += c * k[j][i];
-            }
+    for &(j, c) in w {
+        for i in 0..N {
+            sum[i] += c * k[j][i];
         }
     }
     sum
@@ -90,7 +88,7 @@ fn combine<const N: usize, const M: usize>(w: &[f64; M], k: &[[f64; N]; STAGES_D
 
 /// y0 + h Σ_{j<s} a(s, j) k_j.
 fn stage_point<const N: usize>(y0: &[f64; N], h: f64, k: &[[f64; N]; STAGES_DENSE], s: usize) -> [f64; N] {
-    let sum = combine(&A[s], k, s);
+    let sum = combine(A[s], k);
     let mut out = *y0;
     for i in 0..N {
         out[i] += h * sum[i];
@@ -113,12 +111,12 @@ pub fn step<const N: usize>(
     for s in 1..STAGES {
         k[s] = f(t0 + C[s] * h, &stage_point(y0, h, &k, s));
     }
-    let b = combine(&A[STAGES], &k, STAGES);
+    let b = combine(A[STAGES], &k);
     let mut y1 = *y0;
     for i in 0..N {
         y1[i] += h * b[i];
     }
-    let e5 = combine(&E5, &k, STAGES);
+    let e5 = combine(E5, &k);
     let (mut err5, mut err3) = (0.0, 0.0);
     for i in 0..N {
         let sc = tol.abs_tol + tol.rel_tol * y0[i].abs().max(y1[i].abs());
@@ -148,7 +146,7 @@ pub fn step<const N: usize>(
             rcont[2][i] = dy - h * k[STAGES][i] - bspl;
         }
         for (r, d) in D.iter().enumerate() {
-            let sum = combine(d, &k, STAGES_DENSE);
+            let sum = combine(d, &k);
             for i in 0..N {
                 rcont[3 + r][i] = h * sum[i];
             }
