@@ -122,4 +122,27 @@ async fn each_change_rerenders_only_what_it_changes() {
     assert!(!changed.contains(&"random-time-domain"), "car slider: {changed:?}");
     assert!(changed.contains(&"random-panel") && changed.contains(&"frf-panel"), "{changed:?}");
     assert!(root.query_selector("#random-stale").ok().flatten().is_some(), "the old run is marked as such");
+    quiet().await;
+
+    // A car slider dragged (a move every 15 ms for 180 ms): the equations follow at most every
+    // 120 ms (their MathML is laid out again each time), the modal table every move, and the
+    // equations end on the last value (the one the number box shows).
+    let before = render_count("equations");
+    let modes_before = render_count("modes-panel");
+    let start = qcar_web::perf::now_ms();
+    for position in (251..=317).step_by(6) {
+        ms.set_value(&position.to_string());
+        fire(&ms, "input");
+        wait(15).await;
+    }
+    let elapsed = qcar_web::perf::now_ms() - start;
+    let during = render_count("equations") - before;
+    // At once, then once per 120 ms at most (a slow machine stretches the drag: so the bound).
+    let most = 1 + (elapsed / 120.0).floor() as u32;
+    assert!((1..=most).contains(&during), "the equations rendered {during} times in a 12-move drag of {elapsed} ms");
+    assert!(render_count("modes-panel") - modes_before >= 6, "the modal table follows every move");
+    wait(300).await;
+    let math = find::<Element>(&root, "#equations-math").inner_html();
+    let shown = find::<HtmlInputElement>(&root, "input.param-number[data-key='ms']").value();
+    assert!(math.contains(&format!("<mn>{shown}</mn>")), "the equations end on Ms = {shown} kg: {}", &math[..200]);
 }

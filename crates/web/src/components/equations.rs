@@ -137,6 +137,7 @@ pub struct EquationsProps {
 /// The equations panel body.
 #[function_component(Equations)]
 pub fn equations(props: &EquationsProps) -> Html {
+    crate::perf::count_render("equations");
     let markup = use_memo((props.car, props.undamped), |(car, undamped)| equations_mathml(car, undamped));
     let note = if props.car.is_asymmetric() {
         format!(

@@ -1,10 +1,13 @@
 //! Custom hooks, each with one job, on gloo's handles (each cancels on drop: no leaked
-//! closures): the animation-frame loop and clock, a debounce, and the URL kept in step.
+//! closures): the animation-frame loop and clock, a debounce, a throttle, and the URL kept in
+//! step.
 
 mod debounce;
 mod frame_loop;
+mod throttle;
 mod url_sync;
 
 pub use debounce::use_debounced;
 pub use frame_loop::{MAX_FRAME_DT_S, use_animation_clock, use_frame_loop};
+pub use throttle::use_throttled;
 pub use url_sync::use_url_sync;

@@ -6,6 +6,10 @@ use yew::prelude::*;
 
 use crate::components::equations::Equations;
 use crate::components::export_bar::teaching;
+use crate::hooks::use_throttled;
+
+/// How often, at most, the equations follow a changing car, ms (docs/performance.md: dragging).
+const EQUATIONS_EVERY_MS: u32 = 120;
 
 /// Properties of [`EquationsPanel`].
 #[derive(Properties, PartialEq)]
@@ -20,10 +24,13 @@ pub struct EquationsPanelProps {
 #[function_component(EquationsPanel)]
 pub fn equations_panel(props: &EquationsPanelProps) -> Html {
     crate::perf::count_render("equations-panel");
+    // The MathML is laid out again whenever its numbers change, the costliest part of a frame
+    // while a car slider is dragged: it follows the car at most every EQUATIONS_EVERY_MS.
+    let (car, undamped) = use_throttled((props.car, props.undamped), EQUATIONS_EVERY_MS);
     html! {
         <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
             <h2>{ "Equations of motion" }</h2>
-            <Equations car={props.car} undamped={props.undamped} />
+            <Equations {car} {undamped} />
             { teaching("What am I looking at?", html! {
                 <p>{ "The two equations balance forces on the body (top) and on the wheel, written with your numbers. The characteristic equation comes from det(K − ω²M) = 0; its two roots are the undamped natural frequencies squared." }</p>
             }) }
