@@ -138,7 +138,23 @@ pub struct EquationsProps {
 #[function_component(Equations)]
 pub fn equations(props: &EquationsProps) -> Html {
     crate::perf::count_render("equations");
+    // The MathML is attached once; a new car changes its numbers in place (re-attaching it
+    // costs the browser a style and layout of every element, the costliest part of a frame
+    // while a car slider is dragged). Its shape never changes: one `<mn>` per number.
     let markup = use_memo((props.car, props.undamped), |(car, undamped)| equations_mathml(car, undamped));
+    let first = use_memo((), {
+        let markup = markup.clone();
+        move |_| (*markup).clone()
+    });
+    let holder = use_node_ref();
+    {
+        let holder = holder.clone();
+        use_effect_with(markup, move |markup| {
+            if let Some(el) = holder.cast::<web_sys::Element>() {
+                set_numbers(&el, markup);
+            }
+        });
+    }
     let note = if props.car.is_asymmetric() {
         format!(
             "Linear equations use the equivalent damper Cs = (Cc + Cr)/2 = {} N·s/m. The bump simulation uses Cc and Cr as they are.",
@@ -149,10 +165,56 @@ pub fn equations(props: &EquationsProps) -> Html {
     };
     html! {
         <div class="equations" id="equations-math">
-            { Html::from_html_unchecked(AttrValue::from((*markup).clone())) }
+            <div class="equations-body" ref={holder}>{ Html::from_html_unchecked(AttrValue::from((*first).clone())) }</div>
             <p class="note">{ note }</p>
             <p class="note" id="omega-numbering">{ "ω1 is the lower root here (body bounce for ordinary cars); the source report numbers them the other way round (its ω1 = 69.06 rad/s is the wheel hop)." }</p>
             <p class="note">{ "Bump (nonlinear): the damper force is c(v)·v with c = Cr for v > 0, Cc for v < 0, and the tire force is max(0, Fst + Kt(z0 − zu) + Ct(ż0 − żu)), Fst = (Ms + Mu)g." }</p>
         </div>
+    }
+}
+
+/// Writes the numbers of `markup` into the `<mn>` elements under `el`, in order, where they
+/// differ (`markup` has the shape of what is attached: [`equations_mathml`] only ever changes
+/// its numbers).
+fn set_numbers(el: &web_sys::Element, markup: &str) {
+    let Ok(nodes) = el.query_selector_all("mn") else { return };
+    let numbers = markup.split("<mn>").skip(1).filter_map(|part| part.split("</mn>").next());
+    for (i, number) in numbers.enumerate() {
+        let Some(node) = nodes.item(i as u32) else { return };
+        if node.text_content().as_deref() != Some(number) {
+            node.set_text_content(Some(number));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use qcar_sim::{LinearModel, QuarterCar, modal::undamped_modes};
+
+    /// The markup with every number taken out.
+    fn shape(car: &QuarterCar) -> String {
+        let markup = equations_mathml(car, &undamped_modes(&LinearModel::from_car(car)));
+        markup.split("<mn>").map(|part| part.split_once("</mn>").map_or(part, |(_, rest)| rest)).collect()
+    }
+
+    #[test]
+    fn only_the_numbers_change_with_the_car() {
+        // `set_numbers` rewrites the attached `<mn>`s in order: the rest must be the same for
+        // every car (here the report car, and one with every value different, the tire
+        // undamped and the damper asymmetric).
+        let other = QuarterCar {
+            sprung_mass_kg: 1234.5,
+            unsprung_mass_kg: 7.25,
+            spring_rate_n_per_m: 123_456.0,
+            tire_rate_n_per_m: 1_999_999.0,
+            tire_damping_n_s_per_m: 0.0,
+            compression_damping_n_s_per_m: 100.0,
+            rebound_damping_n_s_per_m: 4321.0,
+            ..QuarterCar::report_car()
+        };
+        assert_eq!(shape(&QuarterCar::report_car()), shape(&other));
+        let markup = equations_mathml(&other, &undamped_modes(&LinearModel::from_car(&other)));
+        assert!(markup.matches("</mn>").count() > 30, "the numbers are <mn>s");
     }
 }
