@@ -95,7 +95,7 @@ pub fn transfers(lin: &LinearModel, omega_rad_s: f64) -> [Complex<f64>; 5] {
 /// All five transfer functions at one frequency, sharing Δ.
 #[derive(Debug, Clone, Copy)]
 struct Transfers {
-    s: Complex<f64>,
+    omega: f64,
     zs: Complex<f64>,
     zu: Complex<f64>,
     tire_in: Complex<f64>,
@@ -106,15 +106,16 @@ impl Transfers {
         let (ms, mu) = (lin.sprung_mass_kg, lin.unsprung_mass_kg);
         let (ks, kt) = (lin.spring_rate_n_per_m, lin.tire_rate_n_per_m);
         let (cs, ct) = (lin.damping_n_s_per_m, lin.tire_damping_n_s_per_m);
-        let s = Complex::new(0.0, omega);
-        let s2 = s * s;
-        let body = s2 * ms + s * cs + ks;
-        let wheel = s2 * mu + s * (cs + ct) + ks + kt;
-        let coupling = s * cs + ks;
-        let tire_in = s * ct + kt;
-        // One reciprocal of Δ serves both transfer functions.
-        let per_delta = tire_in / (body * wheel - coupling * coupling);
-        Self { s, zs: coupling * per_delta, zu: body * per_delta, tire_in }
+        // s = iω written out: each polynomial in s has its real and imaginary parts apart.
+        let w2 = omega * omega;
+        let body = Complex::new(ks - w2 * ms, omega * cs);
+        let wheel = Complex::new(ks + kt - w2 * mu, omega * (cs + ct));
+        let coupling = Complex::new(ks, omega * cs);
+        let tire_in = Complex::new(kt, omega * ct);
+        // One reciprocal of Δ serves both transfer functions: tire_in·conj(Δ)/|Δ|².
+        let delta = body * wheel - coupling * coupling;
+        let per_delta = tire_in * delta.conj() * (1.0 / delta.norm_sqr());
+        Self { omega, zs: coupling * per_delta, zu: body * per_delta, tire_in }
     }
 
     fn get(&self, output: FrfOutput) -> Complex<f64> {
@@ -122,7 +123,7 @@ impl Transfers {
             FrfOutput::Zs => self.zs,
             FrfOutput::Zu => self.zu,
             FrfOutput::Travel => self.zs - self.zu,
-            FrfOutput::SprungAccel => self.s * self.s * self.zs,
+            FrfOutput::SprungAccel => self.zs * -(self.omega * self.omega),
             FrfOutput::TireForce => self.tire_in * (Complex::new(1.0, 0.0) - self.zu),
         }
     }
