@@ -108,6 +108,30 @@ async fn out_of_range_number_shows_message_and_keeps_result() {
 }
 
 #[wasm_bindgen_test]
+async fn a_number_being_typed_survives_a_rerender() {
+    // Keys typed into a parameter's box stay there until Enter or leaving the box, even when
+    // the panel re-renders meanwhile (here: another slider moves).
+    let root = mount().await;
+    let number: HtmlInputElement = find(&root, "input.param-number[data-key='mu']");
+    number.set_value("6");
+    fire(&number, "input");
+    let ks: HtmlInputElement = find(&root, "#param-ks");
+    ks.set_value("600");
+    fire(&ks, "input");
+    settle().await;
+    until(|| text(&root, BODY_HZ) != "1.3771").await;
+    assert_ne!(text(&root, BODY_HZ), "1.3771", "the Ks move re-rendered the panel");
+    assert_eq!(number.value(), "6", "the typed text stays");
+    number.set_value("61");
+    fire(&number, "input");
+    fire(&number, "change");
+    settle().await;
+    assert_eq!(number.value(), "61");
+    let wheel = text(&root, "#undamped-modes tr[data-mode='wheel hop'] td[data-q='freq_hz']");
+    assert!(wheel.parse::<f64>().expect("a number") < 10.0, "Mu = 61 kg lowers the wheel hop: {wheel}");
+}
+
+#[wasm_bindgen_test]
 async fn every_panel_renders() {
     let root = mount().await;
     assert!(root.query_selector("#equations-math math").ok().flatten().is_some(), "MathML equations");

@@ -47,6 +47,17 @@ pub fn number_input(
     draft: &Draft,
     onchange: Callback<Event>,
 ) -> Html {
+    let (value, oninput, onchange) = drafted(value, draft, onchange);
+    html! { <input type="number" {id} {min} {step} {value} {oninput} {onchange} /> }
+}
+
+/// The value a number box shows (the draft while one is being typed) and its `oninput`
+/// (which keeps the draft) and `onchange` (which drops it, then calls `onchange`).
+pub fn drafted(
+    value: String,
+    draft: &Draft,
+    onchange: Callback<Event>,
+) -> (String, Callback<InputEvent>, Callback<Event>) {
     let value = draft.borrow().clone().unwrap_or(value);
     let oninput = {
         let draft = draft.clone();
@@ -59,7 +70,7 @@ pub fn number_input(
             onchange.emit(e);
         })
     };
-    html! { <input type="number" {id} {min} {step} {value} {oninput} {onchange} /> }
+    (value, oninput, onchange)
 }
 
 /// Paragraphs of text.

@@ -8,6 +8,7 @@ use qcar_sim::ParamSpec;
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
 
+use crate::components::form::{drafted, use_draft};
 use crate::state::Entered;
 
 /// Display units: value shown = SI value × `scale`, with `unit`.
@@ -161,9 +162,12 @@ pub fn param_slider(props: &ParamSliderProps) -> Html {
         let input: HtmlInputElement = e.target_unchecked_into();
         emit(input.value());
     });
+    // What is typed survives a re-render until Enter or leaving the box commits it.
+    let draft = use_draft();
     let key = props.id_key.unwrap_or(spec.key);
     let id = format!("param-{key}");
     let value = format_number(props.value * scale);
+    let (typed, on_typing, on_type) = drafted(value.clone(), &draft, on_type);
     let (range_min, range_max, range_step, range_value) = match log {
         Some(l) => (
             "0".to_string(),
@@ -186,7 +190,7 @@ pub fn param_slider(props: &ParamSliderProps) -> Html {
             <input type="number" class="param-number" aria-label={format!("{} value", spec.label)}
                 data-key={key}
                 min={show.min.to_string()} max={show.max.to_string()} step={show.step.to_string()}
-                value={value} onchange={on_type} />
+                value={typed} oninput={on_typing} onchange={on_type} />
             <span class="param-unit">{ show.unit }</span>
         </div>
     }
