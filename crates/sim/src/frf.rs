@@ -269,17 +269,30 @@ impl Frf {
     }
 }
 
-fn unwrap_degrees(phase: &mut [f64]) {
-    let mut offset = 0.0;
-    for i in 1..phase.len() {
-        let raw = phase[i] + offset;
-        let jump = raw - phase[i - 1];
-        if jump > 180.0 {
-            offset -= 360.0 * ((jump + 180.0) / 360.0).floor();
-        } else if jump < -180.0 {
-            offset += 360.0 * ((-jump + 180.0) / 360.0).floor();
+/// Phase unwrapping along a grid: each value moved by a multiple of 360° to within 180° of the
+/// one before.
+#[derive(Debug, Clone, Copy, Default)]
+struct Unwrap {
+    /// The multiple of 360° added so far.
+    offset: f64,
+    /// The last unwrapped value (none before the first).
+    last: Option<f64>,
+}
+
+impl Unwrap {
+    /// The next principal value `phase`, unwrapped.
+    fn next(&mut self, phase: f64) -> f64 {
+        if let Some(last) = self.last {
+            let jump = phase + self.offset - last;
+            if jump > 180.0 {
+                self.offset -= 360.0 * ((jump + 180.0) / 360.0).floor();
+            } else if jump < -180.0 {
+                self.offset += 360.0 * ((-jump + 180.0) / 360.0).floor();
+            }
         }
-        phase[i] += offset;
+        let value = phase + self.offset;
+        self.last = Some(value);
+        value
     }
 }
 
@@ -314,30 +327,26 @@ pub fn frequency_response(lin: &LinearModel, grid: &FrequencyGrid) -> Frf {
         .into_iter()
         .map(|output| FrfCurve { output, mag: Vec::with_capacity(n), phase_deg: Vec::with_capacity(n) })
         .collect();
+    let mut unwrap = [Unwrap::default(); 5];
     for &f in &grid.freq_hz {
         let t = Transfers::at(lin, f * std::f64::consts::TAU);
-        let zs_phase = arg_deg(t.zs);
-        for curve in &mut curves {
-            let h = t.get(curve.output);
+        let h = FrfOutput::ALL.map(|o| t.get(o));
+        let zs_phase = arg_deg(h[0]);
+        // −ω²·Zs/Z0: the body displacement's phase plus 180°, as a principal value.
+        let accel_phase = if zs_phase > 0.0 { zs_phase - 180.0 } else { zs_phase + 180.0 };
+        let phase = [zs_phase, arg_deg(h[1]), arg_deg(h[2]), accel_phase, arg_deg(h[4])];
+        for (k, curve) in curves.iter_mut().enumerate() {
             // √(re² + im²): no overflow or underflow is possible at these magnitudes (1e-12
             // to 1e9), and it is several times cheaper than `hypot`.
-            curve.mag.push(h.norm_sqr().sqrt());
-            curve.phase_deg.push(match curve.output {
-                FrfOutput::Zs => zs_phase,
-                // −ω²·Zs/Z0: the body displacement's phase plus 180°, as a principal value.
-                FrfOutput::SprungAccel if zs_phase > 0.0 => zs_phase - 180.0,
-                FrfOutput::SprungAccel => zs_phase + 180.0,
-                _ => arg_deg(h),
-            });
+            curve.mag.push(h[k].norm_sqr().sqrt());
+            curve.phase_deg.push(unwrap[k].next(phase[k]));
         }
     }
     let mut peaks = Vec::new();
-    for curve in &mut curves {
-        unwrap_degrees(&mut curve.phase_deg);
-        for i in 1..n.saturating_sub(1) {
-            let m = &curve.mag;
-            if m[i] > m[i - 1] && m[i] >= m[i + 1] {
-                peaks.push(refine_peak(lin, curve.output, grid.freq_hz[i - 1], grid.freq_hz[i + 1]));
+    for curve in &curves {
+        for (i, m) in curve.mag.windows(3).enumerate() {
+            if m[1] > m[0] && m[1] >= m[2] {
+                peaks.push(refine_peak(lin, curve.output, grid.freq_hz[i], grid.freq_hz[i + 2]));
             }
         }
     }
