@@ -38,8 +38,9 @@ fn loaded_input() -> BumpInput {
 }
 
 /// The equations of docs/model.md ("The nonlinear model"), written again from the text: the
-/// accelerations [z̈s, z̈u] and the stop force at state y = [zs, zu, żs, żu] with road (z0, ż0).
-fn reference_rhs(car: &QuarterCar, y: [f64; 4], z0: f64, z0_vel: f64) -> ([f64; 2], f64) {
+/// accelerations [z̈s, z̈u], the stop force and the tire's contact function min(Kt δ, Kt δ + Ct δ̇)
+/// (positive in contact) at state y = [zs, zu, żs, żu] with road (z0, ż0).
+fn reference_rhs(car: &QuarterCar, y: [f64; 4], z0: f64, z0_vel: f64) -> ([f64; 2], f64, f64) {
     let s = &car.suspension;
     let (ms, mu, ks, kt, ct) = (
         car.sprung_mass_kg,
@@ -72,7 +73,7 @@ fn reference_rhs(car: &QuarterCar, y: [f64; 4], z0: f64, z0_vel: f64) -> ([f64; 
     let delta = fst / kt + z0 - y[1];
     let push = kt * delta + ct * (z0_vel - y[3]);
     let ft = if delta > 0.0 && push > 0.0 { push } else { 0.0 };
-    ([(-ks * x - fd + fb) / ms, (ks * x + fd - fb + ft - fst) / mu], fb)
+    ([(-ks * x - fd + fb) / ms, (ks * x + fd - fb + ft - fst) / mu], fb, (kt * delta).min(push))
 }
 
 /// What the reference run measures.
@@ -83,6 +84,10 @@ struct Reference {
     max_extension: f64,
     peak_stop_force: f64,
     stop_time: f64,
+    /// Lift-offs, and the time airborne with each end placed by linear interpolation of the
+    /// contact function between the steps around it.
+    liftoffs: usize,
+    airborne_time: f64,
 }
 
 /// Classical RK4 with a fixed step `h` over the half-sine bump (the road's end at L/V is a
@@ -100,8 +105,8 @@ fn reference_run(inp: &BumpInput, h: f64) -> Reference {
     let f = |t: f64, y: [f64; 4], seg_end: f64| {
         // Evaluate the road with the formula of the step's own segment (as an exact solver must).
         let (z0, z0v) = if t <= seg_end && seg_end <= len / speed + 1e-12 { road(t.min(len / speed)) } else { road(t) };
-        let (a, fb) = reference_rhs(&inp.car, y, z0, z0v);
-        ([y[2], y[3], a[0], a[1]], fb)
+        let (a, fb, contact) = reference_rhs(&inp.car, y, z0, z0v);
+        ([y[2], y[3], a[0], a[1]], fb, contact)
     };
     let n = (inp.duration_s / h).round() as usize;
     let t_end_bump = len / speed;
@@ -112,16 +117,34 @@ fn reference_run(inp: &BumpInput, h: f64) -> Reference {
         max_extension: 0.0,
         peak_stop_force: 0.0,
         stop_time: 0.0,
+        liftoffs: 0,
+        airborne_time: 0.0,
     };
+    let mut contact_before = f64::NAN;
     for i in 0..n {
         let t = i as f64 * h;
         let seg_end = if t + 0.5 * h < t_end_bump { t_end_bump } else { f64::INFINITY };
         let add =
             |y: [f64; 4], k: [f64; 4], c: f64| [y[0] + c * k[0], y[1] + c * k[1], y[2] + c * k[2], y[3] + c * k[3]];
-        let (k1, fb) = f(t, y, seg_end);
-        let (k2, _) = f(t + 0.5 * h, add(y, k1, 0.5 * h), seg_end);
-        let (k3, _) = f(t + 0.5 * h, add(y, k2, 0.5 * h), seg_end);
-        let (k4, _) = f(t + h, add(y, k3, h), seg_end);
+        let (k1, fb, contact) = f(t, y, seg_end);
+        let (k2, _, _) = f(t + 0.5 * h, add(y, k1, 0.5 * h), seg_end);
+        let (k3, _, _) = f(t + 0.5 * h, add(y, k2, 0.5 * h), seg_end);
+        let (k4, _, _) = f(t + h, add(y, k3, h), seg_end);
+        // Airborne from the previous sample to this one: the part of the step on the airborne
+        // side of the zero of the contact function's chord.
+        if contact_before.is_finite() {
+            let (a, b) = (contact_before, contact);
+            out.airborne_time += match (a > 0.0, b > 0.0) {
+                (true, true) => 0.0,
+                (false, false) => h,
+                (true, false) => h * b / (b - a),
+                (false, true) => h * a / (a - b),
+            };
+            if a > 0.0 && b <= 0.0 {
+                out.liftoffs += 1;
+            }
+        }
+        contact_before = contact;
         out.peak_sprung_accel = out.peak_sprung_accel.max(k1[2].abs());
         out.max_compression = out.max_compression.max(y[1] - y[0]);
         out.max_extension = out.max_extension.max(y[0] - y[1]);
@@ -181,6 +204,32 @@ fn stops_and_two_stage_damper_match_an_independent_solver() {
         m.stop_contact_time_s,
         fine.stop_time
     );
+}
+
+#[test]
+fn a_lift_off_of_a_millisecond_is_found_and_timed() {
+    // Half-sine 66.27 mm × 1.95 m at 12 m/s: the wheel leaves the road at 0.234 s for 0.70 ms,
+    // between two samples of one of the integrator's steps (some 10 ms long there): it is found
+    // where the samples' parabola of the contact function bottoms out near zero (without that
+    // search this run reports no lift-off). The reference steps through the kinks with a fixed
+    // step, so it converges only to first order in the flight's ends: its error is taken as its
+    // change from h to h/2 (measured 8.7e-7 s; ours was 1.3e-8 s from it).
+    let inp = BumpInput {
+        road: RoadProfile::new(RoadShape::HalfSine, 0.06627, 1.95).expect("valid"),
+        speed_m_per_s: 12.0,
+        duration_s: 1.0,
+        ..BumpInput::default()
+    };
+    let r = run(&inp);
+    assert_eq!(r.metrics.n_liftoffs, 1, "{:?}", r.events);
+    let first_flight = BumpInput { duration_s: 0.3, ..inp };
+    let (fine, coarse) = (reference_run(&first_flight, 5e-7), reference_run(&first_flight, 1e-6));
+    assert_eq!((fine.liftoffs, coarse.liftoffs), (1, 1));
+    let own = (fine.airborne_time - coarse.airborne_time).abs();
+    let got = r.metrics.airborne_time_s;
+    assert!(fine.airborne_time > 6e-4 && fine.airborne_time < 8e-4, "{}", fine.airborne_time);
+    // Within the events' tolerance, 1e-7 s, and the reference's error.
+    assert!((got - fine.airborne_time).abs() <= 1e-7 + 2.0 * own, "{got} vs {} (±{own:e})", fine.airborne_time);
 }
 
 #[test]

@@ -9,13 +9,13 @@
 //! Output is the dense output sampled on a uniform grid; the metrics take every step
 //! ([`super::metrics`]).
 
-use super::metrics::{MetricsCollector, Samples, THETAS};
+use super::metrics::{MetricsCollector, Samples};
+use super::switching::first_crossing;
 
 use super::model::{Forces, Model, N_SWITCHES, Switch};
 use super::problem::{MAX_OUTPUT_POINTS, SolverSettings};
 use super::response::{BumpResponse, Event, EventKind, TimeSeries};
 use crate::error::{SimError, SolverFailure};
-use crate::numeric::illinois;
 use crate::ode::{self, Step};
 
 /// The uniform output grid, filled from the dense output of each accepted step.
@@ -107,6 +107,8 @@ pub(super) fn run(
     let h_max = duration / 20.0;
     let mut h = ode::initial_step(&y, &f0, &tol, h_max);
     let mut skip_start = [false; N_SWITCHES];
+    // The switches reversed at once at the current instant (see below).
+    let mut reversed_here = [false; N_SWITCHES];
     let (mut n_steps, mut n_rejected) = (0usize, 0usize);
     let active = model.active_switches();
     // The side of zero each switching function is on; v = 0 at rest: the damper's first
@@ -163,8 +165,7 @@ pub(super) fn run(
         }
         let h_next = ode::next_step_size(h_try, s.err).min(h_max);
 
-        // Locate the first switch inside the step on the dense output (sampled at THETAS; a
-        // switch that comes and goes between two samples of one step is a graze too brief to matter).
+        // Locate the first switch inside the step on its samples and dense output.
         let g_at = |st: &Step<4>, th: f64| model.switches(seg, st.t0 + th * st.h, &st.at(th));
         let mut smp = Samples::of(&model, seg, &s, start_forces, end_forces(&s));
         let samples: [[f64; N_SWITCHES]; 5] = {
@@ -176,20 +177,31 @@ pub(super) fn run(
             })
         };
         let mut first: Option<(usize, f64)> = None;
-        for i in (0..N_SWITCHES).filter(|&i| active[i]) {
-            let k0 = usize::from(skip_start[i]);
-            for k in (k0 + 1)..THETAS.len() {
-                let (ga, gb) = (samples[k - 1][i], samples[k][i]);
-                if (ga > 0.0 && gb <= 0.0) || (ga < 0.0 && gb >= 0.0) {
-                    let (a, b) = (THETAS[k - 1], THETAS[k]);
-                    let root = illinois(|th| g_at(&s, th)[i], a, b, ga, gb);
-                    if first.is_none_or(|(_, r)| root < r) {
-                        first = Some((i, root));
-                    }
-                    break;
-                }
+        for i in (0..N_SWITCHES).filter(|&i| active[i] && !reversed_here[i]) {
+            // Signed so that the side recorded for it is positive.
+            let side = if positive[i] { 1.0 } else { -1.0 };
+            let g = |th: f64| side * g_at(&s, th)[i];
+            if let Some(root) = first_crossing(samples.map(|g| side * g[i]), skip_start[i], &g)
+                && first.is_none_or(|(_, r)| root < r)
+            {
+                first = Some((i, root));
             }
         }
+        if let Some((i, theta)) = first
+            && theta <= 0.0
+        {
+            // The function leaves its switch to the other side at once: change branch here and
+            // step again (once per function and instant: a function held on its switch by both
+            // branches stays where it is).
+            positive[i] = !positive[i];
+            reversed_here[i] = true;
+            events.push(switch_event(Switch::ALL[i], &positive, t));
+            f0 = model.rhs(seg, t, &y, &positive);
+            skip_start[i] = true;
+            n_rejected += 1;
+            continue;
+        }
+        reversed_here = [false; N_SWITCHES];
         let mut switched = [false; N_SWITCHES];
         if let Some((i, theta)) = first
             && theta < 1.0

@@ -92,6 +92,8 @@ impl Tracker {
     /// Brent search on the dense output finds the local maximum.
     /// (`q` is a trait object: one copy of the search serves the six trackers, which keeps the
     /// page's WebAssembly small.)
+    // Natively inlined into each of the six calls (3 % of a run); in the page one copy.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn offer(&mut self, samples: &[f64; 5], step: &Step<4>, q: &dyn Fn(f64) -> f64) {
         // Between samples a smooth q can exceed them by about |Δ²q|/8 (quadratic model);
         // twice that, plus rounding, is the margin.

@@ -10,12 +10,14 @@
 //! - [`driver`]: stepping, event location, the output grid.
 //! - [`metrics`]: peaks, RMS, extremes, airborne time, settling time.
 //! - [`response`]: the time histories, events and result types.
+//! - `switching`: where in a step a switching function crosses (samples, dense output, grazes).
 
 mod driver;
 pub mod metrics;
 pub mod model;
 pub mod problem;
 pub mod response;
+mod switching;
 
 pub use metrics::{Metrics, SETTLING_ACCEL_M_S2};
 pub use model::{Forces, Model};
