@@ -5,7 +5,6 @@
 
 use std::rc::Rc;
 
-use qcar_sim::ode::Tolerances;
 use qcar_sim::{
     BumpInput, BumpResponse, FrequencyGrid, Frf, LinearModel, ModalAnalysis, QuarterCar, SolverSettings, analyse,
     frequency_response, simulate_with,
@@ -56,10 +55,11 @@ pub fn linear_of(car: &QuarterCar) -> Linear {
     Linear { modal: Rc::new(analyse(&lin)), frf: frequency_response(&lin, &web_grid()) }
 }
 
-/// Solver settings of the live page: relative tolerance 1e-7 (peaks to ~1e-7 relative, far
-/// inside the four digits shown) for speed while dragging; the CLI and tests use 1e-8.
+/// Solver settings of the live page: the CLI's and the tests' (relative tolerance 1e-8), so
+/// that the page, its downloads and `qcar` show the same numbers. (A looser 1e-7 would save
+/// about 10 % of a bump run, 0.02 ms in the browser.)
 pub fn web_solver() -> SolverSettings {
-    SolverSettings { tol: Tolerances { rel_tol: 1e-7, abs_tol: 1e-9 }, ..SolverSettings::default() }
+    SolverSettings::default()
 }
 
 /// The linear results of the car, recomputed only when the car changes.
