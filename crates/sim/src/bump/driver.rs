@@ -104,7 +104,11 @@ pub(super) fn run(
     let mut seg = model.segment_at(0.0);
     let start = model.forces(seg, t, &y);
     let mut f0 = [y[2], y[3], start.sprung_accel_m_s2, start.unsprung_accel_m_s2];
-    let h_max = duration / 20.0;
+    // No step longer than a quarter of the wheel-hop period: the error estimate allows longer
+    // ones once the wheel has settled, but the dense output (7th order, a power of h behind the
+    // step) then falls behind it, and with it the switch times (2.9e-7 s off at duration/20
+    // over 2 700 bumps against an rtol 1e-12 run; 6.5e-9 s with this cap, the steps as many).
+    let h_max = (duration / 20.0).min(0.25 * model.shortest_natural_period_s());
     let mut h = ode::initial_step(&y, &f0, &tol, h_max);
     let mut skip_start = [false; N_SWITCHES];
     // The switches reversed at once at the current instant (see below).
@@ -177,11 +181,12 @@ pub(super) fn run(
             })
         };
         let mut first: Option<(usize, f64)> = None;
-        for i in (0..N_SWITCHES).filter(|&i| active[i] && !reversed_here[i]) {
+        for i in (0..N_SWITCHES).filter(|&i| active[i]) {
             // Signed so that the side recorded for it is positive.
             let side = if positive[i] { 1.0 } else { -1.0 };
             let g = |th: f64| side * g_at(&s, th)[i];
             if let Some(root) = first_crossing(samples.map(|g| side * g[i]), skip_start[i], &g)
+                && !(reversed_here[i] && root <= 0.0)
                 && first.is_none_or(|(_, r)| root < r)
             {
                 first = Some((i, root));

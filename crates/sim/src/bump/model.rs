@@ -158,9 +158,20 @@ impl<'a> Model<'a> {
     /// The longest undamped natural period 2π/ω of the linear car, s (body bounce for any
     /// ordinary car): how long a record must go on past a settling time to show it.
     pub fn longest_natural_period_s(&self) -> f64 {
+        self.natural_periods_s().0
+    }
+
+    /// The shortest undamped natural period of the linear car, s (wheel hop).
+    pub fn shortest_natural_period_s(&self) -> f64 {
+        self.natural_periods_s().1
+    }
+
+    /// (longest, shortest) undamped natural period, s.
+    fn natural_periods_s(&self) -> (f64, f64) {
         let modes = crate::modal::undamped_modes(&crate::linear::LinearModel::from_car(&self.car));
-        let omega = modes.iter().map(|m| m.omega_rad_s).fold(f64::INFINITY, f64::min);
-        std::f64::consts::TAU / omega
+        let omegas = modes.map(|m| m.omega_rad_s);
+        let tau = std::f64::consts::TAU;
+        (tau / omegas[0].min(omegas[1]), tau / omegas[0].max(omegas[1]))
     }
 
     /// Whether the car has a stop.
