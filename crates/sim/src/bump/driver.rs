@@ -107,7 +107,7 @@ pub(super) fn run(
     // No step longer than a quarter of the wheel-hop period: the error estimate allows longer
     // ones once the wheel has settled, but the dense output (7th order, a power of h behind the
     // step) then falls behind it, and with it the switch times (2.9e-7 s off at duration/20
-    // over 2 700 bumps against an rtol 1e-12 run; 6.5e-9 s with this cap, the steps as many).
+    // over 2 700 bumps against an rtol 1e-12 run; 2.1e-8 s with this cap, as many attempts).
     let h_max = (duration / 20.0).min(0.25 * model.shortest_natural_period_s());
     let mut h = ode::initial_step(&y, &f0, &tol, h_max);
     let mut skip_start = [false; N_SWITCHES];
@@ -141,8 +141,9 @@ pub(super) fn run(
         if h_try.is_nan() || h_try <= 1e-14 * t.max(1.0) {
             return Err(failed(SolverFailure::StepSizeUnderflow { h_s: h_try }, t));
         }
-        // A switch the samples missed (a graze between two of them that left the function on
-        // its other side): change branch here.
+        // A switch that the last step's search missed and that left the function on its other
+        // side (a last resort: `first_crossing` looks between and around the samples): change
+        // branch here.
         let g_start = match start_forces {
             Some(f) => model.switches_of(&f, &y),
             None => model.switches(seg, t, &y),
@@ -197,7 +198,8 @@ pub(super) fn run(
         {
             // The function leaves its switch to the other side at once: change branch here and
             // step again (once per function and instant: a function held on its switch by both
-            // branches stays where it is).
+            // branches stays where it is; counted with the rejected steps, so that the step
+            // budget bounds it).
             positive[i] = !positive[i];
             reversed_here[i] = true;
             events.push(switch_event(Switch::ALL[i], &positive, t));
