@@ -334,6 +334,7 @@ pub fn frequency_response(lin: &LinearModel, grid: &FrequencyGrid) -> Frf {
         let zs_phase = arg_deg(h[0]);
         // −ω²·Zs/Z0: the body displacement's phase plus 180°, as a principal value.
         let accel_phase = if zs_phase > 0.0 { zs_phase - 180.0 } else { zs_phase + 180.0 };
+        // In FrfOutput::ALL order: Zs, Zu, travel, body acceleration, tire force.
         let phase = [zs_phase, arg_deg(h[1]), arg_deg(h[2]), accel_phase, arg_deg(h[4])];
         for (k, curve) in curves.iter_mut().enumerate() {
             // √(re² + im²): no overflow or underflow is possible at these magnitudes (1e-12
