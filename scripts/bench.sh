@@ -5,6 +5,8 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 "$QCAR_ROOT/scripts/setup.sh"
 cd "$QCAR_ROOT"
+step "CPU calibration (every figure below is for this machine)"
+cargo run --release --locked -q -p qcar-sim --example calibrate
 step "native benchmarks (cargo bench -p qcar-sim)"
 cargo bench -p qcar-sim --locked
 step "the solver in headless Chromium (cargo bench --bench browser, wasm32)"
@@ -13,8 +15,10 @@ step "release build"
 trunk build --release --offline
 step "browser benchmark (tests/e2e/bench.mjs)"
 node tests/e2e/bench.mjs
-step "drag benchmark (tests/e2e/drag.mjs): trusted pointer input every 8 ms"
+step "drag benchmark (tests/e2e/drag.mjs): trusted pointer input every 8 ms, three rounds, the worst"
 node tests/e2e/drag.mjs
+step "cold start (tests/e2e/coldstart.mjs): to the first chart, unthrottled and on a throttled phone profile"
+node tests/e2e/coldstart.mjs
 step "real-road benchmark (tests/e2e/iri-bench.mjs): 100 km of profile in the page"
 node tests/e2e/iri-bench.mjs
 step "long fuzz run: 10 000 random actions (tests/e2e/fuzz.test.mjs)"

@@ -5,15 +5,18 @@
 // not waiting for the page), release. Meanwhile the page records every animation frame's
 // interval (requestAnimationFrame), the Event Timing API's input-to-next-paint durations and
 // the long tasks. Reports per slider p50/p95/max frame interval, frames over 17 ms and 100 ms,
-// event durations, and the longest task; writes target/bench/drag.json.
+// event durations, and the longest task. Every slider is dragged RUNS times (3 by default), one
+// round after another; the table gives each slider's worst round (a figure that holds on a good
+// day only is not met). Writes target/bench/drag.json.
 //
 //   node tests/e2e/drag.mjs            (uses the existing dist/; MOVE_MS=16 for a slower mouse)
 import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import os from 'node:os';
-import { serveDist, launch, waitForDraws, ROOT } from './harness.mjs';
+import { serveDist, launch, waitForDraws, current, ROOT } from './harness.mjs';
 
 const MOVE_MS = Number(process.env.MOVE_MS ?? 8);
+const RUNS = Number(process.env.RUNS ?? 3);
 const DRAG_MS = Number(process.env.DRAG_MS ?? 2000);
 const pct = (xs, p) => {
   if (xs.length === 0) return 0;
@@ -29,6 +32,9 @@ try {
   await page.goto(`${server.url}?asym=1`);
   await waitForDraws(page, '#bump-tire-force');
   await waitForDraws(page, '#design-map');
+  // Every panel has caught up with the page's start (off-screen ones at idle time).
+  await current(page);
+  await sleep(1000);
   const cdp = await page.context().newCDPSession(page);
   // The page-side recorder: frame times, event timings and long tasks, from start() to stop().
   await page.evaluate(() => {
@@ -42,6 +48,9 @@ try {
       .observe({ type: 'longtask', buffered: false });
   });
   const sliders = await page.locator('.params input[type=range]').evaluateAll((els) => els.map((e) => e.id));
+  report.rounds = [];
+  for (let round = 0; round < RUNS; round++) {
+  const results = {};
   for (const id of sliders) {
     const el = page.locator(`#${id}`);
     await el.scrollIntoViewIfNeeded();
@@ -71,7 +80,7 @@ try {
     await sleep(300);
     const rec = await page.evaluate(() => { window.__rec.on = false; return window.__rec; });
     const gaps = rec.frames.slice(1).map((t, i) => t - rec.frames[i]);
-    report.sliders[id] = {
+    results[id] = {
       frames: rec.frames.length,
       frame_p50_ms: +pct(gaps, 50).toFixed(1),
       frame_p95_ms: +pct(gaps, 95).toFixed(1),
@@ -81,6 +90,25 @@ try {
       event_p95_ms: +pct(rec.events, 95).toFixed(1),
       event_max_ms: +Math.max(0, ...rec.events).toFixed(1),
       longest_task_ms: +Math.max(0, ...rec.long).toFixed(1),
+    };
+  }
+  report.rounds.push(results);
+  }
+  // Each slider's worst round.
+  for (const id of sliders) {
+    const rs = report.rounds.map((r) => r[id]).filter(Boolean);
+    if (rs.length === 0) continue;
+    const worst = (k) => Math.max(...rs.map((r) => r[k]));
+    report.sliders[id] = {
+      frames: Math.min(...rs.map((r) => r.frames)),
+      frame_p50_ms: worst('frame_p50_ms'),
+      frame_p95_ms: worst('frame_p95_ms'),
+      frame_max_ms: worst('frame_max_ms'),
+      frames_over_17_ms: worst('frames_over_17_ms'),
+      frames_over_100_ms: worst('frames_over_100_ms'),
+      event_p95_ms: worst('event_p95_ms'),
+      event_max_ms: worst('event_max_ms'),
+      longest_task_ms: worst('longest_task_ms'),
     };
   }
   // The random road's nonlinear run: the longest task while it runs.
@@ -101,7 +129,7 @@ try {
   report.console_errors = errors;
   await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
   await writeFile(join(ROOT, 'target', 'bench', 'drag.json'), JSON.stringify(report, null, 2));
-  console.log(`machine: ${report.machine.cpus} × ${report.machine.model}; a move every ${MOVE_MS} ms for ${DRAG_MS} ms`);
+  console.log(`machine: ${report.machine.cpus} × ${report.machine.model}; a move every ${MOVE_MS} ms for ${DRAG_MS} ms; worst of ${RUNS} rounds`);
   console.log('slider                      frames  p50   p95   max  >17ms >100ms  event p95/max  longest task');
   for (const [id, s] of Object.entries(report.sliders)) {
     console.log(`${id.padEnd(28)}${String(s.frames).padStart(5)} ${String(s.frame_p50_ms).padStart(5)} ${String(s.frame_p95_ms).padStart(5)} ${String(s.frame_max_ms).padStart(5)} ${String(s.frames_over_17_ms).padStart(5)} ${String(s.frames_over_100_ms).padStart(5)}  ${s.event_p95_ms}/${s.event_max_ms}  ${s.longest_task_ms}`);

@@ -26,7 +26,7 @@ const TYPES = {
  * '/qcar/', as a GitHub Pages project site or an LMS folder would); anything outside the
  * prefix is a 404, and every 404 is recorded in `missing`. Returns { url, close, missing }.
  */
-export async function serveDist({ prefix = '/' } = {}) {
+export async function serveDist({ prefix = '/', compressed = true } = {}) {
   const missing = [];
   if (!existsSync(join(DIST, 'index.html'))) {
     throw new Error('dist/index.html is missing: build first (scripts/test.sh does: trunk build --release)');
@@ -39,8 +39,19 @@ export async function serveDist({ prefix = '/' } = {}) {
       let file = normalize(join(DIST, path));
       if (!file.startsWith(DIST)) { res.writeHead(403).end(); return; }
       if (path.endsWith('/')) file = join(file, 'index.html');
+      const type = TYPES[extname(file)] ?? 'application/octet-stream';
+      // As a host that serves the precompressed files does (nginx gzip_static/brotli_static).
+      const accepts = String(req.headers['accept-encoding'] ?? '');
+      for (const [enc, ext] of [['br', '.br'], ['gzip', '.gz']]) {
+        if (compressed && accepts.includes(enc) && existsSync(file + ext)) {
+          const body = await readFile(file + ext);
+          res.writeHead(200, { 'content-type': type, 'content-encoding': enc, vary: 'accept-encoding' });
+          res.end(body);
+          return;
+        }
+      }
       const body = await readFile(file);
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+      res.writeHead(200, { 'content-type': type });
       res.end(body);
     } catch {
       missing.push(req.url);
@@ -93,6 +104,23 @@ export async function screenshot(page, name) {
   const path = join(SHOTS, `${name}.png`);
   await page.screenshot({ path, fullPage: true });
   return path;
+}
+
+/**
+ * Waits until every panel shows the latest state (or the named ones: 'bump', 'random', …). A
+ * panel off screen takes a change once the sliders have rested (crates/web/src/slots.rs), so a
+ * test that reads one waits for it.
+ */
+export async function current(page, ...panels) {
+  await page.waitForFunction(
+    (names) => {
+      const slots = [...document.querySelectorAll('.panel-slot')];
+      const wanted = names.length ? slots.filter((s) => names.includes(s.dataset.panel)) : slots;
+      return wanted.length > 0 && wanted.every((s) => s.dataset.current === 'true');
+    },
+    panels,
+    { timeout: 20000 },
+  );
 }
 
 /** Waits until the app has mounted and drawn the given canvas at least `n` times. */

@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { serveDist, launch, waitForDraws } from './harness.mjs';
+import { serveDist, launch, waitForDraws, current } from './harness.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -49,6 +49,7 @@ test('a permalink restores what was configured', async () => {
     assert.match(url, /cr=750/);
     assert.match(url, /frf=tire_force/);
     assert.match(url, /b\.speed=10/);
+    await current(page, 'bump');
     const want = await page.locator('#bump-metrics td[data-q="peak_sprung_accel"]').innerText();
     const wantBase = await page.locator('#bump-metrics td[data-q="peak_sprung_accel-baseline"]').innerText();
     assert.equal(await page.locator('#link-copied').innerText(), '', 'nothing said before the click');
@@ -64,6 +65,7 @@ test('a permalink restores what was configured', async () => {
     other.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
     await other.goto(url);
     await waitForDraws(other, '#bump-sprung-accel');
+    await current(other, 'bump');
     assert.equal(await other.locator('#bump-metrics td[data-q="peak_sprung_accel"]').innerText(), want);
     assert.equal(await other.locator('#bump-metrics td[data-q="peak_sprung_accel-baseline"]').innerText(), wantBase);
     assert.equal(await other.locator('#frf-output').inputValue(), 'tire_force');

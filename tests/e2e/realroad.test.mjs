@@ -29,7 +29,7 @@ test('real road: files in, the IRI as the CLI computes it, the car rides it', as
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {
     await page.goto(server.url);
-    await page.locator('#real-road-panel').scrollIntoViewIfNeeded();
+    await page.locator('#real-road-panel:not(.placeholder)').scrollIntoViewIfNeeded();
     // The synthetic class C road of the start.
     await page.locator('#iri-table').waitFor();
     assert.match(await page.locator('#profile-name').innerText(), /synthetic ISO 8608 class C/);

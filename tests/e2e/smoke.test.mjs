@@ -4,7 +4,7 @@
 // damper, pin a baseline and compare, hover a chart. No console error allowed at any point.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, screenshot, waitForDraws, longTasks, pageNow } from './harness.mjs';
+import { serveDist, launch, screenshot, waitForDraws, longTasks, pageNow, current } from './harness.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -12,7 +12,8 @@ after(async () => { await server?.close(); });
 
 const cell = (page, table, mode, q) =>
   page.locator(`#${table} tr[data-mode="${mode}"] td[data-q="${q}"]`).innerText();
-const metric = (page, q) => page.locator(`#bump-metrics td[data-q="${q}"]`).innerText();
+// The bump panel may be off screen: it takes a change once the sliders rest (slots.rs).
+const metric = async (page, q) => { await current(page, "bump"); return page.locator(`#bump-metrics td[data-q="${q}"]`).innerText(); };
 const draws = (page, sel) => page.locator(sel).evaluate((c) => Number(c.dataset.draws));
 
 for (const [width, height] of [[1440, 900], [360, 800]]) {

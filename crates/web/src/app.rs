@@ -1,20 +1,16 @@
-//! The shell: the state reducer, the URL read once at mount and kept in step, the results
-//! computed from the state, and the layout (every panel) or one embedded panel. Each panel is
-//! a component of its own (`panels/`) that re-renders only when its own props change.
+//! The shell: the state reducer, the URL read once at mount and kept in step, the pinned
+//! design's results, and the layout (every panel) or one embedded panel. Each panel sits in a
+//! slot (`slots.rs`) that computes its results while it is seen; each is a component of its own
+//! (`panels/`) that re-renders only when its own props change.
 
 use yew::prelude::*;
 
 use crate::components::print_summary::PrintSummary;
 use crate::dom::permalink;
 use crate::hooks::use_url_sync;
-use crate::panels::bump::BumpPanel;
-use crate::panels::equations::EquationsPanel;
-use crate::panels::frf::FrfPanel;
-use crate::panels::modes::ModesPanel;
 use crate::panels::params::ParamsPanel;
-use crate::panels::random::RandomPanel;
-use crate::panels::real_road::RealRoadPanel;
-use crate::results::{Shared, use_baseline, use_bump, use_linear};
+use crate::results::use_baseline;
+use crate::slots::PanelSlot;
 use crate::state::AppState;
 use crate::url::{self, Embed, Panel};
 
@@ -44,38 +40,20 @@ pub fn app() -> Html {
     let embed = initial.1.clone();
     use_url_sync((*state).clone(), embed.clone());
     let dispatch = state.dispatcher();
-    let input = state.input;
-    let car = input.car;
-
-    // Results, each memoised on its inputs.
-    let linear = use_linear(car);
-    let bump = use_bump(input);
+    // The pinned design's results (each panel's own are computed in its slot, while seen).
     let baseline = use_baseline(state.baseline);
 
-    // For the browser benchmark (tests/e2e/bench.mjs): when this render's effects ran.
+    // For the browser benchmark (tests/e2e/bench.mjs): when this render's effects ran; and for
+    // the cold-start one, when the first render's did.
     use_effect(crate::perf::stamp_frame_done);
+    use_effect_with((), |()| crate::perf::mark("qcar:first-render"));
 
     let params = html! { <ParamsPanel state={(*state).clone()} embed={embed.clone()} dispatch={dispatch.clone()} /> };
+    // The first panels of the page (and an embedded one) are in view when it opens.
+    let top = embed.panel.is_some();
     let panel = |p: Panel| -> Html {
-        match p {
-            Panel::Equations => html! { <EquationsPanel {car} undamped={linear.modal.undamped} start={input.start} /> },
-            Panel::Modes => html! {
-                <ModesPanel {car} modal={Shared(linear.modal.clone())}
-                    baseline={baseline.as_ref().map(|b| Shared(b.linear.modal.clone()))}
-                    baseline_car={baseline.as_ref().map(|b| b.input.car)} />
-            },
-            Panel::Frf => html! {
-                <FrfPanel {car} linear={linear.clone()} baseline={baseline.as_ref().map(|b| b.linear.clone())}
-                    baseline_car={baseline.as_ref().map(|b| b.input.car)}
-                    view={state.frf_view} dispatch={dispatch.clone()} />
-            },
-            Panel::Bump => html! { <BumpPanel {input} bump={bump.clone()} baseline={baseline.clone()} /> },
-            Panel::Random => html! {
-                <RandomPanel {input} class={state.random.class} seed={state.random.seed}
-                    baseline_car={state.baseline.map(|b| b.car)} dispatch={dispatch.clone()} />
-            },
-            Panel::RealRoad => html! { <RealRoadPanel {car} /> },
-        }
+        let top = top || matches!(p, Panel::Equations | Panel::Modes | Panel::Frf);
+        html! { <PanelSlot key={p.key()} panel={p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} {top} /> }
     };
     match embed.panel {
         None => html! {

@@ -16,14 +16,18 @@ pub mod perf;
 pub mod playback;
 pub mod publish;
 pub mod results;
+pub mod slots;
 pub mod state;
 pub mod url;
+pub mod viewport;
 pub mod worker;
 
 pub use app::App;
 
 /// Installs the panic hook and mounts the app on `#app` (or `<body>` without one).
 pub fn start() {
+    // The wasm is compiled and instantiated: the app starts.
+    perf::mark("qcar:start");
     panic::install();
     // An embedded panel tells its parent page its height (publish.rs documents the message).
     let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();

@@ -37,3 +37,11 @@ pub fn count_render(name: &'static str) {
 pub fn render_count(name: &str) -> u32 {
     RENDERS.with(|r| r.borrow().iter().find(|(n, _)| *n == name).map_or(0, |(_, k)| *k))
 }
+
+/// A `performance.mark(name)`: the cold-start benchmark (tests/e2e/coldstart.mjs) reads them to
+/// say where the time goes (the wasm's arrival from resource timing, then these).
+pub fn mark(name: &str) {
+    if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+        p.mark(name).ok();
+    }
+}

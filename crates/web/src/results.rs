@@ -50,10 +50,30 @@ pub fn linear_of(car: &QuarterCar) -> Linear {
     Linear { modal: Rc::new(analyse(&lin)), frf: lin.frequency_response(&qcar_plot::frf::chart_grid()) }
 }
 
-/// The linear results of the car, recomputed only when the car changes.
-#[hook]
-pub fn use_linear(car: QuarterCar) -> Shared<Linear> {
-    Shared(use_memo(car, linear_of))
+/// How many cars' linear results the page keeps (the current car, and the one before it while
+/// a panel off screen still shows it).
+const LINEAR_CACHE: usize = 3;
+
+thread_local! {
+    static LINEAR: std::cell::RefCell<Vec<(QuarterCar, Shared<Linear>)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The linear results of `car`, computed once for every panel that shows them (the equations,
+/// the modes and the frequency response each ask; the first computes, the others share).
+pub fn linear_for(car: &QuarterCar) -> Shared<Linear> {
+    LINEAR.with(|cache| {
+        if let Some((_, l)) = cache.borrow().iter().find(|(c, _)| c == car) {
+            return l.clone();
+        }
+        crate::perf::count_render("compute-linear");
+        let l = Shared(Rc::new(linear_of(car)));
+        let mut cache = cache.borrow_mut();
+        if cache.len() == LINEAR_CACHE {
+            cache.remove(0);
+        }
+        cache.push((*car, l.clone()));
+        l
+    })
 }
 
 /// A run as the page shows it: the response and its channels' traces, computed from the
@@ -93,22 +113,27 @@ pub struct BumpResult {
     pub error: Option<AttrValue>,
 }
 
-/// The bump response of `input`, recomputed only when it changes; a failure keeps the last good one.
+/// The bump response of `input` (none for `None`), recomputed only when it changes; a failure
+/// keeps the last good one.
 #[hook]
-pub fn use_bump(input: BumpInput) -> BumpResult {
+pub fn use_bump(input: Option<BumpInput>) -> BumpResult {
     let run = use_memo(input, |i| {
-        simulate_with(i, &solver_settings()).map(|r| ShownRun::of(&Run::Bump(*i), r)).map_err(|e| e.to_string())
+        i.map(|i| {
+            crate::perf::count_render("compute-bump");
+            simulate_with(&i, &solver_settings()).map(|r| ShownRun::of(&Run::Bump(i), r)).map_err(|e| e.to_string())
+        })
     });
     let last_good = use_mut_ref(|| None::<ShownRun>);
-    let error = match &*run {
-        Ok(r) => {
+    let error = match run.as_ref() {
+        None => None,
+        Some(Ok(r)) => {
             let fresh = last_good.borrow().as_ref().is_none_or(|g| g != r);
             if fresh {
                 *last_good.borrow_mut() = Some(r.clone());
             }
             None
         }
-        Err(e) => Some(AttrValue::from(e.clone())),
+        Some(Err(e)) => Some(AttrValue::from(e.clone())),
     };
     let shown = last_good.borrow().clone();
     BumpResult { shown, error }

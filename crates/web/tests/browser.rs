@@ -44,6 +44,8 @@ async fn mount_with(query: &str) -> Element {
         .replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("{path}{query}")))
         .expect("replaceState");
     let doc = window.document().expect("a document");
+    // These tests read every panel at once: off-screen panels do not wait (renders.rs tests that).
+    qcar_web::hooks::set_deferring(false);
     let root = doc.create_element("div").expect("div");
     root.set_attribute("style", "width: 900px").expect("style");
     doc.body().expect("body").append_child(&root).expect("append");
@@ -134,6 +136,8 @@ async fn a_number_being_typed_survives_a_rerender() {
 #[wasm_bindgen_test]
 async fn every_panel_renders() {
     let root = mount().await;
+    // The MathML lands one tick after the first paint.
+    until(|| root.query_selector("#equations-math math").ok().flatten().is_some()).await;
     assert!(root.query_selector("#equations-math math").ok().flatten().is_some(), "MathML equations");
     assert!(text(&root, "#equations-math").contains("20\u{2009}000"), "equations carry the numbers (Ks)");
     assert_eq!(text(&root, "#damped-modes tr[data-mode='wheel hop'] td[data-q='zeta']"), "0.1237");

@@ -21,6 +21,9 @@ async fn wait(ms: u64) {
 }
 
 async fn mount() -> Element {
+    // The render-isolation checks read every panel: off-screen panels do not wait at first (the
+    // last part of the test turns the deferral on).
+    qcar_web::hooks::set_deferring(false);
     let doc = web_sys::window().and_then(|w| w.document()).expect("a document");
     let root = doc.create_element("div").expect("div");
     root.set_attribute("style", "width: 1200px").expect("style");
@@ -44,8 +47,10 @@ async fn quiet() {
 
 /// Every component that counts its renders (`qcar_web::perf::count_render`), panels and the
 /// pieces that tick.
-const PANELS: [&str; 15] = [
+const PANELS: [&str; 17] = [
     "app",
+    "compute-linear",
+    "compute-bump",
     "params-panel",
     "equations-panel",
     "modes-panel",
@@ -180,4 +185,37 @@ async fn each_change_rerenders_only_what_it_changes() {
     let math = find::<Element>(&root, "#equations-math").inner_html();
     let shown = find::<HtmlInputElement>(&root, "input.param-number[data-key='ms']").value();
     assert!(math.contains(&format!("<mn>{shown}</mn>")), "the equations end on Ms = {shown} kg: {}", &math[..200]);
+
+    // Work in proportion to what is on screen: with the equations in view (this page has no
+    // style sheet: the panels stack, the bump panel far below), a car slider dragged moves the
+    // panels in view only; the bump panel neither simulates nor renders until the slider
+    // rests, then catches up once; in view, it follows every move.
+    qcar_web::hooks::set_deferring(true);
+    find::<Element>(&root, "#equations-panel").scroll_into_view();
+    wait(300).await;
+    let bump_panel = find::<Element>(&root, "#bump-panel");
+    let top = bump_panel.get_bounding_client_rect().top();
+    let height = web_sys::window().and_then(|w| w.inner_height().ok()).and_then(|h| h.as_f64()).unwrap_or(0.0);
+    assert!(top > height + 250.0, "the bump panel is off screen: top {top} px, viewport {height} px");
+    let before = counts();
+    for position in (300..=340).step_by(4) {
+        ms.set_value(&position.to_string());
+        fire(&ms, "input");
+        wait(20).await;
+    }
+    let changed = rerendered(&before);
+    for deferred in ["compute-bump", "bump-panel", "bump-playback", "random-panel", "real-road-panel", "road-ride"] {
+        assert!(!changed.contains(&deferred), "off screen, {deferred} worked during the drag: {changed:?}");
+    }
+    assert!(changed.contains(&"equations-panel") && changed.contains(&"params-panel"), "{changed:?}");
+    wait(qcar_web::hooks::SETTLE_MS as u64 + 300).await;
+    assert_eq!(render_count("compute-bump"), before[at("compute-bump")].1 + 1, "caught up once");
+    let shown = find::<HtmlInputElement>(&root, "input.param-number[data-key='ms']").value();
+    bump_panel.scroll_into_view();
+    wait(300).await;
+    let in_view = counts();
+    ms.set_value("301");
+    fire(&ms, "input");
+    wait(100).await;
+    assert_eq!(render_count("compute-bump"), in_view[at("compute-bump")].1 + 1, "in view, at once (Ms was {shown} kg)");
 }

@@ -10,10 +10,10 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use qcar_plot::ticks::format_sig;
 use qcar_plot::{Figure, Geometry};
-use wasm_bindgen::JsCast;
-use wasm_bindgen::closure::Closure;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
+
+use crate::viewport::{Idle, Observer};
 
 /// Properties of [`ChartCanvas`].
 #[derive(Properties, PartialEq)]
@@ -136,67 +136,6 @@ impl DrawJob {
     }
 }
 
-/// A draw waiting for the browser to be idle (at most [`IDLE_TIMEOUT_MS`]); dropping it
-/// cancels it.
-struct IdleDraw {
-    handle: u32,
-    _callback: Closure<dyn FnMut()>,
-}
-
-/// The longest an off-screen chart waits for its redraw, ms.
-const IDLE_TIMEOUT_MS: u32 = 1000;
-
-impl IdleDraw {
-    fn schedule(job: DrawJob) -> Option<Self> {
-        let window = web_sys::window()?;
-        let mut job = Some(job);
-        let callback = Closure::<dyn FnMut()>::new(move || {
-            if let Some(job) = job.take() {
-                job.run();
-            }
-        });
-        let options = web_sys::IdleRequestOptions::new();
-        options.set_timeout(IDLE_TIMEOUT_MS);
-        let handle = window.request_idle_callback_with_options(callback.as_ref().unchecked_ref(), &options).ok()?;
-        Some(Self { handle, _callback: callback })
-    }
-}
-
-impl Drop for IdleDraw {
-    fn drop(&mut self) {
-        if let Some(w) = web_sys::window() {
-            w.cancel_idle_callback(self.handle);
-        }
-    }
-}
-
-/// Keeps `on_screen` up to date for one canvas; disconnects when dropped.
-struct Observer {
-    observer: web_sys::IntersectionObserver,
-    _callback: Closure<dyn FnMut(js_sys::Array)>,
-}
-
-impl Observer {
-    fn new(canvas: &HtmlCanvasElement, on_screen: Rc<RefCell<bool>>) -> Option<Self> {
-        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
-            for entry in entries.iter() {
-                if let Ok(e) = entry.dyn_into::<web_sys::IntersectionObserverEntry>() {
-                    *on_screen.borrow_mut() = e.is_intersecting();
-                }
-            }
-        });
-        let observer = web_sys::IntersectionObserver::new(callback.as_ref().unchecked_ref()).ok()?;
-        observer.observe(canvas);
-        Some(Self { observer, _callback: callback })
-    }
-}
-
-impl Drop for Observer {
-    fn drop(&mut self) {
-        self.observer.disconnect();
-    }
-}
-
 /// A figure on a canvas; redraws when the figure or the window size changes.
 #[function_component(ChartCanvas)]
 pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
@@ -225,12 +164,12 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
         let (canvas_ref, on_screen, observer) = (canvas_ref.clone(), on_screen.clone(), observer.clone());
         use_effect_with((), move |_| {
             if let Some(canvas) = canvas_ref.cast::<HtmlCanvasElement>() {
-                *observer.borrow_mut() = Observer::new(&canvas, on_screen);
+                *observer.borrow_mut() = Observer::new(&canvas, "0px", move |seen| *on_screen.borrow_mut() = seen);
             }
             move || drop(observer.borrow_mut().take())
         });
     }
-    let idle = use_mut_ref(|| None::<IdleDraw>);
+    let idle = use_mut_ref(|| None::<Idle>);
     {
         let canvas_ref = canvas_ref.clone();
         let geometry = geometry.clone();
@@ -244,7 +183,7 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
                 if *on_screen.borrow() {
                     job.run();
                 } else {
-                    *idle.borrow_mut() = IdleDraw::schedule(job);
+                    *idle.borrow_mut() = Idle::schedule(move || job.run());
                 }
             }
             || ()

@@ -4,11 +4,7 @@
 
 use qcar_plot::ticks::{format_number, format_sig};
 use qcar_sim::UndampedMode;
-use qcar_sim::quarter_car::equations::nonlinear_laws;
-use qcar_sim::{LinearModel, QuarterCar, StartState};
-use yew::prelude::*;
-
-use crate::components::export_bar::static_note;
+use qcar_sim::{LinearModel, QuarterCar};
 
 /// A number: integers in full with thin-space digit groups (48 840 000), others to 6 digits.
 fn mn(x: f64) -> String {
@@ -128,20 +124,8 @@ pub fn equations_mathml(car: &QuarterCar, undamped: &[UndampedMode; 2]) -> Strin
     block(&[eq1, eq2, matrix_form, charac, root(omegas[0], "1"), root(omegas[1], "2")])
 }
 
-/// Properties of [`Equations`].
-#[derive(Properties, PartialEq)]
-pub struct EquationsProps {
-    /// The car.
-    pub car: QuarterCar,
-    /// Its undamped modes (the roots of the characteristic equation).
-    pub undamped: [UndampedMode; 2],
-    /// How the nonlinear runs start.
-    #[prop_or_default]
-    pub start: StartState,
-}
-
 /// What each law defines, for people.
-fn law_label(name: &str) -> &'static str {
+pub fn law_label(name: &str) -> &'static str {
     match name {
         "body" => "Body",
         "wheel" => "Wheel",
@@ -153,54 +137,10 @@ fn law_label(name: &str) -> &'static str {
     }
 }
 
-/// The equations panel body.
-#[function_component(Equations)]
-pub fn equations(props: &EquationsProps) -> Html {
-    crate::perf::count_render("equations");
-    // The MathML is attached once; a new car changes its numbers in place (re-attaching it
-    // costs the browser a style and layout of every element, the costliest part of a frame
-    // while a car slider is dragged). Its shape never changes: one `<mn>` per number.
-    let markup = use_memo((props.car, props.undamped), |(car, undamped)| equations_mathml(car, undamped));
-    let first = use_memo((), {
-        let markup = markup.clone();
-        move |_| (*markup).clone()
-    });
-    let holder = use_node_ref();
-    {
-        let holder = holder.clone();
-        use_effect_with(markup, move |markup| {
-            if let Some(el) = holder.cast::<web_sys::Element>() {
-                set_numbers(&el, markup);
-            }
-        });
-    }
-    let note = if props.car.is_asymmetric() {
-        format!(
-            "Linear equations use the equivalent damper Cs = (Cc + Cr)/2 = {} N·s/m. The bump simulation uses Cc and Cr as they are.",
-            format_number(props.car.equivalent_damping_n_s_per_m())
-        )
-    } else {
-        "Coordinates from static equilibrium, positive up; SI units (kg, N/m, N·s/m).".to_string()
-    };
-    // The nonlinear model as it runs (sim's own description of its laws, with these numbers).
-    let laws = use_memo((props.car, props.start), |(car, start)| nonlinear_laws(car, *start));
-    html! {
-        <div class="equations" id="equations-math" tabindex="0" role="region" aria-label="Equations with the current numbers">
-            <div class="equations-body" ref={holder}>{ Html::from_html_unchecked(AttrValue::from((*first).clone())) }</div>
-            <p class="note">{ note }</p>
-            { static_note("omega-numbering", "note") }
-            <h3>{ "The nonlinear model (bump, random-road and real-road runs)" }</h3>
-            <dl class="laws" id="nonlinear-laws">
-                { for laws.iter().map(|l| html! { <><dt>{ law_label(l.name) }</dt><dd data-law={l.name}>{ l.text.clone() }</dd></> }) }
-            </dl>
-        </div>
-    }
-}
-
 /// Writes the numbers of `markup` into the `<mn>` elements under `el`, in order, where they
 /// differ (`markup` has the shape of what is attached: [`equations_mathml`] only ever changes
 /// its numbers).
-fn set_numbers(el: &web_sys::Element, markup: &str) {
+pub fn set_numbers(el: &web_sys::Element, markup: &str) {
     let Ok(nodes) = el.query_selector_all("mn") else { return };
     let numbers = markup.split("<mn>").skip(1).filter_map(|part| part.split("</mn>").next());
     for (i, number) in numbers.enumerate() {

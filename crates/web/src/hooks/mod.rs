@@ -1,13 +1,15 @@
 //! Custom hooks, each with one job, on gloo's handles (each cancels on drop: no leaked
-//! closures): the animation-frame loop and clock, a debounce, a throttle, and the URL kept in
-//! step.
+//! closures): the animation-frame loop and clock, a debounce, a throttle, the URL kept in
+//! step, and what is on screen (a panel's inputs deferred while it is not).
 
 mod debounce;
 mod frame_loop;
 mod throttle;
 mod url_sync;
+mod visibility;
 
 pub use debounce::use_debounced;
 pub use frame_loop::{MAX_FRAME_DT_S, use_animation_clock, use_frame_loop};
 pub use throttle::use_throttled;
 pub use url_sync::use_url_sync;
+pub use visibility::{SETTLE_MS, set_deferring, use_deferred, use_on_screen};

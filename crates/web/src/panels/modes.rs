@@ -11,7 +11,7 @@ use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons, teaching_note};
 use crate::components::modal_table::ModalTable;
 use crate::dom::checked;
-use crate::hooks::use_animation_clock;
+use crate::hooks::{use_animation_clock, use_throttled};
 use crate::results::Shared;
 use crate::worker::protocol::Export;
 
@@ -66,13 +66,20 @@ pub struct ModesPictureProps {
     pub animate: bool,
 }
 
+/// How often, at most, the mode-shape picture follows a changing car, ms.
+const MODES_EVERY_MS: u32 = 100;
+
 /// The mode-shape picture and its downloads; ticks on its own while animated.
 #[function_component(ModesPicture)]
 pub fn modes_picture(props: &ModesPictureProps) -> Html {
     crate::perf::count_render("modes-picture");
     // Each mode at its own natural frequency, five times slower than real.
     let phase = use_animation_clock(props.animate, MODE_SLOWDOWN);
-    let figure = use_memo((props.modal.clone(), phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
+    // The shapes change little as a car slider moves: the picture follows at most every
+    // MODES_EVERY_MS (the table beside it follows every move), so that a drag's frame redraws
+    // the frequency response and not this one too.
+    let modal = use_throttled(props.modal.clone(), MODES_EVERY_MS);
+    let figure = use_memo((modal, phase.to_bits()), |(m, _)| Figure::Modes((*m.0).clone(), phase));
     let name = format!("modes-{}", crate::export::car_stem_of(&props.car));
     let mut buttons = picture_buttons("modes-chart", &figure, &name, crate::export::car_caption(&props.car));
     let car = props.car;

@@ -29,6 +29,10 @@ type Handlers = (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(we
 struct Pending {
     id: u32,
     message: JsValue,
+    /// The job, kept for the fallback only where there is one (`inline-jobs`): the page never
+    /// decodes a request, so the requests' deserialisers stay out of its WebAssembly.
+    #[cfg(feature = "inline-jobs")]
+    job: Job,
     on_done: OnDone,
     on_progress: Option<OnProgress>,
 }
@@ -115,16 +119,15 @@ fn give_up() {
         std::mem::take(&mut c.pending)
     });
     for p in pending {
-        let job = job_of(&p.message);
-        (p.on_done)(job.map_or_else(|| Err("the job was lost".into()), run_here));
+        #[cfg(feature = "inline-jobs")]
+        (p.on_done)(run_here(p.job));
+        #[cfg(not(feature = "inline-jobs"))]
+        (p.on_done)(Err(NO_WORKER.into()));
     }
 }
 
-/// The job inside an encoded message.
-fn job_of(message: &JsValue) -> Option<Job> {
-    let msg = message.dyn_ref::<Array>()?;
-    decode::<Request>(&Uint8Array::new(&msg.get(0)).to_vec()).ok().map(|r| r.job)
-}
+/// Why a job cannot run where the worker does not start.
+const NO_WORKER: &str = "this is done by the page's worker (qcar-worker), which cannot start here";
 
 fn on_reply(reply: Reply) {
     match reply.body {
@@ -182,7 +185,7 @@ fn run_here(job: Job) -> Result<Answer, String> {
     }
     #[cfg(not(feature = "inline-jobs"))]
     let _ = job;
-    Err("this is done by the page's worker (qcar-worker), which cannot start here".into())
+    Err(NO_WORKER.into())
 }
 
 /// Sends `job` (with `file`, for [`Job::ReadProfile`]) to the worker; `on_done` hears its
@@ -224,7 +227,14 @@ pub fn submit(
     }
     let send = CLIENT.with(|c| {
         let mut c = c.borrow_mut();
-        c.pending.push(Pending { id, message: message.clone(), on_done, on_progress });
+        c.pending.push(Pending {
+            id,
+            message: message.clone(),
+            #[cfg(feature = "inline-jobs")]
+            job,
+            on_done,
+            on_progress,
+        });
         if c.ready { c.worker.clone() } else { None }
     });
     if let Some(w) = send {
