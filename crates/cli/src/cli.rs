@@ -12,6 +12,7 @@ use qcar_sim::profile::{LengthUnit, SAMPLE_INTERVAL};
 use qcar_sim::random_road::{DEFAULT_SEED, RECORD_DURATION};
 use qcar_sim::{BumpParam, CAR_PARAMS, FrfOutput, SUSPENSION_PARAMS, presets};
 
+use crate::control::control_args;
 use crate::flags::{bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch};
 
 /// `qcar plot bump --chart damper-fv`: the force–velocity chart.
@@ -44,6 +45,10 @@ fn preset_arg() -> Arg {
 const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper use the mean Cs = (cc + cr)/2.\n\
      Damper convention: v = żs − żu; v > 0 is rebound (cr), v < 0 compression (cc).";
 
+const CONTROL_NOTE: &str = "Control: u acts up on the body and down on the wheel, beside the passive spring and the mean damper\n\
+     (skyhook u = −c_sky·żs, groundhook u = c_ground·żu, hybrid α·skyhook + (1 − α)·groundhook,\n\
+     LQR u = −k·[zs − zu, żs, zu − z0, żu] minimising E[z̈s² + q_travel·travel² + q_tire·tire² + r·u²]).";
+
 fn modal_cmd() -> Command {
     Command::new("modal")
         .about("Undamped and damped natural frequencies, damping ratios and mode shapes")
@@ -56,10 +61,11 @@ fn frf_cmd() -> Command {
     Command::new("frf")
         .about("Frequency response of body, wheel, travel, body acceleration and tire force, with peaks")
         .args(car_args())
+        .args(control_args())
         .args(grid_args())
         .arg(json_arg())
         .arg(csv_arg())
-        .after_help(LINEAR_NOTE)
+        .after_help(format!("{LINEAR_NOTE}\n{CONTROL_NOTE}"))
 }
 
 fn bump_cmd() -> Command {
@@ -86,7 +92,12 @@ fn random_cmd() -> Command {
         .args(suspension_args())
         .arg(class_arg(heading))
         .arg(param_arg(speed, heading))
+        .args(control_args())
         .arg(switch("design-map", "Also sweep the damper and the spring (comfort against road holding)"))
+        .arg(switch(
+            "tradeoff",
+            "Also sweep each control law's coefficient (passive Cs, c-sky, c-ground, hybrid α, LQR q_tire)",
+        ))
         .arg(switch("time-domain", "Also run the nonlinear model over a synthesised road"))
         .arg(
             Arg::new("seed")
@@ -98,7 +109,9 @@ fn random_cmd() -> Command {
         )
         .arg(param_arg(&RECORD_DURATION, "Time domain").requires("time-domain"))
         .arg(switch("json", "Print JSON on stdout"))
-        .after_help("The analytic RMS values use the linear model over the ISO 8608 band 0.011–2.83 cycles/m.")
+        .after_help(format!(
+            "The analytic RMS values use the linear model over the ISO 8608 band 0.011–2.83 cycles/m.\n{CONTROL_NOTE}"
+        ))
 }
 
 fn plot_cmd() -> Command {

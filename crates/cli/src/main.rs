@@ -6,6 +6,7 @@
 
 mod args;
 mod cli;
+mod control;
 mod flags;
 mod half_car;
 mod matches;
@@ -60,6 +61,9 @@ fn read_profile(file: &args::ProfileFile) -> Result<Profile, Failure> {
     Ok(profile)
 }
 
+/// Designs in each law's front of `random --tradeoff`.
+const TRADEOFF_POINTS: usize = 15;
+
 fn run(cmd: Command) -> Result<String, Failure> {
     let usage = |e: qcar_sim::SimError| Failure::Usage(e.to_string());
     Ok(match cmd {
@@ -68,9 +72,19 @@ fn run(cmd: Command) -> Result<String, Failure> {
             clap_complete::generate(shell, &mut cli::command(), "qcar", &mut buf);
             String::from_utf8_lossy(&buf).into_owned()
         }
-        Command::Random { car, class, speed_m_per_s, format, time_domain, design_map } => {
+        Command::Random { car, class, speed_m_per_s, format, time_domain, design_map, control, tradeoff } => {
             let lin = LinearModel::from_car(&car);
-            let r = qcar_sim::random_road::spectral_rms(&lin, class, speed_m_per_s);
+            let ride = if control.is_active() {
+                Some(qcar_sim::control::linear::ride(&lin, &control, class, speed_m_per_s).map_err(usage)?)
+            } else {
+                None
+            };
+            let r = match &ride {
+                Some(ride) => ride.rms.clone(),
+                None => qcar_sim::random_road::spectral_rms(&lin, class, speed_m_per_s),
+            };
+            let fronts = tradeoff
+                .then(|| qcar_sim::control::tradeoff::fronts(&lin, &control, class, speed_m_per_s, TRADEOFF_POINTS));
             let map = design_map.then(|| {
                 qcar_sim::random_road::design_map(&lin, class, speed_m_per_s, qcar_sim::random_road::DESIGN_MAP_POINTS)
             });
@@ -87,8 +101,26 @@ fn run(cmd: Command) -> Result<String, Failure> {
                 None => None,
             };
             match format {
-                Format::Json => format!("{:#}\n", export::random_json(&car, &r, map.as_ref(), td.as_ref())),
-                Format::Table | Format::Csv => output::random_table(&car, &r, map.as_ref(), td.as_ref()),
+                Format::Json => {
+                    let mut v = export::random_json(&car, &r, map.as_ref(), td.as_ref());
+                    if control.is_active() {
+                        v["control"] = export::control_json(&lin, &control, ride.as_ref()).map_err(usage)?;
+                    }
+                    if let Some(f) = &fronts {
+                        v["tradeoff"] = serde_json::json!(f);
+                    }
+                    format!("{v:#}\n")
+                }
+                Format::Table | Format::Csv => {
+                    let mut s = output::random_table(&car, &r, map.as_ref(), td.as_ref());
+                    if let Some(ride) = &ride {
+                        s.push_str(&control::ride_table(&lin, &control, ride).map_err(usage)?);
+                    }
+                    if let Some(f) = &fronts {
+                        s.push_str(&control::tradeoff_table(f));
+                    }
+                    s
+                }
             }
         }
         Command::Iri { file, options, format } => {
@@ -142,12 +174,35 @@ fn run(cmd: Command) -> Result<String, Failure> {
                 Format::Table | Format::Csv => output::modal_table(&car, &modal),
             }
         }
-        Command::Frf { car, grid, format } => {
-            let frf = LinearModel::from_car(&car).frequency_response(&grid);
+        Command::Frf { car, control, grid, format } => {
+            let lin = LinearModel::from_car(&car);
+            let frf = if control.is_active() {
+                let mut sys = qcar_sim::control::linear::system(
+                    &lin,
+                    &qcar_sim::control::linear::force(&lin, &control).map_err(usage)?,
+                );
+                // The five outputs and the control force (the damper velocity is for the RMS).
+                sys.outputs.truncate(qcar_sim::control::linear::CONTROL_FORCE + 1);
+                qcar_sim::frf::frequency_response(&sys, &grid)
+            } else {
+                lin.frequency_response(&grid)
+            };
             match format {
-                Format::Json => format!("{:#}\n", export::frf_json(&car, &frf)),
+                Format::Json => {
+                    let mut v = export::frf_json(&car, &frf);
+                    if control.is_active() {
+                        v["control"] = export::control_json(&lin, &control, None).map_err(usage)?;
+                    }
+                    format!("{v:#}\n")
+                }
                 Format::Csv => export::frf_csv(&frf),
-                Format::Table => output::frf_table(&car, &frf),
+                Format::Table => {
+                    let mut s = output::frf_table(&car, &frf);
+                    if control.is_active() {
+                        s.push_str(&control::table(&lin, &control).map_err(usage)?);
+                    }
+                    s
+                }
             }
         }
     })

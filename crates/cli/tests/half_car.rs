@@ -2,26 +2,9 @@
 //! values (two quarter cars at dynamic index 1, the wheelbase-filtering nulls), and bad input
 //! that exits with code 2 naming the flag.
 
-use std::process::Command;
+mod common;
 
-fn qcar(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_qcar")).args(args).output().expect("qcar runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let (code, stdout, stderr) = qcar(args);
-    assert_eq!(code, 0, "{args:?}: {stderr}");
-    serde_json::from_str(&stdout).expect("stdout is JSON")
-}
-
-fn num(v: &serde_json::Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
+use common::{json, num, qcar};
 
 #[test]
 fn modal_names_four_modes_and_checks_olley() {

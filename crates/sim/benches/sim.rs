@@ -55,6 +55,25 @@ mod benches {
         });
     }
 
+    /// The LQR's gains for the report car (the Riccati equation: sign function, Newton–Kleinman).
+    #[divan::bench]
+    fn lqr_design(bencher: divan::Bencher) {
+        use qcar_sim::control::{Control, Law, lqr};
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        let control = Control::with_law(Law::Lqr);
+        bencher.bench(|| lqr::design(divan::black_box(&lin), &control));
+    }
+
+    /// The trade-off chart: five laws × 15 designs (15 LQR designs among them), six variances
+    /// and a covariance each, over the ISO 8608 band at 20 m/s.
+    #[divan::bench(sample_count = 10)]
+    fn control_tradeoff_15_points(bencher: divan::Bencher) {
+        use qcar_sim::control::{Control, tradeoff};
+        use qcar_sim::iso8608::RoadClass;
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        bencher.bench(|| tradeoff::fronts(divan::black_box(&lin), &Control::passive(), RoadClass::C, 20.0, 15));
+    }
+
     /// The design map: 40 dampers and 12 springs (plus the optima and the current design),
     /// four variances each, over the ISO 8608 band at 10 m/s.
     #[divan::bench]

@@ -40,6 +40,17 @@ pub enum SimError {
         /// The car, road and solver settings of the run, for a reproducible report.
         inputs: String,
     },
+    /// A controller design that has no solution for these inputs (a Riccati equation without
+    /// a stabilising solution).
+    #[error("{what}: {reason} (inputs: {inputs})")]
+    Design {
+        /// What was being designed, e.g. `LQR gains`.
+        what: &'static str,
+        /// Why it failed.
+        reason: String,
+        /// The car and weights, for a reproducible report.
+        inputs: String,
+    },
     /// A solver or synthesis setting that cannot work (an output grid, a component count).
     #[error("{setting} = {value}: {reason}")]
     Setting {

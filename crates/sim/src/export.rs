@@ -155,6 +155,40 @@ pub fn random_json(car: &QuarterCar, r: &SpectralRms, map: Option<&DesignMap>, t
     v
 }
 
+/// A control law as JSON (`control` in `qcar frf|random --control … --json`): the law, its
+/// formula and coefficients, the LQR's gains, the invariant points and, on a random road, what
+/// the actuator does.
+pub fn control_json(
+    lin: &crate::quarter_car::LinearModel,
+    control: &crate::control::Control,
+    ride: Option<&crate::control::linear::ControlRide>,
+) -> Result<Value, crate::SimError> {
+    use crate::control::{Law, linear, lqr};
+    let mut params = Map::new();
+    for (p, v) in control.active_params() {
+        params.insert(p.spec().key.to_string(), json!(v));
+    }
+    let mut v = json!({
+        "law": control.law.key(),
+        "formula": control.law.formula(),
+        "params": params,
+        "invariant_points": linear::invariant_points(lin),
+    });
+    if control.law == Law::Lqr {
+        let d = lqr::design(lin, control)?;
+        v["gains"] = json!(d.gains);
+        v["gains_order"] = json!(["k_travel", "k_body_velocity", "k_tire_deflection", "k_wheel_velocity"]);
+        v["riccati_residual"] = json!(d.riccati_residual);
+        v["closed_loop_abscissa_per_s"] = json!(d.closed_loop_abscissa);
+    }
+    if let Some(r) = ride {
+        v["rms_control_force_n"] = json!(r.control_force_n);
+        v["mean_power_w"] = json!(r.mean_power_w);
+        v["power_share"] = json!(r.power_share);
+    }
+    Ok(v)
+}
+
 /// The IRI of a profile (`qcar iri --json`, the real-road IRI download): the report's own keys
 /// (`channels` with `name`, `iri_m_per_km`, `iri_in_per_mi`, `length_m`, `sample_interval_m`,
 /// `segments`, optionally `running`; `mri_m_per_km`) and each channel's roughness band.

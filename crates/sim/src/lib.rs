@@ -18,6 +18,8 @@
 //!
 //! - [`quarter_car`]: the quarter car (its closed forms kept as the general path's oracles).
 //! - [`half_car`]: the half car, pitch and bounce on two of the quarter car's corners.
+//! - [`control`]: skyhook, groundhook, hybrid and LQR on the quarter car, the invariant points,
+//!   the trade-off between comfort, road holding and travel.
 //!
 //! Around them:
 //!
@@ -31,6 +33,9 @@
 
 pub mod bump_test;
 pub mod comfort;
+// Matrix code (the Riccati solver): loops read as the formulas' indices.
+#[allow(clippy::needless_range_loop)]
+pub mod control;
 pub mod corner;
 pub mod error;
 pub mod export;

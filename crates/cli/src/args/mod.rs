@@ -1,11 +1,13 @@
 //! From clap's matches to a typed [`Command`]: the car, the bump, the grid and the output
 //! format, every value already checked against the parameter tables by [`crate::cli`].
 
+use crate::control::control;
 pub use crate::matches::{Format, UsageError};
 use crate::matches::{flag, format, grid, size, text, value};
 use clap::ArgMatches;
 use clap_complete::Shell;
 use qcar_plot::{BumpChart, FreqUnit, FrfView};
+use qcar_sim::control::Control;
 use qcar_sim::iso8608::RoadClass;
 use qcar_sim::profile::LengthUnit;
 use qcar_sim::profile::SAMPLE_INTERVAL;
@@ -24,7 +26,7 @@ pub enum Command {
     /// `qcar modal`.
     Modal { car: QuarterCar, format: Format },
     /// `qcar frf`.
-    Frf { car: QuarterCar, grid: FrequencyGrid, format: Format },
+    Frf { car: QuarterCar, control: Control, grid: FrequencyGrid, format: Format },
     /// `qcar bump`.
     Bump { input: BumpInput, format: Format },
     /// `qcar random`: analytic RMS on an ISO 8608 road.
@@ -37,6 +39,10 @@ pub enum Command {
         time_domain: Option<(u64, f64)>,
         /// Also sweep the damper (comfort vs road holding).
         design_map: bool,
+        /// The control law (passive by default).
+        control: Control,
+        /// Also sweep every law's coefficient (the trade-off chart).
+        tradeoff: bool,
     },
     /// `qcar plot frf|bump|modes … --svg FILE`.
     Plot { plot: Plot, svg_path: String, size: (u32, u32) },
@@ -211,18 +217,32 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
     let report = QuarterCar::report_car();
     Ok(match sub {
         "modal" => Command::Modal { car: car(sm, report)?, format: format(sm) },
-        "frf" => Command::Frf { car: car(sm, report)?, grid: grid(sm)?, format: format(sm) },
+        "frf" => Command::Frf { car: car(sm, report)?, control: control(sm)?, grid: grid(sm)?, format: format(sm) },
         "bump" => Command::Bump { input: bump_input(sm)?, format: format(sm) },
-        "random" => Command::Random {
-            car: car_with_suspension(sm, report)?,
-            class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
-            speed_m_per_s: value(sm, "speed").unwrap_or(BumpParam::Speed.spec().default),
-            format: format(sm),
-            time_domain: flag(sm, "time-domain").then(|| {
-                (value(sm, "seed").unwrap_or(DEFAULT_SEED), value(sm, "duration").unwrap_or(RECORD_DURATION.default))
-            }),
-            design_map: flag(sm, "design-map"),
-        },
+        "random" => {
+            let control = control(sm)?;
+            if control.is_active() && flag(sm, "time-domain") {
+                return Err(UsageError(format!(
+                    "--time-domain: the nonlinear run has no control law (--control {}); its analytic RMS is printed without --time-domain",
+                    control.law.key()
+                )));
+            }
+            Command::Random {
+                car: car_with_suspension(sm, report)?,
+                class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
+                speed_m_per_s: value(sm, "speed").unwrap_or(BumpParam::Speed.spec().default),
+                format: format(sm),
+                time_domain: flag(sm, "time-domain").then(|| {
+                    (
+                        value(sm, "seed").unwrap_or(DEFAULT_SEED),
+                        value(sm, "duration").unwrap_or(RECORD_DURATION.default),
+                    )
+                }),
+                design_map: flag(sm, "design-map"),
+                control,
+                tradeoff: flag(sm, "tradeoff"),
+            }
+        }
         "iri" => Command::Iri {
             file: profile_file(sm),
             options: IriOptions {

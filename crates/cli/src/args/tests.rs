@@ -57,7 +57,7 @@ fn car_flags_set_exactly_their_field() {
     let golden = preset("golden-car").expect("preset").input.car;
     assert_eq!(ok("modal --preset golden-car"), Command::Modal { car: golden, format: Format::Table });
     let asym = preset("report-asymmetric").expect("preset").input.car;
-    let Command::Random { car, class, speed_m_per_s, format, time_domain, design_map } =
+    let Command::Random { car, class, speed_m_per_s, format, time_domain, design_map, .. } =
         ok("random --preset report-asymmetric --cc 300")
     else {
         panic!("random")
@@ -145,7 +145,7 @@ fn bumps_and_the_suspension() {
 #[test]
 fn random_roads() {
     let random = |line: &str| match ok(line) {
-        Command::Random { car, class, speed_m_per_s, format, time_domain, design_map } => {
+        Command::Random { car, class, speed_m_per_s, format, time_domain, design_map, .. } => {
             (car, class, speed_m_per_s, format, time_domain, design_map)
         }
         other => panic!("{line}: {other:?}"),

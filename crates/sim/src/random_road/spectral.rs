@@ -120,6 +120,18 @@ impl BandQuadrature {
         }
         v
     }
+
+    /// The covariance E[a·b] = ∫ Re(H_a·conj(H_b)) Gz df of outputs `a` and `b` of `sys`.
+    pub fn covariance<const D: usize, const R: usize>(&self, sys: &LinearSystem<D, R>, a: usize, b: usize) -> f64 {
+        self.omega
+            .iter()
+            .zip(&self.weight)
+            .map(|(&omega, &weight)| {
+                let h = transfers(sys, omega);
+                weight * (h[a] * h[b].conj()).re
+            })
+            .sum()
+    }
 }
 
 /// The variance of output `k` of `sys` over `band_hz` (weighted by Wk when `weighted`).
@@ -182,9 +194,14 @@ pub(crate) const RIDE_VARIANCES: [(usize, bool); 5] = [
 pub fn spectral_rms(lin: &LinearModel, class: RoadClass, speed_m_per_s: f64) -> SpectralRms {
     let v = BandQuadrature::new(class, speed_m_per_s, iso_band_hz(speed_m_per_s))
         .variances(&with_damper_velocity(lin), &RIDE_VARIANCES);
+    rms_of([v[0], v[1], v[2], v[3], v[4]], lin.static_tire_load_n(), class, speed_m_per_s)
+}
+
+/// The RMS values from the variances of [`RIDE_VARIANCES`] (in that order) and the static tire
+/// load, N.
+pub(crate) fn rms_of(v: [f64; 5], static_load: f64, class: RoadClass, speed_m_per_s: f64) -> SpectralRms {
     let weighted = v[1].sqrt();
     let tire = v[3].sqrt();
-    let static_load = lin.static_tire_load_n();
     SpectralRms {
         class,
         speed_m_per_s,

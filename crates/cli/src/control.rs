@@ -1,0 +1,128 @@
+//! The control laws on the command line: `--control LAW` and each law's coefficients (flags
+//! generated from the simulation's table, checked by its parser), read into a [`Control`]; a
+//! coefficient the chosen law does not read is a usage error that names both; the law, its
+//! actuator and the trade-off as tables.
+
+use std::f64::consts::TAU;
+
+use clap::{Arg, ArgMatches};
+use qcar_plot::ticks::format_sig as sig;
+use qcar_sim::LinearModel;
+use qcar_sim::control::linear::{ControlRide, invariant_points};
+use qcar_sim::control::tradeoff::Front;
+use qcar_sim::control::{CONTROL_PARAMS, Control, ControlParam, Law};
+
+use crate::flags::{choice, param_arg};
+use crate::matches::{UsageError, text, value};
+
+const HEADING: &str = "Control (linear laws beside the passive spring and mean damper)";
+
+/// `--control` and the laws' coefficients.
+pub(crate) fn control_args() -> Vec<Arg> {
+    let mut args = vec![
+        choice(
+            "control",
+            "LAW",
+            "Control law: a force between body and wheel beside the passive spring and damper [default: passive]",
+            Law::ALL.map(Law::key).to_vec(),
+        )
+        .help_heading(HEADING),
+    ];
+    args.extend(CONTROL_PARAMS.iter().map(|p| param_arg(p, HEADING)));
+    args
+}
+
+/// The law and coefficients given (defaults for the rest).
+pub(crate) fn control(m: &ArgMatches) -> Result<Control, UsageError> {
+    let law = text(m, "control").and_then(Law::from_key).unwrap_or(Law::Passive);
+    let mut c = Control::with_law(law);
+    for p in ControlParam::ALL {
+        if let Some(v) = value::<f64>(m, p.spec().key) {
+            if !law.params().contains(&p) {
+                let readers: Vec<&str> =
+                    Law::ALL.into_iter().filter(|l| l.params().contains(&p)).map(Law::key).collect();
+                return Err(UsageError(format!(
+                    "--{}: the {} law does not read it (read by --control {})",
+                    p.spec().key,
+                    law.key(),
+                    readers.join(", ")
+                )));
+            }
+            c.set(p, v)?;
+        }
+    }
+    Ok(c)
+}
+
+/// The law in words: formula, coefficients, the LQR's gains and the invariant points.
+pub(crate) fn table(lin: &LinearModel, control: &Control) -> Result<String, qcar_sim::SimError> {
+    let mut s = format!("\nControl: {} — {}\n", control.law.label(), control.law.formula());
+    for (p, v) in control.active_params() {
+        let spec = p.spec();
+        s.push_str(&format!("  {:<32} {} = {} {}\n", spec.label, spec.symbol, sig(v, 6), spec.unit));
+    }
+    if control.law == Law::Lqr {
+        let d = qcar_sim::control::lqr::design(lin, control)?;
+        let [k1, k2, k3, k4] = d.gains;
+        s.push_str(&format!(
+            "  gains k1 {} N/m, k2 {} N·s/m, k3 {} N/m, k4 {} N·s/m (Riccati residual {:.1e}; slowest closed-loop pole {} 1/s)\n",
+            sig(k1, 6),
+            sig(k2, 6),
+            sig(k3, 6),
+            sig(k4, 6),
+            d.riccati_residual,
+            sig(d.closed_loop_abscissa, 4)
+        ));
+    }
+    let p = invariant_points(lin);
+    s.push_str(&format!(
+        "  invariant points (exact for Ct = 0): |z̈s/z0| = Kt/Ms = {} 1/s² at {} Hz; |(zs − zu)/z0| = (Ms + Mu)/Ms = {} at {} Hz\n",
+        sig(p.body_accel_per_road_s2, 6),
+        sig(p.body_accel_omega_rad_s / TAU, 5),
+        sig(p.travel_per_road, 6),
+        sig(p.travel_omega_rad_s / TAU, 5)
+    ));
+    Ok(s)
+}
+
+/// [`table`] and what the actuator does on the road.
+pub(crate) fn ride_table(
+    lin: &LinearModel,
+    control: &Control,
+    ride: &ControlRide,
+) -> Result<String, qcar_sim::SimError> {
+    let mut s = table(lin, control)?;
+    s.push_str(&format!(
+        "  RMS control force {} N; mean power into the suspension {} W; needs power {} % of the time\n",
+        sig(ride.control_force_n, 4),
+        sig(ride.mean_power_w, 4),
+        sig(100.0 * ride.power_share, 3)
+    ));
+    Ok(s)
+}
+
+/// The trade-off fronts as a table per law.
+pub(crate) fn tradeoff_table(fronts: &[Front]) -> String {
+    let mut s = String::from("\nTrade-off (each law's coefficient swept; comfort, road holding, travel)\n");
+    for f in fronts {
+        s.push_str(&format!(
+            "  {} ({})\n    {:>12} {:>16} {:>14} {:>12}\n",
+            f.law.label(),
+            f.swept,
+            f.swept,
+            "Wk RMS (m/s²)",
+            "tire load/Fst",
+            "travel (mm)"
+        ));
+        for p in &f.points {
+            s.push_str(&format!(
+                "    {:>12} {:>16} {:>14} {:>12}\n",
+                sig(p.value, 4),
+                sig(p.weighted_sprung_accel_m_s2, 4),
+                sig(p.dynamic_tire_load_ratio, 4),
+                sig(p.travel_m * 1e3, 4)
+            ));
+        }
+    }
+    s
+}

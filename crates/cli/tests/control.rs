@@ -1,0 +1,75 @@
+//! `--control` on `frf` and `random`: the laws' JSON, the invariant points, the trade-off, and
+//! the usage errors that name the flag.
+
+mod common;
+
+use common::{json, num, qcar};
+
+#[test]
+fn every_linear_law_keeps_the_invariant_point_of_body_acceleration() {
+    // Ct = 0: at ω = √(Kt/Mu) every law gives |z̈s/z0| = Kt/Ms = 750 s⁻² (docs/model.md); the
+    // CLI's frequency list takes the point itself, to 1e-9 relative.
+    let f = (180_000.0f64 / 42.0).sqrt() / std::f64::consts::TAU;
+    let freqs = format!("{f}");
+    for law in ["passive", "skyhook-ideal", "groundhook-ideal", "hybrid-ideal", "lqr"] {
+        let v = json(&["frf", "--ct", "0", "--control", law, "--freqs-hz", &freqs, "--json"]);
+        let mag = num(&v["outputs"]["sprung_accel"]["mag"][0]);
+        assert!((mag / 750.0 - 1.0).abs() < 1e-9, "{law}: {mag}");
+        if law != "passive" {
+            assert_eq!(v["control"]["law"], law);
+            assert_eq!(num(&v["control"]["invariant_points"]["body_accel_per_road_s2"]), 750.0);
+            assert!(v["outputs"]["control_force"]["mag"][0].is_number(), "{law}: the control force is an output");
+        } else {
+            assert!(v.get("control").is_none(), "the passive JSON is unchanged");
+        }
+    }
+}
+
+#[test]
+fn lqr_prints_its_gains_and_random_its_actuator() {
+    let v = json(&["random", "--control", "lqr", "--class", "C", "--speed", "20", "--json"]);
+    let c = &v["control"];
+    assert_eq!(c["gains"].as_array().map(Vec::len), Some(4));
+    assert!(num(&c["riccati_residual"]) < 1e-9);
+    assert!(num(&c["closed_loop_abscissa_per_s"]) < 0.0);
+    assert!(num(&c["rms_control_force_n"]) > 0.0);
+    let share = num(&c["power_share"]);
+    assert!((0.0..=1.0).contains(&share));
+    // The same rms keys as the passive car's.
+    let passive = json(&["random", "--class", "C", "--speed", "20", "--json"]);
+    let keys = |v: &serde_json::Value| v["rms"].as_object().map(|o| o.keys().cloned().collect::<Vec<_>>());
+    assert_eq!(keys(&v), keys(&passive));
+    // Skyhook is more comfortable than passive on the same road.
+    let sky = json(&["random", "--control", "skyhook-ideal", "--class", "C", "--speed", "20", "--json"]);
+    let w = |v: &serde_json::Value| num(&v["rms"]["weighted_sprung_accel_m_s2"]);
+    assert!(w(&sky) < w(&passive), "{} vs {}", w(&sky), w(&passive));
+}
+
+#[test]
+fn the_tradeoff_has_a_front_per_law() {
+    let v = json(&["random", "--tradeoff", "--json"]);
+    let fronts = v["tradeoff"].as_array().expect("fronts");
+    let laws: Vec<&str> = fronts.iter().filter_map(|f| f["law"].as_str()).collect();
+    assert_eq!(laws, ["passive", "skyhook-ideal", "groundhook-ideal", "hybrid-ideal", "lqr"]);
+    for f in fronts {
+        assert_eq!(f["points"].as_array().map(Vec::len), Some(15), "{}", f["law"]);
+    }
+    let (code, out, _) = qcar(&["random", "--tradeoff"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Trade-off") && out.contains("LQR active (lqr-tire-weight)"), "{out}");
+}
+
+#[test]
+fn a_bad_control_flag_is_named() {
+    for (args, says) in [
+        (vec!["frf", "--c-sky", "100"], "--c-sky: the passive law does not read it"),
+        (vec!["frf", "--control", "skyhook-ideal", "--c-sky", "-5"], "allowed 0 to 20000 N·s/m"),
+        (vec!["frf", "--control", "lqr", "--lqr-travel-weight", "0"], "allowed 1 to 1000000000"),
+        (vec!["frf", "--control", "sky"], "invalid value 'sky' for '--control"),
+        (vec!["random", "--control", "lqr", "--time-domain"], "--time-domain: the nonlinear run has no control law"),
+    ] {
+        let (code, out, err) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}

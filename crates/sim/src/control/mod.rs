@@ -1,0 +1,320 @@
+//! Control of the quarter car's suspension: forces between the body and the wheel chosen from
+//! the motion, beside the passive spring and damper (docs/model.md, "Semi-active and active
+//! suspension"). Every law here is linear in the state and the road, so one representation
+//! serves them all ([`ControlForce`]: u, up on the body and down on the wheel):
+//!
+//! ```text
+//! passive            u = 0                                   (the damper alone, Cs = (Cc + Cr)/2)
+//! skyhook (ideal)    u = −c_sky·żs                           Karnopp, Crosby & Harwood (1974)
+//! groundhook (ideal) u = +c_ground·żu                        Valášek et al. (1997)
+//! hybrid (ideal)     u = α(−c_sky·żs) + (1 − α)(c_ground·żu)  Ahmadian (1999)
+//! LQR (active)       u = −k·x,  x = [zs − zu, żs, zu − z0, żu]   (Riccati: [`care`], [`lqr`])
+//! ```
+//!
+//! The linear analyses of a law ([`linear`]): its frequency response on the seam's general path,
+//! the invariant points no force between the masses can move, the random-road RMS and the
+//! actuator's force and power; [`tradeoff`] sweeps each law's coefficient for the
+//! comfort / road-holding / travel chart.
+
+pub mod care;
+pub mod linear;
+pub mod lqr;
+pub mod tradeoff;
+
+use serde::{Deserialize, Serialize};
+
+use crate::params::{ParamError, ParamSpec};
+
+/// A control law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Law {
+    /// No control: the passive spring and damper.
+    Passive,
+    /// Ideal skyhook: a force −c_sky·żs on the body (the reaction on the wheel).
+    SkyhookIdeal,
+    /// Ideal groundhook: a force −c_ground·żu on the wheel (the reaction on the body).
+    GroundhookIdeal,
+    /// α·skyhook + (1 − α)·groundhook.
+    HybridIdeal,
+    /// The LQR active force.
+    Lqr,
+}
+
+impl Law {
+    /// Every law, in the order the CLI and the page list them.
+    pub const ALL: [Law; 5] = [Law::Passive, Law::SkyhookIdeal, Law::GroundhookIdeal, Law::HybridIdeal, Law::Lqr];
+
+    /// Key in the CLI (`--control`), the URL and JSON.
+    pub fn key(self) -> &'static str {
+        match self {
+            Law::Passive => "passive",
+            Law::SkyhookIdeal => "skyhook-ideal",
+            Law::GroundhookIdeal => "groundhook-ideal",
+            Law::HybridIdeal => "hybrid-ideal",
+            Law::Lqr => "lqr",
+        }
+    }
+
+    /// Looks a law up by its key.
+    pub fn from_key(key: &str) -> Option<Law> {
+        Self::ALL.into_iter().find(|l| l.key() == key)
+    }
+
+    /// Label for people.
+    pub fn label(self) -> &'static str {
+        match self {
+            Law::Passive => "Passive",
+            Law::SkyhookIdeal => "Skyhook (ideal)",
+            Law::GroundhookIdeal => "Groundhook (ideal)",
+            Law::HybridIdeal => "Hybrid (ideal)",
+            Law::Lqr => "LQR active",
+        }
+    }
+
+    /// The law as an equation in words (what the page and the CLI print beside it).
+    pub fn formula(self) -> &'static str {
+        match self {
+            Law::Passive => "u = 0",
+            Law::SkyhookIdeal => "u = −c_sky·żs",
+            Law::GroundhookIdeal => "u = c_ground·żu",
+            Law::HybridIdeal => "u = α(−c_sky·żs) + (1 − α)·c_ground·żu",
+            Law::Lqr => "u = −(k1·(zs − zu) + k2·żs + k3·(zu − z0) + k4·żu)",
+        }
+    }
+
+    /// The coefficients this law reads.
+    pub fn params(self) -> &'static [ControlParam] {
+        match self {
+            Law::Passive => &[],
+            Law::SkyhookIdeal => &[ControlParam::CSky],
+            Law::GroundhookIdeal => &[ControlParam::CGround],
+            Law::HybridIdeal => &[ControlParam::CSky, ControlParam::CGround, ControlParam::HybridAlpha],
+            Law::Lqr => &[ControlParam::LqrTravelWeight, ControlParam::LqrTireWeight, ControlParam::LqrForceWeight],
+        }
+    }
+}
+
+/// A coefficient of the control laws, in table order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControlParam {
+    /// c_sky, N·s/m.
+    CSky,
+    /// c_ground, N·s/m.
+    CGround,
+    /// α of the hybrid law.
+    HybridAlpha,
+    /// q_travel, the LQR's weight on (zs − zu)², 1/s⁴.
+    LqrTravelWeight,
+    /// q_tire, the LQR's weight on (zu − z0)², 1/s⁴.
+    LqrTireWeight,
+    /// r, the LQR's weight on u², 1/kg².
+    LqrForceWeight,
+}
+
+impl ControlParam {
+    /// All, in table order.
+    pub const ALL: [ControlParam; 6] = [
+        ControlParam::CSky,
+        ControlParam::CGround,
+        ControlParam::HybridAlpha,
+        ControlParam::LqrTravelWeight,
+        ControlParam::LqrTireWeight,
+        ControlParam::LqrForceWeight,
+    ];
+
+    /// The table entry.
+    pub fn spec(self) -> &'static ParamSpec {
+        &CONTROL_PARAMS[self as usize]
+    }
+
+    /// Looks a coefficient up by its key.
+    pub fn from_key(key: &str) -> Option<ControlParam> {
+        Self::ALL.into_iter().find(|p| p.spec().key == key)
+    }
+}
+
+/// The control laws' coefficients, in [`ControlParam::ALL`] order.
+pub static CONTROL_PARAMS: [ParamSpec; 6] = [
+    ParamSpec {
+        key: "c-sky",
+        field: "sky_damping_n_s_per_m",
+        label: "Skyhook damping",
+        symbol: "c_sky",
+        unit: "N·s/m",
+        min: 0.0,
+        max: 20_000.0,
+        default: 2_500.0,
+        step: 50.0,
+        help: "The skyhook's coefficient: a damper from the body to a fixed point in the sky (about 0.3 of the body's critical damping 2√(Ks·Ms) by default).",
+    },
+    ParamSpec {
+        key: "c-ground",
+        field: "ground_damping_n_s_per_m",
+        label: "Groundhook damping",
+        symbol: "c_ground",
+        unit: "N·s/m",
+        min: 0.0,
+        max: 20_000.0,
+        default: 1_500.0,
+        step: 50.0,
+        help: "The groundhook's coefficient: a damper from the wheel to a fixed point on the ground.",
+    },
+    ParamSpec {
+        key: "hybrid-alpha",
+        field: "hybrid_alpha",
+        label: "Hybrid share of skyhook",
+        symbol: "α",
+        unit: "",
+        min: 0.0,
+        max: 1.0,
+        default: 0.5,
+        step: 0.05,
+        help: "The hybrid law's share of skyhook: 1 is skyhook alone, 0 groundhook alone.",
+    },
+    ParamSpec {
+        key: "lqr-travel-weight",
+        field: "lqr_travel_weight_per_s4",
+        label: "LQR weight on travel",
+        symbol: "q_travel",
+        unit: "1/s⁴",
+        // Above 0: without it (and with r = 0) a constant travel costs nothing and the design
+        // has no stabilising solution.
+        min: 1.0,
+        max: 1e9,
+        default: 1e4,
+        step: 100.0,
+        help: "The weight of (zs − zu)² against z̈s² in the LQR's cost: larger keeps the travel smaller.",
+    },
+    ParamSpec {
+        key: "lqr-tire-weight",
+        field: "lqr_tire_weight_per_s4",
+        label: "LQR weight on tire deflection",
+        symbol: "q_tire",
+        unit: "1/s⁴",
+        min: 0.0,
+        max: 1e11,
+        default: 1e5,
+        step: 1000.0,
+        help: "The weight of (zu − z0)² against z̈s² in the LQR's cost: larger holds the road better.",
+    },
+    ParamSpec {
+        key: "lqr-force-weight",
+        field: "lqr_force_weight_per_kg2",
+        label: "LQR weight on force",
+        symbol: "r",
+        unit: "1/kg²",
+        min: 0.0,
+        max: 1e-2,
+        default: 1e-6,
+        step: 1e-7,
+        help: "The weight of u² against z̈s² in the LQR's cost: larger asks for less force.",
+    },
+];
+
+/// A chosen law and the coefficients of every law (those it does not read are kept, so that
+/// switching laws and back keeps what was set).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Control {
+    /// The law.
+    pub law: Law,
+    /// The coefficients, in [`ControlParam::ALL`] order.
+    pub values: [f64; 6],
+}
+
+impl Default for Control {
+    fn default() -> Self {
+        Self::passive()
+    }
+}
+
+impl Control {
+    /// No control, every coefficient at its default.
+    pub fn passive() -> Self {
+        Self::with_law(Law::Passive)
+    }
+
+    /// `law` with every coefficient at its default.
+    pub fn with_law(law: Law) -> Self {
+        Self { law, values: CONTROL_PARAMS.map(|s| s.default) }
+    }
+
+    /// One coefficient.
+    pub fn get(&self, p: ControlParam) -> f64 {
+        self.values[p as usize]
+    }
+
+    /// Sets one coefficient, checked against its range.
+    pub fn set(&mut self, p: ControlParam, value: f64) -> Result<(), ParamError> {
+        self.values[p as usize] = p.spec().check(value)?;
+        Ok(())
+    }
+
+    /// Checks every coefficient against its range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for p in ControlParam::ALL {
+            p.spec().check(self.get(p))?;
+        }
+        Ok(())
+    }
+
+    /// Whether a control law acts.
+    pub fn is_active(&self) -> bool {
+        self.law != Law::Passive
+    }
+
+    /// The coefficients the law reads, with their values.
+    pub fn active_params(&self) -> Vec<(ControlParam, f64)> {
+        self.law.params().iter().map(|&p| (p, self.get(p))).collect()
+    }
+}
+
+/// The control force u (N, up on the body and down on the wheel) as a linear function of the
+/// state and the road: u = disp·[zs, zu] + vel·[żs, żu] + road·z0.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ControlForce {
+    /// N/m per zs and zu.
+    pub disp: [f64; 2],
+    /// N·s/m per żs and żu.
+    pub vel: [f64; 2],
+    /// N/m per z0.
+    pub road: f64,
+}
+
+impl ControlForce {
+    /// u at a state [zs, zu, żs, żu] over a road height z0.
+    pub fn at(&self, y: &[f64; 4], z0: f64) -> f64 {
+        self.disp[0] * y[0] + self.disp[1] * y[1] + self.vel[0] * y[2] + self.vel[1] * y[3] + self.road * z0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_and_tables_are_consistent() {
+        for law in Law::ALL {
+            assert_eq!(Law::from_key(law.key()), Some(law));
+        }
+        for p in ControlParam::ALL {
+            assert_eq!(ControlParam::from_key(p.spec().key), Some(p));
+            let s = p.spec();
+            assert!(s.min <= s.default && s.default <= s.max, "{}", s.key);
+        }
+        assert_eq!(Law::from_key("skyhook-ideal"), Some(Law::SkyhookIdeal));
+        assert_eq!(Law::from_key("nope"), None);
+    }
+
+    #[test]
+    fn a_bad_coefficient_names_the_field_and_keeps_the_old_value() {
+        let mut c = Control::with_law(Law::SkyhookIdeal);
+        let e = c.set(ControlParam::CSky, -1.0).expect_err("negative");
+        assert_eq!(e.key(), "c-sky");
+        assert!(e.to_string().contains("allowed 0 to 20000"), "{e}");
+        assert_eq!(c.get(ControlParam::CSky), 2500.0);
+        assert!(c.set(ControlParam::HybridAlpha, f64::NAN).is_err());
+        assert!(c.validate().is_ok());
+    }
+}

@@ -1,0 +1,113 @@
+//! The trade-off chart's data: comfort (Wk-weighted RMS body acceleration) against road
+//! holding (RMS dynamic tire load over the static load), with the travel, for each law as its
+//! coefficient sweeps, all on one road: the passive damper Cs, the skyhook's c_sky and the
+//! groundhook's c_ground (each beside the car's passive damper), the hybrid's α (with the
+//! current c_sky and c_ground) and the LQR's front as q_tire sweeps (the other weights as set).
+
+use serde::{Deserialize, Serialize};
+
+use super::{Control, ControlParam, Law};
+use crate::iso8608::RoadClass;
+use crate::quarter_car::LinearModel;
+use crate::random_road::DAMPER_SWEEP_N_S_PER_M;
+
+/// One design on the chart.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TradeoffPoint {
+    /// The swept coefficient's value (in its own unit).
+    pub value: f64,
+    /// Weighted RMS body acceleration (comfort), m/s².
+    pub weighted_sprung_accel_m_s2: f64,
+    /// RMS dynamic tire load over the static load (road holding).
+    pub dynamic_tire_load_ratio: f64,
+    /// RMS suspension travel, m.
+    pub travel_m: f64,
+}
+
+/// One law's curve.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Front {
+    /// The law.
+    pub law: Law,
+    /// The swept coefficient's key (`cs` for the passive damper).
+    pub swept: &'static str,
+    /// The designs, in sweep order.
+    pub points: Vec<TradeoffPoint>,
+}
+
+/// The ranges swept: the passive damper over the design map's range, c_sky and c_ground over
+/// 100–20 000 N·s/m, α over 0–1, q_tire over 10²–10¹⁰ s⁻⁴ (log-spaced but α).
+pub const SKY_GROUND_SWEEP_N_S_PER_M: (f64, f64) = (100.0, 20_000.0);
+
+/// The LQR front's q_tire sweep, 1/s⁴.
+pub const LQR_TIRE_SWEEP: (f64, f64) = (1e2, 1e10);
+
+fn log_sweep((lo, hi): (f64, f64), n: usize) -> impl Iterator<Item = f64> {
+    let k = (hi / lo).ln() / (n.max(2) - 1) as f64;
+    (0..n.max(2)).map(move |i| lo * (k * i as f64).exp())
+}
+
+/// Every law's front on a class-`class` road at V m/s, `n` designs each (2 to 100). A design
+/// that cannot be made (an LQR without a stabilising solution) is left out of its front.
+pub fn fronts(lin: &LinearModel, control: &Control, class: RoadClass, speed_m_per_s: f64, n: usize) -> Vec<Front> {
+    let n = n.clamp(2, 100);
+    let point = |l: &LinearModel, c: &Control, value: f64| {
+        super::linear::ride(l, c, class, speed_m_per_s).ok().map(|r| TradeoffPoint {
+            value,
+            weighted_sprung_accel_m_s2: r.rms.weighted_sprung_accel_m_s2,
+            dynamic_tire_load_ratio: r.rms.dynamic_tire_load_ratio,
+            travel_m: r.rms.travel_m,
+        })
+    };
+    let with = |law: Law, p: Option<ControlParam>, value: f64| {
+        let mut c = Control { law, ..*control };
+        if let Some(p) = p {
+            c.values[p as usize] = value;
+        }
+        c
+    };
+    let passive: Vec<_> = log_sweep(DAMPER_SWEEP_N_S_PER_M, n)
+        .filter_map(|cs| point(&LinearModel { damping_n_s_per_m: cs, ..*lin }, &Control::passive(), cs))
+        .collect();
+    let sweep = |law: Law, p: ControlParam, values: Vec<f64>| Front {
+        law,
+        swept: p.spec().key,
+        points: values.into_iter().filter_map(|v| point(lin, &with(law, Some(p), v), v)).collect(),
+    };
+    vec![
+        Front { law: Law::Passive, swept: "cs", points: passive },
+        sweep(Law::SkyhookIdeal, ControlParam::CSky, log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, n).collect()),
+        sweep(Law::GroundhookIdeal, ControlParam::CGround, log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, n).collect()),
+        sweep(Law::HybridIdeal, ControlParam::HybridAlpha, (0..n).map(|i| i as f64 / (n - 1) as f64).collect()),
+        sweep(Law::Lqr, ControlParam::LqrTireWeight, log_sweep(LQR_TIRE_SWEEP, n).collect()),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::quarter_car::QuarterCar;
+
+    #[test]
+    fn the_fronts_cover_every_law_and_end_where_their_laws_meet() {
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        let control = Control::passive();
+        let f = fronts(&lin, &control, RoadClass::C, 20.0, 12);
+        assert_eq!(f.iter().map(|f| f.law).collect::<Vec<_>>(), Law::ALL.to_vec());
+        for front in &f {
+            assert_eq!(front.points.len(), 12, "{:?}", front.law);
+            assert!(front.points.iter().all(|p| p.weighted_sprung_accel_m_s2.is_finite() && p.travel_m > 0.0));
+        }
+        // The hybrid at α = 1 is the skyhook at the same c_sky, at α = 0 the groundhook.
+        let ride =
+            |law: Law| super::super::linear::ride(&lin, &Control::with_law(law), RoadClass::C, 20.0).expect("ride");
+        let hybrid = &f[3].points;
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(hybrid[11].weighted_sprung_accel_m_s2, ride(Law::SkyhookIdeal).rms.weighted_sprung_accel_m_s2));
+        assert!(close(hybrid[0].dynamic_tire_load_ratio, ride(Law::GroundhookIdeal).rms.dynamic_tire_load_ratio));
+        // Skyhook's best comfort beats the passive damper's best.
+        let best =
+            |front: &Front| front.points.iter().map(|p| p.weighted_sprung_accel_m_s2).fold(f64::INFINITY, f64::min);
+        assert!(best(&f[1]) < 0.8 * best(&f[0]), "{} vs {}", best(&f[1]), best(&f[0]));
+    }
+}
