@@ -49,9 +49,9 @@ if ! command -v npm >/dev/null; then
   apt_install nodejs npm
 fi
 
-# npm dev tools (binaryen's wasm-opt, playwright-core), reinstalled when the lockfile changes.
+# npm dev tools (binaryen's wasm-opt, playwright-core, axe-core), reinstalled when the lockfile changes.
 if ! cmp -s package-lock.json node_modules/.qcar-lock 2>/dev/null; then
-  step "installing npm dev tools (binaryen, playwright-core)"
+  step "installing npm dev tools (binaryen, playwright-core, axe-core)"
   npm ci --no-audit --no-fund --loglevel=error
   cp package-lock.json node_modules/.qcar-lock
 fi

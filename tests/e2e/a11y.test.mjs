@@ -1,0 +1,112 @@
+// Finding your way on a long page, and the page's accessibility: the panel index jumps to each
+// panel and marks where you are; axe-core's WCAG 2.1 A/AA rules report no violation at a phone
+// width and a desktop width, with the nonlinear elements on (two-stage damper, stops: more
+// controls and notes), nor on an embedded panel. Screenshots: target/e2e-screenshots/index-*.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { serveDist, launch, screenshot, waitForDraws, current, ROOT } from './harness.mjs';
+
+let server;
+before(async () => { server = await serveDist(); });
+after(async () => { await server?.close(); });
+
+const PANELS = ['equations', 'modes', 'frf', 'bump', 'random', 'real-road'];
+const NONLINEAR = '?cr=900&knee=0.2&crh=300&cch=200&stop-gap-compression=0.05&stop-gap-rebound=0.08';
+
+/** axe-core's WCAG 2.1 A and AA rules on the page as it is; the violations, summarised. */
+async function axe(page) {
+  await page.addScriptTag({ path: join(ROOT, 'node_modules', 'axe-core', 'axe.min.js') });
+  const violations = await page.evaluate(async () => {
+    const r = await window.axe.run(document, {
+      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+    });
+    return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 3).map((n) => n.target.join(' ')) }));
+  });
+  return violations;
+}
+
+/** Jumps to `panel` through the index and waits for it to be computed and on screen. */
+async function jump(page, panel) {
+  await page.locator(`#panel-index a[data-panel="${panel}"]`).click();
+  await current(page, panel);
+  await page.waitForFunction(
+    (id) => {
+      const r = document.getElementById(id)?.getBoundingClientRect();
+      return r && r.top >= 0 && r.top < window.innerHeight - 80;
+    },
+    `${panel}-panel`,
+    { timeout: 10000 },
+  ).catch(async (e) => {
+    const r = await page.locator(`#${panel}-panel`).evaluate((el) => [el.getBoundingClientRect().top, window.scrollY, document.body.scrollHeight]);
+    throw new Error(`${panel}: top, scrollY, page height ${r}: ${e.message}`);
+  });
+}
+
+for (const [width, height] of [[390, 844], [1440, 900]]) {
+  test(`the index reaches every panel, and axe finds nothing, at ${width}px`, async () => {
+    const { page, errors, close } = await launch({ width, height });
+    try {
+      await page.goto(`${server.url}${NONLINEAR}`);
+      await waitForDraws(page, '#frf-chart');
+      const nav = page.locator('nav#panel-index');
+      assert.equal(await nav.getAttribute('aria-label'), 'Panels');
+      // Every panel in one tap, in any order (last to first: the longest jumps first).
+      for (const panel of [...PANELS].reverse()) {
+        await jump(page, panel);
+        await page.waitForFunction(
+          (p) => document.querySelector('#panel-index a[aria-current="location"]')?.dataset.panel === p,
+          panel,
+          { timeout: 5000 },
+        ).catch(async (e) => {
+          const now = await page.locator('#panel-index a[aria-current="location"]').getAttribute('data-panel').catch(() => null);
+          throw new Error(`${panel}: the index marks ${now}: ${e.message}`);
+        });
+        // Its heading is visible: not under the index, nor under the parameters' strip on a phone.
+        const shown = await page.locator(`#${panel}-panel h2`).evaluate((h) => {
+          const r = h.getBoundingClientRect();
+          const at = document.elementFromPoint(r.left + 4, r.top + r.height / 2);
+          return h.contains(at) || at === h;
+        });
+        assert.ok(shown, `${panel}: its heading is covered after the jump`);
+      }
+      await screenshot(page, `index-${width}`);
+      // The keyboard reaches the index's links, and Enter follows one.
+      await page.locator('#panel-index a[data-panel="modes"]').focus();
+      await page.keyboard.press('Enter');
+      await current(page, 'modes');
+      // Every panel has been seen (and computed): axe reads the whole page.
+      const violations = await axe(page);
+      assert.deepEqual(violations, [], JSON.stringify(violations, null, 1));
+      assert.deepEqual(errors, []);
+    } finally {
+      await close();
+    }
+  });
+}
+
+test('an embedded panel has no index and no axe violation', async () => {
+  const { page, errors, close } = await launch({ width: 390, height: 844 });
+  try {
+    await page.goto(`${server.url}?embed=frf`);
+    await waitForDraws(page, '#frf-chart');
+    assert.equal(await page.locator('#panel-index').isVisible(), false, 'an embed shows its panel only');
+    const violations = await axe(page);
+    assert.deepEqual(violations, [], JSON.stringify(violations, null, 1));
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('printed pages leave the index out', async () => {
+  const { page, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(server.url);
+    await waitForDraws(page, '#frf-chart');
+    await page.emulateMedia({ media: 'print' });
+    assert.equal(await page.locator('#panel-index').isVisible(), false);
+  } finally {
+    await close();
+  }
+});
