@@ -6,6 +6,7 @@
 use clap::builder::PossibleValuesParser;
 use clap::{Arg, Command, value_parser};
 use qcar_plot::{BumpChart, FIGURE_SIZE_PX, FreqUnit};
+use qcar_sim::control::time::FORCE_LIMIT;
 use qcar_sim::profile::ride::{RIDE_DURATION, RIDE_SPEED};
 use qcar_sim::profile::synthetic::PROFILE_LENGTH;
 use qcar_sim::profile::{LengthUnit, SAMPLE_INTERVAL};
@@ -74,12 +75,15 @@ fn bump_cmd() -> Command {
         .args(car_args())
         .args(suspension_args())
         .args(bump_args())
+        .args(control_args())
+        .arg(param_arg(&FORCE_LIMIT, "Control (linear laws beside the passive spring and mean damper)"))
         .arg(json_arg())
         .arg(csv_arg())
         .after_help(
             "Starts from static equilibrium at rest; t = 0 is when the wheel reaches the bump.\n\
              Two-stage damper: F = Cr·v up to the knee vk, then Cr·vk + Crh·(v − vk) (likewise Cc, Cch in compression).\n\
-             Bump stops: Fstop = kb·e + kb3·e³ beyond the gaps (travel from static equilibrium).",
+             Bump stops: Fstop = kb·e + kb3·e³ beyond the gaps (travel from static equilibrium).\n\
+             Control: the law's force u beside the car's own damper (its Cc, Cr, two-stage law), limited to ±force-limit.",
         )
 }
 

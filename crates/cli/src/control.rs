@@ -126,3 +126,22 @@ pub(crate) fn tradeoff_table(fronts: &[Front]) -> String {
     }
     s
 }
+
+/// [`table`] and what the actuator did over a bump run.
+pub(crate) fn bump_table(
+    lin: &LinearModel,
+    control: &Control,
+    run: &qcar_sim::control::time::ControlledBump,
+) -> Result<String, qcar_sim::SimError> {
+    let mut s = table(lin, control)?;
+    let a = &run.actuator;
+    s.push_str(&format!(
+        "  actuator: work on the suspension {} J, peak power {} W, peak force {} N (limit {} N); energy balance residual {} J\n",
+        sig(a.work_j, 4),
+        sig(a.peak_power_w, 4),
+        sig(a.peak_force_n, 4),
+        sig(a.force_limit_n, 4),
+        sig(run.energy_residual_j(), 2)
+    ));
+    Ok(s)
+}

@@ -159,7 +159,29 @@ fn run(cmd: Command) -> Result<String, Failure> {
             std::fs::write(&svg_path, svg).map_err(|e| Failure::Run(format!("svg: cannot write {svg_path}: {e}")))?;
             format!("wrote {svg_path}\n")
         }
-        Command::Bump { input, format } => {
+        Command::Bump { input, control: (control, limit), format } if control.is_active() => {
+            let force =
+                qcar_sim::control::linear::force(&LinearModel::from_car(&input.car), &control).map_err(usage)?;
+            let run =
+                qcar_sim::control::time::simulate_bump(&input, &force, limit, &qcar_sim::SolverSettings::default())
+                    .map_err(usage)?;
+            match format {
+                Format::Json => {
+                    format!("{:#}\n", export::controlled_bump_json(&input, &run, &force, &control).map_err(usage)?)
+                }
+                Format::Csv => {
+                    input.model().with_control(force, Some(limit)).traces(&run.response.record, None).to_csv()
+                }
+                Format::Table => {
+                    let mut s = output::bump_table(&input, &run.response);
+                    s.push_str(
+                        &control::bump_table(&LinearModel::from_car(&input.car), &control, &run).map_err(usage)?,
+                    );
+                    s
+                }
+            }
+        }
+        Command::Bump { input, format, .. } => {
             let r = simulate(&input).map_err(usage)?;
             match format {
                 Format::Json => format!("{:#}\n", export::bump_json(&input, &r)),

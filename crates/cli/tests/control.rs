@@ -73,3 +73,32 @@ fn a_bad_control_flag_is_named() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn bump_runs_each_law_with_its_actuator() {
+    let passive = json(&["bump", "--json"]);
+    assert!(passive.get("actuator").is_none() && passive["series"].get("control_force_n").is_none());
+    for law in ["skyhook-ideal", "groundhook-ideal", "hybrid-ideal", "lqr"] {
+        let v = json(&["bump", "--control", law, "--json"]);
+        assert_eq!(v["control"]["law"], law);
+        let a = &v["actuator"];
+        assert!(num(&a["peak_force_n"]) > 0.0, "{law}");
+        // The balance closes with the actuator's work while the tire stays on the road (a lift-off
+        // with the tire damped leaves its spring's energy at that instant as a residual).
+        let small = json(&["bump", "--control", law, "--height", "0.02", "--json"]);
+        assert_eq!(num(&small["metrics"]["n_liftoffs"]), 0.0);
+        let r = num(&small["actuator"]["energy_residual_j"]);
+        assert!(r.abs() < 1e-6 * num(&small["actuator"]["work_j"]).abs().max(1.0), "{law}: {r}");
+        assert!(v["series"]["control_force_n"].as_array().is_some_and(|s| s.len() == 2001), "{law}");
+    }
+    // Skyhook softens the body's motion after the bump: a smaller peak extension than passive.
+    let sky = json(&["bump", "--control", "skyhook-ideal", "--c-sky", "4000", "--json"]);
+    let ext = |v: &serde_json::Value| num(&v["metrics"]["max_extension_m"]);
+    assert!(ext(&sky) < ext(&passive), "{} vs {}", ext(&sky), ext(&passive));
+    // The limit holds.
+    let v = json(&["bump", "--control", "lqr", "--force-limit", "300", "--json"]);
+    assert!(num(&v["actuator"]["peak_force_n"]) <= 300.0 + 1e-9);
+    let (code, _, err) = qcar(&["bump", "--force-limit", "300"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--force-limit: the passive car has no actuator"), "{err}");
+}

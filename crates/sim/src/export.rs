@@ -112,7 +112,11 @@ pub fn add_shock_keys(metrics: &mut Value, t_s: &[f64], accel_m_s2: &[f64]) {
 /// The bump response: metrics (with ISO 2631-1's shock measures of the body acceleration),
 /// series (every channel, from the record) and events (`qcar bump --json`, the bump download).
 pub fn bump_json(input: &BumpInput, r: &BumpResponse) -> Value {
-    let traces = input.model().traces(&r.record, None);
+    bump_json_with(input, r, &input.model().traces(&r.record, None))
+}
+
+/// [`bump_json`] with the series `traces` (a controlled run's include the control's channels).
+fn bump_json_with(input: &BumpInput, r: &BumpResponse, traces: &Traces) -> Value {
     let mut metrics = json!(r.metrics);
     add_shock_keys(&mut metrics, &traces.t_s, &traces["sprung_accel_m_s2"]);
     json!({
@@ -153,6 +157,24 @@ pub fn random_json(car: &QuarterCar, r: &SpectralRms, map: Option<&DesignMap>, t
         v["time_domain"] = json!(td);
     }
     v
+}
+
+/// A controlled bump run (`qcar bump --control … --json`): [`bump_json`]'s keys with the
+/// control's two channels in `series`, `control` ([`control_json`]) and `actuator` (its work,
+/// peak power and force, the limit, and the energy balance's residual with its work).
+pub fn controlled_bump_json(
+    input: &BumpInput,
+    run: &crate::control::time::ControlledBump,
+    force: &crate::control::ControlForce,
+    control: &crate::control::Control,
+) -> Result<Value, crate::SimError> {
+    let model = input.model().with_control(*force, Some(run.actuator.force_limit_n));
+    let mut v = bump_json_with(input, &run.response, &model.traces(&run.response.record, None));
+    v["control"] = control_json(&crate::quarter_car::LinearModel::from_car(&input.car), control, None)?;
+    let mut actuator = json!(run.actuator);
+    actuator["energy_residual_j"] = json!(run.energy_residual_j());
+    v["actuator"] = actuator;
+    Ok(v)
 }
 
 /// A control law as JSON (`control` in `qcar frf|random --control … --json`): the law, its

@@ -8,6 +8,7 @@ use clap::ArgMatches;
 use clap_complete::Shell;
 use qcar_plot::{BumpChart, FreqUnit, FrfView};
 use qcar_sim::control::Control;
+use qcar_sim::control::time::FORCE_LIMIT;
 use qcar_sim::iso8608::RoadClass;
 use qcar_sim::profile::LengthUnit;
 use qcar_sim::profile::SAMPLE_INTERVAL;
@@ -28,7 +29,12 @@ pub enum Command {
     /// `qcar frf`.
     Frf { car: QuarterCar, control: Control, grid: FrequencyGrid, format: Format },
     /// `qcar bump`.
-    Bump { input: BumpInput, format: Format },
+    Bump {
+        input: BumpInput,
+        /// The control law (passive by default) and the actuator's force limit, N.
+        control: (Control, f64),
+        format: Format,
+    },
     /// `qcar random`: analytic RMS on an ISO 8608 road.
     Random {
         car: QuarterCar,
@@ -218,7 +224,18 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
     Ok(match sub {
         "modal" => Command::Modal { car: car(sm, report)?, format: format(sm) },
         "frf" => Command::Frf { car: car(sm, report)?, control: control(sm)?, grid: grid(sm)?, format: format(sm) },
-        "bump" => Command::Bump { input: bump_input(sm)?, format: format(sm) },
+        "bump" => {
+            let control = control(sm)?;
+            let limit = value::<f64>(sm, FORCE_LIMIT.key);
+            if limit.is_some() && !control.is_active() {
+                return Err(UsageError("--force-limit: the passive car has no actuator (give --control)".into()));
+            }
+            Command::Bump {
+                input: bump_input(sm)?,
+                control: (control, limit.unwrap_or(FORCE_LIMIT.default)),
+                format: format(sm),
+            }
+        }
         "random" => {
             let control = control(sm)?;
             if control.is_active() && flag(sm, "time-domain") {

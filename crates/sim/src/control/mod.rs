@@ -14,16 +14,19 @@
 //! The linear analyses of a law ([`linear`]): its frequency response on the seam's general path,
 //! the invariant points no force between the masses can move, the random-road RMS and the
 //! actuator's force and power; [`tradeoff`] sweeps each law's coefficient for the
-//! comfort / road-holding / travel chart.
+//! comfort / road-holding / travel chart; [`time`] runs a law in the bump test (the nonlinear
+//! car: its own damper, stops and the tire leaving the road) with the actuator's saturation.
 
 pub mod care;
 pub mod linear;
 pub mod lqr;
+pub mod time;
 pub mod tradeoff;
 
 use serde::{Deserialize, Serialize};
 
 use crate::params::{ParamError, ParamSpec};
+pub use crate::quarter_car::ControlForce;
 
 /// A control law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -267,25 +270,6 @@ impl Control {
     /// The coefficients the law reads, with their values.
     pub fn active_params(&self) -> Vec<(ControlParam, f64)> {
         self.law.params().iter().map(|&p| (p, self.get(p))).collect()
-    }
-}
-
-/// The control force u (N, up on the body and down on the wheel) as a linear function of the
-/// state and the road: u = disp·[zs, zu] + vel·[żs, żu] + road·z0.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct ControlForce {
-    /// N/m per zs and zu.
-    pub disp: [f64; 2],
-    /// N·s/m per żs and żu.
-    pub vel: [f64; 2],
-    /// N/m per z0.
-    pub road: f64,
-}
-
-impl ControlForce {
-    /// u at a state [zs, zu, żs, żu] over a road height z0.
-    pub fn at(&self, y: &[f64; 4], z0: f64) -> f64 {
-        self.disp[0] * y[0] + self.disp[1] * y[1] + self.vel[0] * y[2] + self.vel[1] * y[3] + self.road * z0
     }
 }
 

@@ -8,12 +8,14 @@
 //! - [`linear`]: M, C, K, the road input, the five outputs; the closed forms as oracles.
 //! - [`modal`]: the modes named by shape (body bounce, wheel hop).
 //! - [`model`]: the nonlinear model: equations, switches, channels, tracks.
+//! - [`control_force`]: a control law's force between the masses, as the model takes it.
 //! - [`bump`]: the bump test's input and the runs over a bump or any road.
 //! - [`response`]: the result: record, events, metrics, energy budget.
 //! - [`presets`]: named cars and bumps with their sources.
 
 pub mod bump;
 pub mod car;
+pub mod control_force;
 pub mod equations;
 pub mod linear;
 pub mod modal;
@@ -24,6 +26,7 @@ pub mod response;
 pub use crate::bump_test::{BUMP_PARAMS, BumpParam, StartState};
 pub use bump::{BumpInput, simulate, simulate_on, simulate_with};
 pub use car::{CAR_PARAMS, CarParam, QuarterCar, static_tire_load_n};
+pub use control_force::ControlForce;
 pub use linear::{FrfOutput, LinearModel};
 pub use modal::{DampedMode, ModalAnalysis, ModeName, UndampedMode, analyse};
 pub use model::{CHANNELS, Eval, Model, SETTLING_ACCEL_M_S2};

@@ -4,11 +4,16 @@
 //!
 //! ```text
 //! y = [zs, zu, żs, żu],   x = zs − zu,   v = żs − żu
-//! Ms z̈s = −Ks x − Fd + Fb                (the corner's force on the body)
-//! Mu z̈u =  Ks x + Fd − Fb + Ft − Fst      (on the wheel)
+//! Ms z̈s = −Ks x − Fd + Fb + u            (the corner's force on the body, a control force u)
+//! Mu z̈u =  Ks x + Fd − Fb + Ft − Fst − u  (on the wheel)
 //! ```
+//!
+//! u is zero for the passive car; [`Model::with_control`] adds a force linear in the state and
+//! the road ([`ControlForce`]: the ideal skyhook, groundhook, hybrid and LQR laws), limited to
+//! ±F_max if asked (an actuator's saturation), with two more channels and three more tracks.
 
 use super::car::QuarterCar;
+use super::control_force::ControlForce;
 use super::linear::LinearModel;
 use crate::corner::metrics::{CORNER_TRACKS, CornerMotion, corner_track_kinds, corner_track_value};
 use crate::corner::{CORNER_SWITCHES, Corner, CornerForces, Switch};
@@ -29,9 +34,15 @@ pub struct Model<'a> {
     inv_mass: (f64, f64),
     road: &'a dyn Road,
     speed: f64,
-    /// The tracks for this car (the stop force's only with a stop).
-    tracks: [TrackKind; CORNER_TRACKS],
+    /// The tracks for this car (the stop force's only with a stop), then the control's.
+    tracks: [TrackKind; CORNER_TRACKS + CONTROL_TRACKS],
+    /// The control force and its limit, N (`None`: passive).
+    control: Option<(ControlForce, f64)>,
 }
+
+/// The control's tracks after the corner's: ∫u·v dt (the actuator's work on the suspension),
+/// max |u·v| (its peak power) and max |u|.
+pub const CONTROL_TRACKS: usize = 3;
 
 /// The quarter car at one instant: its corner's forces and the two accelerations.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,10 +53,12 @@ pub struct Eval {
     pub sprung_accel_m_s2: f64,
     /// z̈u, m/s².
     pub unsprung_accel_m_s2: f64,
+    /// The control force u, N (up on the body, down on the wheel; 0 for the passive car).
+    pub control_n: f64,
 }
 
 /// The quarter car's output channels: CSV columns after `t_s`, JSON keys of `series`.
-pub const CHANNELS: [Channel; 14] = [
+pub const CHANNELS: [Channel; 16] = [
     Channel { key: "z0_m", label: "Road height z0", unit: "m", flag: false },
     Channel { key: "z0_vel_m_s", label: "Road velocity ż0", unit: "m/s", flag: false },
     Channel { key: "zs_m", label: "Body displacement zs", unit: "m", flag: false },
@@ -60,7 +73,13 @@ pub const CHANNELS: [Channel; 14] = [
     Channel { key: "in_contact", label: "Tire in contact", unit: "", flag: true },
     Channel { key: "damper_coeff_n_s_per_m", label: "Damper coefficient acting", unit: "N·s/m", flag: false },
     Channel { key: "stop_force_n", label: "Stop force", unit: "N", flag: false },
+    // A controlled car's only:
+    Channel { key: "control_force_n", label: "Control force u", unit: "N", flag: false },
+    Channel { key: "control_power_w", label: "Actuator power u·v", unit: "W", flag: false },
 ];
+
+/// The passive car's channels: [`CHANNELS`] but the control's two.
+pub const PASSIVE_CHANNELS: usize = 14;
 
 impl<'a> Model<'a> {
     /// A car on any road at speed V (m/s).
@@ -71,8 +90,26 @@ impl<'a> Model<'a> {
             inv_mass: (1.0 / car.sprung_mass_kg, 1.0 / car.unsprung_mass_kg),
             road,
             speed: speed_m_per_s,
-            tracks: corner_track_kinds(car.suspension.has_stops()),
+            tracks: {
+                let mut t = [TrackKind::Unused; CORNER_TRACKS + CONTROL_TRACKS];
+                t[..CORNER_TRACKS].copy_from_slice(&corner_track_kinds(car.suspension.has_stops()));
+                t[CORNER_TRACKS..].copy_from_slice(&[TrackKind::Integral, TrackKind::Max, TrackKind::Max]);
+                t
+            },
+            control: None,
         }
+    }
+
+    /// The car with a control force u between the masses, limited to ±`limit_n` (`None`: no
+    /// limit).
+    pub fn with_control(mut self, force: ControlForce, limit_n: Option<f64>) -> Self {
+        self.control = Some((force, limit_n.unwrap_or(f64::INFINITY)));
+        self
+    }
+
+    /// Whether a control force acts.
+    pub fn is_controlled(&self) -> bool {
+        self.control.is_some()
     }
 
     /// The car.
@@ -167,7 +204,9 @@ impl<'a> Model<'a> {
             10 => f.tire_n,
             11 => f64::from(u8::from(f.tire_n > 0.0)),
             12 => f.damper_coeff_n_s_per_m,
-            _ => f.stop_n,
+            13 => f.stop_n,
+            14 => e.control_n,
+            _ => e.control_n * (y[2] - y[3]),
         }
     }
 
@@ -177,11 +216,18 @@ impl<'a> Model<'a> {
     }
 }
 
+/// u, limited (out of line: the passive car's evaluation, the integrator's innermost function,
+/// stays as small as it was).
+#[inline(never)]
+fn controlled_force(force: &ControlForce, limit: f64, y: &[f64; 4], z0: f64) -> f64 {
+    force.at(y, z0).clamp(-limit, limit)
+}
+
 impl Channels<4> for Model<'_> {
     type Seg = usize;
 
     fn channels(&self) -> &[Channel] {
-        &CHANNELS
+        if self.is_controlled() { &CHANNELS } else { &CHANNELS[..PASSIVE_CHANNELS] }
     }
 
     fn channel_values(&self, seg: usize, t: f64, y: &[f64; 4], which: &[usize], out: &mut [f64]) {
@@ -205,10 +251,15 @@ impl SwitchedSystem<4> for Model<'_> {
             (z0, z0_vel),
             frozen.map(|b| &b[..CORNER_SWITCHES]),
         );
+        let control_n = match &self.control {
+            None => 0.0,
+            Some((force, limit)) => controlled_force(force, *limit, y, z0),
+        };
         Eval {
             corner,
-            sprung_accel_m_s2: corner.on_body_n * self.inv_mass.0,
-            unsprung_accel_m_s2: corner.on_wheel_n * self.inv_mass.1,
+            sprung_accel_m_s2: (corner.on_body_n + control_n) * self.inv_mass.0,
+            unsprung_accel_m_s2: (corner.on_wheel_n - control_n) * self.inv_mass.1,
+            control_n,
         }
     }
 
@@ -270,16 +321,24 @@ impl SwitchedSystem<4> for Model<'_> {
     }
 
     fn tracks(&self) -> &[TrackKind] {
-        &self.tracks
+        if self.is_controlled() { &self.tracks } else { &self.tracks[..CORNER_TRACKS] }
     }
 
     fn track_values(&self, y: &[f64; 4], e: &Eval, out: &mut [f64]) {
-        for (k, o) in out.iter_mut().enumerate() {
+        for (k, o) in out.iter_mut().enumerate().take(self.tracks().len()) {
             *o = self.track_value(y, e, k);
         }
     }
 
     fn track_value(&self, y: &[f64; 4], e: &Eval, k: usize) -> f64 {
+        if k >= CORNER_TRACKS {
+            let power = e.control_n * (y[2] - y[3]);
+            return match k - CORNER_TRACKS {
+                0 => power,
+                1 => power.abs(),
+                _ => e.control_n.abs(),
+            };
+        }
         let motion = CornerMotion {
             body_accel_m_s2: e.sprung_accel_m_s2,
             wheel_accel_m_s2: e.unsprung_accel_m_s2,

@@ -1,0 +1,138 @@
+//! The linear laws in the nonlinear runs: the bump test with a control force u between the
+//! masses ([`crate::quarter_car::Model::with_control`]) beside the car's own damper (its
+//! compression and rebound coefficients, its two-stage law and stops, the tire that can leave
+//! the road), limited to ±F_max (an actuator's saturation, [`FORCE_LIMIT`]), and what the
+//! actuator does: its work on the suspension ∫u·v dt, its peak power and force.
+//!
+//! The energy balance with an actuator: road work + actuator work = stored change + what the
+//! damper and the tire damping dissipate (while the tire stays in contact).
+
+use serde::{Deserialize, Serialize};
+
+use super::ControlForce;
+use crate::corner::metrics::CORNER_TRACKS;
+use crate::error::SimError;
+use crate::params::ParamSpec;
+use crate::quarter_car::{BumpInput, BumpResponse};
+use crate::solve::SolverSettings;
+
+/// The actuator's force limit F_max (`--force-limit`).
+pub static FORCE_LIMIT: ParamSpec = ParamSpec {
+    key: "force-limit",
+    field: "force_limit_n",
+    label: "Actuator force limit",
+    symbol: "F_max",
+    unit: "N",
+    min: 1.0,
+    max: 100_000.0,
+    default: 100_000.0,
+    step: 10.0,
+    help: "The largest |u| the actuator gives (its saturation) in the time domain; the default, 100 kN, is no limit in practice.",
+};
+
+/// What the actuator did over a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ActuatorMetrics {
+    /// ∫u·v dt, J: the work the actuator puts into the suspension (negative: it absorbed).
+    pub work_j: f64,
+    /// max |u·v|, W.
+    pub peak_power_w: f64,
+    /// max |u|, N.
+    pub peak_force_n: f64,
+    /// The force limit applied, N.
+    pub force_limit_n: f64,
+}
+
+/// A controlled bump run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControlledBump {
+    /// The response, as for the passive car (its channels include the control's two).
+    pub response: BumpResponse,
+    /// The actuator.
+    pub actuator: ActuatorMetrics,
+}
+
+impl ControlledBump {
+    /// Road work and actuator work less stored change less dissipation, J: 0 up to the
+    /// integration error while the tire stays in contact.
+    pub fn energy_residual_j(&self) -> f64 {
+        self.response.energy.residual_j() + self.actuator.work_j
+    }
+}
+
+/// The bump test of `input` with the control force `force`, limited to ±`limit_n`.
+pub fn simulate_bump(
+    input: &BumpInput,
+    force: &ControlForce,
+    limit_n: f64,
+    settings: &SolverSettings,
+) -> Result<ControlledBump, SimError> {
+    input.validate()?;
+    FORCE_LIMIT.check(limit_n)?;
+    let model = input.model().with_control(*force, Some(limit_n));
+    let y0 = model.start_state(input.start);
+    let out = crate::solve::run(&model, input.duration_s, settings, y0, &mut |_| {})?;
+    let actuator = ActuatorMetrics {
+        work_j: out.tracks.integral(CORNER_TRACKS),
+        peak_power_w: out.tracks.max(CORNER_TRACKS + 1).value,
+        peak_force_n: out.tracks.max(CORNER_TRACKS + 2).value,
+        force_limit_n: limit_n,
+    };
+    Ok(ControlledBump { response: BumpResponse::of_run(&model, input.duration_s, y0, out)?, actuator })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::{Control, ControlParam, Law, linear};
+    use crate::quarter_car::{LinearModel, QuarterCar};
+
+    fn input() -> BumpInput {
+        BumpInput::default()
+    }
+
+    #[test]
+    fn passive_is_the_uncontrolled_run() {
+        let i = input();
+        let c =
+            simulate_bump(&i, &ControlForce::default(), FORCE_LIMIT.default, &SolverSettings::default()).expect("runs");
+        let p = crate::quarter_car::simulate(&i).expect("runs");
+        assert_eq!(c.response.metrics, p.metrics);
+        assert_eq!(c.actuator.work_j, 0.0);
+    }
+
+    #[test]
+    fn the_energy_balance_closes_with_the_actuator_work() {
+        // A bump small enough for the tire to stay on the road: the balance holds to the
+        // integration error (rtol 1e-8: 1e-6 of the road's work).
+        let mut i = input();
+        i.road.height_m = 0.02;
+        let lin = LinearModel::from_car(&i.car);
+        for law in [Law::SkyhookIdeal, Law::GroundhookIdeal, Law::HybridIdeal, Law::Lqr] {
+            let f = linear::force(&lin, &Control::with_law(law)).expect("a law");
+            let r = simulate_bump(&i, &f, FORCE_LIMIT.default, &SolverSettings::default()).expect("runs");
+            assert_eq!(r.response.metrics.n_liftoffs, 0, "{law:?}");
+            let scale = r.response.energy.road_work_j.abs().max(r.actuator.work_j.abs());
+            assert!(r.energy_residual_j().abs() < 1e-6 * scale, "{law:?}: {} of {scale}", r.energy_residual_j());
+            assert!(r.actuator.peak_force_n > 0.0 && r.actuator.work_j != 0.0, "{law:?}");
+        }
+    }
+
+    #[test]
+    fn the_force_limit_holds_and_costs_comfort() {
+        let i = input();
+        let lin = LinearModel::from_car(&i.car);
+        let mut c = Control::with_law(Law::SkyhookIdeal);
+        c.set(ControlParam::CSky, 8000.0).expect("in range");
+        let f = linear::force(&lin, &c).expect("a law");
+        let free = simulate_bump(&i, &f, FORCE_LIMIT.default, &SolverSettings::default()).expect("runs");
+        let limited = simulate_bump(&i, &f, 300.0, &SolverSettings::default()).expect("runs");
+        assert!(free.actuator.peak_force_n > 300.0, "{}", free.actuator.peak_force_n);
+        assert!(limited.actuator.peak_force_n <= 300.0 + 1e-9, "{}", limited.actuator.peak_force_n);
+        let traces =
+            i.model().with_control(f, Some(300.0)).traces(&limited.response.record, Some(&["control_force_n"]));
+        assert!(traces["control_force_n"].iter().all(|u| u.abs() <= 300.0 + 1e-9));
+        assert!(FORCE_LIMIT.check(0.0).is_err());
+        let _ = QuarterCar::report_car();
+    }
+}
