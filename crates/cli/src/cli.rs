@@ -112,6 +112,7 @@ fn random_cmd() -> Command {
                 .requires("time-domain"),
         )
         .arg(param_arg(&RECORD_DURATION, "Time domain").requires("time-domain"))
+        .arg(param_arg(&FORCE_LIMIT, "Time domain"))
         .arg(switch("json", "Print JSON on stdout"))
         .after_help(format!(
             "The analytic RMS values use the linear model over the ISO 8608 band 0.011–2.83 cycles/m.\n{CONTROL_NOTE}"
@@ -129,8 +130,9 @@ fn plot_cmd() -> Command {
             .help_heading("Figure")
     };
     let frf = Command::new("frf")
-        .about("The frequency-response chart")
+        .about("The frequency-response chart (with --control: the law's against the passive car's, the invariant points marked)")
         .args(car_args())
+        .args(control_args())
         .args(grid_args())
         .arg(choice(
             "output",

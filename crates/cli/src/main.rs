@@ -72,7 +72,16 @@ fn run(cmd: Command) -> Result<String, Failure> {
             clap_complete::generate(shell, &mut cli::command(), "qcar", &mut buf);
             String::from_utf8_lossy(&buf).into_owned()
         }
-        Command::Random { car, class, speed_m_per_s, format, time_domain, design_map, control, tradeoff } => {
+        Command::Random {
+            car,
+            class,
+            speed_m_per_s,
+            format,
+            time_domain,
+            design_map,
+            control: (control, limit),
+            tradeoff,
+        } => {
             let lin = LinearModel::from_car(&car);
             let ride = if control.is_active() {
                 Some(qcar_sim::control::linear::ride(&lin, &control, class, speed_m_per_s).map_err(usage)?)
@@ -91,10 +100,20 @@ fn run(cmd: Command) -> Result<String, Failure> {
             let td = match time_domain {
                 Some((seed, duration)) => {
                     let mut bar = progress::Progress::on_stderr("random road");
-                    let run =
+                    let run = if control.is_active() {
+                        let force = qcar_sim::control::linear::force(&lin, &control).map_err(usage)?;
+                        qcar_sim::control::time::random_road_run(
+                            &car,
+                            &force,
+                            limit,
+                            (class, seed, speed_m_per_s, duration),
+                            &mut |f| bar.show(f),
+                        )
+                    } else {
                         qcar_sim::random_road::time_domain_run(&car, class, seed, speed_m_per_s, duration, &mut |f| {
                             bar.show(f)
-                        });
+                        })
+                    };
                     bar.finish();
                     Some(run.map_err(usage)?)
                 }

@@ -11,16 +11,34 @@ use crate::args::Plot;
 /// Draws a plot as SVG text of `w` × `h` pixels.
 pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
     let figure = match plot {
-        Plot::Frf { car, grid, view } if view.is_report() => Figure::Xy(report_view_chart(car, grid)),
-        Plot::Frf { car, grid, view } => {
+        Plot::Frf { car, grid, view, .. } if view.is_report() => Figure::Xy(report_view_chart(car, grid)),
+        Plot::Frf { car, control, grid, view } => {
             let lin = LinearModel::from_car(car);
-            let frf = lin.frequency_response(grid);
-            let marks: Vec<FreqMark> = analyse(&lin)
+            let passive = lin.frequency_response(grid);
+            let mut marks: Vec<FreqMark> = analyse(&lin)
                 .undamped
                 .iter()
                 .map(|m| FreqMark { label: m.mode.label().to_string(), freq_hz: m.freq_hz })
                 .collect();
-            Figure::Xy(frf_chart(&frf, view, &marks, None, &qcar_plot::DesignNames::default()))
+            if control.is_active() {
+                // The law's response against the passive car's, and where no law can move it.
+                let force = qcar_sim::control::linear::force(&lin, control)?;
+                let controlled =
+                    qcar_sim::frf::frequency_response(&qcar_sim::control::linear::system(&lin, &force), grid);
+                let p = qcar_sim::control::linear::invariant_points(&lin);
+                marks.push(FreqMark {
+                    label: "invariant z̈s".into(),
+                    freq_hz: p.body_accel_omega_rad_s / std::f64::consts::TAU,
+                });
+                marks.push(FreqMark {
+                    label: "invariant travel".into(),
+                    freq_hz: p.travel_omega_rad_s / std::f64::consts::TAU,
+                });
+                let names = qcar_plot::DesignNames { current: control.law.label().into(), baseline: "passive".into() };
+                Figure::Xy(frf_chart(&controlled, view, &marks, Some(&passive), &names))
+            } else {
+                Figure::Xy(frf_chart(&passive, view, &marks, None, &qcar_plot::DesignNames::default()))
+            }
         }
         Plot::Bump { input, chart } => {
             let r = simulate(input)?;

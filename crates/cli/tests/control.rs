@@ -66,7 +66,7 @@ fn a_bad_control_flag_is_named() {
         (vec!["frf", "--control", "skyhook-ideal", "--c-sky", "-5"], "allowed 0 to 20000 N·s/m"),
         (vec!["frf", "--control", "lqr", "--lqr-travel-weight", "0"], "allowed 1 to 1000000000"),
         (vec!["frf", "--control", "sky"], "invalid value 'sky' for '--control"),
-        (vec!["random", "--control", "lqr", "--time-domain"], "--time-domain: the nonlinear run has no control law"),
+        (vec!["random", "--control", "lqr", "--force-limit", "100"], "--force-limit: only the time-domain run"),
     ] {
         let (code, out, err) = qcar(&args);
         assert_eq!(code, 2, "{args:?}: {out}");
@@ -101,4 +101,49 @@ fn bump_runs_each_law_with_its_actuator() {
     let (code, _, err) = qcar(&["bump", "--force-limit", "300"]);
     assert_eq!(code, 2);
     assert!(err.contains("--force-limit: the passive car has no actuator"), "{err}");
+}
+
+#[test]
+fn random_runs_a_law_in_the_time_domain() {
+    // A smooth road and a symmetric damper: the controlled run's RMS is its linear expectation
+    // (the controlled car's) within a few per cent (docs/model.md).
+    let args = [
+        "random",
+        "--control",
+        "skyhook-ideal",
+        "--class",
+        "A",
+        "--speed",
+        "20",
+        "--time-domain",
+        "--cc",
+        "1000",
+        "--cr",
+        "1000",
+        "--json",
+    ];
+    let v = json(&args);
+    let td = &v["time_domain"];
+    let (got, want) = (num(&td["rms"]["sprung_accel_m_s2"]), num(&td["linear_expectation"]["sprung_accel_m_s2"]));
+    assert!((got / want - 1.0).abs() < 0.1, "{got} vs {want}");
+    // And not the passive car's expectation.
+    let passive =
+        json(&["random", "--class", "A", "--speed", "20", "--time-domain", "--cc", "1000", "--cr", "1000", "--json"]);
+    assert!(num(&passive["time_domain"]["linear_expectation"]["sprung_accel_m_s2"]) > 1.2 * want);
+}
+
+#[test]
+fn plot_draws_a_law_against_the_passive_car_with_the_invariant_points() {
+    let path = std::env::temp_dir().join(format!("qcar-control-{}.svg", std::process::id()));
+    let p = path.to_string_lossy().into_owned();
+    let (code, _, err) = qcar(&["plot", "frf", "--control", "skyhook-ideal", "--output", "sprung_accel", "--svg", &p]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&path).expect("written");
+    std::fs::remove_file(&path).ok();
+    for label in ["Skyhook (ideal)", "passive", "invariant z̈s", "invariant travel"] {
+        assert!(svg.contains(label), "{label} missing");
+    }
+    let (code, _, err) = qcar(&["plot", "frf", "--control", "lqr", "--report-view", "--svg", &p]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--report-view: the report's figure is of the passive car"), "{err}");
 }

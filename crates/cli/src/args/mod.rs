@@ -45,8 +45,8 @@ pub enum Command {
         time_domain: Option<(u64, f64)>,
         /// Also sweep the damper (comfort vs road holding).
         design_map: bool,
-        /// The control law (passive by default).
-        control: Control,
+        /// The control law (passive by default) and, for the time-domain run, its force limit, N.
+        control: (Control, f64),
         /// Also sweep every law's coefficient (the trade-off chart).
         tradeoff: bool,
     },
@@ -79,8 +79,8 @@ pub struct ProfileFile {
 /// What `qcar plot` draws: the same charts as the web page.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Plot {
-    /// The frequency-response chart.
-    Frf { car: QuarterCar, grid: FrequencyGrid, view: FrfView },
+    /// The frequency-response chart (a control law's against the passive car's).
+    Frf { car: QuarterCar, control: Control, grid: FrequencyGrid, view: FrfView },
     /// One bump chart (`None`: the damper's force–velocity chart).
     Bump { input: BumpInput, chart: Option<BumpChart> },
     /// The mode-shape picture.
@@ -153,7 +153,15 @@ fn plot(kind: &str, m: &ArgMatches) -> Result<Command, UsageError> {
         ));
     }
     let plot = match kind {
-        "frf" => Plot::Frf { car: car(m, QuarterCar::report_car())?, grid: grid(m)?, view: frf_view(m) },
+        "frf" => {
+            let (control, view) = (control(m)?, frf_view(m));
+            if control.is_active() && view.is_report() {
+                return Err(UsageError(
+                    "--report-view: the report's figure is of the passive car (drop --control)".into(),
+                ));
+            }
+            Plot::Frf { car: car(m, QuarterCar::report_car())?, control, grid: grid(m)?, view }
+        }
         "bump" => Plot::Bump {
             input: bump_input(m)?,
             chart: match text(m, "chart") {
@@ -238,11 +246,11 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
         }
         "random" => {
             let control = control(sm)?;
-            if control.is_active() && flag(sm, "time-domain") {
-                return Err(UsageError(format!(
-                    "--time-domain: the nonlinear run has no control law (--control {}); its analytic RMS is printed without --time-domain",
-                    control.law.key()
-                )));
+            let limit = value::<f64>(sm, FORCE_LIMIT.key);
+            if limit.is_some() && !(control.is_active() && flag(sm, "time-domain")) {
+                return Err(UsageError(
+                    "--force-limit: only the time-domain run of a control law has an actuator (give --control and --time-domain)".into(),
+                ));
             }
             Command::Random {
                 car: car_with_suspension(sm, report)?,
@@ -256,7 +264,7 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
                     )
                 }),
                 design_map: flag(sm, "design-map"),
-                control,
+                control: (control, limit.unwrap_or(FORCE_LIMIT.default)),
                 tradeoff: flag(sm, "tradeoff"),
             }
         }

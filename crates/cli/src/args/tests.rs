@@ -169,7 +169,7 @@ fn random_roads() {
 #[test]
 fn plots() {
     let (frf, size) = plot_of("plot frf --svg a.svg --output tire_force --unit rad_s");
-    let Plot::Frf { car, grid, view } = frf else { panic!("frf") };
+    let Plot::Frf { car, grid, view, .. } = frf else { panic!("frf") };
     assert_eq!((car, grid, size), (report(), FrequencyGrid::default_hz(), FIGURE_SIZE_PX));
     assert_eq!(
         (view.output, view.unit, view.phase, view.x_log, view.y_log),

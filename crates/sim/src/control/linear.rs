@@ -21,7 +21,7 @@ use crate::error::SimError;
 use crate::iso8608::{RoadClass, iso_band_hz};
 use crate::quarter_car::{FrfOutput, LinearModel};
 use crate::random_road::spectral::{BandQuadrature, RIDE_VARIANCES, SpectralRms, rms_of};
-use crate::system::linear::{LinearOutput, LinearSystem};
+use crate::system::linear::LinearSystem;
 
 /// The index of the control force in [`system`]'s outputs (after the five of [`FrfOutput::ALL`]).
 pub const CONTROL_FORCE: usize = FrfOutput::ALL.len();
@@ -45,23 +45,9 @@ pub fn force(lin: &LinearModel, control: &Control) -> Result<ControlForce, SimEr
 
 /// The controlled quarter car: the passive car's five outputs ([`FrfOutput::ALL`]), then the
 /// control force u ([`CONTROL_FORCE`], N per m of road) and the damper velocity
-/// ([`DAMPER_VELOCITY`]).
+/// ([`DAMPER_VELOCITY`]): [`LinearModel::controlled_system`].
 pub fn system(lin: &LinearModel, u: &ControlForce) -> LinearSystem<2, 1> {
-    let mut sys = lin.system();
-    for j in 0..2 {
-        sys.k[0][j] -= u.disp[j];
-        sys.k[1][j] += u.disp[j];
-        sys.c[0][j] -= u.vel[j];
-        sys.c[1][j] += u.vel[j];
-    }
-    sys.b_disp[0][0] += u.road;
-    sys.b_disp[1][0] -= u.road;
-    let mut f = LinearOutput::zero("control_force", "Control force |U/Z0|", "N/m");
-    (f.disp, f.vel, f.road) = (u.disp, u.vel, [u.road]);
-    let mut v = LinearOutput::zero("damper_velocity", "Damper velocity |s(Zs − Zu)/Z0|", "(m/s)/m");
-    v.vel = [1.0, -1.0];
-    sys.outputs.extend([f, v]);
-    sys
+    lin.controlled_system(u)
 }
 
 /// The invariant points of a quarter car (exact for Ct = 0; approximate otherwise).

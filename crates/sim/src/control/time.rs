@@ -81,6 +81,27 @@ pub fn simulate_bump(
     Ok(ControlledBump { response: BumpResponse::of_run(&model, input.duration_s, y0, out)?, actuator })
 }
 
+/// The random-road time-domain run ([`crate::random_road::time_domain_run`]) with the control
+/// force `force` limited to ±`limit_n`.
+pub fn random_road_run(
+    car: &crate::quarter_car::QuarterCar,
+    force: &ControlForce,
+    limit_n: f64,
+    (class, seed, speed_m_per_s, duration_s): (crate::iso8608::RoadClass, u64, f64, f64),
+    progress: &mut dyn FnMut(f64),
+) -> Result<crate::random_road::TimeDomainRun, SimError> {
+    FORCE_LIMIT.check(limit_n)?;
+    crate::random_road::time_domain_run_with(
+        car,
+        Some((*force, limit_n)),
+        class,
+        seed,
+        speed_m_per_s,
+        duration_s,
+        progress,
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -115,6 +136,40 @@ mod tests {
             let scale = r.response.energy.road_work_j.abs().max(r.actuator.work_j.abs());
             assert!(r.energy_residual_j().abs() < 1e-6 * scale, "{law:?}: {} of {scale}", r.energy_residual_j());
             assert!(r.actuator.peak_force_n > 0.0 && r.actuator.work_j != 0.0, "{law:?}");
+        }
+    }
+
+    #[test]
+    fn on_a_gentle_random_road_the_controlled_run_is_the_controlled_linear_car() {
+        // A symmetric damper and a smooth class-A road: the tire stays on, the model is linear,
+        // and the measured RMS is the controlled car's linear expectation on the same road
+        // within the cross terms of a sum of cosines over a 45 s record, ≲ 5 % (the bound and
+        // its reason as for the passive car, random_road's time-domain test).
+        let car = QuarterCar {
+            compression_damping_n_s_per_m: 1000.0,
+            rebound_damping_n_s_per_m: 1000.0,
+            ..QuarterCar::report_car()
+        };
+        let lin = LinearModel::from_car(&car);
+        for law in [Law::SkyhookIdeal, Law::Lqr] {
+            let f = linear::force(&lin, &Control::with_law(law)).expect("a law");
+            let run = random_road_run(
+                &car,
+                &f,
+                FORCE_LIMIT.default,
+                (crate::iso8608::RoadClass::A, 11, 20.0, 45.0),
+                &mut |_| {},
+            )
+            .expect("runs");
+            assert_eq!(run.rms.airborne_fraction, 0.0);
+            let e = run.linear_expectation;
+            for (what, got, want) in [
+                ("body acceleration", run.rms.sprung_accel_m_s2, e.sprung_accel_m_s2),
+                ("travel", run.rms.travel_m, e.travel_m),
+                ("tire load", run.rms.dynamic_tire_load_n, e.dynamic_tire_load_n),
+            ] {
+                assert!((got / want - 1.0).abs() < 0.05, "{law:?} {what}: {got} vs {want}");
+            }
         }
     }
 

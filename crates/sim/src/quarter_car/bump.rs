@@ -112,14 +112,24 @@ pub fn simulate_on(
     progress: &mut dyn FnMut(f64),
 ) -> Result<BumpResponse, SimError> {
     car.validate()?;
-    BumpParam::Speed.spec().check(speed_m_per_s)?;
+    simulate_model(&Model::new(car, road, speed_m_per_s), (duration_s, duration_spec), settings, progress)
+}
+
+/// [`simulate_on`] for a model already built (a car with a control force, say).
+pub fn simulate_model(
+    model: &Model<'_>,
+    (duration_s, duration_spec): (f64, &ParamSpec),
+    settings: &SolverSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<BumpResponse, SimError> {
+    model.car().validate()?;
+    BumpParam::Speed.spec().check(model.speed_m_per_s())?;
     duration_spec.check(duration_s)?;
-    let model = Model::new(car, road, speed_m_per_s);
     BumpResponse::of_run(
-        &model,
+        model,
         duration_s,
         [0.0; 4],
-        crate::solve::run(&model, duration_s, settings, [0.0; 4], progress)?,
+        crate::solve::run(model, duration_s, settings, [0.0; 4], progress)?,
     )
 }
 

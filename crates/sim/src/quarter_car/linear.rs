@@ -212,6 +212,31 @@ impl LinearModel {
         }
     }
 
+    /// The car with a control force u between the masses (up on the body) that is linear in
+    /// the state, u = d·z + v·ż + r·z0: the passive car's five outputs, then u (`control_force`,
+    /// N per m of road) and the damper velocity (`damper_velocity`).
+    ///
+    /// ```text
+    /// M z̈ + (C + Cu) ż + (K + Ku) z = (B_d + Bu) z0,   Cu = [[−v], [v]],  Ku = [[−d], [d]],  Bu = [r, −r]ᵀ
+    /// ```
+    pub fn controlled_system(&self, u: &super::ControlForce) -> LinearSystem<2, 1> {
+        let mut sys = self.system();
+        for j in 0..2 {
+            sys.k[0][j] -= u.disp[j];
+            sys.k[1][j] += u.disp[j];
+            sys.c[0][j] -= u.vel[j];
+            sys.c[1][j] += u.vel[j];
+        }
+        sys.b_disp[0][0] += u.road;
+        sys.b_disp[1][0] -= u.road;
+        let mut f = LinearOutput::zero("control_force", "Control force |U/Z0|", "N/m");
+        (f.disp, f.vel, f.road) = (u.disp, u.vel, [u.road]);
+        let mut v = LinearOutput::zero("damper_velocity", "Damper velocity |s(Zs − Zu)/Z0|", "(m/s)/m");
+        v.vel = [1.0, -1.0];
+        sys.outputs.extend([f, v]);
+        sys
+    }
+
     /// One output's transfer function at ω (rad/s), by the general path.
     pub fn transfer(&self, output: FrfOutput, omega_rad_s: f64) -> nalgebra::Complex<f64> {
         crate::frf::transfer(&self.system(), output as usize, omega_rad_s)

@@ -24,7 +24,7 @@ pub mod presets;
 pub mod response;
 
 pub use crate::bump_test::{BUMP_PARAMS, BumpParam, StartState};
-pub use bump::{BumpInput, simulate, simulate_on, simulate_with};
+pub use bump::{BumpInput, simulate, simulate_model, simulate_on, simulate_with};
 pub use car::{CAR_PARAMS, CarParam, QuarterCar, static_tire_load_n};
 pub use control_force::ControlForce;
 pub use linear::{FrfOutput, LinearModel};

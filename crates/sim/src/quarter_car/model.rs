@@ -117,6 +117,11 @@ impl<'a> Model<'a> {
         &self.car
     }
 
+    /// The speed, m/s.
+    pub fn speed_m_per_s(&self) -> f64 {
+        self.speed
+    }
+
     /// Whether the car has a stop.
     pub fn has_stops(&self) -> bool {
         self.corner.has_stops()

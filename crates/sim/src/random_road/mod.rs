@@ -34,9 +34,10 @@ use crate::error::SimError;
 use crate::frf::transfer;
 use crate::iso8608::{RoadClass, iso_band_hz};
 use crate::params::ParamSpec;
-use crate::quarter_car::{BumpResponse, FrfOutput, LinearModel, Model, QuarterCar, simulate_on};
+use crate::quarter_car::{BumpResponse, ControlForce, FrfOutput, LinearModel, Model, QuarterCar, simulate_model};
 use crate::road::Road;
 use crate::solve::SolverSettings;
+use crate::system::linear::LinearSystem;
 
 /// Components of the synthesised road: log-spaced over the ISO 8608 band (0.011–2.83
 /// cycles/m, 2.4 decades), about 60 a decade, some 5 across the body resonance's half-power
@@ -157,11 +158,12 @@ impl RandomRoad {
     /// Mean square of a linear output's steady response to this road (before the fade, i.e.
     /// with w = 1): Σ ½ Ak² |H(2π nk V)|².
     pub fn linear_variance(&self, lin: &LinearModel, output: FrfOutput, speed_m_per_s: f64) -> f64 {
-        let sys = lin.system();
-        self.components
-            .iter()
-            .map(|(a, n, _)| 0.5 * a * a * transfer(&sys, output as usize, TAU * n * speed_m_per_s).norm_sqr())
-            .sum()
+        self.linear_variance_of(&lin.system(), output as usize, speed_m_per_s)
+    }
+
+    /// [`RandomRoad::linear_variance`] of output `k` of any linear form of the quarter car.
+    pub fn linear_variance_of(&self, sys: &LinearSystem<2, 1>, k: usize, speed_m_per_s: f64) -> f64 {
+        self.components.iter().map(|(a, n, _)| 0.5 * a * a * transfer(sys, k, TAU * n * speed_m_per_s).norm_sqr()).sum()
     }
 }
 
@@ -233,13 +235,30 @@ pub fn run_random_road(
     skip_s: f64,
     progress: &mut dyn FnMut(f64),
 ) -> Result<(BumpResponse, TimeDomainRms), SimError> {
+    run_random_road_with(car, None, road, speed_m_per_s, duration_s, skip_s, progress)
+}
+
+/// [`run_random_road`] with a control force between the masses (and its limit, N), if any.
+fn run_random_road_with(
+    car: &QuarterCar,
+    control: Option<(ControlForce, f64)>,
+    road: &RandomRoad,
+    speed_m_per_s: f64,
+    duration_s: f64,
+    skip_s: f64,
+    progress: &mut dyn FnMut(f64),
+) -> Result<(BumpResponse, TimeDomainRms), SimError> {
     let n_out = ((duration_s / OUTPUT_DT_S).round() as usize + 1).clamp(2, 300_001);
     let settings = SolverSettings { n_output_points: n_out, max_steps: 2_000_000, ..SolverSettings::default() };
     // The road from a table: within 1e-9 of the sum of cosines, at a fraction of its cost.
     let table = table::TabulatedRoad::new(road);
-    let r = simulate_on(car, &table, speed_m_per_s, (duration_s, &RECORD_DURATION), &settings, progress)?;
+    let mut model = Model::new(car, &table, speed_m_per_s);
+    if let Some((force, limit)) = control {
+        model = model.with_control(force, Some(limit));
+    }
+    let r = simulate_model(&model, (duration_s, &RECORD_DURATION), &settings, progress)?;
     let keys = ["sprung_accel_m_s2", "travel_m", "tire_force_n", "in_contact", "zs_vel_m_s", "zu_vel_m_s"];
-    let tr = Model::new(car, &table, speed_m_per_s).traces(&r.record, Some(&keys));
+    let tr = model.traces(&r.record, Some(&keys));
     let (accel, travel, tire, contact) =
         (tr.values(keys[0]), tr.values(keys[1]), tr.values(keys[2]), tr.values(keys[3]));
     let (vs, vu) = (tr.values(keys[4]), tr.values(keys[5]));
@@ -301,10 +320,28 @@ pub fn time_domain_run(
     duration_s: f64,
     progress: &mut dyn FnMut(f64),
 ) -> Result<TimeDomainRun, SimError> {
+    time_domain_run_with(car, None, class, seed, speed_m_per_s, duration_s, progress)
+}
+
+/// [`time_domain_run`] with a control force u between the masses limited to ±F_max N (the
+/// linear expectation is the controlled car's, without the limit).
+pub fn time_domain_run_with(
+    car: &QuarterCar,
+    control: Option<(ControlForce, f64)>,
+    class: RoadClass,
+    seed: u64,
+    speed_m_per_s: f64,
+    duration_s: f64,
+    progress: &mut dyn FnMut(f64),
+) -> Result<TimeDomainRun, SimError> {
     let road = RandomRoad::iso8608(class, seed, speed_m_per_s, iso_band_hz(speed_m_per_s), N_COMPONENTS)?;
-    let (_, rms) = run_random_road(car, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
+    let (_, rms) = run_random_road_with(car, control, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
     let lin = LinearModel::from_car(car);
-    let expect = |o: FrfOutput| road.linear_variance(&lin, o, speed_m_per_s).sqrt();
+    let sys = match &control {
+        Some((force, _)) => lin.controlled_system(force),
+        None => lin.system(),
+    };
+    let expect = |o: FrfOutput| road.linear_variance_of(&sys, o as usize, speed_m_per_s).sqrt();
     Ok(TimeDomainRun {
         seed,
         rms,
