@@ -30,6 +30,23 @@ async fn until(done: impl Fn() -> bool) {
     }
 }
 
+/// Waits until the charts `canvases` have drawn and then not drawn again for 400 ms (at most
+/// 4 s): a chart off screen draws at an idle moment, which a loaded machine delays.
+async fn steady(canvases: &[&HtmlCanvasElement]) {
+    let counts = || canvases.iter().map(|c| draws(c)).collect::<Vec<_>>();
+    let mut last = counts();
+    let mut still = 0;
+    for _ in 0..80 {
+        yew::platform::time::sleep(Duration::from_millis(50)).await;
+        let now = counts();
+        still = if now == last && now.iter().all(|&n| n >= 1) { still + 1 } else { 0 };
+        if still >= 8 {
+            return;
+        }
+        last = now;
+    }
+}
+
 /// Mounts the app as if the page were opened with `query` (the app reads the URL at mount and
 /// keeps it in step with its state).
 async fn mount_with(query: &str) -> Element {
@@ -164,6 +181,7 @@ async fn bump_speed_reruns_the_bump_but_not_the_frf() {
     let root = mount().await;
     let frf: HtmlCanvasElement = find(&root, "#frf-chart");
     let bump: HtmlCanvasElement = find(&root, "#bump-sprung-accel");
+    steady(&[&frf, &bump]).await;
     let (f0, b0) = (draws(&frf), draws(&bump));
     let speed: HtmlInputElement = find(&root, "#param-speed");
     speed.set_value("54"); // km/h
@@ -179,6 +197,7 @@ async fn bump_speed_reruns_the_bump_but_not_the_frf() {
 async fn pin_as_baseline_overlays_every_chart_and_table() {
     let root = mount().await;
     let frf: HtmlCanvasElement = find(&root, "#frf-chart");
+    steady(&[&frf]).await;
     assert_eq!(frf.get_attribute("data-series").as_deref(), Some("1"));
     find::<web_sys::HtmlElement>(&root, "#pin").click();
     settle().await;
@@ -188,7 +207,11 @@ async fn pin_as_baseline_overlays_every_chart_and_table() {
     fire(&slider, "input");
     settle().await;
     let travel: HtmlCanvasElement = find(&root, "#bump-travel");
-    until(|| travel.get_attribute("data-series").as_deref() == Some("2")).await;
+    until(|| {
+        travel.get_attribute("data-series").as_deref() == Some("2")
+            && frf.get_attribute("data-series").as_deref() == Some("2")
+    })
+    .await;
     assert_eq!(frf.get_attribute("data-series").as_deref(), Some("2"), "baseline overlaid on the FRF");
     assert_eq!(travel.get_attribute("data-series").as_deref(), Some("2"), "and on the bump charts");
     assert_eq!(text(&root, "#bump-metrics td[data-q='peak_sprung_accel-baseline']"), "7.456");
