@@ -160,10 +160,18 @@ fn plot_cmd() -> Command {
         .args(car_args())
         .arg(px("width", format!("Figure width [default: {}]", FIGURE_SIZE_PX.0)))
         .arg(px("height", format!("Figure height [default: {}]", FIGURE_SIZE_PX.1)));
+    let speed = BumpParam::Speed.spec();
+    let tradeoff = Command::new("tradeoff")
+        .about("Comfort against road holding for every control law as its coefficient sweeps, on an ISO 8608 road")
+        .args(car_args())
+        .args(control_args())
+        .arg(class_arg("Road"))
+        .arg(param_arg(speed, "Road"));
     Command::new("plot").about("Draw the web page's charts as SVG files").subcommand_required(true).subcommands([
         plot_args(frf),
         plot_args(bump),
         plot_args(modes),
+        plot_args(tradeoff),
     ])
 }
 

@@ -61,9 +61,6 @@ fn read_profile(file: &args::ProfileFile) -> Result<Profile, Failure> {
     Ok(profile)
 }
 
-/// Designs in each law's front of `random --tradeoff`.
-const TRADEOFF_POINTS: usize = 15;
-
 fn run(cmd: Command) -> Result<String, Failure> {
     let usage = |e: qcar_sim::SimError| Failure::Usage(e.to_string());
     Ok(match cmd {
@@ -92,8 +89,15 @@ fn run(cmd: Command) -> Result<String, Failure> {
                 Some(ride) => ride.rms.clone(),
                 None => qcar_sim::random_road::spectral_rms(&lin, class, speed_m_per_s),
             };
-            let fronts = tradeoff
-                .then(|| qcar_sim::control::tradeoff::fronts(&lin, &control, class, speed_m_per_s, TRADEOFF_POINTS));
+            let fronts = tradeoff.then(|| {
+                qcar_sim::control::tradeoff::fronts(
+                    &lin,
+                    &control,
+                    class,
+                    speed_m_per_s,
+                    qcar_sim::control::tradeoff::TRADEOFF_POINTS,
+                )
+            });
             let map = design_map.then(|| {
                 qcar_sim::random_road::design_map(&lin, class, speed_m_per_s, qcar_sim::random_road::DESIGN_MAP_POINTS)
             });

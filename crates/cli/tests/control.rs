@@ -147,3 +147,23 @@ fn plot_draws_a_law_against_the_passive_car_with_the_invariant_points() {
     assert_eq!(code, 2);
     assert!(err.contains("--report-view: the report's figure is of the passive car"), "{err}");
 }
+
+#[test]
+fn plot_draws_the_tradeoff_with_every_law() {
+    let path = std::env::temp_dir().join(format!("qcar-tradeoff-{}.svg", std::process::id()));
+    let p = path.to_string_lossy().into_owned();
+    let (code, _, err) = qcar(&["plot", "tradeoff", "--control", "lqr", "--class", "D", "--speed", "25", "--svg", &p]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&path).expect("written");
+    std::fs::remove_file(&path).ok();
+    for label in [
+        "Passive, Cs",
+        "Skyhook (ideal), c_sky",
+        "Groundhook (ideal)",
+        "Hybrid (ideal)",
+        "LQR active, q_tire",
+        "this car, passive",
+    ] {
+        assert!(svg.contains(label), "{label} missing");
+    }
+}

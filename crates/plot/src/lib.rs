@@ -20,6 +20,7 @@ pub mod modes;
 pub mod profile;
 pub mod quarter_car;
 pub mod ticks;
+pub mod tradeoff;
 
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
@@ -34,6 +35,7 @@ pub use half_car::{HalfCarBumpChart, half_car_bump_chart, half_car_frf_chart};
 pub use modes::draw_modes;
 pub use profile::{iri_segments_chart, profile_chart};
 pub use quarter_car::{CarFrame, draw_quarter_car};
+pub use tradeoff::tradeoff_chart;
 
 /// Size of a figure drawn to a file (`qcar plot --svg`, the page's SVG downloads), px.
 pub const FIGURE_SIZE_PX: (u32, u32) = (900, 520);

@@ -85,6 +85,8 @@ pub enum Plot {
     Bump { input: BumpInput, chart: Option<BumpChart> },
     /// The mode-shape picture.
     Modes { car: QuarterCar },
+    /// The control laws' trade-off on a random road (the chosen law's design marked).
+    Tradeoff { car: QuarterCar, control: Control, class: RoadClass, speed_m_per_s: f64 },
 }
 
 /// The car: the preset's (or `base`) with every car flag given applied (each already range-checked).
@@ -176,7 +178,15 @@ fn plot(kind: &str, m: &ArgMatches) -> Result<Command, UsageError> {
             },
         },
         "modes" => Plot::Modes { car: car(m, QuarterCar::report_car())? },
-        other => return Err(UsageError(format!("plot: '{other}' is not a figure: allowed frf, bump, modes"))),
+        "tradeoff" => Plot::Tradeoff {
+            car: car(m, QuarterCar::report_car())?,
+            control: control(m)?,
+            class: text(m, "class").and_then(RoadClass::from_key).unwrap_or_default(),
+            speed_m_per_s: value(m, "speed").unwrap_or(BumpParam::Speed.spec().default),
+        },
+        other => {
+            return Err(UsageError(format!("plot: '{other}' is not a figure: allowed frf, bump, modes, tradeoff")));
+        }
     };
     let svg_path = text(m, "svg").unwrap_or_default().to_string();
     Ok(Command::Plot { plot, svg_path, size: size(m)? })

@@ -39,6 +39,9 @@ pub struct Front {
 /// 100–20 000 N·s/m, α over 0–1, q_tire over 10²–10¹⁰ s⁻⁴ (log-spaced but α).
 pub const SKY_GROUND_SWEEP_N_S_PER_M: (f64, f64) = (100.0, 20_000.0);
 
+/// Designs in each front of the CLI's `random --tradeoff` and `plot tradeoff`.
+pub const TRADEOFF_POINTS: usize = 15;
+
 /// The LQR front's q_tire sweep, 1/s⁴.
 pub const LQR_TIRE_SWEEP: (f64, f64) = (1e2, 1e10);
 
