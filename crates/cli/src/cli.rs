@@ -76,7 +76,7 @@ fn bump_cmd() -> Command {
         .args(suspension_args())
         .args(bump_args())
         .args(control_args())
-        .arg(param_arg(&FORCE_LIMIT, "Control (linear laws beside the passive spring and mean damper)"))
+        .arg(param_arg(&FORCE_LIMIT, "Control (a force beside the passive spring and damper, or a semi-active damper in its place)"))
         .arg(json_arg())
         .arg(csv_arg())
         .after_help(

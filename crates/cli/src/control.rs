@@ -15,7 +15,7 @@ use qcar_sim::control::{CONTROL_PARAMS, Control, ControlParam, Law};
 use crate::flags::{choice, param_arg};
 use crate::matches::{UsageError, text, value};
 
-const HEADING: &str = "Control (linear laws beside the passive spring and mean damper)";
+const HEADING: &str = "Control (a force beside the passive spring and damper, or a semi-active damper in its place)";
 
 /// `--control` and the laws' coefficients.
 pub(crate) fn control_args() -> Vec<Arg> {
@@ -34,6 +34,12 @@ pub(crate) fn control_args() -> Vec<Arg> {
 
 /// The law and coefficients given (defaults for the rest).
 pub(crate) fn control(m: &ArgMatches) -> Result<Control, UsageError> {
+    let c = given(m)?;
+    c.validate()?;
+    Ok(c)
+}
+
+fn given(m: &ArgMatches) -> Result<Control, UsageError> {
     let law = text(m, "control").and_then(Law::from_key).unwrap_or(Law::Passive);
     let mut c = Control::with_law(law);
     for p in ControlParam::ALL {
@@ -135,12 +141,15 @@ pub(crate) fn bump_table(
 ) -> Result<String, qcar_sim::SimError> {
     let mut s = table(lin, control)?;
     let a = &run.actuator;
+    let (what, limit) = match a.force_limit_n {
+        Some(l) => ("actuator: work on the suspension", format!(" (limit {} N)", sig(l, 4))),
+        None => ("semi-active damper (in place of the car's): work on the suspension", String::new()),
+    };
     s.push_str(&format!(
-        "  actuator: work on the suspension {} J, peak power {} W, peak force {} N (limit {} N); energy balance residual {} J\n",
+        "  {what} {} J, peak power {} W, peak force {} N{limit}; energy balance residual {} J\n",
         sig(a.work_j, 4),
         sig(a.peak_power_w, 4),
         sig(a.peak_force_n, 4),
-        sig(a.force_limit_n, 4),
         sig(run.energy_residual_j(), 2)
     ));
     Ok(s)

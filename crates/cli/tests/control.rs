@@ -167,3 +167,31 @@ fn plot_draws_the_tradeoff_with_every_law() {
         assert!(svg.contains(label), "{label} missing");
     }
 }
+
+#[test]
+fn a_semi_active_damper_runs_in_the_bump_and_is_refused_where_it_has_no_meaning() {
+    for law in ["skyhook", "groundhook"] {
+        let v = json(&["bump", "--control", law, "--json"]);
+        assert_eq!(v["control"]["law"], law);
+        assert!(v["actuator"]["force_limit_n"].is_null(), "{law}: bounded by its c range, not a force limit");
+        assert!(num(&v["actuator"]["work_j"]) < 0.0, "{law}: a damper only dissipates");
+        let power = v["series"]["control_power_w"].as_array().expect("series");
+        assert!(power.iter().all(|p| num(p) <= 0.0), "{law}: u·v ≤ 0 at every sample");
+        let c = v["series"]["damper_coeff_n_s_per_m"].as_array().expect("series");
+        assert!(c.iter().all(|k| (200.0..=3000.0).contains(&num(k))), "{law}: c within [c_min, c_max]");
+    }
+    for (args, says) in [
+        (vec!["bump", "--control", "skyhook", "--c-min", "4000"], "c_min = 4000 N·s/m is above c_max = 3000"),
+        (vec!["bump", "--control", "skyhook", "--force-limit", "100"], "limited by --c-min and --c-max"),
+        (vec!["frf", "--control", "skyhook"], "skyhook is a semi-active damper"),
+        (vec!["random", "--control", "groundhook"], "the random-road run of a semi-active damper is not available yet"),
+        (
+            vec!["bump", "--control", "skyhook-ideal", "--c-min", "100"],
+            "--c-min: the skyhook-ideal law does not read it",
+        ),
+    ] {
+        let (code, _, err) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}

@@ -159,16 +159,17 @@ pub fn random_json(car: &QuarterCar, r: &SpectralRms, map: Option<&DesignMap>, t
     v
 }
 
-/// A controlled bump run (`qcar bump --control … --json`): [`bump_json`]'s keys with the
-/// control's two channels in `series`, `control` ([`control_json`]) and `actuator` (its work,
+/// A controlled bump run (`qcar bump --control … --json`; `input` as it ran: a semi-active
+/// damper's without the car's damper): [`bump_json`]'s keys with the control's two channels in
+/// `series`, `control` ([`control_json`]) and `actuator` (its work,
 /// peak power and force, the limit, and the energy balance's residual with its work).
 pub fn controlled_bump_json(
     input: &BumpInput,
     run: &crate::control::time::ControlledBump,
-    force: &crate::control::ControlForce,
+    actuator: &crate::quarter_car::Actuator,
     control: &crate::control::Control,
 ) -> Result<Value, crate::SimError> {
-    let model = input.model().with_control(*force, Some(run.actuator.force_limit_n));
+    let model = input.model().with_actuator(*actuator);
     let mut v = bump_json_with(input, &run.response, &model.traces(&run.response.record, None));
     v["control"] = control_json(&crate::quarter_car::LinearModel::from_car(&input.car), control, None)?;
     let mut actuator = json!(run.actuator);

@@ -124,3 +124,38 @@ fn each_law_in_the_bump_matches_an_independent_solver() {
         }
     }
 }
+
+#[test]
+fn the_semi_active_skyhook_matches_an_independent_solver() {
+    // The clipped continuous skyhook written again from docs/model.md in place of the damper:
+    // c = clip(c_sky·żs/v, c_min, c_max) while żs·v > 0, else c_min; u = −c·v.
+    let inp = BumpInput { duration_s: 1.0, ..BumpInput::default() };
+    let control = Control::with_law(Law::Skyhook);
+    let (sky, lo, hi) =
+        (control.get(ControlParam::CSky), control.get(ControlParam::CMin), control.get(ControlParam::CMax));
+    let u = move |y: [f64; 4], _z0: f64| {
+        let v = y[2] - y[3];
+        let c = if y[2] * v > 0.0 { (sky * y[2] / v).clamp(lo, hi) } else { lo };
+        -c * v
+    };
+    let settings = SolverSettings { tol: Tolerances { rel_tol: 1e-11, abs_tol: 1e-13 }, ..SolverSettings::default() };
+    let r = qcar_sim::control::time::simulate_bump_semi_active(
+        &inp,
+        &control.semi_active().expect("semi-active"),
+        &settings,
+    )
+    .expect("runs");
+    let bare = qcar_sim::control::time::without_damper(&inp);
+    let (fine, coarse) = (reference_run(&bare, &u, f64::INFINITY, 5e-6), reference_run(&bare, &u, f64::INFINITY, 1e-5));
+    let m = &r.response.metrics;
+    for (what, got, f, c) in [
+        ("peak |z̈s|", m.peak_sprung_accel_m_s2, fine.peak_sprung_accel, coarse.peak_sprung_accel),
+        ("max compression", m.max_compression_m, fine.max_compression, coarse.max_compression),
+    ] {
+        // The reference's own error (h/2 against h; the law's kinks make it order 2 at most),
+        // and the sampling of a peak every 5 µs.
+        let tol = 4.0 * (f - c).abs() + 1e-6 * f.abs() + 1e-9;
+        assert!((got - f).abs() <= tol, "{what}: {got} vs {f} (±{tol:e})");
+        assert!(tol <= 1e-4 * f.abs(), "{what}: reference too loose ({tol:e})");
+    }
+}

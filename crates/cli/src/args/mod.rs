@@ -248,6 +248,12 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
             if limit.is_some() && !control.is_active() {
                 return Err(UsageError("--force-limit: the passive car has no actuator (give --control)".into()));
             }
+            if limit.is_some() && control.law.is_semi_active() {
+                return Err(UsageError(format!(
+                    "--force-limit: {} is a semi-active damper, limited by --c-min and --c-max",
+                    control.law.key()
+                )));
+            }
             Command::Bump {
                 input: bump_input(sm)?,
                 control: (control, limit.unwrap_or(FORCE_LIMIT.default)),
@@ -256,6 +262,14 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
         }
         "random" => {
             let control = control(sm)?;
+            if control.law.is_semi_active() {
+                return Err(UsageError(format!(
+                    "--control {}: the random-road run of a semi-active damper is not available yet (its bump test is: qcar bump --control {}; {}-ideal gives the linear RMS)",
+                    control.law.key(),
+                    control.law.key(),
+                    control.law.key()
+                )));
+            }
             let limit = value::<f64>(sm, FORCE_LIMIT.key);
             if limit.is_some() && !(control.is_active() && flag(sm, "time-domain")) {
                 return Err(UsageError(

@@ -9,6 +9,7 @@
 //! groundhook (ideal) u = +c_ground·żu                        Valášek et al. (1997)
 //! hybrid (ideal)     u = α(−c_sky·żs) + (1 − α)(c_ground·żu)  Ahmadian (1999)
 //! LQR (active)       u = −k·x,  x = [zs − zu, żs, zu − z0, żu]   (Riccati: [`care`], [`lqr`])
+//! semi-active        u = −c(t)·v, c in [c_min, c_max] (skyhook, groundhook; the time domain only)
 //! ```
 //!
 //! The linear analyses of a law ([`linear`]): its frequency response on the seam's general path,
@@ -42,11 +43,31 @@ pub enum Law {
     HybridIdeal,
     /// The LQR active force.
     Lqr,
+    /// Semi-active, clipped continuous skyhook (in place of the passive damper).
+    Skyhook,
+    /// Semi-active, clipped continuous groundhook (in place of the passive damper).
+    Groundhook,
 }
 
 impl Law {
     /// Every law, in the order the CLI and the page list them.
-    pub const ALL: [Law; 5] = [Law::Passive, Law::SkyhookIdeal, Law::GroundhookIdeal, Law::HybridIdeal, Law::Lqr];
+    pub const ALL: [Law; 7] = [
+        Law::Passive,
+        Law::SkyhookIdeal,
+        Law::GroundhookIdeal,
+        Law::HybridIdeal,
+        Law::Lqr,
+        Law::Skyhook,
+        Law::Groundhook,
+    ];
+
+    /// The laws linear in the state (the frequency response and the analytic RMS apply).
+    pub const LINEAR: [Law; 5] = [Law::Passive, Law::SkyhookIdeal, Law::GroundhookIdeal, Law::HybridIdeal, Law::Lqr];
+
+    /// Whether the law is a semi-active damper (nonlinear: the time domain only).
+    pub fn is_semi_active(self) -> bool {
+        matches!(self, Law::Skyhook | Law::Groundhook)
+    }
 
     /// Key in the CLI (`--control`), the URL and JSON.
     pub fn key(self) -> &'static str {
@@ -56,6 +77,8 @@ impl Law {
             Law::GroundhookIdeal => "groundhook-ideal",
             Law::HybridIdeal => "hybrid-ideal",
             Law::Lqr => "lqr",
+            Law::Skyhook => "skyhook",
+            Law::Groundhook => "groundhook",
         }
     }
 
@@ -72,6 +95,8 @@ impl Law {
             Law::GroundhookIdeal => "Groundhook (ideal)",
             Law::HybridIdeal => "Hybrid (ideal)",
             Law::Lqr => "LQR active",
+            Law::Skyhook => "Skyhook (semi-active)",
+            Law::Groundhook => "Groundhook (semi-active)",
         }
     }
 
@@ -83,6 +108,8 @@ impl Law {
             Law::GroundhookIdeal => "u = c_ground·żu",
             Law::HybridIdeal => "u = α(−c_sky·żs) + (1 − α)·c_ground·żu",
             Law::Lqr => "u = −(k1·(zs − zu) + k2·żs + k3·(zu − z0) + k4·żu)",
+            Law::Skyhook => "u = −c·v, c = clip(c_sky·żs/v, c_min, c_max) while żs·v > 0, else c_min",
+            Law::Groundhook => "u = −c·v, c = clip(−c_ground·żu/v, c_min, c_max) while −żu·v > 0, else c_min",
         }
     }
 
@@ -94,6 +121,8 @@ impl Law {
             Law::GroundhookIdeal => &[ControlParam::CGround],
             Law::HybridIdeal => &[ControlParam::CSky, ControlParam::CGround, ControlParam::HybridAlpha],
             Law::Lqr => &[ControlParam::LqrTravelWeight, ControlParam::LqrTireWeight, ControlParam::LqrForceWeight],
+            Law::Skyhook => &[ControlParam::CSky, ControlParam::CMin, ControlParam::CMax],
+            Law::Groundhook => &[ControlParam::CGround, ControlParam::CMin, ControlParam::CMax],
         }
     }
 }
@@ -114,17 +143,23 @@ pub enum ControlParam {
     LqrTireWeight,
     /// r, the LQR's weight on u², 1/kg².
     LqrForceWeight,
+    /// c_min, a semi-active damper's least coefficient, N·s/m.
+    CMin,
+    /// c_max, its greatest, N·s/m.
+    CMax,
 }
 
 impl ControlParam {
     /// All, in table order.
-    pub const ALL: [ControlParam; 6] = [
+    pub const ALL: [ControlParam; 8] = [
         ControlParam::CSky,
         ControlParam::CGround,
         ControlParam::HybridAlpha,
         ControlParam::LqrTravelWeight,
         ControlParam::LqrTireWeight,
         ControlParam::LqrForceWeight,
+        ControlParam::CMin,
+        ControlParam::CMax,
     ];
 
     /// The table entry.
@@ -139,7 +174,7 @@ impl ControlParam {
 }
 
 /// The control laws' coefficients, in [`ControlParam::ALL`] order.
-pub static CONTROL_PARAMS: [ParamSpec; 6] = [
+pub static CONTROL_PARAMS: [ParamSpec; 8] = [
     ParamSpec {
         key: "c-sky",
         field: "sky_damping_n_s_per_m",
@@ -214,6 +249,30 @@ pub static CONTROL_PARAMS: [ParamSpec; 6] = [
         step: 1e-7,
         help: "The weight of u² against z̈s² in the LQR's cost: larger asks for less force.",
     },
+    ParamSpec {
+        key: "c-min",
+        field: "semi_active_c_min_n_s_per_m",
+        label: "Semi-active least damping",
+        symbol: "c_min",
+        unit: "N·s/m",
+        min: 0.0,
+        max: 20_000.0,
+        default: 200.0,
+        step: 10.0,
+        help: "The least coefficient a semi-active damper gives (its valve fully open).",
+    },
+    ParamSpec {
+        key: "c-max",
+        field: "semi_active_c_max_n_s_per_m",
+        label: "Semi-active greatest damping",
+        symbol: "c_max",
+        unit: "N·s/m",
+        min: 0.0,
+        max: 20_000.0,
+        default: 3_000.0,
+        step: 10.0,
+        help: "The greatest coefficient a semi-active damper gives (its valve closed); at least c_min.",
+    },
 ];
 
 /// A chosen law and the coefficients of every law (those it does not read are kept, so that
@@ -223,7 +282,7 @@ pub struct Control {
     /// The law.
     pub law: Law,
     /// The coefficients, in [`ControlParam::ALL`] order.
-    pub values: [f64; 6],
+    pub values: [f64; 8],
 }
 
 impl Default for Control {
@@ -254,12 +313,37 @@ impl Control {
         Ok(())
     }
 
-    /// Checks every coefficient against its range.
+    /// Checks every coefficient against its range, and c_min ≤ c_max for a semi-active law.
     pub fn validate(&self) -> Result<(), ParamError> {
         for p in ControlParam::ALL {
             p.spec().check(self.get(p))?;
         }
+        let (lo, hi) = (self.get(ControlParam::CMin), self.get(ControlParam::CMax));
+        if self.law.is_semi_active() && lo > hi {
+            return Err(ParamError::Invalid {
+                field: "c-min, c-max",
+                reason: format!(
+                    "c_min = {lo} N·s/m is above c_max = {hi} N·s/m: a damper's least coefficient cannot exceed its greatest"
+                ),
+            });
+        }
         Ok(())
+    }
+
+    /// The semi-active damper of a semi-active law (`None` for the others).
+    pub fn semi_active(&self) -> Option<crate::quarter_car::SemiActiveDamper> {
+        use crate::quarter_car::{SemiActiveDamper, SemiActiveLaw};
+        let (law, gain) = match self.law {
+            Law::Skyhook => (SemiActiveLaw::Skyhook, self.get(ControlParam::CSky)),
+            Law::Groundhook => (SemiActiveLaw::Groundhook, self.get(ControlParam::CGround)),
+            _ => return None,
+        };
+        Some(SemiActiveDamper {
+            law,
+            gain_n_s_per_m: gain,
+            c_min_n_s_per_m: self.get(ControlParam::CMin),
+            c_max_n_s_per_m: self.get(ControlParam::CMax),
+        })
     }
 
     /// Whether a control law acts.

@@ -13,7 +13,7 @@ use super::ControlForce;
 use crate::corner::metrics::CORNER_TRACKS;
 use crate::error::SimError;
 use crate::params::ParamSpec;
-use crate::quarter_car::{BumpInput, BumpResponse};
+use crate::quarter_car::{Actuator, BumpInput, BumpResponse, SemiActiveDamper};
 use crate::solve::SolverSettings;
 
 /// The actuator's force limit F_max (`--force-limit`).
@@ -39,8 +39,8 @@ pub struct ActuatorMetrics {
     pub peak_power_w: f64,
     /// max |u|, N.
     pub peak_force_n: f64,
-    /// The force limit applied, N.
-    pub force_limit_n: f64,
+    /// The force limit applied, N (`None` for a semi-active damper, bounded by its c range).
+    pub force_limit_n: Option<f64>,
 }
 
 /// A controlled bump run.
@@ -69,7 +69,37 @@ pub fn simulate_bump(
 ) -> Result<ControlledBump, SimError> {
     input.validate()?;
     FORCE_LIMIT.check(limit_n)?;
-    let model = input.model().with_control(*force, Some(limit_n));
+    run(input, Actuator::Force { force: *force, limit_n }, Some(limit_n), settings)
+}
+
+/// The bump test of `input` with a semi-active damper in place of the car's own (its Cc, Cr and
+/// two-stage law are not used; the stops and the tire are the car's).
+pub fn simulate_bump_semi_active(
+    input: &BumpInput,
+    damper: &SemiActiveDamper,
+    settings: &SolverSettings,
+) -> Result<ControlledBump, SimError> {
+    input.validate()?;
+    run(&without_damper(input), Actuator::SemiActive(*damper), None, settings)
+}
+
+/// The input with the car's damper taken out (Cc = Cr = 0, no second stage).
+pub fn without_damper(input: &BumpInput) -> BumpInput {
+    let mut i = *input;
+    i.car.compression_damping_n_s_per_m = 0.0;
+    i.car.rebound_damping_n_s_per_m = 0.0;
+    i.car.suspension.high_speed_compression_damping_n_s_per_m = None;
+    i.car.suspension.high_speed_rebound_damping_n_s_per_m = None;
+    i
+}
+
+fn run(
+    input: &BumpInput,
+    actuator: Actuator,
+    limit_n: Option<f64>,
+    settings: &SolverSettings,
+) -> Result<ControlledBump, SimError> {
+    let model = input.model().with_actuator(actuator);
     let y0 = model.start_state(input.start);
     let out = crate::solve::run(&model, input.duration_s, settings, y0, &mut |_| {})?;
     let actuator = ActuatorMetrics {
@@ -171,6 +201,32 @@ mod tests {
                 assert!((got / want - 1.0).abs() < 0.05, "{law:?} {what}: {got} vs {want}");
             }
         }
+    }
+
+    #[test]
+    fn a_semi_active_damper_only_dissipates_and_keeps_its_coefficient_within_its_range() {
+        let i = input();
+        for law in [Law::Skyhook, Law::Groundhook] {
+            let c = Control::with_law(law);
+            let d = c.semi_active().expect("semi-active");
+            let r = simulate_bump_semi_active(&i, &d, &SolverSettings::default()).expect("runs");
+            let bare = without_damper(&i);
+            let model = bare.model().with_actuator(Actuator::SemiActive(d));
+            let t = model.traces(&r.response.record, Some(&["control_power_w", "damper_coeff_n_s_per_m"]));
+            assert!(t["control_power_w"].iter().all(|p| *p <= 0.0), "{law:?}: a damper never adds energy");
+            let (lo, hi) = (c.get(ControlParam::CMin), c.get(ControlParam::CMax));
+            assert!(t["damper_coeff_n_s_per_m"].iter().all(|k| (lo..=hi).contains(k)), "{law:?}");
+            // Both ends of the range are used over the bump.
+            assert!(t["damper_coeff_n_s_per_m"].contains(&hi) && t["damper_coeff_n_s_per_m"].contains(&lo));
+            assert!(r.actuator.work_j < 0.0);
+            // The passive damper is out: its dissipation is the actuator's.
+            assert_eq!(r.response.energy.damper_compression_j + r.response.energy.damper_rebound_j, 0.0);
+        }
+        let mut bad = Control::with_law(Law::Skyhook);
+        bad.set(ControlParam::CMin, 5000.0).expect("in range");
+        let e = bad.validate().expect_err("c_min > c_max");
+        assert!(e.to_string().contains("c-min, c-max: c_min = 5000 N·s/m is above c_max = 3000"), "{e}");
+        assert!(linear::force(&LinearModel::from_car(&i.car), &Control::with_law(Law::Skyhook)).is_err());
     }
 
     #[test]

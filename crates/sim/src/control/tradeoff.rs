@@ -96,7 +96,7 @@ mod tests {
         let lin = LinearModel::from_car(&QuarterCar::report_car());
         let control = Control::passive();
         let f = fronts(&lin, &control, RoadClass::C, 20.0, 12);
-        assert_eq!(f.iter().map(|f| f.law).collect::<Vec<_>>(), Law::ALL.to_vec());
+        assert_eq!(f.iter().map(|f| f.law).collect::<Vec<_>>(), Law::LINEAR.to_vec());
         for front in &f {
             assert_eq!(front.points.len(), 12, "{:?}", front.law);
             assert!(front.points.iter().all(|p| p.weighted_sprung_accel_m_s2.is_finite() && p.travel_m > 0.0));

@@ -26,7 +26,7 @@ pub mod response;
 pub use crate::bump_test::{BUMP_PARAMS, BumpParam, StartState};
 pub use bump::{BumpInput, simulate, simulate_model, simulate_on, simulate_with};
 pub use car::{CAR_PARAMS, CarParam, QuarterCar, static_tire_load_n};
-pub use control_force::ControlForce;
+pub use control_force::{Actuator, ControlForce, SemiActiveDamper, SemiActiveLaw};
 pub use linear::{FrfOutput, LinearModel};
 pub use modal::{DampedMode, ModalAnalysis, ModeName, UndampedMode, analyse};
 pub use model::{CHANNELS, Eval, Model, SETTLING_ACCEL_M_S2};

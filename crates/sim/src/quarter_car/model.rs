@@ -13,7 +13,7 @@
 //! ±F_max if asked (an actuator's saturation), with two more channels and three more tracks.
 
 use super::car::QuarterCar;
-use super::control_force::ControlForce;
+use super::control_force::{Actuator, ControlForce};
 use super::linear::LinearModel;
 use crate::corner::metrics::{CORNER_TRACKS, CornerMotion, corner_track_kinds, corner_track_value};
 use crate::corner::{CORNER_SWITCHES, Corner, CornerForces, Switch};
@@ -36,8 +36,8 @@ pub struct Model<'a> {
     speed: f64,
     /// The tracks for this car (the stop force's only with a stop), then the control's.
     tracks: [TrackKind; CORNER_TRACKS + CONTROL_TRACKS],
-    /// The control force and its limit, N (`None`: passive).
-    control: Option<(ControlForce, f64)>,
+    /// The actuator (`None`: passive).
+    control: Option<Actuator>,
 }
 
 /// The control's tracks after the corner's: ∫u·v dt (the actuator's work on the suspension),
@@ -55,6 +55,8 @@ pub struct Eval {
     pub unsprung_accel_m_s2: f64,
     /// The control force u, N (up on the body, down on the wheel; 0 for the passive car).
     pub control_n: f64,
+    /// A semi-active damper's coefficient c(t), N·s/m (NaN without one).
+    pub semi_active_coeff: f64,
 }
 
 /// The quarter car's output channels: CSV columns after `t_s`, JSON keys of `series`.
@@ -102,8 +104,14 @@ impl<'a> Model<'a> {
 
     /// The car with a control force u between the masses, limited to ±`limit_n` (`None`: no
     /// limit).
-    pub fn with_control(mut self, force: ControlForce, limit_n: Option<f64>) -> Self {
-        self.control = Some((force, limit_n.unwrap_or(f64::INFINITY)));
+    pub fn with_control(self, force: ControlForce, limit_n: Option<f64>) -> Self {
+        self.with_actuator(Actuator::Force { force, limit_n: limit_n.unwrap_or(f64::INFINITY) })
+    }
+
+    /// The car with an actuator between the masses. A semi-active damper takes the place of the
+    /// car's own: build the model from a car whose damper is off (Cc = Cr = 0, no second stage).
+    pub fn with_actuator(mut self, actuator: Actuator) -> Self {
+        self.control = Some(actuator);
         self
     }
 
@@ -208,6 +216,7 @@ impl<'a> Model<'a> {
             9 => f.damper_n,
             10 => f.tire_n,
             11 => f64::from(u8::from(f.tire_n > 0.0)),
+            12 if e.semi_active_coeff.is_finite() => e.semi_active_coeff,
             12 => f.damper_coeff_n_s_per_m,
             13 => f.stop_n,
             14 => e.control_n,
@@ -221,11 +230,11 @@ impl<'a> Model<'a> {
     }
 }
 
-/// u, limited (out of line: the passive car's evaluation, the integrator's innermost function,
-/// stays as small as it was).
+/// u and a semi-active coefficient (out of line: the passive car's evaluation, the integrator's
+/// innermost function, stays as small as it was).
 #[inline(never)]
-fn controlled_force(force: &ControlForce, limit: f64, y: &[f64; 4], z0: f64) -> f64 {
-    force.at(y, z0).clamp(-limit, limit)
+fn controlled_force(actuator: &Actuator, y: &[f64; 4], z0: f64) -> (f64, f64) {
+    actuator.force_and_coefficient(y, z0)
 }
 
 impl Channels<4> for Model<'_> {
@@ -256,15 +265,16 @@ impl SwitchedSystem<4> for Model<'_> {
             (z0, z0_vel),
             frozen.map(|b| &b[..CORNER_SWITCHES]),
         );
-        let control_n = match &self.control {
-            None => 0.0,
-            Some((force, limit)) => controlled_force(force, *limit, y, z0),
+        let (control_n, semi_active_coeff) = match &self.control {
+            None => (0.0, f64::NAN),
+            Some(actuator) => controlled_force(actuator, y, z0),
         };
         Eval {
             corner,
             sprung_accel_m_s2: (corner.on_body_n + control_n) * self.inv_mass.0,
             unsprung_accel_m_s2: (corner.on_wheel_n - control_n) * self.inv_mass.1,
             control_n,
+            semi_active_coeff,
         }
     }
 
