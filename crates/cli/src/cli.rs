@@ -10,11 +10,13 @@ use qcar_sim::control::time::FORCE_LIMIT;
 use qcar_sim::profile::ride::{RIDE_DURATION, RIDE_SPEED};
 use qcar_sim::profile::synthetic::PROFILE_LENGTH;
 use qcar_sim::profile::{LengthUnit, SAMPLE_INTERVAL};
-use qcar_sim::random_road::{DEFAULT_SEED, RECORD_DURATION};
+use qcar_sim::random_road::DEFAULT_SEED;
 use qcar_sim::{BumpParam, CAR_PARAMS, FrfOutput, SUSPENSION_PARAMS, presets};
 
 use crate::control::control_args;
-use crate::flags::{bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch};
+use crate::flags::{
+    bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
+};
 
 /// `qcar plot bump --chart damper-fv`: the force–velocity chart.
 pub const DAMPER_FV: &str = "damper-fv";
@@ -102,16 +104,7 @@ fn random_cmd() -> Command {
             "tradeoff",
             "Also sweep each control law's coefficient (passive Cs, c-sky, c-ground, hybrid α, LQR q_tire)",
         ))
-        .arg(switch("time-domain", "Also run the nonlinear model over a synthesised road"))
-        .arg(
-            Arg::new("seed")
-                .long("seed")
-                .value_name("N")
-                .help(format!("Seed of the synthesised road's phases [default: {DEFAULT_SEED}]"))
-                .value_parser(value_parser!(u64))
-                .requires("time-domain"),
-        )
-        .arg(param_arg(&RECORD_DURATION, "Time domain").requires("time-domain"))
+        .args(time_domain_args())
         .arg(param_arg(&FORCE_LIMIT, "Time domain"))
         .arg(switch("json", "Print JSON on stdout"))
         .after_help(format!(

@@ -7,6 +7,7 @@ use clap::{Arg, ArgAction, Command, value_parser};
 use qcar_plot::{FIGURE_SIZE_PX, MAX_FIGURE_SIZE_PX, MIN_FIGURE_SIZE_PX};
 use qcar_sim::frf::{DEFAULT_FROM_HZ, DEFAULT_N_POINTS, DEFAULT_TO_HZ};
 use qcar_sim::iso8608::RoadClass;
+use qcar_sim::random_road::{DEFAULT_SEED, RECORD_DURATION};
 use qcar_sim::{BUMP_PARAMS, BumpShape, ParamSpec, StartState};
 
 /// A flag for one row of a parameter table: `--key <UNIT>`, checked by [`ParamSpec::parse`].
@@ -29,6 +30,20 @@ pub(crate) fn param_arg(spec: &'static ParamSpec, heading: &'static str) -> Arg 
 
 pub(crate) fn switch(name: &'static str, help: &'static str) -> Arg {
     Arg::new(name).long(name).help(help).action(ArgAction::SetTrue)
+}
+
+/// `--time-domain` and the run's `--seed` and `--duration` (each only with it).
+pub(crate) fn time_domain_args() -> Vec<Arg> {
+    vec![
+        switch("time-domain", "Also run the nonlinear model over a synthesised road"),
+        Arg::new("seed")
+            .long("seed")
+            .value_name("N")
+            .help(format!("Seed of the synthesised road's phases [default: {DEFAULT_SEED}]"))
+            .value_parser(value_parser!(u64))
+            .requires("time-domain"),
+        param_arg(&RECORD_DURATION, "Time domain").requires("time-domain"),
+    ]
 }
 
 pub(crate) fn json_arg() -> Arg {

@@ -45,6 +45,16 @@ pub(crate) fn text<'a>(m: &'a ArgMatches, name: &str) -> Option<&'a str> {
     m.try_get_one::<String>(name).ok().flatten().map(String::as_str)
 }
 
+/// The time-domain run asked for ([`crate::flags::time_domain_args`]): (seed, duration s).
+pub(crate) fn time_domain(m: &ArgMatches) -> Option<(u64, f64)> {
+    flag(m, "time-domain").then(|| {
+        (
+            value(m, "seed").unwrap_or(qcar_sim::random_road::DEFAULT_SEED),
+            value(m, "duration").unwrap_or(qcar_sim::random_road::RECORD_DURATION.default),
+        )
+    })
+}
+
 pub(crate) fn format(m: &ArgMatches) -> Format {
     if flag(m, "json") {
         Format::Json

@@ -55,18 +55,10 @@ pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
         }
         Plot::Modes { car } => Figure::Modes(analyse(&LinearModel::from_car(car)), 0.0),
         Plot::Tradeoff { car, control, class, speed_m_per_s } => {
-            use qcar_sim::control::{linear, tradeoff};
+            use qcar_sim::control::tradeoff;
             let lin = LinearModel::from_car(car);
             let fronts = tradeoff::fronts(&lin, control, *class, *speed_m_per_s, tradeoff::TRADEOFF_POINTS);
-            let point = |c: &qcar_sim::control::Control| -> Result<tradeoff::TradeoffPoint, SimError> {
-                let r = linear::ride(&lin, c, *class, *speed_m_per_s)?;
-                Ok(tradeoff::TradeoffPoint {
-                    value: 0.0,
-                    weighted_sprung_accel_m_s2: r.rms.weighted_sprung_accel_m_s2,
-                    dynamic_tire_load_ratio: r.rms.dynamic_tire_load_ratio,
-                    travel_m: r.rms.travel_m,
-                })
-            };
+            let point = |c: &qcar_sim::control::Control| tradeoff::point(&lin, c, *class, *speed_m_per_s, 0.0);
             let passive = point(&qcar_sim::control::Control::passive())?;
             let chosen = if control.is_active() { Some((control.law, point(control)?)) } else { None };
             Figure::Xy(qcar_plot::tradeoff_chart(&fronts, &passive, chosen.as_ref().map(|(l, p)| (*l, p))))

@@ -115,20 +115,26 @@ pub fn bump_json(input: &BumpInput, r: &BumpResponse) -> Value {
     bump_json_with(input, r, &input.model().traces(&r.record, None))
 }
 
+/// A bump test's road as JSON (`road` in every model's bump JSON): the bump, the speed, the
+/// simulated time and the start.
+pub fn road_json(road: &crate::road::Bump, speed_m_per_s: f64, duration_s: f64, start: crate::StartState) -> Value {
+    json!({
+        "shape": road.shape.key(),
+        "height_m": road.height_m,
+        "length_m": road.length_m,
+        "speed_m_per_s": speed_m_per_s,
+        "duration_s": duration_s,
+        "start": start.key(),
+    })
+}
+
 /// [`bump_json`] with the series `traces` (a controlled run's include the control's channels).
 fn bump_json_with(input: &BumpInput, r: &BumpResponse, traces: &Traces) -> Value {
     let mut metrics = json!(r.metrics);
     add_shock_keys(&mut metrics, &traces.t_s, &traces["sprung_accel_m_s2"]);
     json!({
         "parameters": parameters_json(&input.car),
-        "road": {
-            "shape": input.road.shape.key(),
-            "height_m": input.road.height_m,
-            "length_m": input.road.length_m,
-            "speed_m_per_s": input.speed_m_per_s,
-            "duration_s": input.duration_s,
-            "start": input.start.key(),
-        },
+        "road": road_json(&input.road, input.speed_m_per_s, input.duration_s, input.start),
         "metrics": metrics,
         "series": traces.to_json(),
         "events": events_json(&r.events),

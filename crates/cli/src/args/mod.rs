@@ -3,7 +3,7 @@
 
 use crate::control::control;
 pub use crate::matches::{Format, UsageError};
-use crate::matches::{flag, format, grid, size, text, value};
+use crate::matches::{flag, format, grid, size, text, time_domain, value};
 use clap::ArgMatches;
 use clap_complete::Shell;
 use qcar_plot::{BumpChart, FreqUnit, FrfView};
@@ -16,7 +16,7 @@ use qcar_sim::profile::iri::IriOptions;
 use qcar_sim::profile::parse::ReadOptions;
 use qcar_sim::profile::ride::{RIDE_SPEED, RideWindow};
 use qcar_sim::profile::synthetic::PROFILE_LENGTH;
-use qcar_sim::random_road::{DEFAULT_SEED, RECORD_DURATION};
+use qcar_sim::random_road::DEFAULT_SEED;
 use qcar_sim::{
     Bump, BumpInput, BumpParam, BumpShape, CarParam, FrequencyGrid, FrfOutput, QuarterCar, SuspensionParam, preset,
 };
@@ -281,12 +281,7 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
                 class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
                 speed_m_per_s: value(sm, "speed").unwrap_or(BumpParam::Speed.spec().default),
                 format: format(sm),
-                time_domain: flag(sm, "time-domain").then(|| {
-                    (
-                        value(sm, "seed").unwrap_or(DEFAULT_SEED),
-                        value(sm, "duration").unwrap_or(RECORD_DURATION.default),
-                    )
-                }),
+                time_domain: time_domain(sm),
                 design_map: flag(sm, "design-map"),
                 control: (control, limit.unwrap_or(FORCE_LIMIT.default)),
                 tradeoff: flag(sm, "tradeoff"),

@@ -5,10 +5,9 @@ use clap::ArgMatches;
 use qcar_plot::HalfCarBumpChart;
 use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarOutput, SEAT_POSITION, half_car_params, half_car_preset};
 use qcar_sim::iso8608::RoadClass;
-use qcar_sim::random_road::{DEFAULT_SEED, RECORD_DURATION};
 use qcar_sim::{Bump, BumpParam, BumpShape, FrequencyGrid, StartState};
 
-use crate::matches::{Format, UsageError, flag, format, grid, size, text, value};
+use crate::matches::{Format, UsageError, format, grid, size, text, time_domain, value};
 
 /// A parsed `qcar half-car` command.
 #[derive(Debug, Clone, PartialEq)]
@@ -120,12 +119,7 @@ pub fn from_matches(m: &ArgMatches) -> Result<HalfCarCommand, UsageError> {
                 car,
                 class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
                 speed_m_per_s: speed(sm),
-                time_domain: flag(sm, "time-domain").then(|| {
-                    (
-                        value(sm, "seed").unwrap_or(DEFAULT_SEED),
-                        value(sm, "duration").unwrap_or(RECORD_DURATION.default),
-                    )
-                }),
+                time_domain: time_domain(sm),
                 format: format(sm),
             }
         }

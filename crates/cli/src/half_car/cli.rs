@@ -6,9 +6,10 @@ use clap::{Arg, Command};
 use qcar_sim::BumpParam;
 use qcar_sim::corner::Axle;
 use qcar_sim::half_car::{CornerParam, HalfCarParam, SEAT_POSITION, half_car_params, half_car_presets};
-use qcar_sim::random_road::{DEFAULT_SEED, RECORD_DURATION};
 
-use crate::flags::{bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch};
+use crate::flags::{
+    bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
+};
 use qcar_plot::HalfCarBumpChart;
 
 /// The heading of a row's flag.
@@ -87,16 +88,7 @@ fn random_cmd() -> Command {
         .arg(class_arg("Road"))
         .arg(speed_arg("Road"))
         .arg(param_arg(&SEAT_POSITION, "Road"))
-        .arg(switch("time-domain", "Also run the nonlinear model over a synthesised road"))
-        .arg(
-            Arg::new("seed")
-                .long("seed")
-                .value_name("N")
-                .help(format!("Seed of the synthesised road's phases [default: {DEFAULT_SEED}]"))
-                .value_parser(clap::value_parser!(u64))
-                .requires("time-domain"),
-        )
-        .arg(param_arg(&RECORD_DURATION, "Time domain").requires("time-domain"))
+        .args(time_domain_args())
         .arg(switch("json", "Print JSON on stdout"))
         .after_help(LINEAR_NOTE)
 }

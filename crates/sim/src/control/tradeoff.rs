@@ -45,6 +45,24 @@ pub const TRADEOFF_POINTS: usize = 15;
 /// The LQR front's q_tire sweep, 1/s⁴.
 pub const LQR_TIRE_SWEEP: (f64, f64) = (1e2, 1e10);
 
+/// One design on the chart: `control` on the car `lin` on a class-`class` road at V m/s, with
+/// the swept coefficient's `value`.
+pub fn point(
+    lin: &LinearModel,
+    control: &Control,
+    class: RoadClass,
+    speed_m_per_s: f64,
+    value: f64,
+) -> Result<TradeoffPoint, crate::SimError> {
+    let r = super::linear::ride(lin, control, class, speed_m_per_s)?;
+    Ok(TradeoffPoint {
+        value,
+        weighted_sprung_accel_m_s2: r.rms.weighted_sprung_accel_m_s2,
+        dynamic_tire_load_ratio: r.rms.dynamic_tire_load_ratio,
+        travel_m: r.rms.travel_m,
+    })
+}
+
 fn log_sweep((lo, hi): (f64, f64), n: usize) -> impl Iterator<Item = f64> {
     let k = (hi / lo).ln() / (n.max(2) - 1) as f64;
     (0..n.max(2)).map(move |i| lo * (k * i as f64).exp())
@@ -54,14 +72,7 @@ fn log_sweep((lo, hi): (f64, f64), n: usize) -> impl Iterator<Item = f64> {
 /// that cannot be made (an LQR without a stabilising solution) is left out of its front.
 pub fn fronts(lin: &LinearModel, control: &Control, class: RoadClass, speed_m_per_s: f64, n: usize) -> Vec<Front> {
     let n = n.clamp(2, 100);
-    let point = |l: &LinearModel, c: &Control, value: f64| {
-        super::linear::ride(l, c, class, speed_m_per_s).ok().map(|r| TradeoffPoint {
-            value,
-            weighted_sprung_accel_m_s2: r.rms.weighted_sprung_accel_m_s2,
-            dynamic_tire_load_ratio: r.rms.dynamic_tire_load_ratio,
-            travel_m: r.rms.travel_m,
-        })
-    };
+    let point = |l: &LinearModel, c: &Control, value: f64| point(l, c, class, speed_m_per_s, value).ok();
     let with = |law: Law, p: Option<ControlParam>, value: f64| {
         let mut c = Control { law, ..*control };
         if let Some(p) = p {

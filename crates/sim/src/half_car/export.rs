@@ -10,7 +10,7 @@ use super::flat_ride::FlatRide;
 use super::modal::HalfCarModes;
 use super::random::{HalfCarSpectralRms, HalfCarTimeDomain};
 use super::response::HalfCarResponse;
-use crate::export::{add_shock_keys, events_json, frf_json_of};
+use crate::export::{add_shock_keys, events_json, frf_json_of, road_json};
 use crate::frf::Frf;
 use crate::system::channels::Traces;
 
@@ -97,17 +97,11 @@ pub fn bump_json(input: &HalfCarBumpInput, r: &HalfCarResponse, traces: &Traces)
     let mut seat = json!({"seat_m": 0.0});
     add_shock_keys(&mut seat, &traces.t_s, &traces["heave_accel_m_s2"]);
     metrics["seat"] = seat;
+    let mut road = road_json(&input.road, input.speed_m_per_s, input.duration_s, input.start);
+    road["rear_delay_s"] = json!(input.car.wheelbase_m() / input.speed_m_per_s);
     json!({
         "parameters": parameters_json(&input.car),
-        "road": {
-            "shape": input.road.shape.key(),
-            "height_m": input.road.height_m,
-            "length_m": input.road.length_m,
-            "speed_m_per_s": input.speed_m_per_s,
-            "duration_s": input.duration_s,
-            "start": input.start.key(),
-            "rear_delay_s": input.car.wheelbase_m() / input.speed_m_per_s,
-        },
+        "road": road,
         "metrics": metrics,
         "energy": r.energy,
         "series": traces.to_json(),
