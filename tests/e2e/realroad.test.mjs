@@ -67,12 +67,16 @@ test('real road: files in, the IRI as the CLI computes it, the car rides it', as
     assert.match(svg.text, /<svg[\s\S]*IRI \(m\/km\)/);
 
     // The car rides it: the ride table and the bump charts of the stretch.
-    await page.locator('#ride-table').waitFor();
+    // The ride of the new file at 72 km/h first (on a loaded machine the ride of the file can land
+    // after the speed is changed: a changed number alone does not say which ride it is).
+    // The CLI names the file's column after its road: 'iso8608_D'.
+    await page.waitForFunction(() => /'iso8608_D' .* at 72 km\/h/.test(document.querySelector('#ride-table caption')?.innerText ?? ''));
     await waitForDraws(page, '#ride-bump-sprung-accel');
     const before = (await page.locator('#ride-table td[data-q="weighted"]').innerText()).trim();
     await page.locator('#param-ride-speed').fill('108');
-    await page.waitForFunction((b) => document.querySelector('#ride-table td[data-q="weighted"]')?.innerText.trim() !== b, before);
-    assert.match(await page.locator('#ride-table caption').innerText(), /at 108 km\/h/);
+    await page.waitForFunction(() => /at 108 km\/h/.test(document.querySelector('#ride-table caption')?.innerText ?? ''));
+    const after108 = (await page.locator('#ride-table td[data-q="weighted"]').innerText()).trim();
+    assert.notEqual(after108, before, 'a faster ride is a different ride');
     const ride = JSON.parse((await grab('#ride-export button[data-export="JSON"]')).text);
     assert.deepEqual(Object.keys(ride).sort(), ['events', 'metrics', 'parameters', 'ride', 'series', 'solver']);
     await page.locator('#ride-play').click();
