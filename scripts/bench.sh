@@ -17,6 +17,7 @@ step "browser benchmark (tests/e2e/bench.mjs)"
 node tests/e2e/bench.mjs
 step "drag benchmark (tests/e2e/drag.mjs): trusted pointer input every 8 ms, three rounds, the worst"
 node tests/e2e/drag.mjs
+MODEL=half-car node tests/e2e/drag.mjs
 step "cold start (tests/e2e/coldstart.mjs): to the first chart, unthrottled and on a throttled phone profile"
 node tests/e2e/coldstart.mjs
 step "real-road benchmark (tests/e2e/iri-bench.mjs): 100 km of profile in the page"

@@ -13,14 +13,15 @@
 
 const CACHE = 'qcar-lab';
 
-/** The Web Worker's files (Trunk names them without a hash; no page links them). */
+/** The Web Worker's files (Trunk names them without a hash; no page names them). */
 const WORKER_FILES = ['qcar-worker_loader.js', 'qcar-worker.js', 'qcar-worker_bg.wasm'];
 
-/** The site's own files a page references (href/src attributes, relative or same-origin). */
+/** The site's own files a page references (href/src attributes, and the bundles its loader
+ * script names in quotes: each model's JS and wasm), relative or same-origin. */
 function referenced(html, base) {
   const out = new Set();
-  for (const m of html.matchAll(/(?:href|src)="([^"#]+)"/g)) {
-    const url = new URL(m[1], base);
+  for (const m of html.matchAll(/(?:href|src)="([^"#]+)"|["'](\.\/[\w.-]+\.(?:js|wasm))["']/g)) {
+    const url = new URL(m[1] ?? m[2], base);
     if (url.origin === self.location.origin) out.add(url.href);
   }
   return out;

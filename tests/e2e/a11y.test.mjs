@@ -4,8 +4,7 @@
 // controls and notes), nor on an embedded panel. Screenshots: target/e2e-screenshots/index-*.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { join } from 'node:path';
-import { serveDist, launch, screenshot, waitForDraws, current, ROOT } from './harness.mjs';
+import { serveDist, launch, screenshot, waitForDraws, current, axe } from './harness.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -13,18 +12,6 @@ after(async () => { await server?.close(); });
 
 const PANELS = ['equations', 'modes', 'frf', 'bump', 'random', 'real-road'];
 const NONLINEAR = '?cr=900&knee=0.2&crh=300&cch=200&stop-gap-compression=0.05&stop-gap-rebound=0.08';
-
-/** axe-core's WCAG 2.1 A and AA rules on the page as it is; the violations, summarised. */
-async function axe(page) {
-  await page.addScriptTag({ path: join(ROOT, 'node_modules', 'axe-core', 'axe.min.js') });
-  const violations = await page.evaluate(async () => {
-    const r = await window.axe.run(document, {
-      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
-    });
-    return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 3).map((n) => n.target.join(' ')) }));
-  });
-  return violations;
-}
 
 /** Jumps to `panel` through the index and waits for it to be computed and on screen. */
 async function jump(page, panel) {
@@ -38,7 +25,7 @@ async function jump(page, panel) {
     `${panel}-panel`,
     { timeout: 10000 },
   ).catch(async (e) => {
-    const r = await page.locator(`#${panel}-panel`).evaluate((el) => [el.getBoundingClientRect().top, window.scrollY, document.body.scrollHeight]);
+    const r = await page.locator(`#${panel}-panel`).evaluate((el) => [el.getBoundingClientRect().top, window.scrollY, document.body.scrollHeight, location.hash, document.querySelector('#panel-index [aria-current]')?.dataset.panel, document.getElementById('panel-index').scrollLeft, [...document.querySelectorAll('.panel-slot, .params, .masthead, #model-switch')].map((e) => `${e.dataset.panel ?? e.className}:${Math.round(e.getBoundingClientRect().top + scrollY)}+${Math.round(e.getBoundingClientRect().height)}`).join(' ')]);
     throw new Error(`${panel}: top, scrollY, page height ${r}: ${e.message}`);
   });
 }

@@ -10,6 +10,7 @@
 // day only is not met). Writes target/bench/drag.json.
 //
 //   node tests/e2e/drag.mjs            (uses the existing dist/; MOVE_MS=16 for a slower mouse)
+//   MODEL=half-car node tests/e2e/drag.mjs   (the half car's page; writes drag-half-car.json)
 import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import os from 'node:os';
@@ -18,6 +19,7 @@ import { serveDist, launch, waitForDraws, current, ROOT } from './harness.mjs';
 const MOVE_MS = Number(process.env.MOVE_MS ?? 8);
 const RUNS = Number(process.env.RUNS ?? 3);
 const DRAG_MS = Number(process.env.DRAG_MS ?? 2000);
+const HALF = process.env.MODEL === 'half-car';
 const pct = (xs, p) => {
   if (xs.length === 0) return 0;
   const s = [...xs].sort((a, b) => a - b);
@@ -29,11 +31,17 @@ const server = await serveDist();
 const { page, errors, close } = await launch({ width: 1440, height: 1000 });
 const report = { date: new Date().toISOString(), move_ms: MOVE_MS, drag_ms: DRAG_MS, sliders: {} };
 try {
-  await page.goto(`${server.url}?asym=1`);
-  await waitForDraws(page, '#bump-tire-force');
-  await waitForDraws(page, '#design-map');
-  // Every panel has caught up with the page's start (off-screen ones at idle time).
-  await current(page);
+  if (HALF) {
+    await page.goto(`${server.url}?model=half-car`);
+    await waitForDraws(page, '#hc-frf-chart');
+    await waitForDraws(page, '#hc-bump-chart-canvas');
+  } else {
+    await page.goto(`${server.url}?asym=1`);
+    await waitForDraws(page, '#bump-tire-force');
+    await waitForDraws(page, '#design-map');
+    // Every panel has caught up with the page's start (off-screen ones at idle time).
+    await current(page);
+  }
   await sleep(1000);
   const cdp = await page.context().newCDPSession(page);
   // The page-side recorder: frame times, event timings and long tasks, from start() to stop().
@@ -112,6 +120,7 @@ try {
     };
   }
   // The random road's nonlinear run: the longest task while it runs.
+  if (!HALF) {
   await page.locator('#random-panel').scrollIntoViewIfNeeded();
   await page.evaluate(() => { Object.assign(window.__rec, { on: true, frames: [], events: [], long: [] }); });
   await page.locator('#run-random').click();
@@ -119,6 +128,7 @@ try {
   await sleep(300);
   const run = await page.evaluate(() => { window.__rec.on = false; return window.__rec; });
   report.random_run_longest_task_ms = +Math.max(0, ...run.long).toFixed(1);
+  }
   const all = Object.values(report.sliders);
   report.overall = {
     frame_p95_ms_worst: Math.max(...all.map((s) => s.frame_p95_ms)),
@@ -128,14 +138,15 @@ try {
   report.machine = { cpus: os.cpus().length, model: os.cpus()[0]?.model, mem_gib: +(os.totalmem() / 2 ** 30).toFixed(1) };
   report.console_errors = errors;
   await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
-  await writeFile(join(ROOT, 'target', 'bench', 'drag.json'), JSON.stringify(report, null, 2));
+  const file = HALF ? 'drag-half-car.json' : 'drag.json';
+  await writeFile(join(ROOT, 'target', 'bench', file), JSON.stringify(report, null, 2));
   console.log(`machine: ${report.machine.cpus} × ${report.machine.model}; a move every ${MOVE_MS} ms for ${DRAG_MS} ms; worst of ${RUNS} rounds`);
   console.log('slider                      frames  p50   p95   max  >17ms >100ms  event p95/max  longest task');
   for (const [id, s] of Object.entries(report.sliders)) {
     console.log(`${id.padEnd(28)}${String(s.frames).padStart(5)} ${String(s.frame_p50_ms).padStart(5)} ${String(s.frame_p95_ms).padStart(5)} ${String(s.frame_max_ms).padStart(5)} ${String(s.frames_over_17_ms).padStart(5)} ${String(s.frames_over_100_ms).padStart(5)}  ${s.event_p95_ms}/${s.event_max_ms}  ${s.longest_task_ms}`);
   }
-  console.log(`random-road run: longest task ${report.random_run_longest_task_ms} ms`);
-  console.log('(JSON: target/bench/drag.json)');
+  if (!HALF) console.log(`random-road run: longest task ${report.random_run_longest_task_ms} ms`);
+  console.log(`(JSON: target/bench/${file})`);
 } finally {
   await close();
   await server.close();

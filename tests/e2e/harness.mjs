@@ -139,3 +139,14 @@ export async function longTasks(page, since = 0) {
 
 /** The page's clock, ms (to measure long tasks from a point of a flow on). */
 export const pageNow = (page) => page.evaluate(() => performance.now());
+
+/** axe-core's WCAG 2.1 A and AA rules on the page as it is; the violations, summarised. */
+export async function axe(page) {
+  await page.addScriptTag({ path: join(ROOT, 'node_modules', 'axe-core', 'axe.min.js') });
+  return page.evaluate(async () => {
+    const r = await window.axe.run(document, {
+      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+    });
+    return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 3).map((n) => n.target.join(' ')) }));
+  });
+}

@@ -9,6 +9,7 @@ pub mod app;
 pub mod components;
 pub mod dom;
 pub mod export;
+pub mod half_car;
 pub mod hooks;
 pub mod panels;
 pub mod panic;
@@ -24,7 +25,7 @@ pub mod worker;
 
 pub use app::App;
 
-/// Installs the panic hook and mounts the app on `#app` (or `<body>` without one).
+/// Installs the panic hook and mounts the quarter car's app on `#app`.
 pub fn start() {
     // The wasm is compiled and instantiated: the app starts.
     perf::mark("qcar:start");
@@ -34,13 +35,22 @@ pub fn start() {
     if let Some(panel) = url::decode(query.trim_start_matches('?')).1.panel {
         publish::start_height_reports(panel);
     }
+    mount::<App>();
+}
+
+/// Mounts a model's app on `#app` (or `<body>` without one).
+pub fn mount<C>()
+where
+    C: yew::BaseComponent,
+    C::Properties: Default,
+{
     let root = web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id("app"));
     match root {
         Some(el) => {
-            yew::Renderer::<App>::with_root(el).render();
+            yew::Renderer::<C>::with_root(el).render();
         }
         None => {
-            yew::Renderer::<App>::new().render();
+            yew::Renderer::<C>::new().render();
         }
     }
 }

@@ -8,4 +8,5 @@ pub mod form;
 pub mod metrics_table;
 pub mod modal_table;
 pub mod param_slider;
+pub mod params_frame;
 pub mod print_summary;

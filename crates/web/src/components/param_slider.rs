@@ -46,7 +46,15 @@ pub struct ParamSliderProps {
 /// Parameters whose sliders move on a logarithmic scale: they span decades (a spring from 1 to
 /// 500 kN/m), so equal thumb travel should be an equal *ratio*, with fine control around the
 /// typical values. The number box, the URL and the CLI keep exact SI values.
-pub const LOG_KEYS: [&str; 10] = ["ms", "mu", "ks", "kt", "ct", "cc", "cr", "crh", "cch", "length"];
+/// The half car's axle rows are the quarter car's with `-front`/`-rear` on the key, and its body
+/// mass and inertia span decades too.
+pub const LOG_KEYS: [&str; 12] = ["ms", "mu", "ks", "kt", "ct", "cc", "cr", "crh", "cch", "length", "mass", "iy"];
+
+/// Whether a key's slider is logarithmic (an axle's row as its quarter-car row).
+fn is_log_key(key: &str) -> bool {
+    let base = key.strip_suffix("-front").or_else(|| key.strip_suffix("-rear")).unwrap_or(key);
+    LOG_KEYS.contains(&base)
+}
 
 /// Thumb positions of a logarithmic slider (0 to this).
 pub const POSITIONS: f64 = 1000.0;
@@ -122,7 +130,7 @@ pub fn param_slider(props: &ParamSliderProps) -> Html {
     let show = shown(spec, props.display);
     let scale = props.display.map_or(1.0, |d| d.scale);
     // A logarithmic slider carries a thumb position; its input is turned into the value here.
-    let log = (LOG_KEYS.contains(&spec.key) && show.min >= 0.0).then(|| LogScale::new(show.min, show.max));
+    let log = (is_log_key(spec.key) && show.min >= 0.0).then(|| LogScale::new(show.min, show.max));
     let emit = {
         let cb = props.on_change.clone();
         move |text: String| cb.emit(show.parse(&text).map(|v| v / scale).map_err(|e| e.to_string()))

@@ -9,6 +9,7 @@ use yew::prelude::*;
 use super::{KMH, MM};
 use crate::components::export_bar::static_note;
 use crate::components::param_slider::{DisplayUnit, ParamSlider};
+use crate::components::params_frame::params_frame;
 use crate::dom::{checked, copy_to_clipboard, input_value, page_url, permalink, select_value};
 use crate::publish::{embed_code, parse_controls};
 use crate::state::{Action, AppState, DamperMode};
@@ -40,12 +41,6 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
     let embed_panel = use_state(|| Panel::Frf);
     let embed_controls = use_state(String::new);
     let embed_shown = use_state(|| None::<String>);
-    // On a phone the panel is a sticky strip above the charts; it can be folded away.
-    let folded = use_state(|| false);
-    let on_fold = {
-        let folded = folded.clone();
-        Callback::from(move |_: MouseEvent| folded.set(!*folded))
-    };
 
     let embedded = embed.panel.is_some();
     // A controls list applies to an embedded panel only: the whole page shows every control.
@@ -184,15 +179,9 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
                 <input type="text" id="permalink" readonly=true value={l} /></p>
         }
     });
-    html! {
-        <aside class={classes!("panel", "params", folded.then_some("folded"))} aria-label="Parameters">
-            <div class="params-head">
-                <h2>{ "Parameters" }</h2>
-                <button type="button" class="small fold" id="fold-params" onclick={on_fold}
-                    aria-expanded={(!*folded).to_string()} aria-controls="params-body">
-                    { if *folded { "Show controls" } else { "Hide controls" } }</button>
-            </div>
-            <div id="params-body">
+    let folded = use_state(|| false);
+    let body = html! {
+        <>
             { for notice }
             if !embedded {
             <label class="row">{ "Preset " }
@@ -285,7 +274,7 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
             if state.baseline.is_some() {
                 <p class="note">{ "Baseline pinned: shown dashed on every chart and as a second column in every table." }</p>
             }
-            </div>
-        </aside>
-    }
+        </>
+    };
+    params_frame(&folded, body)
 }

@@ -1,0 +1,170 @@
+//! The half car's bump test: the front wheel meets the bump at t = 0, the rear L/V later; one
+//! chart at a time (the road and body above each axle, pitch, accelerations, travel, tire
+//! forces; each axle's flights shaded) and the run's summary. The run is the nonlinear one:
+//! each damper's compression and rebound coefficients, the tire leaving the road.
+
+use std::rc::Rc;
+
+use qcar_plot::{Figure, HalfCarBumpChart, half_car_bump_chart};
+use qcar_sim::Traces;
+use qcar_sim::corner::Axle;
+use qcar_sim::half_car::{self, HalfCarBumpInput, HalfCarResponse};
+use yew::prelude::*;
+
+use super::{car_caption, car_stem, text_button};
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons};
+use crate::dom::select_value;
+
+/// A run and its channels, or the solver's message.
+type Run = Result<Rc<(HalfCarResponse, Traces)>, String>;
+
+fn run(input: &HalfCarBumpInput) -> Run {
+    let r = half_car::simulate(input).map_err(|e| e.to_string())?;
+    let traces = r.traces(&input.model());
+    Ok(Rc::new((r, traces)))
+}
+
+/// Properties of [`HalfCarBumpPanel`].
+#[derive(Properties, PartialEq)]
+pub struct HalfCarBumpProps {
+    /// The bump test's input.
+    pub input: HalfCarBumpInput,
+    /// The chart shown.
+    pub chart: HalfCarBumpChart,
+    /// Called with a newly chosen chart.
+    pub on_chart: Callback<HalfCarBumpChart>,
+}
+
+fn chart_label(c: HalfCarBumpChart) -> &'static str {
+    match c {
+        HalfCarBumpChart::Displacement => "Road, body above each axle, heave",
+        HalfCarBumpChart::Pitch => "Pitch",
+        HalfCarBumpChart::BodyAccel => "Body acceleration",
+        HalfCarBumpChart::WheelAccel => "Wheel acceleration",
+        HalfCarBumpChart::Travel => "Suspension travel",
+        HalfCarBumpChart::TireForce => "Tire force",
+    }
+}
+
+fn n(x: f64, scale: f64, digits: i32) -> String {
+    let f = 10f64.powi(digits);
+    qcar_plot::ticks::format_number((x * scale * f).round() / f)
+}
+
+/// The bump panel.
+#[function_component(HalfCarBumpPanel)]
+pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
+    let input = props.input;
+    // The last good run stays on screen while a run fails (its message above it).
+    let last_good = use_mut_ref(|| None::<Rc<(HalfCarResponse, Traces)>>);
+    let result = use_memo(input, run);
+    let (shown, error) = match &*result {
+        Ok(r) => {
+            *last_good.borrow_mut() = Some(Rc::clone(r));
+            (Some(Rc::clone(r)), None)
+        }
+        Err(e) => (last_good.borrow().clone(), Some(e.clone())),
+    };
+    let on_chart = {
+        let cb = props.on_chart.clone();
+        Callback::from(move |e: Event| {
+            if let Some(c) = HalfCarBumpChart::from_key(&select_value(&e)) {
+                cb.emit(c);
+            }
+        })
+    };
+    let chart = props.chart;
+    let select = html! {
+        <label class="row">{ "Chart " }
+            <select id="hc-bump-chart" onchange={on_chart}>
+                { for HalfCarBumpChart::ALL.into_iter().map(|c| html! {
+                    <option value={c.key()} selected={c == chart}>{ chart_label(c) }</option>
+                }) }
+            </select>
+        </label>
+    };
+    let error = error.map(|e| html! { <div class="notice" role="alert" id="hc-bump-error">{ e }</div> });
+    let body = match shown {
+        None => html! {},
+        Some(run) => html! { <BumpResult {input} {chart} {run} /> },
+    };
+    html! {
+        <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
+            <h2>{ "Bump response" }</h2>
+            <p class="note">{ format!(
+                "The front wheel meets the bump at t = 0, the rear {} s later (L/V). The nonlinear run: each damper's Cc and Cr, the tire leaving the road (shaded).",
+                n(input.car.wheelbase_m() / input.speed_m_per_s, 1.0, 3)
+            ) }</p>
+            { for error }
+            { select }
+            { body }
+        </section>
+    }
+}
+
+/// Properties of [`BumpResult`].
+#[derive(Properties)]
+struct BumpResultProps {
+    input: HalfCarBumpInput,
+    chart: HalfCarBumpChart,
+    run: Rc<(HalfCarResponse, Traces)>,
+}
+
+impl PartialEq for BumpResultProps {
+    fn eq(&self, other: &Self) -> bool {
+        self.input == other.input && self.chart == other.chart && Rc::ptr_eq(&self.run, &other.run)
+    }
+}
+
+#[function_component(BumpResult)]
+fn bump_result(props: &BumpResultProps) -> Html {
+    let (input, chart) = (props.input, props.chart);
+    let figure = {
+        let run = Rc::clone(&props.run);
+        use_memo((chart, input), move |_| Figure::Xy(half_car_bump_chart(chart, &run.0, &run.1)))
+    };
+    let (r, _) = &*props.run;
+    let m = &r.metrics;
+    let axle_rows = Axle::ALL.into_iter().map(|a| {
+        let x = m.axle(a);
+        html! {
+            <tr data-axle={a.key()}>
+                <th scope="row">{ a.key() }</th>
+                <td class="num" data-q="peak-body">{ n(x.peak_sprung_accel_m_s2, 1.0, 2) }</td>
+                <td class="num" data-q="travel">{ format!("{} / {}", n(x.max_compression_m, 1000.0, 1), n(x.max_extension_m, 1000.0, 1)) }</td>
+                <td class="num" data-q="min-tire">{ n(x.min_tire_force_n, 1.0, 0) }</td>
+                <td class="num" data-q="airborne">{ n(x.airborne_time_s * 1000.0, 1.0, 1) }</td>
+            </tr>
+        }
+    });
+    let stem = format!("{}-bump-{}", car_stem(&input.car), chart.key());
+    let mut buttons =
+        picture_buttons("hc-bump-chart-canvas", &figure, &stem, car_caption(&input.car, input.speed_m_per_s));
+    {
+        let run = Rc::clone(&props.run);
+        buttons.push(text_button("CSV", format!("{}-bump.csv", car_stem(&input.car)), Rc::new(move || run.1.to_csv())));
+    }
+    {
+        let run = Rc::clone(&props.run);
+        let json = move || format!("{:#}", half_car::export::bump_json(&input, &run.0, &run.1));
+        buttons.push(text_button("JSON", format!("{}-bump.json", car_stem(&input.car)), Rc::new(json)));
+    }
+    html! {
+        <>
+            <ChartCanvas id="hc-bump-chart-canvas" figure={Rc::clone(&figure)}
+                aria_label={AttrValue::from(format!("Bump response: {} against time", chart_label(chart)))} />
+            { export_bar("hc-bump-export", buttons) }
+            <table id="hc-bump-table">
+                <caption>{ format!(
+                    "The body: peak heave acceleration {} m/s² at {} s, peak pitch {} mrad, peak pitch acceleration {} rad/s²",
+                    n(m.peak_heave_accel_m_s2, 1.0, 2), n(m.peak_heave_accel_t_s, 1.0, 3), n(m.peak_pitch_rad, 1000.0, 1), n(m.peak_pitch_accel_rad_s2, 1.0, 2)
+                ) }</caption>
+                <thead><tr><th scope="col">{ "Axle" }</th><th scope="col">{ "Peak body acceleration above it (m/s²)" }</th>
+                    <th scope="col">{ "Travel, compression / extension (mm)" }</th><th scope="col">{ "Least tire force (N)" }</th>
+                    <th scope="col">{ "Airborne (ms)" }</th></tr></thead>
+                <tbody>{ for axle_rows }</tbody>
+            </table>
+        </>
+    }
+}

@@ -1,0 +1,121 @@
+//! The half car's frequency response at the speed on the sliders: one output per unit road
+//! height (the rear wheel meeting the road L/V later), the four modes marked, and for heave and
+//! pitch the wheelbase-filtering nulls, which move as the speed does: the road's heave input
+//! (the two wheels' inputs in phase) vanishes where the wheelbase is an odd number of half
+//! wavelengths (f = (2k + 1) V/2L), its pitch input (out of phase) where it is a whole number of
+//! wavelengths (f = k V/L).
+
+use std::rc::Rc;
+
+use qcar_plot::{Figure, half_car_frf_chart};
+use qcar_sim::half_car::export::{frf_json, wheelbase_nulls_hz};
+use qcar_sim::half_car::{HalfCar, HalfCarModes, HalfCarOutput, frequency_response};
+use yew::prelude::*;
+
+use super::{car_caption, car_stem, text_button};
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons};
+use crate::dom::select_value;
+use crate::export::kmh_text;
+
+/// How many nulls of each kind are marked (the first few: beyond them the lines crowd).
+const NULLS_SHOWN: usize = 4;
+
+/// Properties of [`HalfCarFrfPanel`].
+#[derive(Properties, PartialEq)]
+pub struct HalfCarFrfProps {
+    /// The car.
+    pub car: HalfCar,
+    /// Its modes (marked on the chart).
+    pub modes: Rc<HalfCarModes>,
+    /// Vehicle speed, m/s.
+    pub speed_m_per_s: f64,
+    /// The seat, m ahead of the CG.
+    pub seat_m: f64,
+    /// The output shown.
+    pub output: HalfCarOutput,
+    /// Called with a newly chosen output.
+    pub on_output: Callback<HalfCarOutput>,
+}
+
+fn hz(x: f64) -> String {
+    qcar_plot::ticks::format_number((x * 100.0).round() / 100.0)
+}
+
+/// The frequency response panel.
+#[function_component(HalfCarFrfPanel)]
+pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
+    let (car, v, seat, output) = (props.car, props.speed_m_per_s, props.seat_m, props.output);
+    let frf = use_memo((car, v.to_bits(), seat.to_bits()), move |_| {
+        Rc::new(frequency_response(&car, v, seat, &qcar_plot::frf::chart_grid()))
+    });
+    let f_max = frf.freq_hz.last().copied().unwrap_or(0.0);
+    let (heave_nulls, pitch_nulls) = wheelbase_nulls_hz(&car, v, f_max);
+    let nulls: &[f64] = match output {
+        HalfCarOutput::Heave => &heave_nulls,
+        HalfCarOutput::Pitch => &pitch_nulls,
+        _ => &[],
+    };
+    let figure = {
+        let modes = props.modes.clone();
+        let nulls: Vec<f64> = nulls.iter().copied().take(NULLS_SHOWN).collect();
+        let frf = Rc::clone(&frf);
+        use_memo((Rc::clone(&frf), output, nulls.iter().map(|x| x.to_bits()).collect::<Vec<_>>()), move |_| {
+            let mut marks: Vec<(String, f64)> =
+                modes.undamped.iter().map(|m| (m.mode.label().to_string(), m.freq_hz)).collect();
+            let null_name = if output == HalfCarOutput::Pitch { "pitch null" } else { "heave null" };
+            marks.extend(nulls.iter().map(|f| (null_name.to_string(), *f)));
+            let title = format!("{} at {} km/h (wheelbase {} m)", output.label(), kmh_text(v), car.wheelbase_m());
+            Figure::Xy(half_car_frf_chart(&frf, &[output.key()], &title, &marks))
+        })
+    };
+    let on_output = {
+        let cb = props.on_output.clone();
+        Callback::from(move |e: Event| {
+            if let Some(o) = HalfCarOutput::from_key(&select_value(&e)) {
+                cb.emit(o);
+            }
+        })
+    };
+    let stem = format!("{}-frf-{}-{}kmh", car_stem(&car), output.key(), kmh_text(v));
+    let mut buttons = picture_buttons("hc-frf-chart", &figure, &stem, car_caption(&car, v));
+    {
+        let frf = Rc::clone(&frf);
+        buttons.push(text_button("CSV", format!("{stem}.csv"), Rc::new(move || qcar_sim::export::frf_csv(&frf))));
+    }
+    {
+        let frf = Rc::clone(&frf);
+        buttons.push(text_button(
+            "JSON",
+            format!("{stem}.json"),
+            Rc::new(move || format!("{:#}", frf_json(&car, v, seat, &frf))),
+        ));
+    }
+    let nulls_text = |name: &str, list: &[f64], rule: &str| {
+        let shown: Vec<String> = list.iter().take(NULLS_SHOWN).map(|f| hz(*f)).collect();
+        format!("{name} nulls ({rule}): {} Hz", shown.join(", "))
+    };
+    html! {
+        <section class="panel frf-panel" id="frf-panel" aria-label="Frequency response">
+            <h2>{ "Frequency response" }</h2>
+            <label class="row">{ "Output " }
+                <select id="hc-frf-output" onchange={on_output}>
+                    { for HalfCarOutput::ALL.into_iter().map(|o| html! {
+                        <option value={o.key()} selected={o == output}>{ o.label() }</option>
+                    }) }
+                </select>
+            </label>
+            <ChartCanvas id="hc-frf-chart" figure={Rc::clone(&figure)}
+                aria_label={AttrValue::from(format!("Frequency response: {} against frequency", output.label()))} />
+            { export_bar("hc-frf-export", buttons) }
+            <p class="note" id="hc-nulls">{ format!(
+                "Wheelbase filtering at {} km/h, L = {} m: the rear wheel meets each wave L/V = {} s after the front, so the road's \
+                 heave input (the wheels in phase) vanishes at the {}, its pitch input (out of phase) at the {}. Faster, they move up.",
+                kmh_text(v), car.wheelbase_m(),
+                qcar_plot::ticks::format_number((car.wheelbase_m() / v * 1e4).round() / 1e4),
+                nulls_text("heave", &heave_nulls, "f = (2k + 1) V/2L"),
+                nulls_text("pitch", &pitch_nulls, "f = k V/L")
+            ) }</p>
+        </section>
+    }
+}

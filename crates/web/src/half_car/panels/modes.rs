@@ -1,0 +1,94 @@
+//! The half car's four modes (bounce and pitch named by their centre of oscillation, the two
+//! wheel hops) undamped and damped, and the flat-ride card: each of Olley's rules checked
+//! against the car on the sliders, with what it means.
+
+use qcar_sim::half_car::{FlatRide, HalfCar, HalfCarModes};
+use yew::prelude::*;
+
+use super::{car_stem, text_button};
+use crate::components::export_bar::export_bar;
+
+fn n(x: f64, sig: usize) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return qcar_plot::ticks::format_number(x);
+    }
+    let digits = sig as i32 - 1 - x.abs().log10().floor() as i32;
+    let f = 10f64.powi(digits.max(0));
+    qcar_plot::ticks::format_number((x * f).round() / f)
+}
+
+fn node_text(node_m: Option<f64>) -> String {
+    match node_m {
+        None => "—".to_string(),
+        Some(x) if x >= 0.0 => format!("{} m ahead of the CG", n(x, 3)),
+        Some(x) => format!("{} m behind the CG", n(-x, 3)),
+    }
+}
+
+/// Properties of [`HalfCarModesPanel`].
+#[derive(Properties, PartialEq)]
+pub struct HalfCarModesProps {
+    /// The car.
+    pub car: HalfCar,
+    /// Its modes.
+    pub modes: std::rc::Rc<HalfCarModes>,
+    /// Its flat-ride analysis.
+    pub flat: std::rc::Rc<FlatRide>,
+}
+
+/// The modes panel.
+#[function_component(HalfCarModesPanel)]
+pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
+    let (modes, flat, car) = (&props.modes, &props.flat, props.car);
+    let rows = modes.undamped.iter().map(|u| {
+        let d = modes.damped.iter().find(|d| d.mode == u.mode);
+        html! {
+            <tr data-mode={u.mode.label()}>
+                <th scope="row">{ u.mode.label() }</th>
+                <td class="num" data-q="f">{ n(u.freq_hz, 4) }</td>
+                <td class="num" data-q="fd">{ d.map_or("overdamped".to_string(), |d| n(d.omega_d_rad_s / std::f64::consts::TAU, 4)) }</td>
+                <td class="num" data-q="zeta">{ d.map_or("—".to_string(), |d| n(d.zeta, 3)) }</td>
+                <td data-q="node">{ node_text(u.node_m) }</td>
+                <td class="num">{ u.shape.iter().map(|x| n(*x, 3)).collect::<Vec<_>>().join(", ") }</td>
+            </tr>
+        }
+    });
+    let olley = flat.olley.iter().map(|c| {
+        html! {
+            <li class={if c.holds { "holds" } else { "fails" }} data-rule={c.rule}>
+                <span class="mark" aria-hidden="true">{ if c.holds { "✔" } else { "✘" } }</span>
+                <strong>{ c.statement }</strong>
+                { format!(" This car: {} (limit {}: {}). ", n(c.value, 3), n(c.limit, 3), if c.holds { "kept" } else { "broken" }) }
+                <span class="meaning">{ c.meaning }</span>
+            </li>
+        }
+    });
+    let json = {
+        let (car, modes, flat) = (car, modes.clone(), flat.clone());
+        let make = move || format!("{:#}", qcar_sim::half_car::export::modal_json(&car, &modes, &flat));
+        text_button("JSON", format!("{}-modes.json", car_stem(&car)), std::rc::Rc::new(make))
+    };
+    html! {
+        <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
+            <h2>{ "Natural frequencies and modes" }</h2>
+            <div class="modal-table" tabindex="0" role="region" aria-label="The four modes">
+            <table id="hc-modal-table">
+                <caption>{ "The four modes: undamped f, damped fd and ζ (each damper at (Cc + Cr)/2), the body's centre of oscillation, the shape [z, θ (rad), zuf, zur]" }</caption>
+                <thead><tr><th scope="col">{ "Mode" }</th><th scope="col">{ "f (Hz)" }</th><th scope="col">{ "fd (Hz)" }</th>
+                    <th scope="col">{ "ζ" }</th><th scope="col">{ "Centre" }</th><th scope="col">{ "Shape" }</th></tr></thead>
+                <tbody>{ for rows }</tbody>
+            </table>
+            </div>
+            <div class="flat-ride" id="flat-ride">
+                <h3>{ "Flat ride (Olley)" }</h3>
+                <p>{ format!(
+                    "Ride frequencies: front {} Hz, rear {} Hz (each axle's share of the body on the spring and the tire in series). \
+                     Dynamic index Iy/(M a b) = {}: 1 makes the axles two independent quarter cars. Body alone: bounce {} Hz, pitch {} Hz.",
+                    n(flat.front_ride_hz, 3), n(flat.rear_ride_hz, 3), n(flat.dynamic_index, 3), n(flat.body_hz[0], 3), n(flat.body_hz[1], 3)
+                ) }</p>
+                <ul class="olley">{ for olley }</ul>
+            </div>
+            { export_bar("hc-modes-export", vec![json]) }
+        </section>
+    }
+}

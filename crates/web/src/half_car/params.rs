@@ -1,0 +1,128 @@
+//! The half car's controls: a preset, the body (M, Iy, a, b), one group per axle with the
+//! quarter car's corner controls (Mu, Ks, Kt, Ct, Cc, Cr, log sliders), "rear same as front",
+//! the speed, the seat and the bump; the link. Every control comes from a table row.
+
+use qcar_sim::half_car::{BodyParam, CornerParam, HalfCarParam, SEAT_POSITION, half_car_presets, spec_of};
+use qcar_sim::{BumpParam, corner::Axle};
+use yew::prelude::*;
+
+use super::state::{HalfCarAction, HalfCarState};
+use crate::components::param_slider::ParamSlider;
+use crate::components::params_frame::params_frame;
+use crate::dom::{checked, copy_to_clipboard, select_value};
+use crate::panels::{KMH, MM};
+
+/// Properties of [`HalfCarParams`].
+#[derive(Properties, PartialEq)]
+pub struct HalfCarParamsProps {
+    /// The state.
+    pub state: HalfCarState,
+    /// The reducer's dispatcher.
+    pub dispatch: UseReducerDispatcher<HalfCarState>,
+}
+
+/// The controls.
+#[function_component(HalfCarParams)]
+pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
+    let s = &props.state;
+    let car = s.input.car;
+    let act = {
+        let d = props.dispatch.clone();
+        move |a: HalfCarAction| d.dispatch(a)
+    };
+    let slider = |p: HalfCarParam| {
+        let act = act.clone();
+        let spec = spec_of(p);
+        let on_change = Callback::from(move |v| act(HalfCarAction::Set(p, v)));
+        // With both axles joined an axle's row is the quarter car's, without its axle.
+        let label = match p {
+            HalfCarParam::Corner(_, c) if s.rear_same => Some(AttrValue::from(c.base().label)),
+            _ => None,
+        };
+        html! { <ParamSlider key={spec.key} {spec} {label} value={car.get(p).unwrap_or(spec.default)} {on_change} /> }
+    };
+    let bump_slider = |p: BumpParam, display| {
+        let act = act.clone();
+        let on_change = Callback::from(move |v| act(HalfCarAction::SetBump(p, v)));
+        let value = match p {
+            BumpParam::Height => s.input.road.height_m,
+            BumpParam::Length => s.input.road.length_m,
+            BumpParam::Speed => s.input.speed_m_per_s,
+            BumpParam::SimulatedTime => s.input.duration_s,
+        };
+        html! { <ParamSlider key={p.spec().key} spec={p.spec()} {display} {value} {on_change} /> }
+    };
+    let on_seat = {
+        let act = act.clone();
+        Callback::from(move |v| act(HalfCarAction::SetSeat(v)))
+    };
+    let on_same = {
+        let act = act.clone();
+        Callback::from(move |e: Event| act(HalfCarAction::SetRearSame(checked(&e))))
+    };
+    let on_preset = {
+        let act = act.clone();
+        Callback::from(move |e: Event| act(HalfCarAction::ApplyPreset(select_value(&e))))
+    };
+    let link_shown = use_state(|| None::<String>);
+    let on_copy = {
+        let (link_shown, s) = (link_shown.clone(), HalfCarState { notice: None, ..s.clone() });
+        Callback::from(move |_: MouseEvent| {
+            let link = format!("{}?{}", crate::dom::page_url(), super::url::encode(&s, None));
+            copy_to_clipboard(&link);
+            link_shown.set(Some(link));
+        })
+    };
+    let preset = half_car_presets().into_iter().find(|p| p.car == car);
+    let axle = |a: Axle| {
+        let shown = a == Axle::Front || !s.rear_same;
+        let title = match (a, s.rear_same) {
+            (Axle::Front, true) => "Both axles",
+            (Axle::Front, false) => "Front axle",
+            _ => "Rear axle",
+        };
+        shown.then(|| {
+            html! {
+                <fieldset class="axle" id={format!("axle-{}", a.key())}>
+                    <legend>{ title }</legend>
+                    { for CornerParam::all().filter(|c| matches!(c, CornerParam::Car(_))).map(|c| slider(HalfCarParam::Corner(a, c))) }
+                </fieldset>
+            }
+        })
+    };
+    let notice = s.notice.clone().map(|n| html! { <div class="notice" role="alert" id="notice">{ n }</div> });
+    let folded = use_state(|| false);
+    let body = html! {
+        <>
+            { for notice }
+            <label class="row">{ "Preset " }
+                <select id="hc-preset" onchange={on_preset}>
+                    <option value="" selected={preset.is_none()} disabled=true>{ "(edited)" }</option>
+                    { for half_car_presets().into_iter().map(|p| html! {
+                        <option value={p.key} selected={preset.is_some_and(|q| q.key == p.key)}>{ p.name }</option>
+                    }) }
+                </select>
+            </label>
+            { for preset.map(|p| html! { <p class="note" id="preset-source">{ format!("Source: {}", p.source) }</p> }) }
+            <h3>{ "Body (one side of the car)" }</h3>
+            { for BodyParam::ALL.into_iter().map(|b| slider(HalfCarParam::Body(b))) }
+            <p class="note">{ format!("Wheelbase L = a + b = {} m; dynamic index Iy/(M a b) = {}.",
+                qcar_plot::ticks::format_number(car.wheelbase_m()),
+                qcar_plot::ticks::format_number((car.dynamic_index() * 1000.0).round() / 1000.0)) }</p>
+            <label class="check"><input type="checkbox" id="rear-same" checked={s.rear_same} onchange={on_same} />
+                { " rear same as front (edit both axles at once)" }</label>
+            { for axle(Axle::Front) }
+            { for axle(Axle::Rear) }
+            <h3>{ "Road and seat" }</h3>
+            { bump_slider(BumpParam::Speed, Some(KMH)) }
+            <ParamSlider spec={&SEAT_POSITION} value={s.seat_m} on_change={on_seat} />
+            { bump_slider(BumpParam::Height, Some(MM)) }
+            { bump_slider(BumpParam::Length, None) }
+            <p><button type="button" id="copy-link" onclick={on_copy}>{ "Copy link" }</button></p>
+            { for (*link_shown).clone().map(|l| html! {
+                <p class="note">{ "Link: " }<input type="text" id="permalink" readonly=true value={l} /></p>
+            }) }
+        </>
+    };
+    params_frame(&folded, body)
+}

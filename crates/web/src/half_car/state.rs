@@ -1,0 +1,191 @@
+//! The half car's page state and its reducer: the car, the speed (the frequency response's and
+//! the bump's), the seat, the bump, the view choices, and "rear same as front". A value from a
+//! control is checked against its table row; a bad one leaves the last good state and a notice
+//! naming the field and its range. Pure Rust, no DOM: tested natively.
+
+use std::rc::Rc;
+
+use qcar_plot::HalfCarBumpChart;
+use qcar_sim::corner::Axle;
+use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarOutput, HalfCarParam, SEAT_POSITION, half_car_preset};
+use qcar_sim::{Bump, BumpParam};
+use yew::Reducible;
+
+use crate::state::Entered;
+
+/// Everything the half car's page shows, all of it in the URL.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarState {
+    /// The bump test's input: the car, the bump, the speed (also the frequency response's).
+    pub input: HalfCarBumpInput,
+    /// The seat, m ahead of the CG (within −b … a).
+    pub seat_m: f64,
+    /// The frequency response's output.
+    pub output: HalfCarOutput,
+    /// The bump panel's chart.
+    pub chart: HalfCarBumpChart,
+    /// Every axle control edits both axles.
+    pub rear_same: bool,
+    /// The last message for the user (a refused value, a bad link).
+    pub notice: Option<String>,
+}
+
+impl Default for HalfCarState {
+    fn default() -> Self {
+        Self {
+            input: HalfCarBumpInput::default(),
+            seat_m: SEAT_POSITION.default,
+            output: HalfCarOutput::Heave,
+            chart: HalfCarBumpChart::Displacement,
+            rear_same: false,
+            notice: None,
+        }
+    }
+}
+
+impl HalfCarState {
+    /// The car.
+    pub fn car(&self) -> &HalfCar {
+        &self.input.car
+    }
+}
+
+/// What the user did.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HalfCarAction {
+    /// A car parameter (with "rear same as front", an axle's sets both).
+    Set(HalfCarParam, Entered),
+    /// A bump-test parameter: height, length, speed, simulated time.
+    SetBump(BumpParam, Entered),
+    /// The seat position.
+    SetSeat(Entered),
+    /// The frequency response's output.
+    SetOutput(HalfCarOutput),
+    /// The bump panel's chart.
+    SetChart(HalfCarBumpChart),
+    /// "Rear same as front": on copies the front corner to the rear.
+    SetRearSame(bool),
+    /// A preset's car, by key.
+    ApplyPreset(String),
+}
+
+/// The seat kept on the body when a or b changes.
+fn seat_on(car: &HalfCar, seat_m: f64) -> f64 {
+    seat_m.clamp(-car.cg_to_rear_m, car.cg_to_front_m)
+}
+
+/// Applies one action; `Err` names the field and its range, the state unchanged.
+pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), String> {
+    match action {
+        HalfCarAction::Set(p, value) => {
+            let v = value?;
+            let mut car = state.input.car;
+            let targets: Vec<HalfCarParam> = match p {
+                HalfCarParam::Corner(_, c) if state.rear_same => {
+                    Axle::ALL.into_iter().map(|a| HalfCarParam::Corner(a, c)).collect()
+                }
+                _ => vec![p],
+            };
+            for q in targets {
+                car.set(q, v).map_err(|e| e.to_string())?;
+            }
+            car.validate().map_err(|e| e.to_string())?;
+            state.input.car = car;
+            state.seat_m = seat_on(&car, state.seat_m);
+        }
+        HalfCarAction::SetBump(p, value) => {
+            let v = p.spec().check(value?).map_err(|e| e.to_string())?;
+            let mut input = state.input;
+            match p {
+                BumpParam::Height => {
+                    input.road = Bump::new(input.road.shape, v, input.road.length_m).map_err(|e| e.to_string())?
+                }
+                BumpParam::Length => {
+                    input.road = Bump::new(input.road.shape, input.road.height_m, v).map_err(|e| e.to_string())?
+                }
+                BumpParam::Speed => input.speed_m_per_s = v,
+                BumpParam::SimulatedTime => input.duration_s = v,
+            }
+            state.input = input;
+        }
+        HalfCarAction::SetSeat(value) => {
+            let v = SEAT_POSITION.check(value?).map_err(|e| e.to_string())?;
+            let car = state.car();
+            if !(-car.cg_to_rear_m..=car.cg_to_front_m).contains(&v) {
+                return Err(format!(
+                    "{} ({}) = {v} m is not on the body: allowed −b = {} to a = {} m for this car",
+                    SEAT_POSITION.label, SEAT_POSITION.key, -car.cg_to_rear_m, car.cg_to_front_m
+                ));
+            }
+            state.seat_m = v;
+        }
+        HalfCarAction::SetOutput(o) => state.output = o,
+        HalfCarAction::SetChart(c) => state.chart = c,
+        HalfCarAction::SetRearSame(on) => {
+            state.rear_same = on;
+            if on {
+                state.input.car.rear = state.input.car.front;
+            }
+        }
+        HalfCarAction::ApplyPreset(key) => {
+            let car = half_car_preset(&key).ok_or_else(|| format!("preset: no half car '{key}'"))?.car;
+            state.input.car = car;
+            state.seat_m = seat_on(&car, state.seat_m);
+        }
+    }
+    Ok(())
+}
+
+impl Reducible for HalfCarState {
+    type Action = HalfCarAction;
+
+    fn reduce(self: Rc<Self>, action: HalfCarAction) -> Rc<Self> {
+        let mut next = (*self).clone();
+        match apply(&mut next, action) {
+            Ok(()) => next.notice = None,
+            Err(msg) => {
+                next = (*self).clone();
+                next.notice = Some(msg);
+            }
+        }
+        Rc::new(next)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use qcar_sim::CarParam;
+    use qcar_sim::half_car::{BodyParam, CornerParam};
+
+    const KS_FRONT: HalfCarParam = HalfCarParam::Corner(Axle::Front, CornerParam::Car(CarParam::SpringRate));
+
+    #[test]
+    fn rear_same_as_front_edits_both_axles_and_a_refused_value_keeps_the_last_good_car() {
+        let s = Rc::new(HalfCarState::default());
+        let one = s.clone().reduce(HalfCarAction::Set(KS_FRONT, Ok(30_000.0)));
+        assert_eq!(one.car().front.spring_rate_n_per_m, 30_000.0);
+        assert_ne!(one.car().rear.spring_rate_n_per_m, 30_000.0, "one axle only");
+        let same = one.reduce(HalfCarAction::SetRearSame(true));
+        assert_eq!(same.car().rear, same.car().front, "on: the rear takes the front's corner");
+        let both = same.reduce(HalfCarAction::Set(KS_FRONT, Ok(25_000.0)));
+        assert_eq!((both.car().front.spring_rate_n_per_m, both.car().rear.spring_rate_n_per_m), (25_000.0, 25_000.0));
+        let bad = both.clone().reduce(HalfCarAction::Set(KS_FRONT, Ok(-1.0)));
+        assert_eq!(bad.car(), both.car());
+        let msg = bad.notice.clone().expect("a message");
+        assert!(msg.contains("ks-front") && msg.contains("1000"), "{msg}");
+        let nan = both.clone().reduce(HalfCarAction::Set(HalfCarParam::Body(BodyParam::Mass), Ok(f64::NAN)));
+        assert!(nan.notice.as_deref().is_some_and(|m| m.contains("mass")), "{:?}", nan.notice);
+    }
+
+    #[test]
+    fn the_seat_stays_on_the_body() {
+        let mut s = HalfCarState::default();
+        apply(&mut s, HalfCarAction::SetSeat(Ok(1.2))).expect("on the body");
+        apply(&mut s, HalfCarAction::Set(HalfCarParam::Body(BodyParam::CgToFront), Ok(1.0))).expect("a shorter nose");
+        assert_eq!(s.seat_m, 1.0, "the seat moved back with the axle");
+        let e = apply(&mut s, HalfCarAction::SetSeat(Ok(-2.0))).expect_err("behind the rear axle");
+        assert!(e.contains("not on the body") && e.contains("seat"), "{e}");
+        assert_eq!(s.seat_m, 1.0);
+    }
+}

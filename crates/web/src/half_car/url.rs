@@ -1,0 +1,180 @@
+//! The half car's permalinks: `model=half-car`, then every car parameter under the CLI's flag
+//! name (`mass`, `iy`, `a`, `b`, `ks-front`, `cr-rear`, … from the table), the bump test's
+//! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `chart`:
+//! a bump chart key), `rear-same=1` and `embed`. Only what differs from the default car is
+//! written, so a link stays short; state → URL → state is the identity.
+//!
+//! Decoding never fails: an unknown key is ignored, a bad value keeps that field's default and
+//! adds a notice naming the key and its allowed range (the quarter car's rules, `crate::url`).
+
+use qcar_plot::HalfCarBumpChart;
+use qcar_sim::BumpParam;
+use qcar_sim::half_car::{HalfCarOutput, SEAT_POSITION, half_car_params, param_of_key};
+
+use super::panels::HalfCarPanel;
+use super::state::{HalfCarAction, HalfCarState, apply};
+
+/// The `model` value of the half car.
+pub const MODEL: &str = "half-car";
+
+fn num(x: f64) -> String {
+    // Rust's shortest round-trip formatting.
+    format!("{x}")
+}
+
+/// The query of `state` (without `?`), `embed` naming one panel shown alone.
+pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
+    let default = HalfCarState::default();
+    let mut q = form_urlencoded::Serializer::new(String::new());
+    q.append_pair("model", MODEL);
+    for (p, spec) in half_car_params() {
+        if let Some(v) = state.car().get(*p)
+            && default.car().get(*p) != Some(v)
+        {
+            q.append_pair(spec.key, &num(v));
+        }
+    }
+    for p in BumpParam::ALL {
+        let (v, d) = (bump_value(state, p), bump_value(&default, p));
+        if v != d {
+            q.append_pair(p.spec().key, &num(v));
+        }
+    }
+    if state.seat_m != default.seat_m {
+        q.append_pair(SEAT_POSITION.key, &num(state.seat_m));
+    }
+    q.append_pair("frf", state.output.key());
+    q.append_pair("chart", state.chart.key());
+    if state.rear_same {
+        q.append_pair("rear-same", "1");
+    }
+    if let Some(p) = embed {
+        q.append_pair("embed", p.key());
+    }
+    q.finish()
+}
+
+fn bump_value(s: &HalfCarState, p: BumpParam) -> f64 {
+    match p {
+        BumpParam::Height => s.input.road.height_m,
+        BumpParam::Length => s.input.road.length_m,
+        BumpParam::Speed => s.input.speed_m_per_s,
+        BumpParam::SimulatedTime => s.input.duration_s,
+    }
+}
+
+fn number(key: &str, value: &str) -> Result<f64, String> {
+    value.trim().parse::<f64>().map_err(|_| format!("{key}: '{value}' is not a number"))
+}
+
+/// The state a query asks for, the panel it embeds and a notice per bad value.
+pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) {
+    let mut state = HalfCarState::default();
+    let (mut embed, mut notices) = (None, Vec::new());
+    let mut seen: Vec<String> = Vec::new();
+    let (mut seat, mut rear_same) = (None, false);
+    for (k, v) in form_urlencoded::parse(query.trim_start_matches('?').as_bytes()) {
+        if seen.contains(&k.to_string()) {
+            notices.push(format!("{k}: given twice, the first value kept"));
+            continue;
+        }
+        seen.push(k.to_string());
+        let action = if let Some(p) = param_of_key(&k) {
+            Some(HalfCarAction::Set(p, number(&k, &v)))
+        } else if let Some(p) = BumpParam::ALL.into_iter().find(|p| p.spec().key == k) {
+            Some(HalfCarAction::SetBump(p, number(&k, &v)))
+        } else {
+            match &*k {
+                // The seat is checked against a and b, which may come later in the query.
+                "seat" => {
+                    seat = Some(number(&k, &v));
+                    None
+                }
+                "frf" => match HalfCarOutput::from_key(&v) {
+                    Some(o) => Some(HalfCarAction::SetOutput(o)),
+                    None => {
+                        let keys: Vec<&str> = HalfCarOutput::ALL.iter().map(|o| o.key()).collect();
+                        notices.push(format!("frf: '{v}' is not an output; one of {}", keys.join(", ")));
+                        None
+                    }
+                },
+                "chart" => match HalfCarBumpChart::from_key(&v) {
+                    Some(c) => Some(HalfCarAction::SetChart(c)),
+                    None => {
+                        let keys: Vec<&str> = HalfCarBumpChart::ALL.iter().map(|c| c.key()).collect();
+                        notices.push(format!("chart: '{v}' is not a chart; one of {}", keys.join(", ")));
+                        None
+                    }
+                },
+                "rear-same" => {
+                    rear_same = v == "1";
+                    None
+                }
+                "embed" => {
+                    embed = HalfCarPanel::ALL.into_iter().find(|p| p.key() == v);
+                    if embed.is_none() {
+                        notices.push(format!("embed: '{v}' is not a half-car panel"));
+                    }
+                    None
+                }
+                _ => None,
+            }
+        };
+        if let Some(a) = action
+            && let Err(msg) = apply(&mut state, a)
+        {
+            notices.push(msg);
+        }
+    }
+    // A link's values are applied as given (each axle its own); "rear same" joins the axles for
+    // what the user edits afterwards.
+    state.rear_same = rear_same;
+    if let Some(s) = seat
+        && let Err(msg) = apply(&mut state, HalfCarAction::SetSeat(s))
+    {
+        notices.push(msg);
+    }
+    (state, embed, notices)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use qcar_sim::CarParam;
+    use qcar_sim::corner::Axle;
+    use qcar_sim::half_car::{CornerParam, HalfCarParam};
+
+    #[test]
+    fn a_link_round_trips_the_state_under_the_cli_flag_names() {
+        let mut s = HalfCarState::default();
+        let cr_rear = HalfCarParam::Corner(Axle::Rear, CornerParam::Car(CarParam::ReboundDamping));
+        apply(&mut s, HalfCarAction::Set(cr_rear, Ok(2345.5))).expect("in range");
+        apply(&mut s, HalfCarAction::SetBump(BumpParam::Speed, Ok(17.25))).expect("in range");
+        apply(&mut s, HalfCarAction::SetSeat(Ok(-0.4))).expect("on the body");
+        s.output = HalfCarOutput::Pitch;
+        s.chart = HalfCarBumpChart::Pitch;
+        s.rear_same = true;
+        let q = encode(&s, Some(HalfCarPanel::Frf));
+        assert!(q.starts_with("model=half-car&"), "{q}");
+        assert!(q.contains("cr-rear=2345.5") && q.contains("speed=17.25") && q.contains("seat=-0.4"), "{q}");
+        assert!(!q.contains("ks-front"), "defaults are not written: {q}");
+        let (back, embed, notices) = decode(&q);
+        assert_eq!((back, embed, notices), (s, Some(HalfCarPanel::Frf), vec![]));
+    }
+
+    #[test]
+    fn bad_values_name_the_key_and_its_range_and_keep_the_default() {
+        let (s, embed, notices) = decode("model=half-car&ks-rear=-5&mass=abc&frf=nope&seat=9&iy=600&iy=700&embed=x");
+        let d = HalfCarState::default();
+        assert_eq!(s.car().rear, d.car().rear);
+        assert_eq!(s.car().mass_kg, d.car().mass_kg);
+        assert_eq!(s.car().pitch_inertia_kg_m2, 600.0, "the first of a repeated key");
+        assert_eq!(embed, None);
+        let all = notices.join(" | ");
+        for needle in
+            ["ks-rear", "1000", "mass: 'abc' is not a number", "frf: 'nope'", "seat", "iy: given twice", "embed: 'x'"]
+        {
+            assert!(all.contains(needle), "{needle} in {all}");
+        }
+    }
+}

@@ -1,0 +1,127 @@
+// The half car on the page: its own bundle, chosen by the model switch (model=half-car in the
+// link; the quarter car stays the default), its parameters in the URL under the CLI's flag
+// names, the sliders moving the equations, the modes and flat-ride card, the frequency response
+// with the wheelbase-filtering nulls moving with the speed, and the bump; a bad link value is
+// named; the downloads carry the CLI's JSON keys; axe finds nothing at either width.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { serveDist, launch, waitForDraws, screenshot, axe } from './harness.mjs';
+
+let server;
+before(async () => { server = await serveDist(); });
+after(async () => { await server?.close(); });
+
+const query = (page) => new URL(page.url()).searchParams;
+
+test('the half car: model switch, sliders, nulls that move with speed, the link, downloads', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    // The quarter car is the default page, and its switch leads to the half car.
+    await page.goto(server.url);
+    await page.locator('#frf-chart').waitFor();
+    assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Quarter car');
+    await page.locator('#model-switch a[data-model="half-car"]').click();
+    await page.waitForFunction(() => location.search.includes('model=half-car'));
+    await waitForDraws(page, '#hc-frf-chart');
+    await waitForDraws(page, '#hc-bump-chart-canvas');
+    assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Half car');
+    assert.match(await page.locator('h1').innerText(), /half car/);
+    // The index lists the half car's panels only.
+    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)),
+      ['equations', 'modes', 'frf', 'bump']);
+    // Four modes, three of Olley's rules, M C K with the default car's numbers (M = 420 kg).
+    assert.equal(await page.locator('#hc-modal-table tbody tr').count(), 4);
+    assert.equal(await page.locator('#flat-ride li').count(), 3);
+    assert.equal((await page.locator('#hc-mass-matrix tbody tr').first().locator('td').first().innerText()).trim(), '420');
+
+    // The speed moves the nulls: heave's first at V/2L.
+    const nulls = async () => page.locator('#hc-nulls').innerText();
+    const before = await nulls();
+    await page.locator('.param-number[data-key="speed"]').fill('108');
+    await page.locator('.param-number[data-key="speed"]').press('Enter');
+    await page.waitForFunction((b) => document.querySelector('#hc-nulls')?.innerText !== b, before);
+    const l = 1.4 + 1.47;
+    const first = Number((await nulls()).match(/heave nulls \(f = \(2k \+ 1\) V\/2L\): ([0-9.]+)/)[1]);
+    assert.ok(Math.abs(first - 30 / (2 * l)) < 0.006, `the first heave null at 108 km/h: ${first} Hz, V/2L = ${30 / (2 * l)}`);
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('speed') === '30');
+
+    // A car slider: the front spring, in the URL under the CLI's flag name; the mass matrix's
+    // neighbour K changes, the rear stays.
+    const k00 = async () => (await page.locator('#hc-stiffness-matrix tbody tr').first().locator('td').first().innerText()).trim();
+    const kBefore = await k00();
+    await page.locator('.param-number[data-key="ks-front"]').fill('30000');
+    await page.locator('.param-number[data-key="ks-front"]').press('Enter');
+    await page.waitForFunction((k) => {
+      const td = document.querySelector('#hc-stiffness-matrix tbody tr td');
+      return td && td.innerText.trim() !== k;
+    }, kBefore);
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('ks-front') === '30000');
+    assert.equal(query(page).get('ks-rear'), null, 'the rear is unchanged (defaults are not written)');
+    // Rear same as front: one group edits both.
+    await page.locator('#rear-same').check();
+    assert.equal(await page.locator('#axle-rear').count(), 0);
+    await page.locator('.param-number[data-key="cr-front"]').fill('2000');
+    await page.locator('.param-number[data-key="cr-front"]').press('Enter');
+    await page.waitForFunction(() => {
+      const q = new URLSearchParams(location.search);
+      return q.get('cr-front') === '2000' && q.get('cr-rear') === '2000' && q.get('rear-same') === '1';
+    });
+
+    // Outputs and charts from the selects.
+    await page.locator('#hc-frf-output').selectOption('pitch');
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('frf') === 'pitch');
+    await page.locator('#hc-bump-chart').selectOption('pitch');
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('chart') === 'pitch');
+
+    // Downloads: the frequency response's JSON with the CLI's keys, the bump's CSV.
+    const grab = async (sel) => {
+      const [d] = await Promise.all([page.waitForEvent('download'), page.locator(sel).click()]);
+      return { name: d.suggestedFilename(), text: await readFile(await d.path(), 'utf8') };
+    };
+    const frf = await grab('#hc-frf-export button[data-export="JSON"]');
+    const json = JSON.parse(frf.text);
+    assert.ok(json.parameters && json.parameters.mass === 420, Object.keys(json).join(','));
+    const csv = await grab('#hc-bump-export button[data-export="CSV"]');
+    assert.match(csv.text.split('\n')[0], /^t_s,/);
+    assert.ok(csv.text.trim().split('\n').length > 100);
+
+    // The link restores the page.
+    const link = page.url();
+    await page.goto('about:blank');
+    await page.goto(link);
+    await waitForDraws(page, '#hc-frf-chart');
+    assert.equal(await page.locator('#hc-frf-output').inputValue(), 'pitch');
+    assert.equal(await page.locator('.param-number[data-key="cr-front"]').inputValue(), '2000');
+
+    await screenshot(page, 'half-car-1440');
+    assert.deepEqual(await axe(page), [], 'axe at 1440 px');
+    await page.setViewportSize({ width: 360, height: 800 });
+    await page.locator('#frf-panel').scrollIntoViewIfNeeded();
+    await screenshot(page, 'half-car-360');
+    await page.setViewportSize({ width: 390, height: 844 });
+    assert.deepEqual(await axe(page), [], 'axe at 390 px');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('a bad half-car link names the field and its range, and the page still works', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car&ks-front=-3&mass=NaN&frf=bogus`);
+    await waitForDraws(page, '#hc-frf-chart');
+    const notice = await page.locator('#notice').innerText();
+    for (const needle of ['ks-front', 'mass', 'frf']) assert.ok(notice.includes(needle), `${needle} in ${notice}`);
+    assert.equal(await page.locator('.param-number[data-key="mass"]').inputValue(), '420', 'the default kept');
+    // A value out of range typed in: named, the last good car kept.
+    await page.locator('.param-number[data-key="iy"]').fill('1');
+    await page.locator('.param-number[data-key="iy"]').press('Enter');
+    await page.waitForFunction(() => /iy/.test(document.querySelector('#notice')?.innerText ?? ''));
+    assert.equal(await page.locator('body').evaluate((b) => /NaN/.test(b.innerText)), false, 'no NaN shown');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
