@@ -1,18 +1,12 @@
-//! The half car's shell: the state from the URL (read once at mount, kept in step), the
-//! modes shared by the panels that show them, and the layout (every panel, or one embedded).
+//! The half car's shell: the state from the URL (read once at mount, kept in step) and the
+//! layout (every panel, or one embedded), each panel in its slot (`slots.rs`).
 
-use std::rc::Rc;
-
-use qcar_sim::half_car::{flat_ride, half_car_modes};
 use yew::prelude::*;
 
 use super::panels::HalfCarPanel;
-use super::panels::bump::HalfCarBumpPanel;
-use super::panels::equations::HalfCarEquations;
-use super::panels::frf::HalfCarFrfPanel;
-use super::panels::modes::HalfCarModesPanel;
 use super::params::HalfCarParams;
-use super::state::{HalfCarAction, HalfCarState};
+use super::slots::HalfCarSlot;
+use super::state::HalfCarState;
 use super::url;
 
 /// How long the URL waits for the state to settle, ms (the quarter car's rule: a drag is one
@@ -49,34 +43,11 @@ pub fn half_car_app() -> Html {
             move || drop(timeout)
         });
     }
-    let car = state.input.car;
-    let modes = use_memo(car, |c| Rc::new(half_car_modes(c)));
-    let flat = use_memo(car, |c| Rc::new(flat_ride(c)));
     let dispatch = state.dispatcher();
-    let on_output = {
-        let d = dispatch.clone();
-        Callback::from(move |o| d.dispatch(HalfCarAction::SetOutput(o)))
-    };
-    let on_chart = {
-        let d = dispatch.clone();
-        Callback::from(move |c| d.dispatch(HalfCarAction::SetChart(c)))
-    };
-    let v = state.input.speed_m_per_s;
+    // The panels at the top of the page (or the one embedded) guess they are seen.
     let panel = |p: HalfCarPanel| -> Html {
-        let body = match p {
-            HalfCarPanel::Equations => html! { <HalfCarEquations {car} speed_m_per_s={v} /> },
-            HalfCarPanel::Modes => {
-                html! { <HalfCarModesPanel {car} modes={(*modes).clone()} flat={(*flat).clone()} /> }
-            }
-            HalfCarPanel::Frf => html! {
-                <HalfCarFrfPanel {car} modes={(*modes).clone()} speed_m_per_s={v} seat_m={state.seat_m}
-                    output={state.output} on_output={on_output.clone()} />
-            },
-            HalfCarPanel::Bump => {
-                html! { <HalfCarBumpPanel input={state.input} chart={state.chart} on_chart={on_chart.clone()} /> }
-            }
-        };
-        html! { <div class="panel-slot" key={p.key()} data-panel={p.key()}>{ body }</div> }
+        let top = embed.is_some() || matches!(p, HalfCarPanel::Equations | HalfCarPanel::Modes | HalfCarPanel::Frf);
+        html! { <HalfCarSlot key={p.key()} panel={p} state={(*state).clone()} dispatch={dispatch.clone()} {top} /> }
     };
     let params = html! { <HalfCarParams state={(*state).clone()} dispatch={dispatch.clone()} /> };
     match embed {

@@ -5,11 +5,12 @@
 //! - [`state`]: the state and its reducer (values checked against the table rows).
 //! - [`url`]: its permalinks, the CLI's flag names as keys.
 //! - [`params`]: the controls; [`panels`]: equations, modes and flat ride, frequency
-//!   response, bump; [`app`]: the shell.
+//!   response, bump; [`slots`]: each panel computed while it is seen; [`app`]: the shell.
 
 pub mod app;
 pub mod panels;
 pub mod params;
+pub mod slots;
 pub mod state;
 pub mod url;
 

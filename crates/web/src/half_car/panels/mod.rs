@@ -35,6 +35,16 @@ impl HalfCarPanel {
     pub const ALL: [HalfCarPanel; 4] =
         [HalfCarPanel::Equations, HalfCarPanel::Modes, HalfCarPanel::Frf, HalfCarPanel::Bump];
 
+    /// Its heading.
+    pub fn title(self) -> &'static str {
+        match self {
+            HalfCarPanel::Equations => "Equations of motion",
+            HalfCarPanel::Modes => "Natural frequencies and modes",
+            HalfCarPanel::Frf => "Frequency response",
+            HalfCarPanel::Bump => "Bump response",
+        }
+    }
+
     /// URL value and id stem (`embed=frf`, `#frf-panel`).
     pub fn key(self) -> &'static str {
         match self {

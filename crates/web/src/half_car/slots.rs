@@ -1,0 +1,100 @@
+//! Work in proportion to what is on screen, for the half car: each panel sits in a slot that
+//! watches whether it is in view and defers what it reads while it is not (the quarter car's
+//! hooks, `hooks::use_on_screen` and `hooks::use_deferred`), so a slider dragged at the top of
+//! the page computes and draws only the panels seen. What each panel reads:
+//!
+//! | panel | reads |
+//! |---|---|
+//! | equations | the car, the speed (the rear input's delay) |
+//! | modes | the car |
+//! | frequency response | the car, the speed, the seat, the output |
+//! | bump | the bump test's input (car, bump, speed, time), the chart |
+
+use std::rc::Rc;
+
+use qcar_sim::half_car::{HalfCarBumpInput, flat_ride, half_car_modes};
+use yew::prelude::*;
+
+use super::panels::HalfCarPanel;
+use super::panels::bump::HalfCarBumpPanel;
+use super::panels::equations::HalfCarEquations;
+use super::panels::frf::HalfCarFrfPanel;
+use super::panels::modes::HalfCarModesPanel;
+use super::state::{HalfCarAction, HalfCarState};
+use crate::hooks::{use_deferred, use_on_screen};
+
+/// What `panel` reads of `s`, the rest at its default (so that a change it does not read
+/// leaves its props equal).
+fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
+    let d = HalfCarState::default();
+    let car_and_speed = HalfCarBumpInput { car: s.input.car, speed_m_per_s: s.input.speed_m_per_s, ..d.input };
+    match panel {
+        HalfCarPanel::Equations => HalfCarState { input: car_and_speed, ..d },
+        HalfCarPanel::Modes => HalfCarState { input: HalfCarBumpInput { car: s.input.car, ..d.input }, ..d },
+        HalfCarPanel::Frf => HalfCarState { input: car_and_speed, seat_m: s.seat_m, output: s.output, ..d },
+        HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, ..d },
+    }
+}
+
+/// Properties of [`HalfCarSlot`].
+#[derive(Properties, PartialEq)]
+pub struct HalfCarSlotProps {
+    /// Which panel.
+    pub panel: HalfCarPanel,
+    /// The whole state.
+    pub state: HalfCarState,
+    /// The reducer's dispatcher (the panels' selects).
+    pub dispatch: UseReducerDispatcher<HalfCarState>,
+    /// Whether it is at the top of the page (or embedded alone): it guesses it is seen.
+    #[prop_or_default]
+    pub top: bool,
+}
+
+/// One half-car panel, computed while it is seen.
+#[function_component(HalfCarSlot)]
+pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
+    let node = use_node_ref();
+    let on_screen = use_on_screen(node.clone(), props.top);
+    let latest = read_by(props.panel, &props.state);
+    let shown = use_deferred(latest.clone(), on_screen);
+    let current = shown.as_ref() == Some(&latest);
+    let car = shown.as_ref().map(|s| s.input.car);
+    let wants_modes = matches!(props.panel, HalfCarPanel::Modes | HalfCarPanel::Frf);
+    let modes = use_memo(car.filter(|_| wants_modes), |car| car.as_ref().map(|c| Rc::new(half_car_modes(c))));
+    let flat =
+        use_memo(car.filter(|_| props.panel == HalfCarPanel::Modes), |car| car.as_ref().map(|c| Rc::new(flat_ride(c))));
+    let d = props.dispatch.clone();
+    let body = match (shown, (*modes).clone(), (*flat).clone()) {
+        (None, ..) => placeholder(props.panel),
+        (Some(s), modes, flat) => {
+            let (car, v) = (s.input.car, s.input.speed_m_per_s);
+            match (props.panel, modes, flat) {
+                (HalfCarPanel::Equations, ..) => html! { <HalfCarEquations {car} speed_m_per_s={v} /> },
+                (HalfCarPanel::Modes, Some(modes), Some(flat)) => html! { <HalfCarModesPanel {car} {modes} {flat} /> },
+                (HalfCarPanel::Frf, Some(modes), _) => {
+                    let on_output = Callback::from(move |o| d.dispatch(HalfCarAction::SetOutput(o)));
+                    html! { <HalfCarFrfPanel {car} {modes} speed_m_per_s={v} seat_m={s.seat_m} output={s.output} {on_output} /> }
+                }
+                (HalfCarPanel::Bump, ..) => {
+                    let on_chart = Callback::from(move |c| d.dispatch(HalfCarAction::SetChart(c)));
+                    html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} /> }
+                }
+                (p, ..) => placeholder(p),
+            }
+        }
+    };
+    html! {
+        <div class="panel-slot" ref={node} data-panel={props.panel.key()} data-current={if current { "true" } else { "false" }}>
+            { body }
+        </div>
+    }
+}
+
+fn placeholder(panel: HalfCarPanel) -> Html {
+    html! {
+        <section class={classes!("panel", "placeholder", format!("placeholder-{}", panel.key()))}
+            id={format!("{}-panel", panel.key())} aria-label={panel.title()} aria-busy="true">
+            <h2>{ panel.title() }</h2>
+        </section>
+    }
+}
