@@ -13,8 +13,12 @@
 
 const CACHE = 'qcar-lab';
 
-/** The Web Worker's files (Trunk names them without a hash; no page names them). */
-const WORKER_FILES = ['qcar-worker_loader.js', 'qcar-worker.js', 'qcar-worker_bg.wasm'];
+/** The files Trunk names without a hash that no attribute of a page names: the Web Worker's and
+ * the other models' bundles (the page's loader builds their names). */
+const WORKER_FILES = [
+  'qcar-worker_loader.js', 'qcar-worker.js', 'qcar-worker_bg.wasm',
+  'qcar-half-car.js', 'qcar-half-car_bg.wasm', 'qcar-control.js', 'qcar-control_bg.wasm',
+];
 
 /** The site's own files a page references (href/src attributes, and the bundles its loader
  * script names in quotes: each model's JS and wasm), relative or same-origin. */

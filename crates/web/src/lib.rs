@@ -7,6 +7,7 @@
 
 pub mod app;
 pub mod components;
+pub mod control;
 pub mod dom;
 pub mod export;
 pub mod half_car;

@@ -72,6 +72,25 @@ impl Default for AppState {
 /// control already rejected what was typed (controls check in their display units).
 pub type Entered = Result<f64, String>;
 
+/// Any page's reducer step: `apply` the action to a copy of the state; on a refusal the state
+/// stays as it was and its `notice` says why; an accepted action clears the notice.
+pub fn reduce_checked<S: Clone, A>(
+    state: &S,
+    action: A,
+    apply: fn(&mut S, A) -> Result<(), String>,
+    notice: fn(&mut S) -> &mut Option<String>,
+) -> Rc<S> {
+    let mut next = state.clone();
+    match apply(&mut next, action) {
+        Ok(()) => *notice(&mut next) = None,
+        Err(msg) => {
+            next = state.clone();
+            *notice(&mut next) = Some(msg);
+        }
+    }
+    Rc::new(next)
+}
+
 /// What the user did.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {

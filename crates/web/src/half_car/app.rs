@@ -8,10 +8,7 @@ use super::params::HalfCarParams;
 use super::slots::HalfCarSlot;
 use super::state::HalfCarState;
 use super::url;
-
-/// How long the URL waits for the state to settle, ms (the quarter car's rule: a drag is one
-/// history entry's worth of rewrites, not hundreds).
-const URL_DELAY_MS: u32 = 250;
+use crate::hooks::use_query_sync;
 
 fn from_location() -> (HalfCarState, Option<HalfCarPanel>) {
     let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
@@ -31,18 +28,7 @@ pub fn half_car_app() -> Html {
         move || s
     });
     let embed = initial.1;
-    {
-        let clean = HalfCarState { notice: None, ..(*state).clone() };
-        use_effect_with(clean, move |s| {
-            let query = url::encode(s, embed);
-            let timeout = gloo_timers::callback::Timeout::new(URL_DELAY_MS, move || {
-                if let Some(h) = web_sys::window().and_then(|w| w.history().ok()) {
-                    h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("?{query}"))).ok();
-                }
-            });
-            move || drop(timeout)
-        });
-    }
+    use_query_sync(url::encode(&HalfCarState { notice: None, ..(*state).clone() }, embed));
     let dispatch = state.dispatcher();
     // The panels at the top of the page (or the one embedded) guess they are seen.
     let panel = |p: HalfCarPanel| -> Html {

@@ -140,15 +140,7 @@ impl Reducible for HalfCarState {
     type Action = HalfCarAction;
 
     fn reduce(self: Rc<Self>, action: HalfCarAction) -> Rc<Self> {
-        let mut next = (*self).clone();
-        match apply(&mut next, action) {
-            Ok(()) => next.notice = None,
-            Err(msg) => {
-                next = (*self).clone();
-                next.notice = Some(msg);
-            }
-        }
-        Rc::new(next)
+        crate::state::reduce_checked(&*self, action, apply, |s| &mut s.notice)
     }
 }
 

@@ -24,3 +24,18 @@ pub fn use_url_sync(state: AppState, embed: Embed) {
         move || drop(timeout)
     });
 }
+
+/// Writes `?{query}` into the address bar once it has rested (any page's query: the half car's
+/// and the control page's).
+#[hook]
+pub fn use_query_sync(query: String) {
+    use_effect_with(query, move |query| {
+        let query = query.clone();
+        let timeout = Timeout::new(URL_DELAY_MS, move || {
+            if let Some(h) = web_sys::window().and_then(|w| w.history().ok()) {
+                h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("?{query}"))).ok();
+            }
+        });
+        move || drop(timeout)
+    });
+}

@@ -1,0 +1,63 @@
+//! The control page's shell: the state from the URL (read once, kept in step), the law's
+//! analysis memoised on what it reads, the trade-off once the sliders rest, and the layout.
+
+use yew::prelude::*;
+
+use super::panels::frf::ControlFrfPanel;
+use super::panels::law::LawPanel;
+use super::panels::ride::ControlRidePanel;
+use super::panels::tradeoff::TradeoffPanel;
+use super::params::ControlParams;
+use super::results::{analysis, tradeoff};
+use super::state::{ControlAction, ControlState};
+use super::url;
+use crate::hooks::use_debounced;
+use crate::hooks::use_query_sync;
+
+/// How long the sliders must rest before the trade-off (15 designs a law) is computed, ms.
+const TRADEOFF_REST_MS: u32 = 200;
+
+fn from_location() -> ControlState {
+    let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+    let (mut state, notices) = url::decode(&query);
+    if !notices.is_empty() {
+        state.notice = Some(notices.join(" · "));
+    }
+    state
+}
+
+/// The control page.
+#[function_component(ControlApp)]
+pub fn control_app() -> Html {
+    let state = use_reducer(from_location);
+    use_query_sync(url::encode(&ControlState { notice: None, ..(*state).clone() }));
+    let inputs = (state.car, state.control, state.class, state.speed_m_per_s.to_bits());
+    let a = use_memo(inputs, analysis);
+    let rested = use_debounced(inputs, TRADEOFF_REST_MS);
+    let t = use_memo(rested, tradeoff);
+    // The last fronts stay on screen while the sliders move (marked as such).
+    let stale = rested != inputs;
+    let dispatch = state.dispatcher();
+    let on_output = {
+        let d = dispatch.clone();
+        Callback::from(move |o| d.dispatch(ControlAction::SetOutput(o)))
+    };
+    let (car, control) = (state.car, state.control);
+    html! {
+        <main class="layout control" data-model={url::MODEL}>
+            <header class="masthead">
+                <h1>{ "Quarter-Car Lab: semi-active and active suspension" }</h1>
+                <p class="tagline">{ "A force between body and wheel: skyhook, groundhook, their hybrid and the LQR against the passive damper." }</p>
+            </header>
+            <ControlParams state={(*state).clone()} dispatch={dispatch.clone()} />
+            <div class="panel-slot" data-panel="law"><LawPanel {control} analysis={(*a).clone()} /></div>
+            <div class="panel-slot" data-panel="frf">
+                <ControlFrfPanel {car} {control} analysis={(*a).clone()} output={state.output} {on_output} />
+            </div>
+            <div class="panel-slot" data-panel="random">
+                <ControlRidePanel {control} class={state.class} speed_m_per_s={state.speed_m_per_s} analysis={(*a).clone()} />
+            </div>
+            <div class="panel-slot" data-panel="tradeoff"><TradeoffPanel car={rested.0} control={rested.1} tradeoff={(*t).clone()} {stale} /></div>
+        </main>
+    }
+}

@@ -1,0 +1,67 @@
+//! The law panel: what the force is, with the current coefficients; for the LQR the gains the
+//! Riccati equation gives and the closed loop's slowest pole; the invariant points with the
+//! car's numbers (Hedrick & Butsuen 1990).
+
+use std::rc::Rc;
+
+use qcar_sim::control::{Control, Law};
+use yew::prelude::*;
+
+use super::sig;
+use crate::control::results::Analysis;
+
+/// Properties of [`LawPanel`].
+#[derive(Properties, PartialEq)]
+pub struct LawPanelProps {
+    /// The law and its coefficients.
+    pub control: Control,
+    /// Its analysis.
+    pub analysis: Rc<Analysis>,
+}
+
+/// The law panel.
+#[function_component(LawPanel)]
+pub fn law_panel(props: &LawPanelProps) -> Html {
+    let (c, a) = (&props.control, &props.analysis);
+    let coefficients = c.active_params().into_iter().map(|(p, v)| {
+        let s = p.spec();
+        html! { <li data-key={s.key}>{ format!("{} {} = {} {}", s.label, s.symbol, sig(v, 4), s.unit) }</li> }
+    });
+    let lqr = match &a.lqr {
+        None => html! {},
+        Some(Ok(d)) => {
+            let [k1, k2, k3, k4] = d.gains;
+            html! {
+                <p id="lqr-gains">{ format!(
+                    "Gains from the Riccati equation: k1 = {} N/m, k2 = {} N·s/m, k3 = {} N/m, k4 = {} N·s/m \
+                     (relative residual {:.1e}; slowest closed-loop pole at Re λ = {} 1/s: stable).",
+                    sig(k1, 4), sig(k2, 4), sig(k3, 4), sig(k4, 4), d.riccati_residual, sig(d.closed_loop_abscissa, 3)
+                ) }</p>
+            }
+        }
+        Some(Err(e)) => html! { <div class="notice" role="alert" id="lqr-error">{ e.clone() }</div> },
+    };
+    let p = &a.invariant;
+    let tau = std::f64::consts::TAU;
+    html! {
+        <section class="panel law-panel" id="law-panel" aria-label="Control law">
+            <h2>{ "The control law" }</h2>
+            <p class="equation" id="law-formula">{ format!("{}: {}", c.law.label(), c.law.formula()) }</p>
+            <p class="note">{ "u is a force between body and wheel, up on the body and down on the wheel, beside the passive spring Ks and damper Cs." }</p>
+            if c.law == Law::Passive {
+                <p class="note">{ "No control: the car's own spring and damper." }</p>
+            } else {
+                <ul class="coefficients">{ for coefficients }</ul>
+            }
+            { lqr }
+            <h3>{ "The invariant points" }</h3>
+            <p id="invariant-points">{ format!(
+                "Whatever the law, a force between the masses cannot change the body's acceleration at √(Kt/Mu) = {} Hz, where it is \
+                 Kt/Ms = {} (m/s²) per m of road, nor the suspension travel at √(Kt/(Ms + Mu)) = {} Hz, where it is (Ms + Mu)/Ms = {} \
+                 (exact with Ct = 0). They are marked on the frequency response.",
+                sig(p.body_accel_omega_rad_s / tau, 4), sig(p.body_accel_per_road_s2, 4),
+                sig(p.travel_omega_rad_s / tau, 4), sig(p.travel_per_road, 4)
+            ) }</p>
+        </section>
+    }
+}

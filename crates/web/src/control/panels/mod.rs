@@ -1,0 +1,20 @@
+//! The control page's panels: the law (its formula, coefficients, the LQR's gains, the
+//! invariant points), the frequency response against the passive car's, the ride on a random
+//! road with what the actuator does, and the trade-off of every law.
+
+pub mod frf;
+pub mod law;
+pub mod ride;
+pub mod tradeoff;
+
+use qcar_sim::control::Control;
+
+/// `skyhook-ideal-ms240-cs500`: what a download's name says of the law and the car.
+pub fn stem(car: &qcar_sim::QuarterCar, control: &Control) -> String {
+    format!("{}-{}", control.law.key(), crate::export::car_stem_of(car))
+}
+
+/// A number to `digits` significant figures, as text.
+pub fn sig(x: f64, digits: usize) -> String {
+    qcar_plot::ticks::format_sig(x, digits)
+}

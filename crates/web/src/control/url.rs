@@ -1,0 +1,146 @@
+//! The control page's permalinks: `model=control`, the car (`ms, mu, ks, kt, ct`, and `cs` for
+//! the damper), `control` (the law's key, as the CLI's `--control`), each coefficient under the
+//! CLI's flag name (`c-sky`, `lqr-tire-weight`, …), `frf` (an output key), `class`, `speed`.
+//! Only what differs from the page's default is written; state → URL → state is the identity.
+//! Decoding never fails: a bad value keeps the default and adds a notice naming the key.
+
+use qcar_sim::control::{ControlParam, Law};
+use qcar_sim::iso8608::RoadClass;
+use qcar_sim::{BumpParam, CarParam, FrfOutput};
+
+use super::state::{ControlAction, ControlState, apply};
+
+/// The `model` value of the control page.
+pub const MODEL: &str = "control";
+
+/// The car's keys: every row but the damper's two, which are one here (`cs`).
+const CAR: [CarParam; 5] =
+    [CarParam::SprungMass, CarParam::UnsprungMass, CarParam::SpringRate, CarParam::TireRate, CarParam::TireDamping];
+
+/// The damper's key.
+pub const CS: &str = "cs";
+
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+/// The query of `state` (without `?`).
+pub fn encode(s: &ControlState) -> String {
+    let d = ControlState::default();
+    let mut q = form_urlencoded::Serializer::new(String::new());
+    q.append_pair("model", MODEL);
+    for p in CAR {
+        if s.car.get(p) != d.car.get(p) {
+            q.append_pair(p.spec().key, &num(s.car.get(p)));
+        }
+    }
+    if s.car.compression_damping_n_s_per_m != d.car.compression_damping_n_s_per_m {
+        q.append_pair(CS, &num(s.car.compression_damping_n_s_per_m));
+    }
+    q.append_pair("control", s.control.law.key());
+    for p in ControlParam::ALL {
+        if s.control.get(p) != d.control.get(p) {
+            q.append_pair(p.spec().key, &num(s.control.get(p)));
+        }
+    }
+    q.append_pair("frf", s.output.key());
+    q.append_pair("class", s.class.key());
+    if s.speed_m_per_s != d.speed_m_per_s {
+        q.append_pair(BumpParam::Speed.spec().key, &num(s.speed_m_per_s));
+    }
+    q.finish()
+}
+
+fn number(key: &str, value: &str) -> Result<f64, String> {
+    value.trim().parse::<f64>().map_err(|_| format!("{key}: '{value}' is not a number"))
+}
+
+/// The state a query asks for and a notice per bad value.
+pub fn decode(query: &str) -> (ControlState, Vec<String>) {
+    let mut s = ControlState::default();
+    let mut notices = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
+    for (k, v) in form_urlencoded::parse(query.trim_start_matches('?').as_bytes()) {
+        if seen.contains(&k.to_string()) {
+            notices.push(format!("{k}: given twice, the first value kept"));
+            continue;
+        }
+        seen.push(k.to_string());
+        let action = if let Some(p) = CAR.into_iter().find(|p| p.spec().key == k) {
+            Some(ControlAction::SetCar(p, number(&k, &v)))
+        } else if let Some(p) = ControlParam::from_key(&k) {
+            Some(ControlAction::SetCoefficient(p, number(&k, &v)))
+        } else {
+            match &*k {
+                CS => Some(ControlAction::SetCar(CarParam::CompressionDamping, number(&k, &v))),
+                "speed" => Some(ControlAction::SetSpeed(number(&k, &v))),
+                "control" => match Law::from_key(&v) {
+                    Some(l) => Some(ControlAction::SetLaw(l)),
+                    None => {
+                        notices.push(format!(
+                            "control: '{v}' is not a law; one of {}",
+                            Law::LINEAR.map(Law::key).join(", ")
+                        ));
+                        None
+                    }
+                },
+                "frf" => match FrfOutput::from_key(&v) {
+                    Some(o) => Some(ControlAction::SetOutput(o)),
+                    None => {
+                        notices.push(format!(
+                            "frf: '{v}' is not an output; one of {}",
+                            FrfOutput::ALL.map(FrfOutput::key).join(", ")
+                        ));
+                        None
+                    }
+                },
+                "class" => match RoadClass::from_key(&v) {
+                    Some(c) => Some(ControlAction::SetClass(c)),
+                    None => {
+                        notices.push(format!("class: '{v}' is not an ISO 8608 class (A to H)"));
+                        None
+                    }
+                },
+                _ => None,
+            }
+        };
+        if let Some(a) = action
+            && let Err(msg) = apply(&mut s, a)
+        {
+            notices.push(msg);
+        }
+    }
+    (s, notices)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_link_round_trips_under_the_cli_flag_names() {
+        let mut s = ControlState::default();
+        apply(&mut s, ControlAction::SetLaw(Law::Lqr)).expect("linear");
+        apply(&mut s, ControlAction::SetCoefficient(ControlParam::LqrTireWeight, Ok(12345.0))).expect("in range");
+        apply(&mut s, ControlAction::SetCar(CarParam::ReboundDamping, Ok(900.0))).expect("in range");
+        s.class = RoadClass::D;
+        s.output = FrfOutput::Travel;
+        let q = encode(&s);
+        assert!(
+            q.starts_with("model=control&") && q.contains("control=lqr") && q.contains("lqr-tire-weight=12345"),
+            "{q}"
+        );
+        assert!(q.contains("cs=900") && q.contains("class=D") && q.contains("frf=travel"), "{q}");
+        assert_eq!(decode(&q), (s, vec![]));
+    }
+
+    #[test]
+    fn bad_values_are_named_and_the_defaults_kept() {
+        let (s, notices) = decode("model=control&c-sky=-1&control=bogus&ms=abc&class=Z&control=lqr");
+        assert_eq!(s.control, ControlState::default().control);
+        let all = notices.join(" | ");
+        for needle in ["c-sky", "control: 'bogus'", "ms: 'abc'", "class: 'Z'", "control: given twice"] {
+            assert!(all.contains(needle), "{needle} in {all}");
+        }
+    }
+}

@@ -1,0 +1,97 @@
+// The control page (semi-active and active suspension): its own bundle, chosen by the model
+// switch (model=control); the law's frequency response against the passive car's with the
+// invariant points where the car's numbers put them; the ride on a random road with what the
+// actuator does; the LQR's gains; the trade-off drawn once the sliders rest; the link under the
+// CLI's flag names; a semi-active law refused with a message naming the linear one; axe at
+// both widths.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveDist, launch, waitForDraws, screenshot, axe } from './harness.mjs';
+
+let server;
+before(async () => { server = await serveDist(); });
+after(async () => { await server?.close(); });
+
+const cell = async (page, q, design) =>
+  Number((await page.locator(`#control-ride-table td[data-q="${q}"][data-design="${design}"]`).innerText()).split(' ')[0]);
+const setNumber = async (page, key, value) => {
+  const box = page.locator(`.param-number[data-key="${key}"]`);
+  await box.fill(String(value));
+  await box.press('Enter');
+};
+
+test('control: the law against the passive car, the invariant points, the ride, the LQR, the trade-off', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(server.url);
+    await page.locator('#model-switch a[data-model="control"]').click();
+    await waitForDraws(page, '#control-frf-chart');
+    assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Control');
+    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)),
+      ['law', 'frf', 'random', 'tradeoff']);
+    // Skyhook by default: the formula, and the invariant points from the car on the sliders.
+    assert.match(await page.locator('#law-formula').innerText(), /Skyhook \(ideal\): u = −c_sky·żs/);
+    const kt = Number(await page.locator('.param-number[data-key="kt"]').inputValue());
+    const mu = Number(await page.locator('.param-number[data-key="mu"]').inputValue());
+    const ms = Number(await page.locator('.param-number[data-key="ms"]').inputValue());
+    const text = await page.locator('#invariant-points').innerText();
+    const [f1, a1] = text.match(/√\(Kt\/Mu\) = ([0-9.]+) Hz, where it is Kt\/Ms = ([0-9.]+)/).slice(1).map(Number);
+    assert.ok(Math.abs(f1 / (Math.sqrt(kt / mu) / (2 * Math.PI)) - 1) < 5e-4, `${f1} Hz`);
+    assert.ok(Math.abs(a1 / (kt / ms) - 1) < 5e-4, `${a1}`);
+    // Skyhook rides better than the passive damper and needs power part of the time.
+    const [awPassive, awSky] = [await cell(page, 'aw', 'passive'), await cell(page, 'aw', 'law')];
+    assert.ok(awSky < awPassive, `skyhook aw ${awSky} < passive ${awPassive}`);
+    const share = await cell(page, 'power-share', 'law');
+    assert.ok(share > 0 && share < 100, `power share ${share} %`);
+    await waitForDraws(page, '#tradeoff-chart');
+
+    // The LQR: its gains, stable, and its weights in the link under the CLI's flag names.
+    await page.locator('#control-law').selectOption('lqr');
+    await page.locator('#lqr-gains').waitFor();
+    assert.match(await page.locator('#lqr-gains').innerText(), /k1 = .* N\/m, k2 = .* N·s\/m.*stable/);
+    await setNumber(page, 'lqr-tire-weight', 250000);
+    await page.waitForFunction(() => {
+      const q = new URLSearchParams(location.search);
+      return q.get('control') === 'lqr' && q.get('lqr-tire-weight') === '250000' && q.get('model') === 'control';
+    });
+    // The output and the road class from their selects; the trade-off follows once they rest.
+    const draws = Number(await page.locator('#tradeoff-chart').getAttribute('data-draws'));
+    await page.locator('#control-class').selectOption('D');
+    await waitForDraws(page, '#tradeoff-chart', draws + 1);
+    await page.locator('#control-frf-output').selectOption('travel');
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('frf') === 'travel');
+    // The link restores the page.
+    const link = page.url();
+    await page.goto('about:blank');
+    await page.goto(link);
+    await waitForDraws(page, '#control-frf-chart');
+    assert.equal(await page.locator('#control-law').inputValue(), 'lqr');
+    assert.equal(await page.locator('#control-class').inputValue(), 'D');
+    await screenshot(page, 'control-1440');
+    assert.deepEqual(await axe(page), [], 'axe at 1440 px');
+    await page.setViewportSize({ width: 390, height: 844 });
+    assert.deepEqual(await axe(page), [], 'axe at 390 px');
+    await page.setViewportSize({ width: 360, height: 800 });
+    await page.locator('#frf-panel').scrollIntoViewIfNeeded();
+    await screenshot(page, 'control-360');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('control: a semi-active law or a bad value in a link is named, the page still works', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=control&control=skyhook&c-sky=-4&class=Q`);
+    await waitForDraws(page, '#control-frf-chart');
+    const notice = await page.locator('#notice').innerText();
+    for (const needle of ['skyhook-ideal', 'c-sky', "class: 'Q'"]) assert.ok(notice.includes(needle), `${needle} in ${notice}`);
+    await setNumber(page, 'c-sky', 1e9);
+    await page.waitForFunction(() => /c-sky/.test(document.querySelector('#notice')?.innerText ?? ''));
+    assert.equal(await page.locator('body').evaluate((b) => /NaN/.test(b.innerText)), false, 'no NaN shown');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
