@@ -22,5 +22,5 @@ step "cold start (tests/e2e/coldstart.mjs): to the first chart, unthrottled and 
 node tests/e2e/coldstart.mjs
 step "real-road benchmark (tests/e2e/iri-bench.mjs): 100 km of profile in the page"
 node tests/e2e/iri-bench.mjs
-step "long fuzz run: 10 000 random actions (tests/e2e/fuzz.test.mjs)"
-FUZZ_ACTIONS=10000 node --test tests/e2e/fuzz.test.mjs
+step "long fuzz run: 10 000 random actions on each page (tests/e2e/fuzz.test.mjs)"
+FUZZ_ACTIONS=10000 FUZZ_PAGE_ACTIONS=10000 node --test tests/e2e/fuzz.test.mjs

@@ -127,3 +127,95 @@ test(`fuzz: ${N_ACTIONS} random changes (seed ${SEED})`, { timeout: 15 * 60 * 10
     await close();
   }
 });
+
+// The half car's and the control page's controls, the same way (their own bundles): sliders,
+// typed values, selects, toggles and random links with their keys. FUZZ_PAGE_ACTIONS per page
+// (10 000 in ./scripts/bench.sh).
+const N_PAGE = Number(process.env.FUZZ_PAGE_ACTIONS ?? 500);
+const PAGES = {
+  'half-car': {
+    chart: '#hc-frf-chart',
+    selects: ['#hc-preset', '#hc-frf-output', '#hc-bump-chart'],
+    toggles: ['#rear-same', '#copy-link', '#fold-params'],
+    keys: ['mass', 'iy', 'a', 'b', 'ks-front', 'cr-rear', 'mu-rear', 'kt-front', 'speed', 'seat', 'height', 'length', 'duration',
+      'frf', 'chart', 'rear-same', 'embed', 'knee-front', 'zz'],
+  },
+  control: {
+    chart: '#control-frf-chart',
+    selects: ['#control-law', '#control-class', '#control-frf-output'],
+    toggles: ['#copy-link', '#fold-params'],
+    keys: ['ms', 'mu', 'ks', 'kt', 'ct', 'cs', 'control', 'c-sky', 'c-ground', 'hybrid-alpha', 'lqr-travel-weight',
+      'lqr-tire-weight', 'lqr-force-weight', 'frf', 'class', 'speed', 'zz'],
+  },
+};
+for (const [model, p] of Object.entries(PAGES)) {
+  test(`fuzz the ${model} page: ${N_PAGE} random changes (seed ${SEED})`, { timeout: 15 * 60 * 1000 }, async () => {
+    const rnd = mulberry32(SEED + model.length);
+    const pick = (xs) => xs[Math.floor(rnd() * xs.length)];
+    const junk = ['abc', '', '-1', '1e400', 'NaN', '-0', '1e-300', '99999999', ' 12 ', '0x10', '∞', '1,5', 'lqr', 'skyhook'];
+    const { page, errors, close } = await launch({ width: 1280, height: 900 });
+    const home = `${server.url}?model=${model}`;
+    try {
+      await page.goto(home);
+      await waitForDraws(page, p.chart);
+      for (let i = 0; i < N_PAGE; i++) {
+        const kind = rnd();
+        if (kind < 0.6) {
+          const id = await page.evaluate((r) => {
+            const s = [...document.querySelectorAll('input[type=range]')];
+            return s.length ? s[Math.floor(r * s.length)].id : null;
+          }, rnd());
+          if (!id) continue;
+          const { min, max, step } = await page.locator(`#${id}`).evaluate((el) => ({ min: +el.min, max: +el.max, step: +el.step }));
+          await page.locator(`#${id}`).fill(String(+(min + Math.round((rnd() * (max - min)) / step) * step).toFixed(6)));
+        } else if (kind < 0.8) {
+          const key = await page.evaluate((r) => {
+            const s = [...document.querySelectorAll('input.param-number')];
+            return s.length ? s[Math.floor(r * s.length)].dataset.key : null;
+          }, rnd());
+          if (!key) continue;
+          const text = rnd() < 0.5 ? pick(junk) : String(+(rnd() * 1000).toFixed(3));
+          await page.locator(`input.param-number[data-key="${key}"]`).evaluate((el, t) => {
+            el.value = t;
+            el.dispatchEvent(new Event('change', { bubbles: true }));
+          }, text);
+        } else if (kind < 0.9) {
+          const sel = pick(p.selects);
+          const values = await page.locator(`${sel} option:not([disabled])`).evaluateAll((os) => os.map((o) => o.value));
+          if (values.length && (await page.locator(sel).isVisible())) await page.locator(sel).selectOption(pick(values));
+        } else if (kind < 0.97) {
+          const loc = page.locator(pick(p.toggles));
+          if ((await loc.count()) && (await loc.isVisible())) await loc.click();
+        } else {
+          const parts = [`model=${model}`];
+          for (let k = 0; k < 1 + Math.floor(rnd() * 6); k++) {
+            const v = rnd() < 0.4 ? pick(junk) : String(+(rnd() * 1000).toFixed(3));
+            parts.push(`${encodeURIComponent(pick(p.keys))}=${encodeURIComponent(v)}`);
+          }
+          await page.goto(`${server.url}?${parts.join('&')}`);
+          await page.locator('canvas.chart').first().waitFor();
+          if (await page.locator('.layout.embed').count()) {
+            await page.goto(home);
+            await page.locator('canvas.chart').first().waitFor();
+          }
+        }
+        if (i % 50 === 49) {
+          const text = await page.evaluate(() => document.body.innerText);
+          assert.doesNotMatch(text, /\bNaN\b|Infinity|\binf\b/, `NaN or infinity on screen after ${i + 1} actions`);
+          assert.equal(await page.locator('#panic-banner').count(), 0, 'no panic');
+          assert.deepEqual(errors, [], `console errors after ${i + 1} actions`);
+        }
+      }
+      // Still alive: a slider move still redraws.
+      const n = await page.locator(p.chart).evaluate((c) => Number(c.dataset.draws));
+      await page.locator('.param-number').first().evaluate((el) => {
+        el.value = String(Number(el.min) + (Number(el.max) - Number(el.min)) * 0.37);
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+      });
+      await waitForDraws(page, p.chart, n + 1);
+      assert.deepEqual(errors, []);
+    } finally {
+      await close();
+    }
+  });
+}
