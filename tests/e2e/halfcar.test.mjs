@@ -68,6 +68,24 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
       return q.get('cr-front') === '2000' && q.get('cr-rear') === '2000' && q.get('rear-same') === '1';
     });
 
+    // The animation: the body pitches nose up as the front wheel climbs the bump, nose down as
+    // the rear does; play advances the picture.
+    await page.locator('#bump-panel').scrollIntoViewIfNeeded();
+    await waitForDraws(page, '#hc-car-chart');
+    const pitches = [];
+    for (const t of [0, 0.04, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6]) {
+      await page.locator('#hc-time').fill(String(t));
+      await page.waitForFunction((x) => Math.abs(Number(document.querySelector('#hc-car-chart')?.dataset.t) - x) < 0.01, t);
+      pitches.push(Number(await page.locator('#hc-car-chart').getAttribute('data-pitch-mrad')));
+    }
+    const up = pitches.findIndex((p) => p > 5);
+    const down = pitches.findIndex((p) => p < -5);
+    assert.ok(up >= 0 && down > up, `nose up first, then down: ${pitches.join(', ')} mrad`);
+    const shown = Number(await page.locator('#hc-car-chart').getAttribute('data-draws'));
+    await page.locator('#hc-play').click();
+    await waitForDraws(page, '#hc-car-chart', shown + 5);
+    await page.locator('#hc-play').click();
+
     // Outputs and charts from the selects.
     await page.locator('#hc-frf-output').selectOption('pitch');
     await page.waitForFunction(() => new URLSearchParams(location.search).get('frf') === 'pitch');

@@ -1,7 +1,8 @@
 //! The half car's bump test: the front wheel meets the bump at t = 0, the rear L/V later; one
 //! chart at a time (the road and body above each axle, pitch, accelerations, travel, tire
 //! forces; each axle's flights shaded) and the run's summary. The run is the nonlinear one:
-//! each damper's compression and rebound coefficients, the tire leaving the road.
+//! each damper's compression and rebound coefficients, the tire leaving the road. Below the
+//! chart, the car itself at the chart's time cursor (`animation.rs`).
 
 use std::rc::Rc;
 
@@ -11,10 +12,12 @@ use qcar_sim::corner::Axle;
 use qcar_sim::half_car::{self, HalfCarBumpInput, HalfCarResponse};
 use yew::prelude::*;
 
+use super::animation::{HalfCarCanvas, PLAY_RATE, exaggeration, frame_at, largest_motion_m};
 use super::{car_caption, car_stem, text_button};
 use crate::components::chart_canvas::ChartCanvas;
-use crate::components::export_bar::{export_bar, picture_buttons};
+use crate::components::export_bar::{export_bar, picture_buttons, teaching_note};
 use crate::dom::select_value;
+use crate::hooks::use_animation_clock;
 
 /// A run and its channels, or the solver's message.
 type Run = Result<Rc<(HalfCarResponse, Traces)>, String>;
@@ -98,6 +101,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
             ) }</p>
             { for error }
             { select }
+            { teaching_note("What happens over the bump?", "hc-bump") }
             { body }
         </section>
     }
@@ -152,8 +156,7 @@ fn bump_result(props: &BumpResultProps) -> Html {
     }
     html! {
         <>
-            <ChartCanvas id="hc-bump-chart-canvas" figure={Rc::clone(&figure)}
-                aria_label={AttrValue::from(format!("Bump response: {} against time", chart_label(chart)))} />
+            <HalfCarPlayback {input} run={Rc::clone(&props.run)} figure={Rc::clone(&figure)} label={chart_label(chart)} />
             { export_bar("hc-bump-export", buttons) }
             <table id="hc-bump-table">
                 <caption>{ format!(
@@ -165,6 +168,84 @@ fn bump_result(props: &BumpResultProps) -> Html {
                     <th scope="col">{ "Airborne (ms)" }</th></tr></thead>
                 <tbody>{ for axle_rows }</tbody>
             </table>
+        </>
+    }
+}
+
+/// Properties of [`HalfCarPlayback`].
+#[derive(Properties)]
+struct PlaybackProps {
+    input: HalfCarBumpInput,
+    run: Rc<(HalfCarResponse, Traces)>,
+    figure: Rc<Figure>,
+    label: &'static str,
+}
+
+impl PartialEq for PlaybackProps {
+    fn eq(&self, other: &Self) -> bool {
+        self.input == other.input
+            && Rc::ptr_eq(&self.run, &other.run)
+            && Rc::ptr_eq(&self.figure, &other.figure)
+            && self.label == other.label
+    }
+}
+
+/// The bump chart with its time cursor and the animation at that time: a frame of play
+/// re-renders this component alone (the chart draws only its cursor).
+#[function_component(HalfCarPlayback)]
+fn half_car_playback(props: &PlaybackProps) -> Html {
+    let (input, r) = (props.input, &props.run.0);
+    let duration = r.duration_s();
+    let playing = use_state(|| false);
+    let picked = use_state(|| 0.0f64);
+    let clock = use_animation_clock(*playing, PLAY_RATE);
+    let t = if *playing { (*picked + clock) % duration } else { picked.min(duration) };
+    let ex = {
+        let run = Rc::clone(&props.run);
+        *use_memo(Rc::clone(&props.run), move |_| exaggeration(largest_motion_m(&input, &run.0)))
+    };
+    let frame = {
+        let run = Rc::clone(&props.run);
+        use_memo((Rc::clone(&props.run), t.to_bits()), move |_| Rc::new(frame_at(&input, &run.0, t, ex)))
+    };
+    let on_play = {
+        let (playing, picked) = (playing.clone(), picked.clone());
+        Callback::from(move |_: MouseEvent| {
+            if *playing {
+                picked.set(t);
+            }
+            playing.set(!*playing);
+        })
+    };
+    let seek = {
+        let (playing, picked) = (playing.clone(), picked.clone());
+        Callback::from(move |x: f64| {
+            playing.set(false);
+            picked.set(x.clamp(0.0, duration));
+        })
+    };
+    let on_scrub = {
+        let seek = seek.clone();
+        Callback::from(move |e: InputEvent| {
+            let el: web_sys::HtmlInputElement = e.target_unchecked_into();
+            if let Ok(x) = el.value().parse::<f64>() {
+                seek.emit(x);
+            }
+        })
+    };
+    html! {
+        <>
+            <ChartCanvas id="hc-bump-chart-canvas" figure={Rc::clone(&props.figure)} cursor={Some(t)} on_pick={seek}
+                aria_label={AttrValue::from(format!("Bump response: {} against time", props.label))} />
+            <div class="scrubber">
+                <button type="button" class="small" id="hc-play" onclick={on_play} aria-pressed={playing.to_string()}>
+                    { if *playing { "Pause" } else { "Play (4× slower than real)" } }</button>
+                <label for="hc-time">{ "Time " }</label>
+                <input type="range" id="hc-time" min="0" max={duration.to_string()} step="0.001" value={t.to_string()}
+                    oninput={on_scrub} aria-valuetext={format!("{} s", qcar_plot::ticks::format_sig(t, 3))} />
+                <span class="num">{ format!("{} s", qcar_plot::ticks::format_sig(t, 3)) }</span>
+            </div>
+            <HalfCarCanvas frame={(*frame).clone()} />
         </>
     }
 }

@@ -6,6 +6,8 @@ use qcar_sim::half_car::HalfCar;
 use qcar_sim::half_car::linear::{Matrix4, matrices};
 use yew::prelude::*;
 
+use crate::components::export_bar::teaching_note;
+
 use crate::export::kmh_text;
 
 /// The generalised coordinates, in the matrices' order.
@@ -65,6 +67,7 @@ pub fn half_car_equations(props: &HalfCarEquationsProps) -> Html {
                 n(car.static_tire_load_n(qcar_sim::corner::Axle::Front).round()),
                 n(car.static_tire_load_n(qcar_sim::corner::Axle::Rear).round())
             ) }</p>
+            { teaching_note("Why is the rear input delayed?", "hc-equations") }
         </section>
     }
 }

@@ -9,8 +9,10 @@ use std::rc::Rc;
 
 use qcar_plot::{Figure, half_car_frf_chart};
 use qcar_sim::half_car::export::{frf_json, wheelbase_nulls_hz};
-use qcar_sim::half_car::{HalfCar, HalfCarModes, HalfCarOutput, frequency_response};
+use qcar_sim::half_car::{HalfCar, HalfCarModes, HalfCarOutput, frequency_response, frf_system};
 use yew::prelude::*;
+
+use crate::components::export_bar::teaching_note;
 
 use super::{car_caption, car_stem, text_button};
 use crate::components::chart_canvas::ChartCanvas;
@@ -46,9 +48,14 @@ fn hz(x: f64) -> String {
 #[function_component(HalfCarFrfPanel)]
 pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
     let (car, v, seat, output) = (props.car, props.speed_m_per_s, props.seat_m, props.output);
-    let frf = use_memo((car, v.to_bits(), seat.to_bits()), move |_| {
-        Rc::new(frequency_response(&car, v, seat, &qcar_plot::frf::chart_grid()))
+    // The chart's output only (its peaks are refined one by one, and heave's and pitch's ripple
+    // with the delay): the downloads compute every output when asked.
+    let frf = use_memo((car, v.to_bits(), seat.to_bits(), output), move |_| {
+        let mut sys = frf_system(&car, v, seat);
+        sys.outputs.retain(|o| o.key == output.key());
+        Rc::new(qcar_sim::frequency_response(&sys, &qcar_plot::frf::chart_grid()))
     });
+    let all = move || frequency_response(&car, v, seat, &qcar_plot::frf::chart_grid());
     let f_max = frf.freq_hz.last().copied().unwrap_or(0.0);
     let (heave_nulls, pitch_nulls) = wheelbase_nulls_hz(&car, v, f_max);
     let nulls: &[f64] = match output {
@@ -79,18 +86,12 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
     };
     let stem = format!("{}-frf-{}-{}kmh", car_stem(&car), output.key(), kmh_text(v));
     let mut buttons = picture_buttons("hc-frf-chart", &figure, &stem, car_caption(&car, v));
-    {
-        let frf = Rc::clone(&frf);
-        buttons.push(text_button("CSV", format!("{stem}.csv"), Rc::new(move || qcar_sim::export::frf_csv(&frf))));
-    }
-    {
-        let frf = Rc::clone(&frf);
-        buttons.push(text_button(
-            "JSON",
-            format!("{stem}.json"),
-            Rc::new(move || format!("{:#}", frf_json(&car, v, seat, &frf))),
-        ));
-    }
+    buttons.push(text_button("CSV", format!("{stem}.csv"), Rc::new(move || qcar_sim::export::frf_csv(&all()))));
+    buttons.push(text_button(
+        "JSON",
+        format!("{stem}.json"),
+        Rc::new(move || format!("{:#}", frf_json(&car, v, seat, &all()))),
+    ));
     let nulls_text = |name: &str, list: &[f64], rule: &str| {
         let shown: Vec<String> = list.iter().take(NULLS_SHOWN).map(|f| hz(*f)).collect();
         format!("{name} nulls ({rule}): {} Hz", shown.join(", "))
@@ -116,6 +117,7 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
                 nulls_text("heave", &heave_nulls, "f = (2k + 1) V/2L"),
                 nulls_text("pitch", &pitch_nulls, "f = k V/L")
             ) }</p>
+            { teaching_note("What are the nulls?", "hc-frf") }
         </section>
     }
 }

@@ -2,6 +2,7 @@
 //! numbers), the modes with the flat-ride card, the frequency response at the speed with the
 //! wheelbase-filtering nulls, and the bump (front and rear together).
 
+pub mod animation;
 pub mod bump;
 pub mod equations;
 pub mod frf;

@@ -6,7 +6,7 @@ use qcar_sim::half_car::{FlatRide, HalfCar, HalfCarModes};
 use yew::prelude::*;
 
 use super::{car_stem, text_button};
-use crate::components::export_bar::export_bar;
+use crate::components::export_bar::{export_bar, teaching_note};
 
 fn n(x: f64, sig: usize) -> String {
     if x == 0.0 || !x.is_finite() {
@@ -87,8 +87,10 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
                     n(flat.front_ride_hz, 3), n(flat.rear_ride_hz, 3), n(flat.dynamic_index, 3), n(flat.body_hz[0], 3), n(flat.body_hz[1], 3)
                 ) }</p>
                 <ul class="olley">{ for olley }</ul>
+                { teaching_note("Why did Olley want the front softer?", "hc-flat-ride") }
             </div>
             { export_bar("hc-modes-export", vec![json]) }
+            { teaching_note("Where are the bounce and pitch centres, and why?", "hc-modes") }
         </section>
     }
 }

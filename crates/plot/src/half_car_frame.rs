@@ -1,0 +1,180 @@
+//! The half car's animated schematic: the road under both wheels, each tire and suspension
+//! spring, the two wheels, and the body as a beam that heaves and pitches, at one instant of a
+//! bump time history. The car drives to the right (+x, the front axle at x = a ahead of the
+//! CG, the rear at −b). Vertical motions, pitch included, are drawn `exaggeration` times their
+//! size (stated on the picture); lengths are to scale otherwise (metres).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::chart::PALETTE;
+use crate::quarter_car::zigzag;
+use crate::ticks::format_sig;
+
+/// One instant of the half car, all SI, coordinates from static equilibrium.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarFrame {
+    /// Time, s.
+    pub t_s: f64,
+    /// Heave z at the CG, m (up).
+    pub heave_m: f64,
+    /// Pitch θ, rad (nose up).
+    pub pitch_rad: f64,
+    /// The wheels' displacements [front, rear], m.
+    pub wheel_m: [f64; 2],
+    /// Whether each tire [front, rear] touches the road.
+    pub in_contact: [bool; 2],
+    /// Each tire's static deflection [front, rear], m (the free length of a tire off the road).
+    pub static_tire_deflection_m: [f64; 2],
+    /// CG to the front axle a and to the rear axle b, m.
+    pub levers_m: (f64, f64),
+    /// Road heights (m) at the offsets `road_x_m` from the CG.
+    pub road_z_m: Vec<f64>,
+    /// Offsets from the CG, m, ascending (+x ahead).
+    pub road_x_m: Vec<f64>,
+    /// Vertical exaggeration factor (≥ 1).
+    pub exaggeration: f64,
+}
+
+/// Wheel centre and body heights at rest, m (the picture's layout).
+const WHEEL_Y: f64 = 0.35;
+const BODY_Y: f64 = 1.0;
+const HUB_H: f64 = 0.08;
+const BODY_H: f64 = 0.1;
+
+/// Draws the schematic filling `root`; `scale` is the device pixel ratio.
+pub fn draw_half_car<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    f: &HalfCarFrame,
+    scale: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let (w_px, h_px) = root.dim_in_pixel();
+    let aspect = (w_px as f64 / h_px.max(1) as f64).max(0.3);
+    let (a, b) = f.levers_m;
+    // The car and half a metre of road either side, same scale both ways: the taller of what
+    // the car's length and the layout's height need.
+    let (x_lo, x_hi) = (-b - 0.7, a + 0.7);
+    let y_lo = -0.35;
+    let y_span = ((x_hi - x_lo) / aspect).max(1.75);
+    let x_mid = 0.5 * (x_lo + x_hi);
+    let half_w = 0.5 * y_span * aspect;
+    let mut cc = ChartBuilder::on(root)
+        .margin((4.0 * scale) as u32)
+        .build_cartesian_2d(x_mid - half_w..x_mid + half_w, y_lo..y_lo + y_span)?;
+    let ex = f.exaggeration.max(1.0);
+    let lw = (1.6 * scale).max(1.0) as u32;
+    let ink = RGBColor(40, 40, 40);
+
+    let road: Vec<(f64, f64)> = f.road_x_m.iter().zip(&f.road_z_m).map(|(x, z)| (*x, z * ex)).collect();
+    let road_at = |x: f64| {
+        let i = f.road_x_m.partition_point(|r| *r < x).min(f.road_z_m.len().saturating_sub(1));
+        f.road_z_m.get(i).copied().unwrap_or(0.0) * ex
+    };
+    let mut ground = road.clone();
+    if let (Some(first), Some(last)) = (road.first().copied(), road.last().copied()) {
+        ground.push((last.0, y_lo));
+        ground.push((first.0, y_lo));
+    }
+    cc.draw_series(std::iter::once(Polygon::new(ground, RGBColor(225, 225, 225).filled())))?;
+    cc.draw_series(std::iter::once(PathElement::new(road, ink.stroke_width(lw))))?;
+
+    // The body's centre line: y(x) = BODY_Y + (z + θ x)·ex.
+    let body_y = |x: f64| BODY_Y + (f.heave_m + f.pitch_rad * x) * ex;
+    for (i, x) in [a, -b].into_iter().enumerate() {
+        let y_u = WHEEL_Y + f.wheel_m[i] * ex;
+        let tire_top = y_u - HUB_H;
+        let tire_bottom = if f.in_contact[i] {
+            road_at(x)
+        } else {
+            tire_top - (WHEEL_Y - HUB_H + f.static_tire_deflection_m[i] * ex)
+        };
+        cc.draw_series(std::iter::once(PathElement::new(
+            zigzag(x, tire_bottom, tire_top, 3, 0.05),
+            ink.stroke_width(lw),
+        )))?;
+        cc.draw_series(std::iter::once(Rectangle::new(
+            [(x - 0.2, y_u - HUB_H), (x + 0.2, y_u + HUB_H)],
+            PALETTE[1].filled(),
+        )))?;
+        let spring_top = body_y(x) - BODY_H;
+        cc.draw_series(std::iter::once(PathElement::new(
+            zigzag(x, y_u + HUB_H, spring_top, 5, 0.045),
+            ink.stroke_width(lw),
+        )))?;
+    }
+    let (x0, x1) = (-b - 0.35, a + 0.35);
+    cc.draw_series(std::iter::once(Polygon::new(
+        vec![
+            (x0, body_y(x0) - BODY_H),
+            (x1, body_y(x1) - BODY_H),
+            (x1, body_y(x1) + BODY_H),
+            (x0, body_y(x0) + BODY_H),
+        ],
+        PALETTE[0].mix(0.85).filled(),
+    )))?;
+    cc.draw_series(std::iter::once(Circle::new((0.0, body_y(0.0)), (4.0 * scale) as u32, WHITE.filled())))?;
+
+    let size = 12.0 * scale;
+    let left = Pos::new(HPos::Left, VPos::Top);
+    let style = (FontFamily::SansSerif, size).into_font().color(&BLACK).pos(left);
+    let mut lines = vec![
+        format!("t = {} s", format_sig(f.t_s, 3)),
+        format!("vertical motion and pitch ×{}", format_sig(ex, 2)),
+        format!(
+            "heave {} mm, pitch {} mrad (nose up +)",
+            format_sig(f.heave_m * 1000.0, 3),
+            format_sig(f.pitch_rad * 1000.0, 3)
+        ),
+    ];
+    for (i, axle) in ["front", "rear"].into_iter().enumerate() {
+        if !f.in_contact[i] {
+            lines.push(format!("{axle} wheel airborne: tire force 0"));
+        }
+    }
+    for (i, text) in lines.iter().enumerate() {
+        root.draw(&Text::new(
+            text.clone(),
+            ((6.0 * scale) as i32, ((6.0 + 16.0 * i as f64) * scale) as i32),
+            style.clone(),
+        ))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame(pitch_rad: f64) -> HalfCarFrame {
+        HalfCarFrame {
+            t_s: 0.1,
+            heave_m: 0.01,
+            pitch_rad,
+            wheel_m: [0.02, 0.0],
+            in_contact: [false, true],
+            static_tire_deflection_m: [0.015, 0.014],
+            levers_m: (1.4, 1.47),
+            road_x_m: (0..=50).map(|i| -2.5 + 0.1 * i as f64).collect(),
+            road_z_m: (0..=50).map(|i| if (20..30).contains(&i) { 0.05 } else { 0.0 }).collect(),
+            exaggeration: 3.0,
+        }
+    }
+
+    #[test]
+    fn the_frame_draws_and_says_which_wheel_is_off_the_road() {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (600, 300)).into_drawing_area();
+            draw_half_car(&root, &frame(0.02), 1.0).expect("draws");
+            root.present().expect("presents");
+        }
+        assert!(
+            svg.contains("front wheel airborne") && !svg.contains("rear wheel airborne"),
+            "{}",
+            &svg[..200.min(svg.len())]
+        );
+        assert!(svg.contains("pitch 20"), "{}", svg.split("heave").nth(1).unwrap_or(""));
+    }
+}
