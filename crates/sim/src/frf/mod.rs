@@ -318,6 +318,20 @@ fn refine_peak<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, k: usiz
 
 /// Evaluates every output of `sys` over the grid and locates their peaks.
 pub fn frequency_response<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, grid: &FrequencyGrid) -> Frf {
+    let mut frf = curves(sys, grid);
+    for (k, curve) in frf.curves.iter().enumerate() {
+        for (i, m) in curve.mag.windows(3).enumerate() {
+            if m[1] > m[0] && m[1] >= m[2] {
+                frf.peaks.push(refine_peak(sys, k, grid.freq_hz()[i], grid.freq_hz()[i + 2]));
+            }
+        }
+    }
+    frf
+}
+
+/// Every output of `sys` over the grid, without the peak search (`peaks` empty): for a chart,
+/// where a delayed input's ripple would make the search cost more than the curves.
+pub fn curves<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, grid: &FrequencyGrid) -> Frf {
     let n = grid.freq_hz().len();
     let mut curves: Vec<Curve> = sys
         .outputs
@@ -339,15 +353,7 @@ pub fn frequency_response<const D: usize, const R: usize>(sys: &LinearSystem<D, 
             curve.mag.push(v.norm_sqr().sqrt());
         }
     }
-    let mut peaks = Vec::new();
-    for (k, curve) in curves.iter().enumerate() {
-        for (i, m) in curve.mag.windows(3).enumerate() {
-            if m[1] > m[0] && m[1] >= m[2] {
-                peaks.push(refine_peak(sys, k, grid.freq_hz()[i], grid.freq_hz()[i + 2]));
-            }
-        }
-    }
-    Frf { freq_hz: grid.freq_hz().to_vec(), curves, peaks }
+    Frf { freq_hz: grid.freq_hz().to_vec(), curves, peaks: Vec::new() }
 }
 
 #[cfg(test)]
@@ -406,5 +412,15 @@ mod tests {
         let p = c.phase_deg();
         assert!(p.windows(2).all(|w| w[1] < w[0] && w[0] - w[1] < 3.0));
         assert!((p[199] + 199.0 * 0.05f64.to_degrees()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_curves_without_the_peak_search_are_the_same_curves() {
+        let car = crate::half_car::HalfCar::default();
+        let sys = crate::half_car::frf_system(&car, 12.0, 0.3);
+        let grid = FrequencyGrid::log_hz(0.1, 50.0, 300).expect("grid");
+        let (full, bare) = (frequency_response(&sys, &grid), curves(&sys, &grid));
+        assert_eq!((&full.freq_hz, &full.curves), (&bare.freq_hz, &bare.curves));
+        assert!(bare.peaks.is_empty() && !full.peaks.is_empty());
     }
 }

@@ -12,7 +12,7 @@
 
 use std::rc::Rc;
 
-use qcar_sim::half_car::{HalfCarBumpInput, flat_ride, half_car_modes};
+use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarModes, flat_ride, half_car_modes};
 use yew::prelude::*;
 
 use super::panels::HalfCarPanel;
@@ -34,6 +34,27 @@ fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
         HalfCarPanel::Frf => HalfCarState { input: car_and_speed, seat_m: s.seat_m, output: s.output, ..d },
         HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, ..d },
     }
+}
+
+thread_local! {
+    /// The last car's modes: the modes and the frequency response panels both show them, and a
+    /// car slider moves both at once.
+    static LAST_MODES: std::cell::RefCell<Option<(HalfCar, Rc<HalfCarModes>)>> = const { std::cell::RefCell::new(None) };
+}
+
+/// The modes of `car`, computed once for the panels that show them.
+fn shared_modes(car: &HalfCar) -> Rc<HalfCarModes> {
+    LAST_MODES.with(|last| {
+        let mut last = last.borrow_mut();
+        match &*last {
+            Some((c, m)) if c == car => Rc::clone(m),
+            _ => {
+                let m = Rc::new(half_car_modes(car));
+                *last = Some((*car, Rc::clone(&m)));
+                m
+            }
+        }
+    })
 }
 
 /// Properties of [`HalfCarSlot`].
@@ -60,7 +81,7 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
     let current = shown.as_ref() == Some(&latest);
     let car = shown.as_ref().map(|s| s.input.car);
     let wants_modes = matches!(props.panel, HalfCarPanel::Modes | HalfCarPanel::Frf);
-    let modes = use_memo(car.filter(|_| wants_modes), |car| car.as_ref().map(|c| Rc::new(half_car_modes(c))));
+    let modes = use_memo(car.filter(|_| wants_modes), |car| car.as_ref().map(shared_modes));
     let flat =
         use_memo(car.filter(|_| props.panel == HalfCarPanel::Modes), |car| car.as_ref().map(|c| Rc::new(flat_ride(c))));
     let d = props.dispatch.clone();

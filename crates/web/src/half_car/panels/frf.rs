@@ -48,12 +48,12 @@ fn hz(x: f64) -> String {
 #[function_component(HalfCarFrfPanel)]
 pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
     let (car, v, seat, output) = (props.car, props.speed_m_per_s, props.seat_m, props.output);
-    // The chart's output only (its peaks are refined one by one, and heave's and pitch's ripple
-    // with the delay): the downloads compute every output when asked.
+    // The chart's output only, without the peak search (heave's and pitch's ripple with the
+    // delay: a peak every V/L Hz, each refined): the downloads compute everything when asked.
     let frf = use_memo((car, v.to_bits(), seat.to_bits(), output), move |_| {
         let mut sys = frf_system(&car, v, seat);
         sys.outputs.retain(|o| o.key == output.key());
-        Rc::new(qcar_sim::frequency_response(&sys, &qcar_plot::frf::chart_grid()))
+        Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
     });
     let all = move || frequency_response(&car, v, seat, &qcar_plot::frf::chart_grid());
     let f_max = frf.freq_hz.last().copied().unwrap_or(0.0);
