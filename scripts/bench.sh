@@ -20,6 +20,8 @@ node tests/e2e/drag.mjs
 MODEL=half-car node tests/e2e/drag.mjs
 step "cold start (tests/e2e/coldstart.mjs): to the first chart, unthrottled and on a throttled phone profile"
 node tests/e2e/coldstart.mjs
+node tests/e2e/coldstart.mjs '?model=half-car'
+node tests/e2e/coldstart.mjs '?model=control'
 step "real-road benchmark (tests/e2e/iri-bench.mjs): 100 km of profile in the page"
 node tests/e2e/iri-bench.mjs
 step "long fuzz run: 10 000 random actions on each page (tests/e2e/fuzz.test.mjs)"

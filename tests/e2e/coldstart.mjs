@@ -7,7 +7,8 @@
 // (`data-draws` watched from the first script on). Three runs each; writes
 // target/bench/coldstart.json.
 //
-//   node tests/e2e/coldstart.mjs [query]     (uses the existing dist/)
+//   node tests/e2e/coldstart.mjs [query]     (uses the existing dist/; '?model=half-car' for the
+//                                            half car, written to coldstart-half-car.json)
 import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import os from 'node:os';
@@ -79,6 +80,8 @@ for (const throttled of [false, true]) {
   }
 }
 await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
-await writeFile(join(ROOT, 'target', 'bench', 'coldstart.json'), JSON.stringify(report, null, 2));
-console.log('(JSON: target/bench/coldstart.json)');
+const model = new URLSearchParams(query.replace(/^\?/, '')).get('model');
+const file = model ? `coldstart-${model}.json` : 'coldstart.json';
+await writeFile(join(ROOT, 'target', 'bench', file), JSON.stringify(report, null, 2));
+console.log(`(JSON: target/bench/${file})`);
 await server.close();

@@ -17,7 +17,7 @@ use super::{car_caption, car_stem, text_button};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching_note};
 use crate::dom::select_value;
-use crate::hooks::use_animation_clock;
+use crate::hooks::{use_animation_clock, use_throttled};
 
 /// A run and its channels, or the solver's message.
 type Run = Result<Rc<(HalfCarResponse, Traces)>, String>;
@@ -27,6 +27,9 @@ fn run(input: &HalfCarBumpInput) -> Run {
     let traces = r.traces(&input.model());
     Ok(Rc::new((r, traces)))
 }
+
+/// How often, at most, the bump run follows a moving slider, ms.
+const BUMP_EVERY_MS: u32 = 100;
 
 /// Properties of [`HalfCarBumpPanel`].
 #[derive(Properties, PartialEq)]
@@ -58,7 +61,9 @@ fn n(x: f64, scale: f64, digits: i32) -> String {
 /// The bump panel.
 #[function_component(HalfCarBumpPanel)]
 pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
-    let input = props.input;
+    // A run and its chart cost several frames' worth of a drag: while a slider moves they follow
+    // at most every BUMP_EVERY_MS (the last value always lands), the other panels every move.
+    let input = use_throttled(props.input, BUMP_EVERY_MS);
     // The last good run stays on screen while a run fails (its message above it).
     let last_good = use_mut_ref(|| None::<Rc<(HalfCarResponse, Traces)>>);
     let result = use_memo(input, run);
