@@ -135,10 +135,10 @@ const N_PAGE = Number(process.env.FUZZ_PAGE_ACTIONS ?? 500);
 const PAGES = {
   'half-car': {
     chart: '#hc-frf-chart',
-    selects: ['#hc-preset', '#hc-frf-output', '#hc-bump-chart'],
+    selects: ['#hc-preset', '#hc-frf-output', '#hc-bump-chart', '#hc-random-class'],
     toggles: ['#rear-same', '#copy-link', '#fold-params'],
     keys: ['mass', 'iy', 'a', 'b', 'ks-front', 'cr-rear', 'mu-rear', 'kt-front', 'speed', 'seat', 'height', 'length', 'duration',
-      'frf', 'chart', 'rear-same', 'embed', 'knee-front', 'zz'],
+      'frf', 'chart', 'class', 'rear-same', 'embed', 'knee-front', 'zz'],
   },
   control: {
     chart: '#control-frf-chart',

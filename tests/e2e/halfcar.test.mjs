@@ -29,7 +29,7 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
     assert.match(await page.locator('h1').innerText(), /half car/);
     // The index lists the half car's panels only.
     assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)),
-      ['equations', 'modes', 'frf', 'bump']);
+      ['equations', 'modes', 'frf', 'bump', 'random']);
     // Four modes, three of Olley's rules, M C K with the default car's numbers (M = 420 kg).
     assert.equal(await page.locator('#hc-modal-table tbody tr').count(), 4);
     assert.equal(await page.locator('#flat-ride li').count(), 3);
@@ -91,6 +91,18 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
     await page.waitForFunction(() => new URLSearchParams(location.search).get('frf') === 'pitch');
     await page.locator('#hc-bump-chart').selectOption('pitch');
     await page.waitForFunction(() => new URLSearchParams(location.search).get('chart') === 'pitch');
+
+    // The random road: the seat's comfort follows the class (class D: a road four times rougher
+    // in spectrum than C, twice the RMS of every output: the linear model scales).
+    await page.locator('#random-panel').scrollIntoViewIfNeeded();
+    await page.locator('#hc-random-body').waitFor();
+    const aw = async () => Number((await page.locator('#hc-random-body td[data-q="seat-aw"]').innerText()).split(' ')[0]);
+    const awC = await aw();
+    await page.locator('#hc-random-class').selectOption('D');
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('class') === 'D');
+    await page.waitForFunction((c) => Number(document.querySelector('#hc-random-body td[data-q="seat-aw"]')?.innerText.split(' ')[0]) !== c, awC);
+    const ratio = (await aw()) / awC;
+    assert.ok(Math.abs(ratio - 2) < 0.01, `class D over class C: ${ratio}`);
 
     // Downloads: the frequency response's JSON with the CLI's keys, the bump's CSV.
     const grab = async (sel) => {

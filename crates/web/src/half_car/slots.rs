@@ -9,9 +9,11 @@
 //! | modes | the car |
 //! | frequency response | the car, the speed, the seat, the output |
 //! | bump | the bump test's input (car, bump, speed, time), the chart |
+//! | random road | the car, the speed, the seat, the class |
 
 use std::rc::Rc;
 
+use qcar_sim::half_car::random::spectral_rms;
 use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarModes, flat_ride, half_car_modes};
 use yew::prelude::*;
 
@@ -20,6 +22,7 @@ use super::panels::bump::HalfCarBumpPanel;
 use super::panels::equations::HalfCarEquations;
 use super::panels::frf::HalfCarFrfPanel;
 use super::panels::modes::HalfCarModesPanel;
+use super::panels::random::HalfCarRandomPanel;
 use super::state::{HalfCarAction, HalfCarState};
 use crate::hooks::{use_deferred, use_on_screen};
 
@@ -33,6 +36,7 @@ fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
         HalfCarPanel::Modes => HalfCarState { input: HalfCarBumpInput { car: s.input.car, ..d.input }, ..d },
         HalfCarPanel::Frf => HalfCarState { input: car_and_speed, seat_m: s.seat_m, output: s.output, ..d },
         HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, ..d },
+        HalfCarPanel::Random => HalfCarState { input: car_and_speed, seat_m: s.seat_m, class: s.class, ..d },
     }
 }
 
@@ -82,9 +86,17 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
     let car = shown.as_ref().map(|s| s.input.car);
     let wants_modes = matches!(props.panel, HalfCarPanel::Modes | HalfCarPanel::Frf);
     let modes = use_memo(car.filter(|_| wants_modes), |car| car.as_ref().map(shared_modes));
+    let random_inputs = shown
+        .as_ref()
+        .filter(|_| props.panel == HalfCarPanel::Random)
+        .map(|s| (s.input.car, s.input.speed_m_per_s.to_bits(), s.seat_m.to_bits(), s.class));
+    let rms = use_memo(random_inputs, |i| {
+        i.map(|(car, v, seat, class)| Rc::new(spectral_rms(&car, class, f64::from_bits(v), f64::from_bits(seat))))
+    });
     let flat =
         use_memo(car.filter(|_| props.panel == HalfCarPanel::Modes), |car| car.as_ref().map(|c| Rc::new(flat_ride(c))));
     let d = props.dispatch.clone();
+    let rms = (*rms).clone();
     let body = match (shown, (*modes).clone(), (*flat).clone()) {
         (None, ..) => placeholder(props.panel),
         (Some(s), modes, flat) => {
@@ -100,6 +112,13 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                     let on_chart = Callback::from(move |c| d.dispatch(HalfCarAction::SetChart(c)));
                     html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} /> }
                 }
+                (HalfCarPanel::Random, ..) => match rms {
+                    Some(rms) => {
+                        let on_class = Callback::from(move |c| d.dispatch(HalfCarAction::SetClass(c)));
+                        html! { <HalfCarRandomPanel {rms} {on_class} /> }
+                    }
+                    None => placeholder(HalfCarPanel::Random),
+                },
                 (p, ..) => placeholder(p),
             }
         }

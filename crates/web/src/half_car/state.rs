@@ -8,6 +8,7 @@ use std::rc::Rc;
 use qcar_plot::HalfCarBumpChart;
 use qcar_sim::corner::Axle;
 use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarOutput, HalfCarParam, SEAT_POSITION, half_car_preset};
+use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{Bump, BumpParam};
 use yew::Reducible;
 
@@ -24,6 +25,8 @@ pub struct HalfCarState {
     pub output: HalfCarOutput,
     /// The bump panel's chart.
     pub chart: HalfCarBumpChart,
+    /// The random road's class.
+    pub class: RoadClass,
     /// Every axle control edits both axles.
     pub rear_same: bool,
     /// The last message for the user (a refused value, a bad link).
@@ -37,6 +40,7 @@ impl Default for HalfCarState {
             seat_m: SEAT_POSITION.default,
             output: HalfCarOutput::Heave,
             chart: HalfCarBumpChart::Displacement,
+            class: RoadClass::C,
             rear_same: false,
             notice: None,
         }
@@ -63,6 +67,8 @@ pub enum HalfCarAction {
     SetOutput(HalfCarOutput),
     /// The bump panel's chart.
     SetChart(HalfCarBumpChart),
+    /// The random road's class.
+    SetClass(RoadClass),
     /// "Rear same as front": on copies the front corner to the rear.
     SetRearSame(bool),
     /// A preset's car, by key.
@@ -121,6 +127,7 @@ pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), Stri
         }
         HalfCarAction::SetOutput(o) => state.output = o,
         HalfCarAction::SetChart(c) => state.chart = c,
+        HalfCarAction::SetClass(c) => state.class = c,
         HalfCarAction::SetRearSame(on) => {
             state.rear_same = on;
             if on {

@@ -1,7 +1,7 @@
 //! The half car's permalinks: `model=half-car`, then every car parameter under the CLI's flag
 //! name (`mass`, `iy`, `a`, `b`, `ks-front`, `cr-rear`, … from the table), the bump test's
 //! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `chart`:
-//! a bump chart key), `rear-same=1` and `embed`. Only what differs from the default car is
+//! a bump chart key, `class`: the random road's), `rear-same=1` and `embed`. Only what differs from the default car is
 //! written, so a link stays short; state → URL → state is the identity.
 //!
 //! Decoding never fails: an unknown key is ignored, a bad value keeps that field's default and
@@ -10,6 +10,7 @@
 use qcar_plot::HalfCarBumpChart;
 use qcar_sim::BumpParam;
 use qcar_sim::half_car::{HalfCarOutput, SEAT_POSITION, half_car_params, param_of_key};
+use qcar_sim::iso8608::RoadClass;
 
 use super::panels::HalfCarPanel;
 use super::state::{HalfCarAction, HalfCarState, apply};
@@ -45,6 +46,7 @@ pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
     }
     q.append_pair("frf", state.output.key());
     q.append_pair("chart", state.chart.key());
+    q.append_pair("class", state.class.key());
     if state.rear_same {
         q.append_pair("rear-same", "1");
     }
@@ -106,6 +108,13 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) 
                         None
                     }
                 },
+                "class" => match RoadClass::from_key(&v) {
+                    Some(c) => Some(HalfCarAction::SetClass(c)),
+                    None => {
+                        notices.push(format!("class: '{v}' is not an ISO 8608 class (A to H)"));
+                        None
+                    }
+                },
                 "rear-same" => {
                     rear_same = v == "1";
                     None
@@ -153,11 +162,12 @@ mod tests {
         apply(&mut s, HalfCarAction::SetSeat(Ok(-0.4))).expect("on the body");
         s.output = HalfCarOutput::Pitch;
         s.chart = HalfCarBumpChart::Pitch;
+        s.class = RoadClass::E;
         s.rear_same = true;
         let q = encode(&s, Some(HalfCarPanel::Frf));
         assert!(q.starts_with("model=half-car&"), "{q}");
         assert!(q.contains("cr-rear=2345.5") && q.contains("speed=17.25") && q.contains("seat=-0.4"), "{q}");
-        assert!(!q.contains("ks-front"), "defaults are not written: {q}");
+        assert!(!q.contains("ks-front") && q.contains("class=E"), "defaults are not written: {q}");
         let (back, embed, notices) = decode(&q);
         assert_eq!((back, embed, notices), (s, Some(HalfCarPanel::Frf), vec![]));
     }

@@ -1,12 +1,13 @@
 //! The half car's panels, one component each: the equations (M, C, K with the current
 //! numbers), the modes with the flat-ride card, the frequency response at the speed with the
-//! wheelbase-filtering nulls, and the bump (front and rear together).
+//! wheelbase-filtering nulls, the bump (front and rear together) and the random road.
 
 pub mod animation;
 pub mod bump;
 pub mod equations;
 pub mod frf;
 pub mod modes;
+pub mod random;
 
 use std::rc::Rc;
 
@@ -29,12 +30,14 @@ pub enum HalfCarPanel {
     Frf,
     /// The bump test.
     Bump,
+    /// The ride on a random road.
+    Random,
 }
 
 impl HalfCarPanel {
     /// All, in page order.
-    pub const ALL: [HalfCarPanel; 4] =
-        [HalfCarPanel::Equations, HalfCarPanel::Modes, HalfCarPanel::Frf, HalfCarPanel::Bump];
+    pub const ALL: [HalfCarPanel; 5] =
+        [HalfCarPanel::Equations, HalfCarPanel::Modes, HalfCarPanel::Frf, HalfCarPanel::Bump, HalfCarPanel::Random];
 
     /// Its heading.
     pub fn title(self) -> &'static str {
@@ -43,6 +46,7 @@ impl HalfCarPanel {
             HalfCarPanel::Modes => "Natural frequencies and modes",
             HalfCarPanel::Frf => "Frequency response",
             HalfCarPanel::Bump => "Bump response",
+            HalfCarPanel::Random => "Random road",
         }
     }
 
@@ -53,6 +57,7 @@ impl HalfCarPanel {
             HalfCarPanel::Modes => "modes",
             HalfCarPanel::Frf => "frf",
             HalfCarPanel::Bump => "bump",
+            HalfCarPanel::Random => "random",
         }
     }
 }
