@@ -23,6 +23,40 @@ function mulberry32(a) {
   };
 }
 
+/** A random slider moved to a random position within its range (what dragging does). */
+async function moveSlider(page, rnd) {
+  const id = await page.evaluate((r) => {
+    const s = [...document.querySelectorAll('input[type=range]')];
+    return s.length ? s[Math.floor(r * s.length)].id : null;
+  }, rnd());
+  if (!id) return;
+  const { min, max, step } = await page.locator(`#${id}`).evaluate((el) => ({ min: +el.min, max: +el.max, step: +el.step }));
+  const v = min + Math.round((rnd() * (max - min)) / step) * step;
+  await page.locator(`#${id}`).fill(String(+v.toFixed(6)));
+}
+
+/** Text typed into a random number box and committed: sometimes in range, sometimes junk. */
+async function typeNumber(page, rnd, junk) {
+  const key = await page.evaluate((r) => {
+    const s = [...document.querySelectorAll('input.param-number')];
+    return s.length ? s[Math.floor(r * s.length)].dataset.key : null;
+  }, rnd());
+  if (!key) return;
+  const text = rnd() < 0.5 ? junk[Math.floor(rnd() * junk.length)] : String(+(rnd() * 1000).toFixed(3));
+  await page.locator(`input.param-number[data-key="${key}"]`).evaluate((el, t) => {
+    el.value = t;
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+  }, text);
+}
+
+/** No NaN or infinity on screen, no panic banner, no console error after `n` actions. */
+async function checkScreen(page, errors, n) {
+  const text = await page.evaluate(() => document.body.innerText);
+  assert.doesNotMatch(text, /\bNaN\b|Infinity|\binf\b/, `NaN or infinity on screen after ${n} actions`);
+  assert.equal(await page.locator('#panic-banner').count(), 0, 'no panic');
+  assert.deepEqual(errors, [], `console errors after ${n} actions`);
+}
+
 let server;
 before(async () => { server = await serveDist(); });
 after(async () => { await server?.close(); });
@@ -38,28 +72,9 @@ test(`fuzz: ${N_ACTIONS} random changes (seed ${SEED})`, { timeout: 15 * 60 * 10
     for (let i = 0; i < N_ACTIONS; i++) {
       const kind = rnd();
       if (kind < 0.7) {
-        // A slider to a random position within its range (what dragging does).
-        const id = await page.evaluate((r) => {
-          const s = [...document.querySelectorAll('input[type=range]')];
-          return s.length ? s[Math.floor(r * s.length)].id : null;
-        }, rnd());
-        if (!id) continue;
-        const { min, max, step } = await page.locator(`#${id}`).evaluate((el) => ({ min: +el.min, max: +el.max, step: +el.step }));
-        const v = min + Math.round((rnd() * (max - min)) / step) * step;
-        await page.locator(`#${id}`).fill(String(+v.toFixed(6)));
+        await moveSlider(page, rnd);
       } else if (kind < 0.85) {
-        // Type into a number box: sometimes in range, sometimes junk.
-        const key = await page.evaluate((r) => {
-          const s = [...document.querySelectorAll('input.param-number')];
-          return s.length ? s[Math.floor(r * s.length)].dataset.key : null;
-        }, rnd());
-        if (!key) continue;
-        const box = page.locator(`input.param-number[data-key="${key}"]`);
-        const text = rnd() < 0.5 ? pick(junk) : String(+(rnd() * 1000).toFixed(3));
-        await box.evaluate((el, t) => {
-          el.value = t;
-          el.dispatchEvent(new Event('change', { bubbles: true }));
-        }, text);
+        await typeNumber(page, rnd, junk);
       } else if (kind < 0.92) {
         const sel = pick(['#shape', '#frf-output', '#frf-quantity', '#frf-unit', '#preset', '#random-class', '#play-speed', '#embed-panel',
           '#synthetic-class', '#synthetic-length', '#iri-segment', '#ride-length', '#ride-channel', '#profile-unit', '#ride-play-speed']);
@@ -111,12 +126,7 @@ test(`fuzz: ${N_ACTIONS} random changes (seed ${SEED})`, { timeout: 15 * 60 * 10
           await page.locator('canvas.chart').first().waitFor();
         }
       }
-      if (i % 50 === 49) {
-        const text = await page.evaluate(() => document.body.innerText);
-        assert.doesNotMatch(text, /\bNaN\b|Infinity|\binf\b/, `NaN or infinity on screen after ${i + 1} actions`);
-        assert.equal(await page.locator('#panic-banner').count(), 0, 'no panic');
-        assert.deepEqual(errors, [], `console errors after ${i + 1} actions`);
-      }
+      if (i % 50 === 49) await checkScreen(page, errors, i + 1);
     }
     // Still alive: a slider move still redraws.
     const n = await page.locator('#frf-chart').evaluate((c) => Number(c.dataset.draws));
@@ -161,24 +171,9 @@ for (const [model, p] of Object.entries(PAGES)) {
       for (let i = 0; i < N_PAGE; i++) {
         const kind = rnd();
         if (kind < 0.6) {
-          const id = await page.evaluate((r) => {
-            const s = [...document.querySelectorAll('input[type=range]')];
-            return s.length ? s[Math.floor(r * s.length)].id : null;
-          }, rnd());
-          if (!id) continue;
-          const { min, max, step } = await page.locator(`#${id}`).evaluate((el) => ({ min: +el.min, max: +el.max, step: +el.step }));
-          await page.locator(`#${id}`).fill(String(+(min + Math.round((rnd() * (max - min)) / step) * step).toFixed(6)));
+          await moveSlider(page, rnd);
         } else if (kind < 0.8) {
-          const key = await page.evaluate((r) => {
-            const s = [...document.querySelectorAll('input.param-number')];
-            return s.length ? s[Math.floor(r * s.length)].dataset.key : null;
-          }, rnd());
-          if (!key) continue;
-          const text = rnd() < 0.5 ? pick(junk) : String(+(rnd() * 1000).toFixed(3));
-          await page.locator(`input.param-number[data-key="${key}"]`).evaluate((el, t) => {
-            el.value = t;
-            el.dispatchEvent(new Event('change', { bubbles: true }));
-          }, text);
+          await typeNumber(page, rnd, junk);
         } else if (kind < 0.9) {
           const sel = pick(p.selects);
           const values = await page.locator(`${sel} option:not([disabled])`).evaluateAll((os) => os.map((o) => o.value));
@@ -199,12 +194,7 @@ for (const [model, p] of Object.entries(PAGES)) {
             await page.locator('canvas.chart').first().waitFor();
           }
         }
-        if (i % 50 === 49) {
-          const text = await page.evaluate(() => document.body.innerText);
-          assert.doesNotMatch(text, /\bNaN\b|Infinity|\binf\b/, `NaN or infinity on screen after ${i + 1} actions`);
-          assert.equal(await page.locator('#panic-banner').count(), 0, 'no panic');
-          assert.deepEqual(errors, [], `console errors after ${i + 1} actions`);
-        }
+        if (i % 50 === 49) await checkScreen(page, errors, i + 1);
       }
       // Still alive: a slider move still redraws.
       const n = await page.locator(p.chart).evaluate((c) => Number(c.dataset.draws));

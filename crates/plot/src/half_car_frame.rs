@@ -9,7 +9,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::chart::PALETTE;
-use crate::quarter_car::zigzag;
+use crate::quarter_car::{draw_road, zigzag};
 use crate::ticks::format_sig;
 
 /// One instant of the half car, all SI, coordinates from static equilibrium.
@@ -67,18 +67,11 @@ pub fn draw_half_car<DB: DrawingBackend>(
     let lw = (1.6 * scale).max(1.0) as u32;
     let ink = RGBColor(40, 40, 40);
 
-    let road: Vec<(f64, f64)> = f.road_x_m.iter().zip(&f.road_z_m).map(|(x, z)| (*x, z * ex)).collect();
+    draw_road(&mut cc, (&f.road_x_m, &f.road_z_m), ex, y_lo, ink.stroke_width(lw))?;
     let road_at = |x: f64| {
         let i = f.road_x_m.partition_point(|r| *r < x).min(f.road_z_m.len().saturating_sub(1));
         f.road_z_m.get(i).copied().unwrap_or(0.0) * ex
     };
-    let mut ground = road.clone();
-    if let (Some(first), Some(last)) = (road.first().copied(), road.last().copied()) {
-        ground.push((last.0, y_lo));
-        ground.push((first.0, y_lo));
-    }
-    cc.draw_series(std::iter::once(Polygon::new(ground, RGBColor(225, 225, 225).filled())))?;
-    cc.draw_series(std::iter::once(PathElement::new(road, ink.stroke_width(lw))))?;
 
     // The body's centre line: y(x) = BODY_Y + (z + θ x)·ex.
     let body_y = |x: f64| BODY_Y + (f.heave_m + f.pitch_rad * x) * ex;

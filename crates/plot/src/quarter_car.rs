@@ -4,6 +4,7 @@
 //! layout is to scale otherwise (metres).
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -57,6 +58,26 @@ pub(crate) fn zigzag(x: f64, y0: f64, y1: f64, coils: usize, half_width: f64) ->
     pts
 }
 
+/// The road of a schematic: the profile `(x, z)` (m; heights drawn `ex` times their size) as a
+/// line over grey ground down to `y_lo`.
+pub(crate) fn draw_road<DB: DrawingBackend>(
+    cc: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    (x_m, z_m): (&[f64], &[f64]),
+    ex: f64,
+    y_lo: f64,
+    line: ShapeStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let road: Vec<(f64, f64)> = x_m.iter().zip(z_m).map(|(x, z)| (*x, z * ex)).collect();
+    let mut ground = road.clone();
+    if let (Some(first), Some(last)) = (road.first().copied(), road.last().copied()) {
+        ground.push((last.0, y_lo));
+        ground.push((first.0, y_lo));
+    }
+    cc.draw_series(std::iter::once(Polygon::new(ground, RGBColor(225, 225, 225).filled())))?;
+    cc.draw_series(std::iter::once(PathElement::new(road, line)))?;
+    Ok(())
+}
+
 /// Draws the schematic filling `root`; `scale` is the device pixel ratio.
 pub fn draw_quarter_car<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -77,15 +98,8 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
     let ink = RGBColor(40, 40, 40);
 
     // Road (scrolls under the wheel as the car drives to the right).
-    let road: Vec<(f64, f64)> = f.road_x_m.iter().zip(&f.road_z_m).map(|(x, z)| (*x, z * ex)).collect();
+    draw_road(&mut cc, (&f.road_x_m, &f.road_z_m), ex, y_lo, ink.stroke_width(lw))?;
     let road_here = f.road_x_m.iter().position(|x| *x >= 0.0).map_or(0.0, |i| f.road_z_m[i] * ex);
-    let mut ground = road.clone();
-    if let (Some(first), Some(last)) = (road.first().copied(), road.last().copied()) {
-        ground.push((last.0, y_lo));
-        ground.push((first.0, y_lo));
-    }
-    cc.draw_series(std::iter::once(Polygon::new(ground, RGBColor(225, 225, 225).filled())))?;
-    cc.draw_series(std::iter::once(PathElement::new(road, ink.stroke_width(lw))))?;
 
     // Wheel (unsprung mass) and tire spring.
     let (hub_h, body_h) = (0.08, 0.13);

@@ -16,7 +16,7 @@ use crate::url::{self, Embed, Panel};
 
 /// The state and the embedding a link asks for (notices for what it got wrong).
 fn from_location() -> (AppState, Embed) {
-    let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+    let query = crate::dom::location_query();
     if query.trim_start_matches('?').is_empty() {
         return (AppState::default(), Embed::default());
     }

@@ -14,6 +14,11 @@ pub fn css_size(canvas: &web_sys::HtmlCanvasElement) -> Option<(f64, f64)> {
     (w >= 20.0 && h >= 20.0).then_some((w, h))
 }
 
+/// The page's query string (`?…`, or empty), what every page's state is read from at mount.
+pub fn location_query() -> String {
+    web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default()
+}
+
 /// The value of the `<select>` an event came from.
 pub fn select_value(e: &Event) -> String {
     let el: HtmlSelectElement = e.target_unchecked_into();

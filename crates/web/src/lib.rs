@@ -32,7 +32,7 @@ pub fn start() {
     perf::mark("qcar:start");
     panic::install();
     // An embedded panel tells its parent page its height (publish.rs documents the message).
-    let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+    let query = crate::dom::location_query();
     if let Some(panel) = url::decode(query.trim_start_matches('?')).1.panel {
         publish::start_height_reports(panel);
     }

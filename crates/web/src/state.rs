@@ -72,6 +72,12 @@ impl Default for AppState {
 /// control already rejected what was typed (controls check in their display units).
 pub type Entered = Result<f64, String>;
 
+/// A value as text (a link's) read by its table row: the row's message, naming the field and
+/// its range, when it is not a number or out of range.
+pub fn parsed(spec: &qcar_sim::ParamSpec, text: &str) -> Entered {
+    spec.parse(text).map_err(|e| e.to_string())
+}
+
 /// Any page's reducer step: `apply` the action to a copy of the state; on a refusal the state
 /// stays as it was and its `notice` says why; an accepted action clears the notice.
 pub fn reduce_checked<S: Clone, A>(

@@ -204,8 +204,9 @@ fn flag(key: &str, value: &str) -> Result<bool, String> {
     }
 }
 
-/// The state and embedding a query describes, with a notice per bad key. Never fails.
-pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
+/// A query's key–value pairs, any page's: at most [`MAX_QUERY_LEN`] characters read, a
+/// repeated key's first value kept; a notice for each of those.
+pub fn query_pairs(query: &str) -> (Vec<(String, String)>, Vec<String>) {
     let mut notices = Vec::new();
     let mut query = query.strip_prefix('?').unwrap_or(query);
     if query.len() > MAX_QUERY_LEN {
@@ -216,19 +217,26 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
         }
         query = &query[..cut];
     }
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    for (key, value) in form_urlencoded::parse(query.as_bytes()) {
+        if pairs.iter().any(|(k, _)| *k == key) {
+            notices.push(format!("URL parameter {} is given more than once; using the first", short(&key)));
+            continue;
+        }
+        pairs.push((key.into_owned(), value.into_owned()));
+    }
+    (pairs, notices)
+}
+
+/// The state and embedding a query describes, with a notice per bad key. Never fails.
+pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
+    let (pairs, mut notices) = query_pairs(query);
     let mut state = AppState { preset: None, ..AppState::default() };
     let mut embed = Embed::default();
     let mut base = BumpInput::default();
     let mut has_base = false;
-    let mut seen: Vec<String> = Vec::new();
     let mut view = state.frf_view;
-    for (key, value) in form_urlencoded::parse(query.as_bytes()) {
-        let (key, value) = (key.into_owned(), value.into_owned());
-        if seen.contains(&key) {
-            notices.push(format!("URL parameter {} is given more than once; using the first", short(&key)));
-            continue;
-        }
-        seen.push(key.clone());
+    for (key, value) in pairs {
         let result: Result<(), String> = if let Some(bkey) = key.strip_prefix("b.") {
             // Only a known parameter key pins a baseline (an unknown `b.x` is ignored like any
             // unknown key).

@@ -3,7 +3,9 @@
 
 use clap::ArgMatches;
 use qcar_plot::HalfCarBumpChart;
-use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarOutput, SEAT_POSITION, half_car_params, half_car_preset};
+use qcar_sim::half_car::{
+    HalfCar, HalfCarBumpInput, HalfCarOutput, SEAT_POSITION, check_seat, half_car_params, half_car_preset,
+};
 use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{Bump, BumpParam, BumpShape, FrequencyGrid, StartState};
 
@@ -59,14 +61,7 @@ fn speed(m: &ArgMatches) -> f64 {
 
 /// The seat position, within the wheelbase.
 fn seat(m: &ArgMatches, car: &HalfCar) -> Result<f64, UsageError> {
-    let x = value(m, SEAT_POSITION.key).unwrap_or(SEAT_POSITION.default);
-    if !(-car.cg_to_rear_m..=car.cg_to_front_m).contains(&x) {
-        return Err(UsageError(format!(
-            "{} ({}) = {x} m is not on the body: allowed −b = {} to a = {} m for this car",
-            SEAT_POSITION.label, SEAT_POSITION.key, -car.cg_to_rear_m, car.cg_to_front_m
-        )));
-    }
-    Ok(x)
+    check_seat(car, value(m, SEAT_POSITION.key).unwrap_or(SEAT_POSITION.default)).map_err(UsageError)
 }
 
 fn bump_input(m: &ArgMatches) -> Result<HalfCarBumpInput, UsageError> {

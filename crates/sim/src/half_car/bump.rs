@@ -55,6 +55,30 @@ impl HalfCarBumpInput {
     pub fn model(&self) -> Model<'_> {
         Model::new(&self.car, &self.road, self.speed_m_per_s)
     }
+
+    /// The value of one bump-test parameter, SI.
+    pub fn value(&self, p: BumpParam) -> f64 {
+        match p {
+            BumpParam::Height => self.road.height_m,
+            BumpParam::Length => self.road.length_m,
+            BumpParam::Speed => self.speed_m_per_s,
+            BumpParam::SimulatedTime => self.duration_s,
+        }
+    }
+
+    /// Sets one bump-test parameter after checking it against the table; on error nothing
+    /// changes (the quarter car's `BumpInput::set`).
+    pub fn set(&mut self, p: BumpParam, value: f64) -> Result<(), ParamError> {
+        let v = p.spec().check(value)?;
+        let slot = match p {
+            BumpParam::Height => &mut self.road.height_m,
+            BumpParam::Length => &mut self.road.length_m,
+            BumpParam::Speed => &mut self.speed_m_per_s,
+            BumpParam::SimulatedTime => &mut self.duration_s,
+        };
+        *slot = v;
+        Ok(())
+    }
 }
 
 /// Simulates the bump with the default solver settings.

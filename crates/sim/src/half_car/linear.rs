@@ -37,6 +37,19 @@ pub const SEAT_POSITION: ParamSpec = ParamSpec {
     help: "Where the seat is, ahead of the centre of gravity (negative: behind it), within the wheelbase.",
 };
 
+/// `seat_m` if it is on the body of `car` (−b to a, the seat's table range aside), else the
+/// message naming the field and this car's range (the CLI's and the page's).
+pub fn check_seat(car: &HalfCar, seat_m: f64) -> Result<f64, String> {
+    if (-car.cg_to_rear_m..=car.cg_to_front_m).contains(&seat_m) {
+        Ok(seat_m)
+    } else {
+        Err(format!(
+            "{} ({}) = {seat_m} m is not on the body: allowed −b = {} to a = {} m for this car",
+            SEAT_POSITION.label, SEAT_POSITION.key, -car.cg_to_rear_m, car.cg_to_front_m
+        ))
+    }
+}
+
 /// An output of the half car's frequency response (per unit road displacement).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

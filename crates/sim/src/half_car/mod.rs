@@ -30,7 +30,7 @@ pub use car::{
     AxleCorner, BODY_PARAMS, BodyParam, CornerParam, HalfCar, HalfCarParam, half_car_params, param_of_key, spec_of,
 };
 pub use flat_ride::{FlatRide, OlleyCheck, flat_ride};
-pub use linear::{HalfCarOutput, SEAT_POSITION, frequency_response, frf_system};
+pub use linear::{HalfCarOutput, SEAT_POSITION, check_seat, frequency_response, frf_system};
 pub use modal::{HalfCarDamped, HalfCarMode, HalfCarModes, HalfCarUndamped, half_car_modes};
 pub use model::CHANNELS;
 pub use presets::{HalfCarPreset, half_car_preset, half_car_presets};

@@ -6,6 +6,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use qcar_plot::ticks::format_sig;
@@ -40,12 +41,12 @@ fn device_pixel_ratio() -> f64 {
     web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()).clamp(1.0, 4.0)
 }
 
-/// Draws `figure` on `canvas`, filling its CSS box `(w, h)` at device resolution.
-pub fn draw_on_canvas(
-    canvas: &HtmlCanvasElement,
-    figure: &Figure,
-    size: Option<(f64, f64)>,
-) -> Result<Option<Geometry>, String> {
+/// A canvas's drawing area at device resolution.
+pub type CanvasArea = DrawingArea<CanvasBackend, Shift>;
+
+/// A drawing area on `canvas` filling its CSS box `(w, h)` at device resolution, and the
+/// device pixel ratio it is drawn at; `None` while the canvas is hidden or not laid out.
+pub fn device_area(canvas: &HtmlCanvasElement, size: Option<(f64, f64)>) -> Result<Option<(CanvasArea, f64)>, String> {
     let dpr = device_pixel_ratio();
     let Some((w, h)) = size else { return Ok(None) };
     if w < 20.0 || h < 20.0 {
@@ -59,7 +60,22 @@ pub fn draw_on_canvas(
         canvas.set_height(ph);
     }
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas has no 2d context")?;
-    let root = backend.into_drawing_area();
+    Ok(Some((backend.into_drawing_area(), dpr)))
+}
+
+/// Counts one more finished draw in the canvas's `data-draws` (what the tests wait for).
+pub fn count_draw(canvas: &HtmlCanvasElement) {
+    let n: u64 = canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
+    canvas.set_attribute("data-draws", &(n + 1).to_string()).ok();
+}
+
+/// Draws `figure` on `canvas`, filling its CSS box `(w, h)` at device resolution.
+pub fn draw_on_canvas(
+    canvas: &HtmlCanvasElement,
+    figure: &Figure,
+    size: Option<(f64, f64)>,
+) -> Result<Option<Geometry>, String> {
+    let Some((root, dpr)) = device_area(canvas, size)? else { return Ok(None) };
     let geom = qcar_plot::draw_figure(&root, figure, dpr).map_err(|e| format!("chart drawing failed: {e}"))?;
     root.present().map_err(|e| format!("chart drawing failed: {e}"))?;
     Ok(geom)
@@ -123,8 +139,7 @@ impl DrawJob {
                 let ms = perf.as_ref().map_or(0.0, |p| p.now()) - t0;
                 canvas.set_attribute("data-draw-ms", &format!("{ms:.3}")).ok();
                 *geometry.borrow_mut() = geom;
-                let n: u64 = canvas.get_attribute("data-draws").and_then(|s| s.parse().ok()).unwrap_or_default();
-                canvas.set_attribute("data-draws", &(n + 1).to_string()).ok();
+                count_draw(&canvas);
                 canvas.remove_attribute("data-error").ok();
                 crate::perf::stamp_frame_done();
             }

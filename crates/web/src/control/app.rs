@@ -18,7 +18,7 @@ use crate::hooks::use_query_sync;
 const TRADEOFF_REST_MS: u32 = 200;
 
 fn from_location() -> ControlState {
-    let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+    let query = crate::dom::location_query();
     let (mut state, notices) = url::decode(&query);
     if !notices.is_empty() {
         state.notice = Some(notices.join(" · "));

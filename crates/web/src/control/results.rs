@@ -39,12 +39,17 @@ pub fn analysis(&(car, control, class, v): &Inputs) -> Rc<Analysis> {
     let v = f64::from_bits(v);
     let lin = LinearModel::from_car(&car);
     let grid = qcar_plot::frf::chart_grid();
-    let law = force(&lin, &control).map_err(|e| e.to_string());
+    // The LQR's design once: its gains are shown and its force is the law.
+    let lqr = (control.law == Law::Lqr).then(|| design(&lin, &control).map_err(|e| e.to_string()));
+    let law = match &lqr {
+        Some(d) => d.as_ref().map(LqrDesign::force).map_err(Clone::clone),
+        None => force(&lin, &control).map_err(|e| e.to_string()),
+    };
     let sys = law.map(|u| system(&lin, &u));
     Rc::new(Analysis {
         passive: lin.frequency_response(&grid),
         controlled: sys.as_ref().map(|s| frequency_response(s, &grid)).map_err(|e| e.clone()),
-        lqr: (control.law == Law::Lqr).then(|| design(&lin, &control).map_err(|e| e.to_string())),
+        lqr,
         invariant: invariant_points(&lin),
         modes_hz: analyse(&lin).undamped.iter().map(|m| (m.mode.label(), m.freq_hz)).collect(),
         ride_passive: ride_of(&lin, &system(&lin, &ControlForce::default()), class, v),

@@ -9,6 +9,7 @@ use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{BumpParam, CarParam, FrfOutput};
 
 use super::state::{ControlAction, ControlState, apply};
+use crate::state::parsed;
 
 /// The `model` value of the control page.
 pub const MODEL: &str = "control";
@@ -51,29 +52,22 @@ pub fn encode(s: &ControlState) -> String {
     q.finish()
 }
 
-fn number(key: &str, value: &str) -> Result<f64, String> {
-    value.trim().parse::<f64>().map_err(|_| format!("{key}: '{value}' is not a number"))
-}
-
 /// The state a query asks for and a notice per bad value.
 pub fn decode(query: &str) -> (ControlState, Vec<String>) {
     let mut s = ControlState::default();
-    let mut notices = Vec::new();
-    let mut seen: Vec<String> = Vec::new();
-    for (k, v) in form_urlencoded::parse(query.trim_start_matches('?').as_bytes()) {
-        if seen.contains(&k.to_string()) {
-            notices.push(format!("{k}: given twice, the first value kept"));
-            continue;
-        }
-        seen.push(k.to_string());
+    let (pairs, mut notices) = crate::url::query_pairs(query);
+    for (k, v) in pairs {
         let action = if let Some(p) = CAR.into_iter().find(|p| p.spec().key == k) {
-            Some(ControlAction::SetCar(p, number(&k, &v)))
+            Some(ControlAction::SetCar(p, parsed(p.spec(), &v)))
         } else if let Some(p) = ControlParam::from_key(&k) {
-            Some(ControlAction::SetCoefficient(p, number(&k, &v)))
+            Some(ControlAction::SetCoefficient(p, parsed(p.spec(), &v)))
         } else {
             match &*k {
-                CS => Some(ControlAction::SetCar(CarParam::CompressionDamping, number(&k, &v))),
-                "speed" => Some(ControlAction::SetSpeed(number(&k, &v))),
+                CS => Some(ControlAction::SetCar(
+                    CarParam::CompressionDamping,
+                    parsed(CarParam::CompressionDamping.spec(), &v),
+                )),
+                "speed" => Some(ControlAction::SetSpeed(parsed(BumpParam::Speed.spec(), &v))),
                 "control" => match Law::from_key(&v) {
                     Some(l) => Some(ControlAction::SetLaw(l)),
                     None => {
@@ -139,7 +133,13 @@ mod tests {
         let (s, notices) = decode("model=control&c-sky=-1&control=bogus&ms=abc&class=Z&control=lqr");
         assert_eq!(s.control, ControlState::default().control);
         let all = notices.join(" | ");
-        for needle in ["c-sky", "control: 'bogus'", "ms: 'abc'", "class: 'Z'", "control: given twice"] {
+        for needle in [
+            "c-sky",
+            "control: 'bogus'",
+            "(ms): 'abc' is not a number: allowed",
+            "class: 'Z'",
+            "URL parameter control is given more than once",
+        ] {
             assert!(all.contains(needle), "{needle} in {all}");
         }
     }

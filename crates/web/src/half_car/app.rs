@@ -11,7 +11,7 @@ use super::url;
 use crate::hooks::use_query_sync;
 
 fn from_location() -> (HalfCarState, Option<HalfCarPanel>) {
-    let query = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+    let query = crate::dom::location_query();
     let (mut state, embed, notices) = url::decode(&query);
     if !notices.is_empty() {
         state.notice = Some(notices.join(" · "));

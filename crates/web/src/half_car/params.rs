@@ -44,12 +44,7 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
     let bump_slider = |p: BumpParam, display| {
         let act = act.clone();
         let on_change = Callback::from(move |v| act(HalfCarAction::SetBump(p, v)));
-        let value = match p {
-            BumpParam::Height => s.input.road.height_m,
-            BumpParam::Length => s.input.road.length_m,
-            BumpParam::Speed => s.input.speed_m_per_s,
-            BumpParam::SimulatedTime => s.input.duration_s,
-        };
+        let value = s.input.value(p);
         html! { <ParamSlider key={p.spec().key} spec={p.spec()} {display} {value} {on_change} /> }
     };
     let on_seat = {

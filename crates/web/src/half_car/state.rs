@@ -6,10 +6,12 @@
 use std::rc::Rc;
 
 use qcar_plot::HalfCarBumpChart;
+use qcar_sim::BumpParam;
 use qcar_sim::corner::Axle;
-use qcar_sim::half_car::{HalfCar, HalfCarBumpInput, HalfCarOutput, HalfCarParam, SEAT_POSITION, half_car_preset};
+use qcar_sim::half_car::{
+    HalfCar, HalfCarBumpInput, HalfCarOutput, HalfCarParam, SEAT_POSITION, check_seat, half_car_preset,
+};
 use qcar_sim::iso8608::RoadClass;
-use qcar_sim::{Bump, BumpParam};
 use yew::Reducible;
 
 use crate::state::Entered;
@@ -99,31 +101,10 @@ pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), Stri
             state.input.car = car;
             state.seat_m = seat_on(&car, state.seat_m);
         }
-        HalfCarAction::SetBump(p, value) => {
-            let v = p.spec().check(value?).map_err(|e| e.to_string())?;
-            let mut input = state.input;
-            match p {
-                BumpParam::Height => {
-                    input.road = Bump::new(input.road.shape, v, input.road.length_m).map_err(|e| e.to_string())?
-                }
-                BumpParam::Length => {
-                    input.road = Bump::new(input.road.shape, input.road.height_m, v).map_err(|e| e.to_string())?
-                }
-                BumpParam::Speed => input.speed_m_per_s = v,
-                BumpParam::SimulatedTime => input.duration_s = v,
-            }
-            state.input = input;
-        }
+        HalfCarAction::SetBump(p, value) => state.input.set(p, value?).map_err(|e| e.to_string())?,
         HalfCarAction::SetSeat(value) => {
             let v = SEAT_POSITION.check(value?).map_err(|e| e.to_string())?;
-            let car = state.car();
-            if !(-car.cg_to_rear_m..=car.cg_to_front_m).contains(&v) {
-                return Err(format!(
-                    "{} ({}) = {v} m is not on the body: allowed −b = {} to a = {} m for this car",
-                    SEAT_POSITION.label, SEAT_POSITION.key, -car.cg_to_rear_m, car.cg_to_front_m
-                ));
-            }
-            state.seat_m = v;
+            state.seat_m = check_seat(state.car(), v)?;
         }
         HalfCarAction::SetOutput(o) => state.output = o,
         HalfCarAction::SetChart(c) => state.chart = c,

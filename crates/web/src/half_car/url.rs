@@ -9,11 +9,12 @@
 
 use qcar_plot::HalfCarBumpChart;
 use qcar_sim::BumpParam;
-use qcar_sim::half_car::{HalfCarOutput, SEAT_POSITION, half_car_params, param_of_key};
+use qcar_sim::half_car::{HalfCarOutput, SEAT_POSITION, half_car_params, param_of_key, spec_of};
 use qcar_sim::iso8608::RoadClass;
 
 use super::panels::HalfCarPanel;
 use super::state::{HalfCarAction, HalfCarState, apply};
+use crate::state::parsed;
 
 /// The `model` value of the half car.
 pub const MODEL: &str = "half-car";
@@ -36,7 +37,7 @@ pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
         }
     }
     for p in BumpParam::ALL {
-        let (v, d) = (bump_value(state, p), bump_value(&default, p));
+        let (v, d) = (state.input.value(p), default.input.value(p));
         if v != d {
             q.append_pair(p.spec().key, &num(v));
         }
@@ -56,40 +57,22 @@ pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
     q.finish()
 }
 
-fn bump_value(s: &HalfCarState, p: BumpParam) -> f64 {
-    match p {
-        BumpParam::Height => s.input.road.height_m,
-        BumpParam::Length => s.input.road.length_m,
-        BumpParam::Speed => s.input.speed_m_per_s,
-        BumpParam::SimulatedTime => s.input.duration_s,
-    }
-}
-
-fn number(key: &str, value: &str) -> Result<f64, String> {
-    value.trim().parse::<f64>().map_err(|_| format!("{key}: '{value}' is not a number"))
-}
-
 /// The state a query asks for, the panel it embeds and a notice per bad value.
 pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) {
     let mut state = HalfCarState::default();
-    let (mut embed, mut notices) = (None, Vec::new());
-    let mut seen: Vec<String> = Vec::new();
+    let (pairs, mut notices) = crate::url::query_pairs(query);
+    let mut embed = None;
     let (mut seat, mut rear_same) = (None, false);
-    for (k, v) in form_urlencoded::parse(query.trim_start_matches('?').as_bytes()) {
-        if seen.contains(&k.to_string()) {
-            notices.push(format!("{k}: given twice, the first value kept"));
-            continue;
-        }
-        seen.push(k.to_string());
+    for (k, v) in pairs {
         let action = if let Some(p) = param_of_key(&k) {
-            Some(HalfCarAction::Set(p, number(&k, &v)))
+            Some(HalfCarAction::Set(p, parsed(spec_of(p), &v)))
         } else if let Some(p) = BumpParam::ALL.into_iter().find(|p| p.spec().key == k) {
-            Some(HalfCarAction::SetBump(p, number(&k, &v)))
+            Some(HalfCarAction::SetBump(p, parsed(p.spec(), &v)))
         } else {
             match &*k {
                 // The seat is checked against a and b, which may come later in the query.
                 "seat" => {
-                    seat = Some(number(&k, &v));
+                    seat = Some(parsed(&SEAT_POSITION, &v));
                     None
                 }
                 "frf" => match HalfCarOutput::from_key(&v) {
@@ -181,9 +164,15 @@ mod tests {
         assert_eq!(s.car().pitch_inertia_kg_m2, 600.0, "the first of a repeated key");
         assert_eq!(embed, None);
         let all = notices.join(" | ");
-        for needle in
-            ["ks-rear", "1000", "mass: 'abc' is not a number", "frf: 'nope'", "seat", "iy: given twice", "embed: 'x'"]
-        {
+        for needle in [
+            "ks-rear",
+            "1000",
+            "(mass): 'abc' is not a number: allowed 50 to 5000 kg",
+            "frf: 'nope'",
+            "seat",
+            "URL parameter iy is given more than once",
+            "embed: 'x'",
+        ] {
             assert!(all.contains(needle), "{needle} in {all}");
         }
     }

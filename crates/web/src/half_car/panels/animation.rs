@@ -4,8 +4,6 @@
 
 use std::rc::Rc;
 
-use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use qcar_plot::{HalfCarFrame, draw_half_car};
 use qcar_sim::EventKind;
 use qcar_sim::corner::Axle;
@@ -13,6 +11,8 @@ use qcar_sim::half_car::{HalfCarBumpInput, HalfCarResponse};
 use qcar_sim::solve::intervals::intervals;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
+
+use crate::components::chart_canvas::{count_draw, device_area};
 
 /// Played this many seconds of the run per real second.
 pub const PLAY_RATE: f64 = 0.25;
@@ -102,22 +102,16 @@ pub fn half_car_canvas(props: &HalfCarCanvasProps) -> Html {
 }
 
 fn draw(canvas: &HtmlCanvasElement, frame: &HalfCarFrame) {
-    let Some((w, h)) = crate::dom::css_size(canvas) else { return };
-    let dpr = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()).clamp(1.0, 4.0);
-    let (pw, ph) = ((w * dpr).round() as u32, (h * dpr).round() as u32);
-    if canvas.width() != pw {
-        canvas.set_width(pw);
+    let drawn = device_area(canvas, crate::dom::css_size(canvas)).and_then(|area| match area {
+        Some((root, dpr)) => draw_half_car(&root, frame, dpr)
+            .and_then(|()| root.present())
+            .map(|()| count_draw(canvas))
+            .map_err(|e| format!("the half car's picture could not be drawn: {e}")),
+        None => Ok(()),
+    });
+    if drawn.is_err() {
+        crate::export::report(drawn);
     }
-    if canvas.height() != ph {
-        canvas.set_height(ph);
-    }
-    let Some(backend) = CanvasBackend::with_canvas_object(canvas.clone()) else { return };
-    let root = backend.into_drawing_area();
-    if draw_half_car(&root, frame, dpr).and_then(|()| root.present()).is_err() {
-        crate::export::report(Err("the half car's picture could not be drawn".into()));
-    }
-    let draws = canvas.get_attribute("data-draws").and_then(|d| d.parse::<u32>().ok()).unwrap_or(0);
-    canvas.set_attribute("data-draws", &(draws + 1).to_string()).ok();
 }
 
 #[cfg(test)]
