@@ -18,6 +18,7 @@ const CACHE = 'qcar-lab';
 const WORKER_FILES = [
   'qcar-worker_loader.js', 'qcar-worker.js', 'qcar-worker_bg.wasm',
   'qcar-half-car.js', 'qcar-half-car_bg.wasm', 'qcar-control.js', 'qcar-control_bg.wasm',
+  'qcar-exercise.js', 'qcar-exercise_bg.wasm',
 ];
 
 /** The site's own files a page references (href/src attributes, and the bundles its loader

@@ -157,6 +157,16 @@ const PAGES = {
     keys: ['ms', 'mu', 'ks', 'kt', 'ct', 'cs', 'control', 'c-sky', 'c-ground', 'hybrid-alpha', 'lqr-travel-weight',
       'lqr-tire-weight', 'lqr-force-weight', 'frf', 'class', 'speed', 'zz'],
   },
+  // An exercise (a mystery car: Ms and the damper hidden): its answer boxes too; a random link
+  // is mostly a damaged exercise (the notice, the ordinary page), then back to the exercise.
+  exercise: {
+    home: 'model=exercise&q1=ms&tol1=5%25&q2=body-bounce-hz&q3=airborne-time&tol3=1&tries=2&hide=ms%2Ccc%2Ccr&hidden=bXM9MjkwJmNjPTcwMCZjcj03MDA',
+    chart: '#bump-sprung-accel',
+    selects: [],
+    answers: ['#q1-answer', '#q2-answer', '#q3-answer'],
+    toggles: ['#q1-check', '#q2-check', '#q3-reveal', '#q1-hint summary', '#back-to-exercise', '#fold-params'],
+    keys: ['q1', 'q2', 'tol1', 'tries', 'reveal', 'hide', 'hidden', 'show', 'title', 'hint1', 'ms', 'cs', 'speed', 'zz'],
+  },
 };
 for (const [model, p] of Object.entries(PAGES)) {
   test(`fuzz the ${model} page: ${N_PAGE} random changes (seed ${SEED})`, { timeout: 15 * 60 * 1000 }, async () => {
@@ -164,7 +174,7 @@ for (const [model, p] of Object.entries(PAGES)) {
     const pick = (xs) => xs[Math.floor(rnd() * xs.length)];
     const junk = ['abc', '', '-1', '1e400', 'NaN', '-0', '1e-300', '99999999', ' 12 ', '0x10', '∞', '1,5', 'lqr', 'skyhook'];
     const { page, errors, close } = await launch({ width: 1280, height: 900 });
-    const home = `${server.url}?model=${model}`;
+    const home = `${server.url}?${p.home ?? `model=${model}`}`;
     try {
       await page.goto(home);
       await waitForDraws(page, p.chart);
@@ -174,6 +184,12 @@ for (const [model, p] of Object.entries(PAGES)) {
           await moveSlider(page, rnd);
         } else if (kind < 0.8) {
           await typeNumber(page, rnd, junk);
+        } else if (kind < 0.9 && p.answers) {
+          const box = page.locator(pick(p.answers));
+          if ((await box.count()) && (await box.isVisible())) {
+            await box.fill(rnd() < 0.5 ? pick(junk) : String(+(rnd() * 400).toFixed(2)));
+            await box.press('Enter');
+          }
         } else if (kind < 0.9) {
           const sel = pick(p.selects);
           const values = await page.locator(`${sel} option:not([disabled])`).evaluateAll((os) => os.map((o) => o.value));
@@ -189,7 +205,8 @@ for (const [model, p] of Object.entries(PAGES)) {
           }
           await page.goto(`${server.url}?${parts.join('&')}`);
           await page.locator('canvas.chart').first().waitFor();
-          if (await page.locator('.layout.embed').count()) {
+          if (p.home) await checkScreen(page, errors, i + 1);
+          if (p.home || (await page.locator('.layout.embed').count())) {
             await page.goto(home);
             await page.locator('canvas.chart').first().waitFor();
           }

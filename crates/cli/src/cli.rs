@@ -11,8 +11,9 @@ use qcar_sim::profile::ride::{RIDE_DURATION, RIDE_SPEED};
 use qcar_sim::profile::synthetic::PROFILE_LENGTH;
 use qcar_sim::profile::{LengthUnit, SAMPLE_INTERVAL};
 use qcar_sim::random_road::DEFAULT_SEED;
-use qcar_sim::{BumpParam, CAR_PARAMS, FrfOutput, SUSPENSION_PARAMS, presets};
+use qcar_sim::{BumpParam, FrfOutput};
 
+use crate::car::{car_args, suspension_args};
 use crate::control::control_args;
 use crate::flags::{
     bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
@@ -20,30 +21,6 @@ use crate::flags::{
 
 /// `qcar plot bump --chart damper-fv`: the force–velocity chart.
 pub const DAMPER_FV: &str = "damper-fv";
-
-/// `--preset` and the car flags: the preset's car (or the report car), then each flag changes it.
-fn car_args() -> Vec<Arg> {
-    let mut args = vec![preset_arg()];
-    args.extend(CAR_PARAMS.iter().map(|p| param_arg(p, "Car (SI units; default: the report car)")));
-    args
-}
-
-/// The two-stage damper and the bump stops: off unless a high-speed coefficient or a gap is given.
-fn suspension_args() -> Vec<Arg> {
-    SUSPENSION_PARAMS
-        .iter()
-        .map(|p| param_arg(p, "Two-stage damper and bump stops (off unless --crh/--cch or a gap is given)"))
-        .collect()
-}
-
-fn preset_arg() -> Arg {
-    choice(
-        "preset",
-        "NAME",
-        "Start from a named car (and, for bump, its bump); the other flags then change it",
-        presets().iter().map(|p| p.key).collect(),
-    )
-}
 
 const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper use the mean Cs = (cc + cr)/2.\n\
      Damper convention: v = żs − żu; v > 0 is rebound (cr), v < 0 compression (cc).";
@@ -290,6 +267,7 @@ pub fn command() -> Command {
             synthetic_cmd(),
             plot_cmd(),
             crate::half_car::cli::half_car_cmd(),
+            crate::exercise::exercise_cmd(),
             completions_cmd(),
         ])
         .after_help(

@@ -5,8 +5,10 @@
 //! or a computation that failed.
 
 mod args;
+mod car;
 mod cli;
 mod control;
+mod exercise;
 mod flags;
 mod half_car;
 mod matches;
@@ -177,6 +179,7 @@ fn run(cmd: Command) -> Result<String, Failure> {
             parse::to_csv(&p)
         }
         Command::HalfCar(cmd) => half_car::run(cmd)?,
+        Command::Exercise(cmd) => exercise::run(&cmd)?,
         Command::Plot { plot, svg_path, size } => {
             let svg = svg::plot_svg(&plot, size).map_err(|e| Failure::Run(e.to_string()))?;
             std::fs::write(&svg_path, svg).map_err(|e| Failure::Run(format!("svg: cannot write {svg_path}: {e}")))?;

@@ -22,7 +22,7 @@ pub struct CarFrame {
     pub zu_m: f64,
     /// Damper velocity żs − żu, m/s.
     pub damper_velocity_m_s: f64,
-    /// Acting damper coefficient, N·s/m.
+    /// Acting damper coefficient, N·s/m (NaN: not to be shown, the label names the side only).
     pub damper_coeff_n_s_per_m: f64,
     /// Whether the tire touches the road.
     pub in_contact: bool,
@@ -129,7 +129,11 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
         (false, true) => ("compression above the knee", "Cch"),
     };
     let damper_color = if v > 0.0 { PALETTE[0] } else { PALETTE[3] };
-    let acting = format!("{side}: {symbol} = {} N·s/m acts", format_number(f.damper_coeff_n_s_per_m));
+    let acting = if f.damper_coeff_n_s_per_m.is_finite() {
+        format!("{side}: {symbol} = {} N·s/m acts", format_number(f.damper_coeff_n_s_per_m))
+    } else {
+        format!("{side}: {symbol} acts")
+    };
     let mid = 0.5 * (lo + hi);
     cc.draw_series(std::iter::once(Rectangle::new([(0.07, lo), (0.17, mid + 0.02)], damper_color.filled())))?;
     cc.draw_series(std::iter::once(PathElement::new(vec![(0.12, mid - 0.04), (0.12, hi)], ink.stroke_width(lw))))?;

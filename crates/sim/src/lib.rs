@@ -28,6 +28,7 @@
 //!   [`bump_test`]: the bump test's height, length, speed, duration and start.
 //! - [`iso8608`], [`comfort`], [`random_road`]: road classes, ISO 2631-1, the random-road ride.
 //! - [`profile`]: measured road profiles, the IRI, a car's ride over a profile.
+//! - [`exercise`]: exercises carried by a link: questions, tolerances, hidden values, variants.
 //! - [`export`]: CSV and JSON of the data sets; [`error`]: [`SimError`]; [`numeric`]: Brent and
 //!   Illinois.
 
@@ -38,6 +39,7 @@ pub mod comfort;
 pub mod control;
 pub mod corner;
 pub mod error;
+pub mod exercise;
 pub mod export;
 // Matrix code (frf, modal): the loops read as the formulas' indices (row i, column j).
 #[allow(clippy::needless_range_loop)]

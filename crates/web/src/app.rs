@@ -9,8 +9,9 @@ use crate::components::print_summary::PrintSummary;
 use crate::dom::permalink;
 use crate::hooks::use_url_sync;
 use crate::panels::params::ParamsPanel;
+use crate::panels::real_road::RealRoadPanel;
 use crate::results::use_baseline;
-use crate::slots::PanelSlot;
+use crate::slots::{PagePanels, PanelSlot};
 use crate::state::AppState;
 use crate::url::{self, Embed, Panel};
 
@@ -25,6 +26,15 @@ fn from_location() -> (AppState, Embed) {
         state.notice = Some(notices.join(" · "));
     }
     (state, embed)
+}
+
+/// The quarter car's page has every panel, the real road's too.
+pub struct AllPanels;
+
+impl PagePanels for AllPanels {
+    fn real_road(car: qcar_sim::QuarterCar) -> Html {
+        html! { <RealRoadPanel {car} /> }
+    }
 }
 
 /// The whole app.
@@ -53,7 +63,7 @@ pub fn app() -> Html {
     let top = embed.panel.is_some();
     let panel = |p: Panel| -> Html {
         let top = top || matches!(p, Panel::Equations | Panel::Modes | Panel::Frf);
-        html! { <PanelSlot key={p.key()} panel={p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} {top} /> }
+        html! { <PanelSlot<AllPanels> key={p.key()} panel={p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} {top} /> }
     };
     match embed.panel {
         None => html! {

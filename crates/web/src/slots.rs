@@ -23,7 +23,6 @@ use crate::panels::equations::EquationsPanel;
 use crate::panels::frf::FrfPanel;
 use crate::panels::modes::ModesPanel;
 use crate::panels::random::RandomPanel;
-use crate::panels::real_road::RealRoadPanel;
 use crate::results::{Baseline, BumpResult, Linear, Shared, linear_for, use_bump};
 use crate::state::AppState;
 use crate::url::Panel;
@@ -68,6 +67,23 @@ pub struct PanelSlotProps {
     pub top: bool,
 }
 
+/// The panels a page includes beyond the five every quarter-car page has: a type parameter of
+/// the slot, so that a bundle without the real-road panel (the exercise page's) carries none
+/// of its code.
+pub trait PagePanels: 'static {
+    /// The real-road panel of `car` (nothing on a page without it).
+    fn real_road(car: QuarterCar) -> Html;
+}
+
+/// The five panels of the exercise page: no real road.
+pub struct CorePanels;
+
+impl PagePanels for CorePanels {
+    fn real_road(_: QuarterCar) -> Html {
+        Html::default()
+    }
+}
+
 /// The inputs of a panel that can wait while it is off screen.
 #[derive(Debug, Clone, PartialEq)]
 struct Inputs {
@@ -80,7 +96,7 @@ struct Inputs {
 
 /// One panel, computed while it is seen.
 #[function_component(PanelSlot)]
-pub fn panel_slot(props: &PanelSlotProps) -> Html {
+pub fn panel_slot<P: PagePanels>(props: &PanelSlotProps) -> Html {
     let node = use_node_ref();
     // The panels at the top of the page (or the one embedded) guess they are seen.
     let guess = props.top;
@@ -105,7 +121,7 @@ pub fn panel_slot(props: &PanelSlotProps) -> Html {
     let linear = use_memo(linear_car.map(|i| i.car), |car| car.as_ref().map(linear_for));
     let body = match (inputs, (*linear).clone()) {
         (None, _) => placeholder(props.panel),
-        (Some(i), linear) => panel(props, &i, bump, linear),
+        (Some(i), linear) => panel::<P>(props, &i, bump, linear),
     };
     html! {
         <div class="panel-slot" ref={node} data-panel={props.panel.key()} data-current={if current { "true" } else { "false" }}>
@@ -120,7 +136,7 @@ fn inputs_of(s: &AppState) -> Inputs {
 }
 
 /// The panel with the results of its (deferred) inputs `i`.
-fn panel(props: &PanelSlotProps, i: &Inputs, bump: BumpResult, linear: Option<Shared<Linear>>) -> Html {
+fn panel<P: PagePanels>(props: &PanelSlotProps, i: &Inputs, bump: BumpResult, linear: Option<Shared<Linear>>) -> Html {
     let car = i.car;
     let baseline = props.baseline.as_ref();
     let base_car = baseline.map(|b| b.input.car);
@@ -146,6 +162,6 @@ fn panel(props: &PanelSlotProps, i: &Inputs, bump: BumpResult, linear: Option<Sh
             <RandomPanel input={i.input} class={i.class} seed={i.seed}
                 baseline_car={props.state.baseline.map(|b| b.car)} dispatch={props.dispatch.clone()} />
         },
-        Panel::RealRoad => html! { <RealRoadPanel {car} /> },
+        Panel::RealRoad => P::real_road(car),
     }
 }

@@ -86,21 +86,7 @@ fn short(s: &str) -> String {
 }
 
 fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
-    for p in CarParam::ALL {
-        out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.car.get(p))));
-    }
-    out.push((format!("{prefix}shape"), input.road.shape.key().to_string()));
-    for p in BumpParam::ALL {
-        out.push((format!("{prefix}{}", p.spec().key), format!("{}", input.value(p))));
-    }
-    // The start state only when it is not the default.
-    if input.start != qcar_sim::StartState::default() {
-        out.push((format!("{prefix}start"), input.start.key().to_string()));
-    }
-    // The two-stage damper and the stops only when they are on (the default link stays short).
-    for (p, v) in input.car.suspension.active_params() {
-        out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
-    }
+    input.link_pairs(prefix, out);
 }
 
 /// The query string (without `?`) for a state and an embedding.

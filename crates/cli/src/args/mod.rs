@@ -1,6 +1,7 @@
 //! From clap's matches to a typed [`Command`]: the car, the bump, the grid and the output
 //! format, every value already checked against the parameter tables by [`crate::cli`].
 
+use crate::car::{bump_input, car, car_with_suspension};
 use crate::control::control;
 pub use crate::matches::{Format, UsageError};
 use crate::matches::{flag, format, grid, size, text, time_domain, value};
@@ -17,9 +18,7 @@ use qcar_sim::profile::parse::ReadOptions;
 use qcar_sim::profile::ride::{RIDE_SPEED, RideWindow};
 use qcar_sim::profile::synthetic::PROFILE_LENGTH;
 use qcar_sim::random_road::DEFAULT_SEED;
-use qcar_sim::{
-    Bump, BumpInput, BumpParam, BumpShape, CarParam, FrequencyGrid, FrfOutput, QuarterCar, SuspensionParam, preset,
-};
+use qcar_sim::{BumpInput, BumpParam, FrequencyGrid, FrfOutput, QuarterCar};
 
 /// A parsed command line.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +61,8 @@ pub enum Command {
     Completions(Shell),
     /// `qcar half-car …`.
     HalfCar(crate::half_car::args::HalfCarCommand),
+    /// `qcar exercise …`.
+    Exercise(crate::exercise::ExerciseCommand),
 }
 
 /// A profile file to read: its path (`-` for stdin), the units it may leave unstated and the
@@ -87,48 +88,6 @@ pub enum Plot {
     Modes { car: QuarterCar },
     /// The control laws' trade-off on a random road (the chosen law's design marked).
     Tradeoff { car: QuarterCar, control: Control, class: RoadClass, speed_m_per_s: f64 },
-}
-
-/// The car: the preset's (or `base`) with every car flag given applied (each already range-checked).
-fn car(m: &ArgMatches, base: QuarterCar) -> Result<QuarterCar, UsageError> {
-    let mut car = text(m, "preset").and_then(preset).map_or(base, |p| p.input.car);
-    for p in CarParam::ALL {
-        if let Some(v) = value::<f64>(m, p.spec().key) {
-            car.set(p, v)?;
-        }
-    }
-    Ok(car)
-}
-
-/// The car with the two-stage damper and stop flags given applied (where the command has them).
-fn car_with_suspension(m: &ArgMatches, base: QuarterCar) -> Result<QuarterCar, UsageError> {
-    let mut car = car(m, base)?;
-    for p in SuspensionParam::ALL {
-        if let Some(v) = value::<f64>(m, p.spec().key) {
-            car.suspension.set(p, Some(v))?;
-        }
-    }
-    Ok(car)
-}
-
-/// The bump test: the preset (if any), then the car and bump flags.
-fn bump_input(m: &ArgMatches) -> Result<BumpInput, UsageError> {
-    let mut input = text(m, "preset").and_then(preset).map_or_else(BumpInput::default, |p| p.input);
-    input.car = car_with_suspension(m, input.car)?;
-    if let Some(shape) = text(m, "shape") {
-        input.road.shape = BumpShape::from_key(shape)?;
-    }
-    if let Some(start) = text(m, "start").and_then(qcar_sim::StartState::from_key) {
-        input.start = start;
-    }
-    for p in BumpParam::ALL {
-        if let Some(v) = value::<f64>(m, p.spec().key) {
-            input.set(p, v)?;
-        }
-    }
-    input.road = Bump::new(input.road.shape, input.road.height_m, input.road.length_m)?;
-    input.validate()?;
-    Ok(input)
 }
 
 fn frf_view(m: &ArgMatches) -> FrfView {
@@ -311,6 +270,7 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
         }
         "profile" => synthetic(sm)?,
         "half-car" => Command::HalfCar(crate::half_car::args::from_matches(sm)?),
+        "exercise" => Command::Exercise(crate::exercise::from_matches(sm)?),
         "plot" => match sm.subcommand() {
             Some((kind, pm)) => plot(kind, pm)?,
             None => return Err(UsageError("plot: expected frf, bump or modes".into())),

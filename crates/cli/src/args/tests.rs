@@ -3,7 +3,7 @@
 
 use super::*;
 use qcar_plot::FIGURE_SIZE_PX;
-use qcar_sim::StartState;
+use qcar_sim::{Bump, BumpShape, StartState, preset};
 
 /// Parses `line` (the words after `qcar`) as `qcar` does: clap, then [`from_matches`].
 fn parse(line: &str) -> Result<Command, String> {

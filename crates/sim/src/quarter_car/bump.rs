@@ -67,6 +67,26 @@ impl BumpInput {
         }
     }
 
+    /// The input as a link's pairs (the page's and an exercise's), each key after `prefix`
+    /// (the page's pinned design is `b.`): every car and bump parameter by its table key in
+    /// Rust's shortest round-trip form, the shape, the start when not the default, the
+    /// two-stage damper's and the stops' parameters when they are on.
+    pub fn link_pairs(&self, prefix: &str, out: &mut Vec<(String, String)>) {
+        for p in crate::quarter_car::CarParam::ALL {
+            out.push((format!("{prefix}{}", p.spec().key), format!("{}", self.car.get(p))));
+        }
+        out.push((format!("{prefix}shape"), self.road.shape.key().to_string()));
+        for p in BumpParam::ALL {
+            out.push((format!("{prefix}{}", p.spec().key), format!("{}", self.value(p))));
+        }
+        if self.start != StartState::default() {
+            out.push((format!("{prefix}start"), self.start.key().to_string()));
+        }
+        for (p, v) in self.car.suspension.active_params() {
+            out.push((format!("{prefix}{}", p.spec().key), format!("{v}")));
+        }
+    }
+
     /// Sets one bump-test parameter after checking it against the table; on error nothing changes.
     pub fn set(&mut self, p: BumpParam, value: f64) -> Result<(), ParamError> {
         let v = p.spec().check(value)?;

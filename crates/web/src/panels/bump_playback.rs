@@ -62,7 +62,8 @@ fn car_frame(s: &Traces, i: usize, exaggeration: f64, run: &Run) -> CarFrame {
         zs_m: s["zs_m"][i],
         zu_m: s["zu_m"][i],
         damper_velocity_m_s: v,
-        damper_coeff_n_s_per_m: s["damper_coeff_n_s_per_m"][i],
+        // An exercise that hides the damper: the label names the side, not the coefficient.
+        damper_coeff_n_s_per_m: if crate::masked::damper_hidden() { f64::NAN } else { s["damper_coeff_n_s_per_m"][i] },
         in_contact: s["in_contact"][i] != 0.0,
         static_tire_deflection_m: car.static_tire_deflection_m(),
         road_z_m,

@@ -1,0 +1,254 @@
+//! `qcar exercise`: an exercise's link (its query), with the answers for the instructor; with
+//! `--variants N`, one link per student (each car drawn from the `--vary` ranges with the seed)
+//! and their answers as CSV for marking. The link's format and the answers are the
+//! simulation's (`qcar_sim::exercise`), the same code the exercise page checks with.
+
+use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
+use qcar_sim::SolverSettings;
+use qcar_sim::exercise::variants::{Vary, variants};
+use qcar_sim::exercise::{Case, DEFAULT_TRIES, Exercise, PANELS, Quantity, Question, Tolerance};
+use qcar_sim::iso8608::RoadClass;
+use serde_json::json;
+
+use crate::car::{bump_input, car_args, suspension_args};
+use crate::flags::{bump_args, class_arg, switch};
+use crate::matches::{UsageError, flag, text, value};
+
+/// What `qcar exercise` was asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExerciseCommand {
+    /// The exercise.
+    pub exercise: Exercise,
+    /// The car and roads as handed out (the variants' base).
+    pub case: Case,
+    /// The page's address to put before the query (`None`: the query alone).
+    pub url: Option<String>,
+    /// Variants: how many, the seed, the ranges.
+    pub variants: Option<(usize, u64, Vec<Vary>)>,
+    /// JSON instead of text (one link) or CSV (variants).
+    pub json: bool,
+}
+
+fn list(name: &'static str, value_name: &'static str, help: &'static str) -> Arg {
+    Arg::new(name).long(name).value_name(value_name).help(help).action(ArgAction::Append).help_heading("Exercise")
+}
+
+/// The command.
+pub fn exercise_cmd() -> Command {
+    let keys: Vec<&str> = Quantity::all().into_iter().map(Quantity::key).collect();
+    Command::new("exercise")
+        .about("An exercise as a link: questions the page checks, hidden parameters, one variant per student")
+        .args(car_args())
+        .args(suspension_args())
+        .args(bump_args())
+        .arg(class_arg("Road"))
+        .arg(list("ask", "QUANTITY", "A question (repeat, or a comma list): what the student computes").required(true))
+        .arg(list("tolerance", "TOL", "Each question's tolerance, 2% or an amount in its unit (one for all, or one per --ask) [default: 2%]"))
+        .arg(list("hint", "TEXT", "Each question's hint, in --ask order (optional)"))
+        .arg(list("hide", "KEYS", "Parameters hidden from the student, e.g. ms,ks (cs: both damper coefficients)"))
+        .arg(list("show", "PANELS", "The panels shown [default: all, but the equations while a value is hidden]"))
+        .arg(
+            Arg::new("tries")
+                .long("tries")
+                .value_name("N")
+                .help(format!("Wrong answers before the answer is shown, 0 to 20; 0: only on \"Reveal\" [default: {DEFAULT_TRIES}]"))
+                .value_parser(value_parser!(u32).range(0..=20))
+                .help_heading("Exercise"),
+        )
+        .arg(switch("no-reveal", "Never show the answers (homework marked from the CSV)").help_heading("Exercise"))
+        .arg(Arg::new("title").long("title").value_name("TEXT").help("The exercise's heading").help_heading("Exercise"))
+        .arg(Arg::new("url").long("url").value_name("URL").help("The page's address, put before the query (e.g. https://example.org/qcar/)").help_heading("Exercise"))
+        .arg(
+            Arg::new("variants")
+                .long("variants")
+                .value_name("N")
+                .help("One link per student, 1 to 500, printed as CSV with each one's answers")
+                .value_parser(value_parser!(u64).range(1..=500))
+                .help_heading("Variants"),
+        )
+        .arg(
+            Arg::new("seed")
+                .long("seed")
+                .value_name("S")
+                .help("Seed of the variants' draws (the same seed, the same set) [default: 1]")
+                .value_parser(value_parser!(u64))
+                .requires("variants")
+                .help_heading("Variants"),
+        )
+        .arg(list("vary", "KEY=LO..HI", "A parameter drawn per student, e.g. ms=200..320,ks=15000..25000").requires("variants").help_heading("Variants"))
+        .arg(switch("json", "Print JSON: {query, answers} (with --variants: one per student)"))
+        .after_help(format!(
+            "Quantities: {}.\nPanels: {}.\nHidden values travel in the link base64url-encoded: out of sight, not secret.",
+            keys.join(", "),
+            PANELS.join(", ")
+        ))
+}
+
+fn items<'a>(m: &'a ArgMatches, name: &str) -> Vec<&'a str> {
+    m.get_many::<String>(name)
+        .map(|v| v.flat_map(|s| s.split(',')).map(str::trim).filter(|s| !s.is_empty()).collect())
+        .unwrap_or_default()
+}
+
+/// The typed command from clap's matches; the exercise is checked by the page's own reader.
+pub fn from_matches(m: &ArgMatches) -> Result<ExerciseCommand, UsageError> {
+    let input = bump_input(m)?;
+    let class = text(m, "class").and_then(RoadClass::from_key).unwrap_or_default();
+    let asks = items(m, "ask");
+    let tolerances = items(m, "tolerance");
+    let hints: Vec<&str> = m.get_many::<String>("hint").map(|v| v.map(String::as_str).collect()).unwrap_or_default();
+    if tolerances.len() > 1 && tolerances.len() != asks.len() {
+        return Err(UsageError(format!(
+            "--tolerance: one for all questions, or one per --ask ({} asked, {} given)",
+            asks.len(),
+            tolerances.len()
+        )));
+    }
+    if hints.len() > asks.len() {
+        return Err(UsageError(format!("--hint: at most one per --ask ({} asked, {} given)", asks.len(), hints.len())));
+    }
+    if asks.len() > qcar_sim::exercise::MAX_QUESTIONS {
+        return Err(UsageError(format!("--ask: at most {} questions", qcar_sim::exercise::MAX_QUESTIONS)));
+    }
+    // The link's own pairs, read by the reader the page uses: one set of rules and messages.
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    for (i, key) in asks.iter().enumerate() {
+        let n = i + 1;
+        pairs.push((format!("q{n}"), (*key).into()));
+        if let Some(t) = tolerances.get(i).or(tolerances.first()) {
+            pairs.push((format!("tol{n}"), (*t).into()));
+        }
+        if let Some(h) = hints.get(i) {
+            pairs.push((format!("hint{n}"), (*h).into()));
+        }
+    }
+    let joined = |name: &str| items(m, name).join(",");
+    for (key, name) in [("hide", "hide"), ("show", "show")] {
+        if m.contains_id(name) && m.get_many::<String>(name).is_some() {
+            pairs.push((key.into(), joined(name)));
+        }
+    }
+    if let Some(t) = value::<u32>(m, "tries") {
+        pairs.push(("tries".into(), t.to_string()));
+    }
+    if flag(m, "no-reveal") {
+        pairs.push(("reveal".into(), "0".into()));
+    }
+    if let Some(t) = text(m, "title") {
+        pairs.push(("title".into(), t.into()));
+    }
+    let cli_name = |e: String| {
+        let e = e.replacen("q1 ", "--ask ", 1);
+        UsageError(
+            e.split_once(": ")
+                .filter(|(k, _)| k.starts_with('q') || k.starts_with("tol"))
+                .map_or(e.clone(), |(_, rest)| format!("--ask/--tolerance: {rest}")),
+        )
+    };
+    let exercise = Exercise::from_pairs(&pairs)
+        .map_err(cli_name)?
+        .ok_or_else(|| UsageError("--ask: at least one question".into()))?;
+    let variants = value::<u64>(m, "variants").map(|n| n as usize).map(|n| {
+        let vary = items(m, "vary").into_iter().map(Vary::parse).collect::<Result<Vec<_>, _>>();
+        vary.map(|v| (n, value::<u64>(m, "seed").unwrap_or(1), v))
+    });
+    let variants = variants.transpose().map_err(UsageError)?;
+    Ok(ExerciseCommand {
+        exercise,
+        case: Case { input, class },
+        url: text(m, "url").map(str::to_string),
+        variants,
+        json: flag(m, "json"),
+    })
+}
+
+/// A link's query (with `?`), or the whole link when the page's address is given.
+fn link(url: Option<&str>, pairs: &[(String, String)]) -> String {
+    let query = form_urlencoded::Serializer::new(String::new()).extend_pairs(pairs).finish();
+    format!("{}?{query}", url.unwrap_or(""))
+}
+
+/// What `qcar exercise` prints; an answer the model cannot give is an error naming it.
+pub fn run(cmd: &ExerciseCommand) -> Result<String, UsageError> {
+    let settings = SolverSettings::default();
+    let ex = &cmd.exercise;
+    let answers = |case: &Case| -> Result<Vec<f64>, UsageError> {
+        ex.answers(case, &settings)
+            .into_iter()
+            .zip(&ex.questions)
+            .map(|(a, q)| a.map_err(|e| UsageError(format!("--ask {}: {e}", q.quantity.key()))))
+            .collect()
+    };
+    let warnings: Vec<String> = ex
+        .answers_on_screen()
+        .into_iter()
+        .map(|q| match q {
+            Quantity::Param(_) | Quantity::MeanDamping => {
+                format!("{}: its slider shows the answer (hide it with --hide {})", q.key(), q.key())
+            }
+            q => format!("{}: the {} panel shows the answer (leave it out with --show)", q.key(), q.panel()),
+        })
+        .collect();
+    let Some((n, seed, vary)) = &cmd.variants else {
+        let values = answers(&cmd.case)?;
+        let query = link(cmd.url.as_deref(), &ex.to_pairs(&cmd.case));
+        if cmd.json {
+            let answers: serde_json::Map<String, serde_json::Value> =
+                ex.questions.iter().zip(&values).map(|(q, v)| (q.quantity.key().to_string(), json!(v))).collect();
+            return Ok(format!("{:#}\n", json!({ "query": query, "answers": answers, "warnings": warnings })));
+        }
+        let mut out = format!("{query}\n\n");
+        for (i, (q, v)) in ex.questions.iter().zip(&values).enumerate() {
+            out += &format!(
+                "q{} {}: {} {} (tolerance {})\n",
+                i + 1,
+                q.quantity.key(),
+                v,
+                q.quantity.unit(),
+                tolerance_text(q)
+            );
+        }
+        for w in &warnings {
+            out += &format!("note: {w}\n");
+        }
+        return Ok(out);
+    };
+    let cases = variants(&cmd.case, vary, *n, *seed).map_err(UsageError)?;
+    let mut rows = Vec::with_capacity(cases.len());
+    for case in &cases {
+        rows.push((link(cmd.url.as_deref(), &ex.to_pairs(case)), answers(case)?));
+    }
+    if cmd.json {
+        let list: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|(q, values)| {
+                let answers: serde_json::Map<String, serde_json::Value> =
+                    ex.questions.iter().zip(values).map(|(q, v)| (q.quantity.key().to_string(), json!(v))).collect();
+                json!({ "query": q, "answers": answers })
+            })
+            .collect();
+        return Ok(format!("{:#}\n", json!(list)));
+    }
+    let mut out = String::from("student,link");
+    for q in &ex.questions {
+        let unit = q.quantity.unit();
+        out +=
+            &if unit.is_empty() { format!(",{}", q.quantity.key()) } else { format!(",{} ({unit})", q.quantity.key()) };
+    }
+    out.push('\n');
+    for (i, (query, values)) in rows.iter().enumerate() {
+        out += &format!("{},{query}", i + 1);
+        for v in values {
+            out += &format!(",{v}");
+        }
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+fn tolerance_text(q: &Question) -> String {
+    match q.tolerance {
+        Tolerance::Relative(_) => q.tolerance.text(),
+        Tolerance::Absolute(a) => format!("±{a} {}", q.quantity.unit()),
+    }
+}

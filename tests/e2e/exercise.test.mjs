@@ -1,0 +1,142 @@
+// The exercise page (model=exercise, its own bundle): links made by `qcar exercise`; a hidden
+// value is never in the page's text, the URL bar after an edit, or a download (none is
+// offered); a wrong answer says which way (not the answer), a right one ✔, "Reveal" shows the
+// answer and its working; each variant's answers on the page are the CLI's; a tampered link
+// gets a notice and the ordinary page; axe finds nothing at a phone's and a desktop's width.
+// Screenshots: target/e2e-screenshots/exercise-*.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { serveDist, launch, waitForDraws, screenshot, axe, ROOT } from './harness.mjs';
+
+let server;
+let qcar;
+before(async () => {
+  server = await serveDist();
+  execFileSync('cargo', ['build', '-q', '--locked', '-p', 'qcar-cli'], { cwd: ROOT, stdio: 'inherit' });
+  qcar = (...args) => execFileSync(join(ROOT, 'target', 'debug', 'qcar'), args, { cwd: ROOT, encoding: 'utf8' });
+});
+after(async () => { await server?.close(); });
+
+const sig4 = (v) => Number(Number(v).toPrecision(4));
+const MYSTERY = ['--ask', 'ms,body-bounce-hz,peak-body-accel', '--tolerance', '5%', '--hide', 'ms,ks', '--show', 'bump',
+  '--title', 'The mystery car'];
+
+/** Every text the student can see or copy: the page's text, the inputs' values, the URL. */
+const everything = (page) => page.evaluate(() => [
+  document.body.innerText,
+  ...[...document.querySelectorAll('input, textarea')].map((i) => i.value),
+  location.href,
+].join('\n'));
+
+test('an exercise: nothing hidden shows, wrong then right, reveal, the variants are the CLI\'s', async () => {
+  const variants = JSON.parse(qcar('exercise', ...MYSTERY, '--variants', '3', '--seed', '4', '--vary', 'ms=200..320,ks=15000..25000', '--json'));
+  assert.equal(variants.length, 3);
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    for (const [n, v] of variants.entries()) {
+      await page.goto(`${server.url}${v.query}`);
+      await waitForDraws(page, '#bump-sprung-accel');
+      assert.equal(await page.locator('#exercise-panel h2').innerText(), 'The mystery car');
+      // Only the bump panel, no slider of Ms or Ks, no download, and the values nowhere.
+      assert.deepEqual(await page.locator('.panel-slot').evaluateAll((s) => s.map((e) => e.dataset.panel)), ['bump']);
+      assert.equal(await page.locator('.param-number[data-key="ms"], .param-number[data-key="ks"]').count(), 0);
+      assert.equal(await page.locator('.export button:visible').count(), 0);
+      const ms = v.answers.ms;
+      const ks = Number(new URLSearchParams(Buffer.from(new URLSearchParams(v.query).get('hidden'), 'base64url').toString()).get('ks'));
+      const hiddenTexts = [String(ms), String(ks), ks.toLocaleString('en-US'), (ks / 1000).toString()];
+      const seen = () => everything(page);
+      for (const t of hiddenTexts) assert.ok(!(await seen()).includes(t), `variant ${n + 1}: ${t} is on the page`);
+      if (n === 0) {
+        // An edit of a slider the student has: the URL bar is not rewritten, the values stay out.
+        const mu = page.locator('.param-number[data-key="mu"]');
+        await mu.fill('45');
+        await mu.press('Enter');
+        await page.waitForFunction(() => document.querySelector('.param-number[data-key="mu"]').value === '45');
+        for (const t of hiddenTexts) assert.ok(!(await seen()).includes(t), `after an edit: ${t} is on the page`);
+        // Wrong (too high): which way, never the answer.
+        await page.locator('#q1-answer').fill(String(Math.round(ms * 1.6)));
+        await page.locator('#q1-answer').press('Enter');
+        await page.waitForFunction(() => /Too high|too high/.test(document.getElementById('q1-verdict').innerText));
+        assert.ok(!(await page.locator('#q1-verdict').innerText()).includes(String(ms)));
+        assert.equal(await page.locator('#q1-value').count(), 0, 'not revealed after one wrong try');
+        // Not a number: the message says what is expected.
+        await page.locator('#q1-answer').fill('heavy');
+        await page.locator('#q1-check').click();
+        await page.waitForFunction(() => document.getElementById('q1-verdict').innerText.includes('type a number in kg'));
+        // Right at the tolerance's edge (5 % under), with the unit typed.
+        await page.locator('#q1-answer').fill(`${(ms * 0.951).toFixed(2)} kg`);
+        await page.locator('#q1-check').click();
+        await page.waitForFunction(() => document.getElementById('q1-verdict').innerText.startsWith('✔'));
+        // Back to the exercise's car: the slider as handed out.
+        await page.locator('#back-to-exercise').click();
+        await page.waitForFunction(() => document.querySelector('.param-number[data-key="mu"]').value !== '45');
+        // Three wrong tries show the answer with its working.
+        for (let i = 0; i < 3; i++) {
+          await page.locator('#q2-answer').fill('0.2');
+          await page.locator('#q2-check').click();
+          await page.waitForFunction((k) => document.getElementById('q2-card').innerText.includes(`Wrong so far: ${k}.`), i + 1);
+        }
+        await page.locator('#q2-value').waitFor();
+        assert.match(await page.locator('#q2-answer-shown').innerText(), /det\(K − ω²M\) = 0/);
+        await screenshot(page, 'exercise-1440');
+        assert.deepEqual(await axe(page), [], 'axe at 1440 px');
+      }
+      // Every answer on the page, revealed, is the CLI's (to the four digits shown).
+      for (const [i, key] of ['ms', 'body-bounce-hz', 'peak-body-accel'].entries()) {
+        const q = i + 1;
+        if (await page.locator(`#q${q}-reveal`).count()) await page.locator(`#q${q}-reveal`).click();
+        const shown = Number((await page.locator(`#q${q}-value`).innerText()).split(' ')[0]);
+        assert.equal(shown, sig4(v.answers[key]), `variant ${n + 1}, ${key}`);
+      }
+    }
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('every car parameter hidden: none of them anywhere on the page, the damper\'s charts left out', async () => {
+  const values = { ms: 293.7, mu: 43.9, ks: 23170, kt: 191300, ct: 213.7, cs: 777.7 };
+  const car = Object.entries(values).flatMap(([k, v]) => [`--${k === 'cs' ? 'cc' : k}`, String(v)].concat(k === 'cs' ? ['--cr', String(v)] : []));
+  const { query } = JSON.parse(qcar('exercise', '--ask', 'cs', '--hide', 'ms,mu,ks,kt,ct,cs', ...car, '--json'));
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}${query}`);
+    await waitForDraws(page, '#bump-sprung-accel');
+    await waitForDraws(page, '#frf-chart');
+    // The default panels: those that print no hidden value (no equations, modes or random road).
+    assert.deepEqual(await page.locator('.panel-slot').evaluateAll((s) => s.map((e) => e.dataset.panel)), ['frf', 'bump']);
+    assert.equal(await page.locator('.param-number').count(), 2, 'only the road\'s sliders');
+    assert.equal(await page.locator('#bump-damper-coeff:visible, #damper-fv-chart:visible').count(), 0);
+    const text = await everything(page);
+    for (const v of Object.values(values)) {
+      for (const t of [String(v), v.toLocaleString('en-US')]) assert.ok(!text.includes(t), `${t} is on the page`);
+    }
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('a tampered exercise link: a notice naming what is wrong, and the ordinary page', async () => {
+  const { query } = JSON.parse(qcar('exercise', ...MYSTERY, '--json'));
+  const { page, errors, close } = await launch({ width: 390, height: 844 });
+  try {
+    await page.goto(`${server.url}${query.replace('hidden=', 'hidden=%21')}`);
+    await page.locator('#notice').waitFor();
+    assert.match(await page.locator('#notice').innerText(), /This exercise link is damaged \(hidden: the link's hidden values are damaged/);
+    assert.equal(await page.locator('#exercise-panel').count(), 0);
+    assert.equal(await page.locator('.panel-slot').count(), 5);
+    // A good link at a phone's width: the questions first, the index lists the panels shown.
+    await page.goto(`${server.url}${query}`);
+    await waitForDraws(page, '#bump-sprung-accel');
+    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)), ['bump']);
+    await screenshot(page, 'exercise-390');
+    assert.deepEqual(await axe(page), [], 'axe at 390 px');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
