@@ -11,6 +11,8 @@
 //
 //   node tests/e2e/drag.mjs            (uses the existing dist/; MOVE_MS=16 for a slower mouse)
 //   MODEL=half-car node tests/e2e/drag.mjs   (the half car's page; writes drag-half-car.json)
+//   QUERY='?model=exercise&…' node tests/e2e/drag.mjs   (any link, e.g. an exercise's from
+//   `qcar exercise --json`; writes drag-query.json)
 import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import os from 'node:os';
@@ -19,7 +21,8 @@ import { serveDist, launch, waitForDraws, current, ROOT } from './harness.mjs';
 const MOVE_MS = Number(process.env.MOVE_MS ?? 8);
 const RUNS = Number(process.env.RUNS ?? 3);
 const DRAG_MS = Number(process.env.DRAG_MS ?? 2000);
-const HALF = process.env.MODEL === 'half-car';
+const QUERY = process.env.QUERY;
+const HALF = process.env.MODEL === 'half-car' || Boolean(QUERY);
 const pct = (xs, p) => {
   if (xs.length === 0) return 0;
   const s = [...xs].sort((a, b) => a - b);
@@ -31,7 +34,11 @@ const server = await serveDist();
 const { page, errors, close } = await launch({ width: 1440, height: 1000 });
 const report = { date: new Date().toISOString(), move_ms: MOVE_MS, drag_ms: DRAG_MS, sliders: {} };
 try {
-  if (HALF) {
+  if (QUERY) {
+    await page.goto(`${server.url}${QUERY}`);
+    await page.locator('canvas.chart').first().waitFor();
+    await current(page);
+  } else if (HALF) {
     await page.goto(`${server.url}?model=half-car`);
     await waitForDraws(page, '#hc-frf-chart');
     await waitForDraws(page, '#hc-bump-chart-canvas');
@@ -138,7 +145,7 @@ try {
   report.machine = { cpus: os.cpus().length, model: os.cpus()[0]?.model, mem_gib: +(os.totalmem() / 2 ** 30).toFixed(1) };
   report.console_errors = errors;
   await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
-  const file = HALF ? 'drag-half-car.json' : 'drag.json';
+  const file = QUERY ? 'drag-query.json' : HALF ? 'drag-half-car.json' : 'drag.json';
   await writeFile(join(ROOT, 'target', 'bench', file), JSON.stringify(report, null, 2));
   console.log(`machine: ${report.machine.cpus} × ${report.machine.model}; a move every ${MOVE_MS} ms for ${DRAG_MS} ms; worst of ${RUNS} rounds`);
   console.log('slider                      frames  p50   p95   max  >17ms >100ms  event p95/max  longest task');

@@ -199,14 +199,8 @@ pub fn run(cmd: &ExerciseCommand) -> Result<String, UsageError> {
         }
         let mut out = format!("{query}\n\n");
         for (i, (q, v)) in ex.questions.iter().zip(&values).enumerate() {
-            out += &format!(
-                "q{} {}: {} {} (tolerance {})\n",
-                i + 1,
-                q.quantity.key(),
-                v,
-                q.quantity.unit(),
-                tolerance_text(q)
-            );
+            let unit = if q.quantity.unit().is_empty() { String::new() } else { format!(" {}", q.quantity.unit()) };
+            out += &format!("q{} {}: {v}{unit} (tolerance {})\n", i + 1, q.quantity.key(), tolerance_text(q));
         }
         for w in &warnings {
             out += &format!("note: {w}\n");

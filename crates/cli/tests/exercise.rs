@@ -106,3 +106,45 @@ fn usage_errors_name_the_flag_and_what_it_allows() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
 }
+
+/// The words of a shell command line: double quotes group, `\` + newline continues.
+fn words(line: &str) -> Vec<String> {
+    let line = line.replace("\\\n", " ");
+    let (mut out, mut word, mut quoted) = (Vec::new(), String::new(), false);
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            c if c.is_whitespace() && !quoted => {
+                if !word.is_empty() {
+                    out.push(std::mem::take(&mut word));
+                }
+            }
+            c => word.push(c),
+        }
+    }
+    if !word.is_empty() {
+        out.push(word);
+    }
+    out
+}
+
+#[test]
+fn the_instructors_pages_exercises_are_what_their_commands_print() {
+    // docs/instructors.md: each `qcar exercise` block is followed by the query it prints.
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/instructors.md")).expect("the page");
+    let mut checked = 0;
+    // Each piece: a block's code, its closing fence, the text up to the next block.
+    for (i, piece) in doc.split("```sh\n").skip(1).enumerate() {
+        let Some((code, after)) = piece.split_once("\n```") else { continue };
+        let w = words(code);
+        if w.get(1).map(String::as_str) != Some("exercise") || w.iter().any(|a| a == "--variants") {
+            continue;
+        }
+        let Some(query) = after.split('`').find(|s| s.starts_with("?model=exercise")) else { continue };
+        let args: Vec<&str> = w[1..].iter().map(String::as_str).chain(["--json"]).collect();
+        assert_eq!(json(&args)["query"].as_str(), Some(query), "block {i}: {code}");
+        checked += 1;
+    }
+    assert_eq!(checked, 3, "the three ready exercises");
+}
