@@ -120,6 +120,52 @@ test('every car parameter hidden: none of them anywhere on the page, the damper\
   }
 });
 
+test('make an exercise on the page: from the quarter car\'s sliders to a student\'s link', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?ms=317&cc=640&cr=640`);
+    await page.locator('.param-number[data-key="ms"]').waitFor();
+    await page.locator('#model-switch a[data-model="exercise"]').click();
+    await page.locator('#author-panel').waitFor();
+    assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Exercise');
+    // The car came along.
+    assert.equal(await page.locator('.param-number[data-key="ms"]').inputValue(), '317');
+    // Ask Ms within 5 % with a hint, hide it: the equations cannot be shown any more.
+    await page.locator('#author-q1').selectOption('ms');
+    await page.locator('#author-tol1').fill('5%');
+    await page.locator('#author-hint1').fill('the static tire load');
+    await page.locator('#author-title').fill('Weigh the car');
+    assert.equal(await page.locator('#author-show-equations').isDisabled(), false);
+    await page.locator('#author-hide-ms').check();
+    assert.equal(await page.locator('#author-show-equations').isDisabled(), true);
+    assert.equal(await page.locator('#author-show-equations').isChecked(), false);
+    await page.locator('#author-show-modes').uncheck();
+    await page.waitForFunction(() => document.getElementById('author-answer1').innerText.includes('317.0 kg'));
+    // A bad tolerance: the reader's own message, and no link to copy.
+    await page.locator('#author-tol1').fill('lots');
+    await page.locator('#author-error').waitFor();
+    assert.match(await page.locator('#author-error').innerText(), /tol1: tolerance "lots": a percentage/);
+    assert.equal(await page.locator('#author-copy').isDisabled(), true);
+    await page.locator('#author-tol1').fill('5%');
+    const link = await page.locator('#author-link').inputValue();
+    assert.ok(link.includes('model=exercise') && link.includes('q1=ms') && link.includes('hide=ms') && !link.includes('317'), link);
+    await page.locator('#author-copy-embed').click();
+    assert.match(await page.locator('#author-embed').inputValue(), /^<iframe src="[^"]*model=exercise&amp;/);
+    // As a student: the question, no Ms anywhere, the answer on Reveal.
+    await page.goto(link);
+    await page.locator('#q1-text').waitFor();
+    assert.equal(await page.locator('#exercise-panel h2').innerText(), 'Weigh the car');
+    assert.match(await page.locator('#q1-text').innerText(), /What is the sprung mass Ms \(kg\)\? Answer within 5%/);
+    assert.deepEqual(await page.locator('.panel-slot').evaluateAll((s) => s.map((e) => e.dataset.panel)), ['frf', 'bump', 'random']);
+    assert.ok(!(await everything(page)).includes('317'));
+    await page.locator('#q1-reveal').click();
+    assert.equal(await page.locator('#q1-value').innerText(), '317.0 kg');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('a tampered exercise link: a notice naming what is wrong, and the ordinary page', async () => {
   const { query } = JSON.parse(qcar('exercise', ...MYSTERY, '--json'));
   const { page, errors, close } = await launch({ width: 390, height: 844 });

@@ -5,6 +5,7 @@
 use qcar_sim::exercise::{Case, Exercise, hidden_pairs};
 use yew::prelude::*;
 
+use super::author::Author;
 use super::params::ExerciseParams;
 use super::questions::QuestionCard;
 use crate::results::Shared;
@@ -112,7 +113,7 @@ pub fn exercise_app() -> Html {
             </header>
             { for cards }
             <CarPart key={*round} state={opened.state.clone()} hidden={exercise.map(|e| e.hidden.clone()).unwrap_or_default()}
-                panels={panels(exercise)} {on_back} />
+                panels={panels(exercise)} {on_back} author={exercise.is_none()} />
         </main>
     }
 }
@@ -128,6 +129,8 @@ struct CarPartProps {
     panels: Vec<Panel>,
     /// Back to the exercise's car.
     on_back: Callback<MouseEvent>,
+    /// "Make an exercise" of the car on the sliders (a link that asks nothing).
+    author: bool,
 }
 
 /// The sliders and the panels, on a reducer of their own.
@@ -141,6 +144,9 @@ fn car_part(props: &CarPartProps) -> Html {
     html! {
         <>
             <ExerciseParams state={(*state).clone()} hidden={props.hidden.clone()} dispatch={dispatch.clone()} on_back={props.on_back.clone()} />
+            if props.author {
+                <Author case={Case { input: state.input, class: state.random.class }} />
+            }
             { for props.panels.iter().enumerate().map(|(i, p)| html! {
                 <PanelSlot<CorePanels> key={p.key()} panel={*p} state={(*state).clone()} dispatch={dispatch.clone()} top={i < 2} />
             }) }

@@ -210,14 +210,16 @@ pub fn solver_settings() -> qcar_sim::SolverSettings {
     qcar_sim::SolverSettings::default()
 }
 
-/// A message as bytes (postcard).
+/// A message as bytes (postcard). Its errors are shown by their names (`{:?}`): a message that
+/// does not survive the trip is a bug of the page, and postcard's sentences cost every bundle
+/// almost a kilobyte.
 pub fn encode<T: Serialize>(message: &T) -> Result<Vec<u8>, String> {
-    postcard::to_allocvec(message).map_err(|e| format!("the message cannot be encoded: {e}"))
+    postcard::to_allocvec(message).map_err(|e| format!("the message cannot be encoded: {e:?}"))
 }
 
 /// A message from bytes.
 pub fn decode<'a, T: Deserialize<'a>>(bytes: &'a [u8]) -> Result<T, String> {
-    postcard::from_bytes(bytes).map_err(|e| format!("the message did not arrive whole: {e}"))
+    postcard::from_bytes(bytes).map_err(|e| format!("the message did not arrive whole: {e:?}"))
 }
 
 #[cfg(test)]

@@ -1,0 +1,317 @@
+//! "Make an exercise": the car is the one on the sliders; pick what to ask (from the
+//! quantities' list, each with its tolerance and hint), what to hide (the car's parameters) and
+//! which panels the student sees (a panel that would print a hidden value cannot be chosen),
+//! see the answers, copy the link or the embed code, or open it as a student. The link is
+//! built and checked by the simulation's own reader, as `qcar exercise` builds it.
+
+use qcar_plot::ticks::format_sig;
+use qcar_sim::CarParam;
+use qcar_sim::exercise::{Case, DEFAULT_TRIES, Exercise, MAX_QUESTIONS, PANELS, Quantity, prints};
+use yew::prelude::*;
+
+use crate::dom::{checked, copy_to_clipboard, input_value, page_url, select_value};
+use crate::url::Panel;
+use crate::worker::protocol::solver_settings;
+
+/// One question as the form holds it (text, checked when the link is built).
+#[derive(Debug, Clone, PartialEq)]
+struct Draft {
+    key: &'static str,
+    tolerance: String,
+    hint: String,
+}
+
+impl Default for Draft {
+    fn default() -> Self {
+        Draft { key: Quantity::BodyBounceHz.key(), tolerance: "2%".into(), hint: String::new() }
+    }
+}
+
+/// The form.
+#[derive(Debug, Clone, PartialEq)]
+struct Form {
+    title: String,
+    questions: Vec<Draft>,
+    hidden: Vec<&'static str>,
+    shown: Vec<&'static str>,
+    tries: u32,
+    reveal: bool,
+}
+
+impl Default for Form {
+    fn default() -> Self {
+        Form {
+            title: String::new(),
+            questions: vec![Draft::default()],
+            hidden: Vec::new(),
+            shown: PANELS.to_vec(),
+            tries: DEFAULT_TRIES,
+            reveal: true,
+        }
+    }
+}
+
+impl Form {
+    /// The panels that can be shown with what is hidden.
+    fn allowed(&self, panel: &str) -> bool {
+        !prints(panel).iter().any(|k| self.hidden.contains(k))
+    }
+
+    /// The link's own pairs, read back by the simulation's reader.
+    fn exercise(&self) -> Result<Exercise, String> {
+        let mut pairs: Vec<(String, String)> = Vec::new();
+        for (i, q) in self.questions.iter().enumerate() {
+            let n = i + 1;
+            pairs.push((format!("q{n}"), q.key.into()));
+            pairs.push((format!("tol{n}"), q.tolerance.clone()));
+            if !q.hint.trim().is_empty() {
+                pairs.push((format!("hint{n}"), q.hint.clone()));
+            }
+        }
+        pairs.push(("hide".into(), self.hidden.join(",")));
+        let shown: Vec<&str> = self.shown.iter().copied().filter(|p| self.allowed(p)).collect();
+        pairs.push(("show".into(), shown.join(",")));
+        pairs.push(("tries".into(), self.tries.to_string()));
+        pairs.push(("reveal".into(), if self.reveal { "1" } else { "0" }.into()));
+        if !self.title.trim().is_empty() {
+            pairs.push(("title".into(), self.title.clone()));
+        }
+        Exercise::from_pairs(&pairs)?.ok_or_else(|| "Ask at least one question.".to_string())
+    }
+}
+
+/// The link of `ex` on `case` at this page's address.
+fn link(ex: &Exercise, case: &Case) -> String {
+    let query = form_urlencoded::Serializer::new(String::new()).extend_pairs(ex.to_pairs(case)).finish();
+    format!("{}?{query}", page_url())
+}
+
+/// Properties of [`Author`].
+#[derive(Properties, PartialEq)]
+pub struct AuthorProps {
+    /// The car and road on the sliders: the exercise's.
+    pub case: Case,
+}
+
+/// "Make an exercise".
+#[function_component(Author)]
+pub fn author(props: &AuthorProps) -> Html {
+    let form = use_state(Form::default);
+    let copied = use_state(|| None::<&'static str>);
+    let edit = |f: fn(&mut Form, String)| {
+        let (form, copied) = (form.clone(), copied.clone());
+        move |text: String| {
+            let mut next = (*form).clone();
+            f(&mut next, text);
+            form.set(next);
+            copied.set(None);
+        }
+    };
+    let on_title = {
+        let set = edit(|f, t| f.title = t.chars().take(120).collect());
+        Callback::from(move |e: InputEvent| set(input_value(&e)))
+    };
+    let on_tries = {
+        let set = edit(|f, t| f.tries = t.trim().parse::<u32>().map_or(f.tries, |n| n.min(20)));
+        Callback::from(move |e: Event| set(input_value(&e)))
+    };
+    let on_reveal = {
+        let set = edit(|f, t| f.reveal = t == "1");
+        Callback::from(move |e: Event| set(if checked(&e) { "1".into() } else { "0".into() }))
+    };
+    let on_add = {
+        let set = edit(|f, _| {
+            if f.questions.len() < MAX_QUESTIONS {
+                f.questions.push(Draft::default());
+            }
+        });
+        Callback::from(move |_: MouseEvent| set(String::new()))
+    };
+    let exercise = form.exercise();
+    // The answers once the sliders rest (a bump run, a design map: not on every move).
+    let settled = crate::hooks::use_debounced(props.case, 200);
+    let answers = use_memo((settled, exercise.clone().ok()), |(case, ex)| {
+        ex.as_ref().map(|e| e.answers(case, &solver_settings())).unwrap_or_default()
+    });
+    let question_row = |i: usize, q: &Draft| {
+        let (fh, ch) = (form.clone(), copied.clone());
+        let set = move |f: Box<dyn Fn(&mut Draft)>| {
+            let mut next = (*fh).clone();
+            if let Some(d) = next.questions.get_mut(i) {
+                f(d);
+            }
+            fh.set(next);
+            ch.set(None);
+        };
+        let on_key = {
+            let set = set.clone();
+            Callback::from(move |e: Event| {
+                let key = select_value(&e);
+                if let Some(q) = Quantity::from_key(&key) {
+                    set(Box::new(move |d| d.key = q.key()));
+                }
+            })
+        };
+        let on_tol = {
+            let set = set.clone();
+            Callback::from(move |e: InputEvent| {
+                let t = input_value(&e);
+                set(Box::new(move |d| d.tolerance = t.clone()));
+            })
+        };
+        let on_hint = {
+            let set = set.clone();
+            Callback::from(move |e: InputEvent| {
+                let t = input_value(&e);
+                set(Box::new(move |d| d.hint = t.chars().take(300).collect()));
+            })
+        };
+        let on_remove = {
+            let (form, copied) = (form.clone(), copied.clone());
+            Callback::from(move |_: MouseEvent| {
+                let mut next = (*form).clone();
+                if next.questions.len() > 1 {
+                    next.questions.remove(i);
+                }
+                form.set(next);
+                copied.set(None);
+            })
+        };
+        let n = i + 1;
+        let answer = match answers.get(i) {
+            Some(Ok(v)) => {
+                let unit = Quantity::from_key(q.key).map_or("", Quantity::unit);
+                format!("answer {} {unit}", format_sig(*v, 4))
+            }
+            Some(Err(msg)) => msg.clone(),
+            None => String::new(),
+        };
+        html! {
+            <fieldset class="author-question" key={n}>
+                <legend>{ format!("Question {n}") }</legend>
+                <label class="row">{ "Ask " }
+                    <select id={format!("author-q{n}")} onchange={on_key}>
+                        { for Quantity::all().into_iter().map(|x| html! {
+                            <option value={x.key()} selected={x.key() == q.key}>{ format!("{} ({})", x.label(), if x.unit().is_empty() { "ratio" } else { x.unit() }) }</option>
+                        }) }
+                    </select>
+                </label>
+                <label class="row">{ "Tolerance " }
+                    <input type="text" id={format!("author-tol{n}")} value={q.tolerance.clone()} oninput={on_tol} placeholder="2% or 0.05" />
+                </label>
+                <label class="row">{ "Hint " }
+                    <input type="text" id={format!("author-hint{n}")} value={q.hint.clone()} oninput={on_hint} placeholder="optional" />
+                </label>
+                <p class="note" id={format!("author-answer{n}")}>{ answer }</p>
+                <button type="button" class="small" onclick={on_remove} disabled={form.questions.len() == 1}>{ "Remove" }</button>
+            </fieldset>
+        }
+    };
+    let hide_box = |p: CarParam| {
+        let key = p.spec().key;
+        let (fh, ch) = (form.clone(), copied.clone());
+        let on = Callback::from(move |e: Event| {
+            let mut next = (*fh).clone();
+            next.hidden.retain(|k| *k != key);
+            if checked(&e) {
+                next.hidden.push(key);
+            }
+            fh.set(next);
+            ch.set(None);
+        });
+        html! {
+            <label class="check" key={key}><input type="checkbox" id={format!("author-hide-{key}")} checked={form.hidden.contains(&key)} onchange={on} />
+                { format!(" {}", p.spec().symbol) }</label>
+        }
+    };
+    let show_box = |panel: &'static str| {
+        let (fh, ch) = (form.clone(), copied.clone());
+        let allowed = form.allowed(panel);
+        let on = Callback::from(move |e: Event| {
+            let mut next = (*fh).clone();
+            next.shown.retain(|k| *k != panel);
+            if checked(&e) {
+                next.shown.push(panel);
+            }
+            fh.set(next);
+            ch.set(None);
+        });
+        let title = Panel::ALL.into_iter().find(|p| p.key() == panel).map_or(panel, Panel::title);
+        html! {
+            <label class="check" key={panel}><input type="checkbox" id={format!("author-show-{panel}")}
+                checked={allowed && form.shown.contains(&panel)} disabled={!allowed} onchange={on} />
+                { format!(" {title}") }{ if allowed { "" } else { " (prints a hidden value)" } }</label>
+        }
+    };
+    let (result, on_copy, on_embed, preview) = match &exercise {
+        Ok(ex) => {
+            let url = link(ex, &props.case);
+            let warnings: Vec<String> = ex
+                .answers_on_screen()
+                .into_iter()
+                .map(|q| match q {
+                    Quantity::Param(_) | Quantity::MeanDamping => {
+                        format!("{}: its slider shows the answer (hide it)", q.key())
+                    }
+                    q => format!("{}: the {} panel shows the answer", q.key(), q.panel()),
+                })
+                .collect();
+            let on_copy = {
+                let (url, copied) = (url.clone(), copied.clone());
+                Callback::from(move |_: MouseEvent| {
+                    copy_to_clipboard(&url);
+                    copied.set(Some("link"));
+                })
+            };
+            let code = format!(
+                "<iframe src=\"{}\" title=\"Quarter-Car Lab exercise\" width=\"100%\" height=\"900\" loading=\"lazy\" style=\"border:0\"></iframe>",
+                url.replace('&', "&amp;").replace('"', "&quot;")
+            );
+            let on_embed = {
+                let (code, copied) = (code.clone(), copied.clone());
+                Callback::from(move |_: MouseEvent| {
+                    copy_to_clipboard(&code);
+                    copied.set(Some("embed"));
+                })
+            };
+            let result = html! {
+                <>
+                    { for warnings.into_iter().map(|w| html! { <p class="note warn">{ format!("Note: {w} (a reading exercise may want that).") }</p> }) }
+                    <label class="row">{ "Link " }<input type="text" id="author-link" readonly=true value={url.clone()} /></label>
+                    if *copied == Some("embed") {
+                        <textarea id="author-embed" readonly=true rows="3" value={code} />
+                    }
+                </>
+            };
+            (result, Some(on_copy), Some(on_embed), Some(url))
+        }
+        Err(msg) => {
+            (html! { <div class="notice" role="alert" id="author-error">{ msg.clone() }</div> }, None, None, None)
+        }
+    };
+    html! {
+        <section class="panel author" id="author-panel" aria-label="Make an exercise">
+            <h2>{ "Make an exercise" }</h2>
+            <p class="note">{ "The car is the one on the sliders. The student sees the questions, the panels and sliders you leave, and checks each answer on the page; hidden values travel in the link encoded, out of sight but not secret. For one variant per student: qcar exercise --variants (docs/instructors.md)." }</p>
+            <label class="row">{ "Title " }<input type="text" id="author-title" value={form.title.clone()} oninput={on_title} placeholder="optional" /></label>
+            { for form.questions.iter().enumerate().map(|(i, q)| question_row(i, q)) }
+            <button type="button" class="small" id="author-add" onclick={on_add} disabled={form.questions.len() >= MAX_QUESTIONS}>{ "Add a question" }</button>
+            <h3>{ "Hide" }</h3>
+            <div class="checks">{ for CarParam::ALL.into_iter().map(hide_box) }</div>
+            <h3>{ "Panels the student sees" }</h3>
+            <div class="checks">{ for PANELS.into_iter().map(show_box) }</div>
+            <label class="row">{ "Wrong tries before the answer is shown (0: only on Reveal) " }
+                <input type="number" id="author-tries" min="0" max="20" step="1" value={form.tries.to_string()} onchange={on_tries} /></label>
+            <label class="check"><input type="checkbox" id="author-reveal" checked={form.reveal} onchange={on_reveal} />{ " the student can see the answers" }</label>
+            { result }
+            <div class="buttons">
+                <button type="button" id="author-copy" onclick={on_copy.unwrap_or_default()} disabled={preview.is_none()}>{ "Copy link" }</button>
+                <button type="button" id="author-copy-embed" onclick={on_embed.unwrap_or_default()} disabled={preview.is_none()}>{ "Copy embed code" }</button>
+                if let Some(url) = preview {
+                    <a class="button" id="author-preview" href={url} target="_blank" rel="noopener">{ "Open as a student ↗" }</a>
+                }
+                <span class="copied" role="status" aria-live="polite">{ match *copied { Some("link") => "Link copied", Some(_) => "Embed code copied", None => "" } }</span>
+            </div>
+        </section>
+    }
+}
