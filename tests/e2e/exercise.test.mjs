@@ -23,6 +23,9 @@ const sig4 = (v) => Number(Number(v).toPrecision(4));
 const MYSTERY = ['--ask', 'ms,body-bounce-hz,peak-body-accel', '--tolerance', '5%', '--hide', 'ms,ks', '--show', 'bump',
   '--title', 'The mystery car'];
 
+/** Whether `text` shows the number `t` on its own (not as digits of another number). */
+const shows = (text, t) => new RegExp(`(^|[^0-9.,])${t.replace(/[.,]/g, (c) => `\\${c}`)}(?![0-9]|[.,][0-9])`).test(text);
+
 /** Every text the student can see or copy: the page's text, the inputs' values, the URL. */
 const everything = (page) => page.evaluate(() => [
   document.body.innerText,
@@ -47,14 +50,14 @@ test('an exercise: nothing hidden shows, wrong then right, reveal, the variants 
       const ks = Number(new URLSearchParams(Buffer.from(new URLSearchParams(v.query).get('hidden'), 'base64url').toString()).get('ks'));
       const hiddenTexts = [String(ms), String(ks), ks.toLocaleString('en-US'), (ks / 1000).toString()];
       const seen = () => everything(page);
-      for (const t of hiddenTexts) assert.ok(!(await seen()).includes(t), `variant ${n + 1}: ${t} is on the page`);
+      for (const t of hiddenTexts) assert.ok(!shows(await seen(), t), `variant ${n + 1}: ${t} is on the page`);
       if (n === 0) {
         // An edit of a slider the student has: the URL bar is not rewritten, the values stay out.
         const mu = page.locator('.param-number[data-key="mu"]');
         await mu.fill('45');
         await mu.press('Enter');
         await page.waitForFunction(() => document.querySelector('.param-number[data-key="mu"]').value === '45');
-        for (const t of hiddenTexts) assert.ok(!(await seen()).includes(t), `after an edit: ${t} is on the page`);
+        for (const t of hiddenTexts) assert.ok(!shows(await seen(), t), `after an edit: ${t} is on the page`);
         // Wrong (too high): which way, never the answer.
         await page.locator('#q1-answer').fill(String(Math.round(ms * 1.6)));
         await page.locator('#q1-answer').press('Enter');
@@ -112,7 +115,7 @@ test('every car parameter hidden: none of them anywhere on the page, the damper\
     assert.equal(await page.locator('#bump-damper-coeff:visible, #damper-fv-chart:visible').count(), 0);
     const text = await everything(page);
     for (const v of Object.values(values)) {
-      for (const t of [String(v), v.toLocaleString('en-US')]) assert.ok(!text.includes(t), `${t} is on the page`);
+      for (const t of [String(v), v.toLocaleString('en-US')]) assert.ok(!shows(text, t), `${t} is on the page`);
     }
     assert.deepEqual(errors, []);
   } finally {
@@ -157,9 +160,44 @@ test('make an exercise on the page: from the quarter car\'s sliders to a student
     assert.equal(await page.locator('#exercise-panel h2').innerText(), 'Weigh the car');
     assert.match(await page.locator('#q1-text').innerText(), /What is the sprung mass Ms \(kg\)\? Answer within 5%/);
     assert.deepEqual(await page.locator('.panel-slot').evaluateAll((s) => s.map((e) => e.dataset.panel)), ['frf', 'bump', 'random']);
-    assert.ok(!(await everything(page)).includes('317'));
+    assert.ok(!shows(await everything(page), '317'));
     await page.locator('#q1-reveal').click();
     assert.equal(await page.locator('#q1-value').innerText(), '317.0 kg');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('predict, then see: doubling Cr, the prediction committed before both results are shown', async () => {
+  const v = JSON.parse(qcar('exercise', '--cc', '250', '--cr', '750', '--predict', 'peak-body-accel', '--change', 'cr*2', '--show', 'bump', '--json'));
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}${v.query}`);
+    await waitForDraws(page, '#bump-sprung-accel');
+    assert.match(await page.locator('#predict-text').innerText(),
+      /Doubling Cr: will the peak body acceleration over the bump go up or down, and by about how much\?/);
+    // Nothing shown before the commit; the commit needs a direction.
+    assert.equal(await page.locator('#predict-table').count(), 0);
+    assert.equal(await page.locator('#predict-commit').isDisabled(), true);
+    const series = await page.locator('#bump-sprung-accel').evaluate((c) => Number(c.dataset.series));
+    await page.locator('#predict-way').selectOption('down');
+    await page.locator('#predict-by').fill('10');
+    await page.locator('#predict-commit').click();
+    await page.locator('#predict-table').waitFor();
+    // Both values are the CLI's; the verdict names both directions; the sliders show the change.
+    const sig4 = (x) => Number(x.toPrecision(4));
+    assert.equal(Number((await page.locator('#predict-before').innerText()).split(' ')[0]), sig4(v.prediction.before));
+    assert.equal(Number((await page.locator('#predict-after').innerText()).split(' ')[0]), sig4(v.prediction.after));
+    assert.ok(v.prediction.relative_change > 0.02);
+    assert.match(await page.locator('#predict-verdict').innerText(), /✘ You said down; it went up\. You said by about 10\.0 %; it changed by 22\.7 %\./);
+    assert.equal(await page.locator('#predict-commit').isDisabled(), true);
+    assert.equal(await page.locator('#predict-way').inputValue(), 'down', 'the prediction stays as committed');
+    assert.equal(await page.locator('#predict-change').innerText(), '+22.7 %');
+    await page.waitForFunction(() => document.querySelector('.param-number[data-key="cr"]')?.value === '1500');
+    // The car as handed out is the pinned baseline: dashed on the charts (more series).
+    await page.waitForFunction((n) => Number(document.getElementById('bump-sprung-accel')?.dataset.series) > n, series);
+    await screenshot(page, 'exercise-predict-1440');
     assert.deepEqual(errors, []);
   } finally {
     await close();
@@ -178,7 +216,7 @@ test('a tampered exercise link: a notice naming what is wrong, and the ordinary 
     // A good link at a phone's width: the questions first, the index lists the panels shown.
     await page.goto(`${server.url}${query}`);
     await waitForDraws(page, '#bump-sprung-accel');
-    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)), ['bump']);
+    await page.waitForFunction(() => [...document.querySelectorAll('#panel-index a')].map((a) => a.dataset.panel).join() === 'bump');
     await screenshot(page, 'exercise-390');
     assert.deepEqual(await axe(page), [], 'axe at 390 px');
     assert.deepEqual(errors, []);

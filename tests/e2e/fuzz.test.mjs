@@ -160,12 +160,12 @@ const PAGES = {
   // An exercise (a mystery car: Ms and the damper hidden): its answer boxes too; a random link
   // is mostly a damaged exercise (the notice, the ordinary page), then back to the exercise.
   exercise: {
-    home: 'model=exercise&q1=ms&tol1=5%25&q2=body-bounce-hz&q3=airborne-time&tol3=1&tries=2&hide=ms%2Ccc%2Ccr&hidden=bXM9MjkwJmNjPTcwMCZjcj03MDA',
+    home: 'model=exercise&q1=ms&tol1=5%25&q2=body-bounce-hz&q3=airborne-time&tol3=1&tries=2&predict=peak-body-accel&change=cr*2&hide=ms%2Ccc%2Ccr&hidden=bXM9MjkwJmNjPTcwMCZjcj03MDA',
     chart: '#bump-sprung-accel',
-    selects: [],
-    answers: ['#q1-answer', '#q2-answer', '#q3-answer'],
-    toggles: ['#q1-check', '#q2-check', '#q3-reveal', '#q1-hint summary', '#back-to-exercise', '#fold-params'],
-    keys: ['q1', 'q2', 'tol1', 'tries', 'reveal', 'hide', 'hidden', 'show', 'title', 'hint1', 'ms', 'cs', 'speed', 'zz'],
+    selects: ['#predict-way'],
+    answers: ['#q1-answer', '#q2-answer', '#q3-answer', '#predict-by'],
+    toggles: ['#q1-check', '#q2-check', '#q3-reveal', '#q1-hint summary', '#predict-commit', '#back-to-exercise', '#fold-params'],
+    keys: ['q1', 'q2', 'tol1', 'tries', 'reveal', 'hide', 'hidden', 'show', 'title', 'hint1', 'predict', 'change', 'ms', 'cs', 'speed', 'zz'],
   },
 };
 for (const [model, p] of Object.entries(PAGES)) {
@@ -186,17 +186,17 @@ for (const [model, p] of Object.entries(PAGES)) {
           await typeNumber(page, rnd, junk);
         } else if (kind < 0.9 && p.answers) {
           const box = page.locator(pick(p.answers));
-          if ((await box.count()) && (await box.isVisible())) {
+          if ((await box.count()) && (await box.isVisible()) && (await box.isEnabled())) {
             await box.fill(rnd() < 0.5 ? pick(junk) : String(+(rnd() * 400).toFixed(2)));
             await box.press('Enter');
           }
         } else if (kind < 0.9) {
           const sel = pick(p.selects);
           const values = await page.locator(`${sel} option:not([disabled])`).evaluateAll((os) => os.map((o) => o.value));
-          if (values.length && (await page.locator(sel).isVisible())) await page.locator(sel).selectOption(pick(values));
+          if (values.length && (await page.locator(sel).isVisible()) && (await page.locator(sel).isEnabled())) await page.locator(sel).selectOption(pick(values));
         } else if (kind < 0.97) {
           const loc = page.locator(pick(p.toggles));
-          if ((await loc.count()) && (await loc.isVisible())) await loc.click();
+          if ((await loc.count()) && (await loc.isVisible()) && (await loc.isEnabled())) await loc.click();
         } else {
           const parts = [`model=${model}`];
           for (let k = 0; k < 1 + Math.floor(rnd() * 6); k++) {

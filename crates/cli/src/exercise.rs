@@ -42,7 +42,7 @@ pub fn exercise_cmd() -> Command {
         .args(suspension_args())
         .args(bump_args())
         .arg(class_arg("Road"))
-        .arg(list("ask", "QUANTITY", "A question (repeat, or a comma list): what the student computes").required(true))
+        .arg(list("ask", "QUANTITY", "A question (repeat, or a comma list): what the student computes").required_unless_present("predict"))
         .arg(list("tolerance", "TOL", "Each question's tolerance, 2% or an amount in its unit (one for all, or one per --ask) [default: 2%]"))
         .arg(list("hint", "TEXT", "Each question's hint, in --ask order (optional)"))
         .arg(list("hide", "KEYS", "Parameters hidden from the student, e.g. ms,ks (cs: both damper coefficients)"))
@@ -56,6 +56,8 @@ pub fn exercise_cmd() -> Command {
                 .help_heading("Exercise"),
         )
         .arg(switch("no-reveal", "Never show the answers (homework marked from the CSV)").help_heading("Exercise"))
+        .arg(Arg::new("predict").long("predict").value_name("QUANTITY").help("Predict, then reveal: the quantity whose change the student predicts").requires("change").help_heading("Exercise"))
+        .arg(Arg::new("change").long("change").value_name("CHANGE").help("The change applied once the prediction is committed: cr*2, cs*0.5, ms:300").requires("predict").help_heading("Exercise"))
         .arg(Arg::new("title").long("title").value_name("TEXT").help("The exercise's heading").help_heading("Exercise"))
         .arg(Arg::new("url").long("url").value_name("URL").help("The page's address, put before the query (e.g. https://example.org/qcar/)").help_heading("Exercise"))
         .arg(
@@ -137,6 +139,10 @@ pub fn from_matches(m: &ArgMatches) -> Result<ExerciseCommand, UsageError> {
     if let Some(t) = text(m, "title") {
         pairs.push(("title".into(), t.into()));
     }
+    if let (Some(q), Some(c)) = (text(m, "predict"), text(m, "change")) {
+        pairs.push(("predict".into(), q.into()));
+        pairs.push(("change".into(), c.into()));
+    }
     let cli_name = |e: String| {
         let e = e.replacen("q1 ", "--ask ", 1);
         UsageError(
@@ -192,15 +198,34 @@ pub fn run(cmd: &ExerciseCommand) -> Result<String, UsageError> {
     let Some((n, seed, vary)) = &cmd.variants else {
         let values = answers(&cmd.case)?;
         let query = link(cmd.url.as_deref(), &ex.to_pairs(&cmd.case));
+        let prediction = ex
+            .predict
+            .map(|p| p.outcome(&cmd.case, &settings).map(|o| (p, o)).map_err(|e| UsageError(format!("--predict: {e}"))))
+            .transpose()?;
         if cmd.json {
             let answers: serde_json::Map<String, serde_json::Value> =
                 ex.questions.iter().zip(&values).map(|(q, v)| (q.quantity.key().to_string(), json!(v))).collect();
-            return Ok(format!("{:#}\n", json!({ "query": query, "answers": answers, "warnings": warnings })));
+            let mut out = json!({ "query": query, "answers": answers, "warnings": warnings });
+            if let Some((p, o)) = prediction {
+                out["prediction"] = json!({ "quantity": p.quantity.key(), "change": p.change.text(), "before": o.before, "after": o.after, "relative_change": o.relative() });
+            }
+            return Ok(format!("{out:#}\n"));
         }
         let mut out = format!("{query}\n\n");
         for (i, (q, v)) in ex.questions.iter().zip(&values).enumerate() {
             let unit = if q.quantity.unit().is_empty() { String::new() } else { format!(" {}", q.quantity.unit()) };
             out += &format!("q{} {}: {v}{unit} (tolerance {})\n", i + 1, q.quantity.key(), tolerance_text(q));
+        }
+        if let Some((p, o)) = prediction {
+            out += &format!(
+                "predict {} when {}: {} → {} {} ({:+.1} %)\n",
+                p.quantity.key(),
+                p.change.text(),
+                o.before,
+                o.after,
+                p.quantity.unit(),
+                o.relative() * 100.0
+            );
         }
         for w in &warnings {
             out += &format!("note: {w}\n");

@@ -18,11 +18,15 @@
 //! hidden=BASE64URL      their values, as a query (ms=290&ks=21000)
 //! show=modes,bump       the panels shown (default: every panel that shows no hidden value)
 //! title=TEXT            the exercise's heading (optional)
+//! predict=KEY           predict, then reveal: the quantity whose change is predicted …
+//! change=cr*2           … when this change is applied (cr*2, cs*0.5, ms:300)
 //! ```
 
+pub mod predict;
 pub mod quantity;
 pub mod variants;
 
+pub use predict::{Change, Direction, Outcome, Prediction};
 pub use quantity::{Case, Quantity};
 
 use crate::quarter_car::CarParam;
@@ -133,6 +137,8 @@ pub struct Exercise {
     pub tries: u32,
     /// Whether the answer can be shown at all.
     pub reveal: bool,
+    /// Predict, then reveal (optional).
+    pub predict: Option<Prediction>,
 }
 
 /// How an answer compares with the model's value. A wrong answer says which way and roughly
@@ -267,7 +273,18 @@ impl Exercise {
                 .filter(|h| !h.trim().is_empty());
             ex.questions.push(Question { quantity, tolerance, hint });
         }
-        if ex.questions.is_empty() {
+        ex.predict = match (get("predict"), get("change")) {
+            (None, None) => None,
+            (Some(q), Some(c)) => {
+                let quantity = Quantity::from_key(q.trim())
+                    .filter(|q| !matches!(q, Quantity::Param(_) | Quantity::MeanDamping))
+                    .ok_or_else(|| format!("predict \"{}\": a computed quantity (e.g. peak-body-accel, body-bounce-hz), not a parameter", short(q)))?;
+                Some(Prediction { change: Change::parse(c)?, quantity })
+            }
+            (Some(_), None) => return Err("predict: give the change too (change=cr*2)".into()),
+            (None, Some(_)) => return Err("change: give the quantity to predict too (predict=peak-body-accel)".into()),
+        };
+        if ex.questions.is_empty() && ex.predict.is_none() {
             return Ok(None);
         }
         if let Some(t) = get("tries") {
@@ -331,6 +348,10 @@ impl Exercise {
             if let Some(h) = &q.hint {
                 out.push((format!("hint{n}"), h.clone()));
             }
+        }
+        if let Some(p) = &self.predict {
+            out.push(("predict".into(), p.quantity.key().into()));
+            out.push(("change".into(), p.change.text()));
         }
         if self.tries != DEFAULT_TRIES {
             out.push(("tries".into(), self.tries.to_string()));

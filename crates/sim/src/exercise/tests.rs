@@ -99,6 +99,7 @@ fn an_exercise_survives_its_link_and_its_hidden_values_are_out_of_sight() {
         panels: vec!["bump"],
         tries: 0,
         reveal: false,
+        predict: Some(Prediction { change: Change::parse("cs*2").expect("valid"), quantity: Quantity::PeakBodyAccel }),
     };
     let p = ex.to_pairs(&case);
     assert!(p.iter().all(|(k, v)| k != "ms" && k != "ks" && !v.contains("317") && !v.contains("23400")), "{p:?}");
@@ -121,6 +122,11 @@ fn a_link_without_questions_is_no_exercise_and_bad_ones_name_the_key() {
         ("q1=ms&reveal=maybe", "reveal \"maybe\": 0 or 1"),
         ("q1=ms&hide=colour", "hide \"colour\": a car parameter's key"),
         ("q1=ms&show=everything", "show \"everything\": panels from equations, modes"),
+        ("q1=ms&predict=ms&change=cr*2", "predict \"ms\": a computed quantity"),
+        ("q1=ms&predict=peak-body-accel", "give the change too"),
+        ("change=cr*2", "give the quantity to predict too"),
+        ("predict=peak-body-accel&change=cr+2", "change \"cr+2\": a car parameter's key and *FACTOR or :VALUE"),
+        ("predict=peak-body-accel&change=cr*1", "the factor must be positive and not 1"),
         ("q1=ms&hide=ms&show=equations", "the equations panel shows ms, which the exercise hides"),
         ("q1=cs&hide=cs&show=bump,random", "the random panel shows cc"),
     ];
@@ -192,4 +198,44 @@ fn variants_are_seeded_in_range_and_typeable() {
         let e = Vary::parse(bad).expect_err(bad);
         assert!(e.contains(msg), "{bad}: {e}");
     }
+}
+
+#[test]
+fn predict_then_reveal_doubling_cr_on_the_report_car() {
+    // docs/model.md's reference numbers: Cc = Cr = 500 gives 7.456 m/s², Cr = 750 / Cc = 250
+    // 7.677 m/s² (to their printed digits). Here Cr doubled from the asymmetric case's 750.
+    let ex = Exercise::from_pairs(&pairs("predict=peak-body-accel&change=cr*2")).expect("valid").expect("an exercise");
+    let p = ex.predict.expect("a prediction");
+    assert_eq!(
+        p.question(),
+        "Doubling Cr: will the peak body acceleration over the bump go up or down, and by about how much?"
+    );
+    let mut case = report_case();
+    case.input.car.compression_damping_n_s_per_m = 250.0;
+    case.input.car.rebound_damping_n_s_per_m = 375.0;
+    let s = SolverSettings::default();
+    let o = p.outcome(&case, &s).expect("both runs");
+    let mut doubled = case;
+    doubled.input.car.rebound_damping_n_s_per_m = 750.0;
+    assert_eq!(o.after, Quantity::PeakBodyAccel.value(&doubled, &s).expect("a run"));
+    assert!((o.after - 7.677).abs() < 5e-4, "{}", o.after);
+    assert_eq!(o.before, Quantity::PeakBodyAccel.value(&case, &s).expect("a run"));
+    for (before, after, way) in [
+        (1.0, 1.5, Direction::Up),
+        (1.0, 1.01, Direction::Same),
+        (1.0, 0.5, Direction::Down),
+        (0.0, 0.0, Direction::Same),
+        (0.0, 3.0, Direction::Up),
+    ] {
+        assert_eq!(Outcome { before, after }.direction(), way, "{before} → {after}");
+    }
+    // A change past the table's range is refused with the table's message.
+    let far = Change::parse("ms*1000").expect("valid");
+    assert!(far.apply(&case).is_err_and(|e| e.contains("Sprung mass")));
+    // Words never name the old value (it may be hidden); a set value is named.
+    assert_eq!(Change::parse("cs:900").expect("valid").words(), "Setting the damper (Cc and Cr) to 900 N·s/m");
+    assert_eq!(Change::parse("ks*0.5").expect("valid").words(), "Halving Ks");
+    // It survives the link.
+    let back = Exercise::from_pairs(&ex.to_pairs(&case)).expect("valid").expect("an exercise");
+    assert_eq!(back.predict, ex.predict);
 }

@@ -7,6 +7,7 @@ use yew::prelude::*;
 
 use super::author::Author;
 use super::params::ExerciseParams;
+use super::predict::PredictCard;
 use super::questions::QuestionCard;
 use crate::results::Shared;
 use crate::slots::{CorePanels, PanelSlot};
@@ -89,6 +90,15 @@ pub fn exercise_app() -> Html {
     let answers = use_memo(case, |case| {
         Shared(std::rc::Rc::new(exercise.map(|e| e.answers(case, &solver_settings())).unwrap_or_default()))
     });
+    // Predict, then reveal: once committed, the car part shows the changed car over the original.
+    let committed = use_state(|| false);
+    let prediction = exercise.and_then(|e| e.predict);
+    let outcome = use_memo((case, prediction), |(case, p)| p.map(|p| p.outcome(case, &solver_settings())));
+    let on_commit = {
+        let committed = committed.clone();
+        Callback::from(move |()| committed.set(true))
+    };
+    let changed = prediction.filter(|_| *committed).and_then(|p| p.change.apply(&case).ok());
     let on_back = {
         let round = round.clone();
         Callback::from(move |_: MouseEvent| round.set(*round + 1))
@@ -102,6 +112,9 @@ pub fn exercise_app() -> Html {
                     <QuestionCard key={i} index={i + 1} question={q.clone()} answer={answers.0.get(i).cloned()}
                         tries={e.tries} reveal={e.reveal} />
                 }) }
+                if let (Some(p), Some(o)) = (prediction, (*outcome).clone()) {
+                    <PredictCard prediction={p} outcome={o} committed={*committed} on_commit={on_commit.clone()} />
+                }
                 <p class="note">{ "The answers are the model's for the car as handed out: move the sliders to explore, then \"Back to the exercise's car\". Hidden values travel in the link encoded, out of sight but not secret." }</p>
             </section>
         }
@@ -112,9 +125,27 @@ pub fn exercise_app() -> Html {
                 <h1>{ "Quarter-Car Lab · exercise" }</h1>
             </header>
             { for cards }
-            <CarPart key={*round} state={opened.state.clone()} hidden={exercise.map(|e| e.hidden.clone()).unwrap_or_default()}
+            <CarPart key={format!("{}-{}", *round, *committed)} state={car_state(&opened.state, changed)} hidden={exercise.map(|e| e.hidden.clone()).unwrap_or_default()}
                 panels={panels(exercise)} {on_back} author={exercise.is_none()} />
         </main>
+    }
+}
+
+/// The car part's state: as handed out, or after a committed prediction's change with the car
+/// as handed out pinned as the baseline.
+fn car_state(handed_out: &AppState, changed: Option<Case>) -> AppState {
+    match changed {
+        None => handed_out.clone(),
+        Some(c) => AppState {
+            input: c.input,
+            baseline: Some(handed_out.input),
+            damper_mode: if c.input.car.compression_damping_n_s_per_m == c.input.car.rebound_damping_n_s_per_m {
+                handed_out.damper_mode
+            } else {
+                crate::state::DamperMode::Asymmetric
+            },
+            ..handed_out.clone()
+        },
     }
 }
 
@@ -141,6 +172,7 @@ fn car_part(props: &CarPartProps) -> Html {
         move || s
     });
     let dispatch = state.dispatcher();
+    let baseline = crate::results::use_baseline(state.baseline);
     html! {
         <>
             <ExerciseParams state={(*state).clone()} hidden={props.hidden.clone()} dispatch={dispatch.clone()} on_back={props.on_back.clone()} />
@@ -148,7 +180,7 @@ fn car_part(props: &CarPartProps) -> Html {
                 <Author case={Case { input: state.input, class: state.random.class }} />
             }
             { for props.panels.iter().enumerate().map(|(i, p)| html! {
-                <PanelSlot<CorePanels> key={p.key()} panel={*p} state={(*state).clone()} dispatch={dispatch.clone()} top={i < 2} />
+                <PanelSlot<CorePanels> key={p.key()} panel={*p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} top={i < 2} />
             }) }
         </>
     }
@@ -174,6 +206,7 @@ mod tests {
             tries: 3,
             reveal: true,
             title: None,
+            predict: None,
         };
         let pairs = ex.to_pairs(&Case { input: state.input, class: state.random.class });
         form_urlencoded::Serializer::new(String::new()).extend_pairs(&pairs).finish()

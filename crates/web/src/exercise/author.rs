@@ -36,6 +36,9 @@ struct Form {
     shown: Vec<&'static str>,
     tries: u32,
     reveal: bool,
+    /// Predict, then see: the quantity (none: no prediction) and the change as typed.
+    predict: Option<&'static str>,
+    change: String,
 }
 
 impl Default for Form {
@@ -47,6 +50,8 @@ impl Default for Form {
             shown: PANELS.to_vec(),
             tries: DEFAULT_TRIES,
             reveal: true,
+            predict: None,
+            change: "cr*2".into(),
         }
     }
 }
@@ -75,6 +80,10 @@ impl Form {
         pairs.push(("reveal".into(), if self.reveal { "1" } else { "0" }.into()));
         if !self.title.trim().is_empty() {
             pairs.push(("title".into(), self.title.clone()));
+        }
+        if let Some(q) = self.predict {
+            pairs.push(("predict".into(), q.into()));
+            pairs.push(("change".into(), self.change.clone()));
         }
         Exercise::from_pairs(&pairs)?.ok_or_else(|| "Ask at least one question.".to_string())
     }
@@ -127,6 +136,21 @@ pub fn author(props: &AuthorProps) -> Html {
         });
         Callback::from(move |_: MouseEvent| set(String::new()))
     };
+    let on_predict = {
+        let (form, copied) = (form.clone(), copied.clone());
+        Callback::from(move |e: Event| {
+            let mut next = (*form).clone();
+            next.predict = Quantity::from_key(&select_value(&e)).map(Quantity::key);
+            form.set(next);
+            copied.set(None);
+        })
+    };
+    let on_change = {
+        let set = edit(|f, t| f.change = t.chars().take(40).collect());
+        Callback::from(move |e: InputEvent| set(input_value(&e)))
+    };
+    let predictable: Vec<Quantity> =
+        Quantity::all().into_iter().filter(|q| !matches!(q, Quantity::Param(_) | Quantity::MeanDamping)).collect();
     let exercise = form.exercise();
     // The answers once the sliders rest (a bump run, a design map: not on every move).
     let settled = crate::hooks::use_debounced(props.case, 200);
@@ -296,6 +320,16 @@ pub fn author(props: &AuthorProps) -> Html {
             <label class="row">{ "Title " }<input type="text" id="author-title" value={form.title.clone()} oninput={on_title} placeholder="optional" /></label>
             { for form.questions.iter().enumerate().map(|(i, q)| question_row(i, q)) }
             <button type="button" class="small" id="author-add" onclick={on_add} disabled={form.questions.len() >= MAX_QUESTIONS}>{ "Add a question" }</button>
+            <h3>{ "Predict, then see (optional)" }</h3>
+            <label class="row">{ "Predict the change of " }
+                <select id="author-predict" onchange={on_predict}>
+                    <option value="" selected={form.predict.is_none()}>{ "(no prediction)" }</option>
+                    { for predictable.into_iter().map(|q| html! { <option value={q.key()} selected={form.predict == Some(q.key())}>{ q.label() }</option> }) }
+                </select>
+            </label>
+            if form.predict.is_some() {
+                <label class="row">{ "when " }<input type="text" id="author-change" value={form.change.clone()} oninput={on_change} placeholder="cr*2, cs*0.5, ms:300" /></label>
+            }
             <h3>{ "Hide" }</h3>
             <div class="checks">{ for CarParam::ALL.into_iter().map(hide_box) }</div>
             <h3>{ "Panels the student sees" }</h3>

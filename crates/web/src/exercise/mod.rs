@@ -5,6 +5,7 @@
 //! - [`app`]: the shell: the link read once (its hidden values decoded), the exercise's car.
 //! - [`questions`]: a question: the answer box, the check, the hint, the reveal.
 //! - [`params`]: the sliders of the parameters that are not hidden.
+//! - [`predict`]: predict, then reveal: the prediction committed, then both results.
 //! - [`author`]: "Make an exercise" (a link without questions opens it): the car on the
 //!   sliders, what to ask, hide and show, the answers, the link and the embed code.
 //!
@@ -14,6 +15,7 @@
 pub mod app;
 pub mod author;
 pub mod params;
+pub mod predict;
 pub mod questions;
 
 /// Installs the panic hook and mounts the exercise page.
