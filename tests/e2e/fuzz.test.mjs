@@ -51,7 +51,13 @@ async function typeNumber(page, rnd, junk) {
 
 /** No NaN or infinity on screen, no panic banner, no console error after `n` actions. */
 async function checkScreen(page, errors, n) {
-  const text = await page.evaluate(() => document.body.innerText);
+  // The notices (role=alert) quote the bad input they name ("predict \"NaN\": …"): a NaN the
+  // fuzz typed, not one the page computed, so they are left out of the scan.
+  const text = await page.evaluate(() => {
+    let t = document.body.innerText;
+    for (const a of document.querySelectorAll('[role=alert]')) t = t.split(a.innerText).join('');
+    return t;
+  });
   assert.doesNotMatch(text, /\bNaN\b|Infinity|\binf\b/, `NaN or infinity on screen after ${n} actions`);
   assert.equal(await page.locator('#panic-banner').count(), 0, 'no panic');
   assert.deepEqual(errors, [], `console errors after ${n} actions`);
