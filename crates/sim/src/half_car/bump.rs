@@ -58,25 +58,15 @@ impl HalfCarBumpInput {
 
     /// The value of one bump-test parameter, SI.
     pub fn value(&self, p: BumpParam) -> f64 {
-        match p {
-            BumpParam::Height => self.road.height_m,
-            BumpParam::Length => self.road.length_m,
-            BumpParam::Speed => self.speed_m_per_s,
-            BumpParam::SimulatedTime => self.duration_s,
-        }
+        let (mut road, mut speed, mut duration) = (self.road, self.speed_m_per_s, self.duration_s);
+        *p.field(&mut road, &mut speed, &mut duration)
     }
 
     /// Sets one bump-test parameter after checking it against the table; on error nothing
     /// changes (the quarter car's `BumpInput::set`).
     pub fn set(&mut self, p: BumpParam, value: f64) -> Result<(), ParamError> {
         let v = p.spec().check(value)?;
-        let slot = match p {
-            BumpParam::Height => &mut self.road.height_m,
-            BumpParam::Length => &mut self.road.length_m,
-            BumpParam::Speed => &mut self.speed_m_per_s,
-            BumpParam::SimulatedTime => &mut self.duration_s,
-        };
-        *slot = v;
+        *p.field(&mut self.road, &mut self.speed_m_per_s, &mut self.duration_s) = v;
         Ok(())
     }
 }

@@ -59,12 +59,8 @@ impl BumpInput {
 
     /// The value of one bump-test parameter, SI.
     pub fn value(&self, p: BumpParam) -> f64 {
-        match p {
-            BumpParam::Height => self.road.height_m,
-            BumpParam::Length => self.road.length_m,
-            BumpParam::Speed => self.speed_m_per_s,
-            BumpParam::SimulatedTime => self.duration_s,
-        }
+        let (mut road, mut speed, mut duration) = (self.road, self.speed_m_per_s, self.duration_s);
+        *p.field(&mut road, &mut speed, &mut duration)
     }
 
     /// The input as a link's pairs (the page's and an exercise's), each key after `prefix`
@@ -90,13 +86,7 @@ impl BumpInput {
     /// Sets one bump-test parameter after checking it against the table; on error nothing changes.
     pub fn set(&mut self, p: BumpParam, value: f64) -> Result<(), ParamError> {
         let v = p.spec().check(value)?;
-        let slot = match p {
-            BumpParam::Height => &mut self.road.height_m,
-            BumpParam::Length => &mut self.road.length_m,
-            BumpParam::Speed => &mut self.speed_m_per_s,
-            BumpParam::SimulatedTime => &mut self.duration_s,
-        };
-        *slot = v;
+        *p.field(&mut self.road, &mut self.speed_m_per_s, &mut self.duration_s) = v;
         Ok(())
     }
 }
