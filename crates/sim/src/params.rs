@@ -146,5 +146,14 @@ impl ParamSpec {
     }
 }
 
+/// A user's text as a message quotes it: its first 24 characters, with … when cut.
+pub fn shortened(s: &str) -> String {
+    let mut t: String = s.chars().take(24).collect();
+    if s.chars().count() > 24 {
+        t.push('…');
+    }
+    t
+}
+
 /// Gravity, m/s². Enters only through the static tire load (coordinates are from equilibrium).
 pub const GRAVITY_M_PER_S2: f64 = 9.81;

@@ -14,6 +14,7 @@
 
 use qcar_plot::{FreqUnit, FrfView};
 use qcar_sim::iso8608::RoadClass;
+use qcar_sim::params::shortened;
 use qcar_sim::{BumpInput, BumpParam, BumpShape, CarParam, FrfOutput, ParamSpec, SuspensionParam};
 
 use crate::state::{AppState, DamperMode};
@@ -77,14 +78,6 @@ pub struct Embed {
 /// Longest query accepted; longer input is cut (and noticed).
 pub const MAX_QUERY_LEN: usize = 4096;
 
-fn short(s: &str) -> String {
-    let mut t: String = s.chars().take(24).collect();
-    if s.chars().count() > 24 {
-        t.push('…');
-    }
-    t
-}
-
 fn car_pairs(prefix: &str, input: &BumpInput, out: &mut Vec<(String, String)>) {
     input.link_pairs(prefix, out);
 }
@@ -134,7 +127,7 @@ fn apply_param(input: &mut BumpInput, key: &str, value: &str) -> Result<bool, St
     let bad = |spec: &ParamSpec, why: String| {
         format!(
             "URL parameter {key}={}: {why}; using the default {} {}, allowed {}",
-            short(value),
+            shortened(value),
             spec.default,
             spec.unit,
             range_text(spec)
@@ -159,14 +152,18 @@ fn apply_param(input: &mut BumpInput, key: &str, value: &str) -> Result<bool, St
         return Ok(true);
     }
     if key == "shape" {
-        let shape = BumpShape::from_key(value).map_err(|e| format!("URL parameter shape={}: {e}", short(value)))?;
+        let shape = BumpShape::from_key(value).map_err(|e| format!("URL parameter shape={}: {e}", shortened(value)))?;
         input.road.shape = shape;
         return Ok(true);
     }
     if key == "start" {
         use qcar_sim::StartState;
         input.start = StartState::from_key(value).ok_or_else(|| {
-            format!("URL parameter start={}: allowed {}", short(value), StartState::ALL.map(StartState::key).join(", "))
+            format!(
+                "URL parameter start={}: allowed {}",
+                shortened(value),
+                StartState::ALL.map(StartState::key).join(", ")
+            )
         })?;
         return Ok(true);
     }
@@ -186,7 +183,7 @@ fn flag(key: &str, value: &str) -> Result<bool, String> {
     match value {
         "1" | "true" => Ok(true),
         "0" | "false" => Ok(false),
-        _ => Err(format!("URL parameter {key}={}: expected 0 or 1; using the default", short(value))),
+        _ => Err(format!("URL parameter {key}={}: expected 0 or 1; using the default", shortened(value))),
     }
 }
 
@@ -206,7 +203,7 @@ pub fn query_pairs(query: &str) -> (Vec<(String, String)>, Vec<String>) {
     let mut pairs: Vec<(String, String)> = Vec::new();
     for (key, value) in form_urlencoded::parse(query.as_bytes()) {
         if pairs.iter().any(|(k, _)| *k == key) {
-            notices.push(format!("URL parameter {} is given more than once; using the first", short(&key)));
+            notices.push(format!("URL parameter {} is given more than once; using the first", shortened(&key)));
             continue;
         }
         pairs.push((key.into_owned(), value.into_owned()));
@@ -251,16 +248,16 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                     }),
                     "frf" => FrfOutput::from_key(&value).map(|o| view.output = o).ok_or_else(|| {
                         let keys: Vec<&str> = FrfOutput::ALL.iter().map(|o| o.key()).collect();
-                        format!("URL parameter frf={}: allowed {}", short(&value), keys.join(", "))
+                        format!("URL parameter frf={}: allowed {}", shortened(&value), keys.join(", "))
                     }),
                     "phase" => flag(&key, &value).map(|p| view.phase = p),
                     "class" => RoadClass::from_key(&value).map(|c| state.random.class = c).ok_or_else(|| {
-                        format!("URL parameter class={}: allowed A to H (ISO 8608); using C", short(&value))
+                        format!("URL parameter class={}: allowed A to H (ISO 8608); using C", shortened(&value))
                     }),
                     "seed" => value.trim().parse::<u64>().map(|s| state.random.seed = s).map_err(|_| {
                         format!(
                             "URL parameter seed={}: allowed a whole number 0 to {}; using 1",
-                            short(&value),
+                            shortened(&value),
                             u64::MAX
                         )
                     }),
@@ -274,7 +271,7 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                         }
                         None => Err(format!(
                             "URL parameter unit={}: allowed {}",
-                            short(&value),
+                            shortened(&value),
                             FreqUnit::ALL.map(FreqUnit::key).join(", ")
                         )),
                     },
@@ -285,7 +282,7 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                         }
                         None => Err(format!(
                             "URL parameter embed={}: allowed equations, modes, frf, bump, random; showing the full page",
-                            short(&value)
+                            shortened(&value)
                         )),
                     },
                     "controls" => {

@@ -22,13 +22,17 @@
 //! change=cr*2           … when this change is applied (cr*2, cs*0.5, ms:300)
 //! ```
 
+mod base64url;
+pub mod check;
 pub mod predict;
 pub mod quantity;
 pub mod variants;
 
+pub use check::{Off, Tolerance, Verdict, check, parse_answer};
 pub use predict::{Change, Direction, Outcome, Prediction};
 pub use quantity::{Case, Quantity};
 
+use crate::params::shortened;
 use crate::quarter_car::CarParam;
 
 /// The most questions a link carries.
@@ -54,61 +58,8 @@ pub fn prints(panel: &str) -> &'static [&'static str] {
 }
 
 /// The first hidden parameter `panel` would show, if any.
-fn shows_hidden(panel: &str, hidden: &[&str]) -> Option<&'static str> {
+pub fn shows_hidden(panel: &str, hidden: &[&str]) -> Option<&'static str> {
     prints(panel).iter().copied().find(|k| hidden.contains(k))
-}
-
-/// How close an answer must be.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Tolerance {
-    /// A fraction of the answer (`2%` is 0.02).
-    Relative(f64),
-    /// An amount in the answer's unit.
-    Absolute(f64),
-}
-
-impl Default for Tolerance {
-    fn default() -> Self {
-        Tolerance::Relative(0.02)
-    }
-}
-
-impl Tolerance {
-    /// Reads `2%` (relative) or `0.05` (absolute); the message says what is allowed.
-    pub fn parse(text: &str) -> Result<Tolerance, String> {
-        let t = text.trim();
-        let bad =
-            || format!("tolerance \"{}\": a percentage from 0.1% to 100% (2%) or a positive amount (0.05)", short(t));
-        if let Some(pct) = t.strip_suffix('%') {
-            let v: f64 = pct.trim().parse().map_err(|_| bad())?;
-            if !(0.1..=100.0).contains(&v) {
-                return Err(bad());
-            }
-            Ok(Tolerance::Relative(v / 100.0))
-        } else {
-            let v: f64 = t.parse().map_err(|_| bad())?;
-            if !(v.is_finite() && v > 0.0) {
-                return Err(bad());
-            }
-            Ok(Tolerance::Absolute(v))
-        }
-    }
-
-    /// As a link writes it.
-    pub fn text(self) -> String {
-        match self {
-            Tolerance::Relative(f) => format!("{}%", f * 100.0),
-            Tolerance::Absolute(a) => format!("{a}"),
-        }
-    }
-
-    /// The allowed distance from `truth`.
-    pub fn allowed(self, truth: f64) -> f64 {
-        match self {
-            Tolerance::Relative(f) => f * truth.abs(),
-            Tolerance::Absolute(a) => a,
-        }
-    }
 }
 
 /// One question.
@@ -141,110 +92,17 @@ pub struct Exercise {
     pub predict: Option<Prediction>,
 }
 
-/// How an answer compares with the model's value. A wrong answer says which way and roughly
-/// how far, never by how much exactly (that would give the answer away).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Verdict {
-    /// Within the tolerance.
-    Right,
-    /// Outside it.
-    Wrong {
-        /// The answer is above the model's value.
-        high: bool,
-        /// How far, in words' worth of bands.
-        off: Off,
-    },
-}
+static CAR_PARAMS: [CarParam; 7] = CarParam::ALL;
+static DAMPER: [CarParam; 2] = [CarParam::CompressionDamping, CarParam::ReboundDamping];
 
-/// How far off a wrong answer is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Off {
-    /// Within twice the tolerance.
-    Close,
-    /// Within 25 %.
-    Some,
-    /// Within a factor of two.
-    Far,
-    /// More than a factor of two (or of the wrong sign).
-    VeryFar,
-}
-
-impl Verdict {
-    /// Words for the student.
-    pub fn text(self) -> &'static str {
-        match self {
-            Verdict::Right => "✔ Right, within the tolerance.",
-            Verdict::Wrong { high: true, off: Off::Close } => "✘ A little high: just outside the tolerance.",
-            Verdict::Wrong { high: false, off: Off::Close } => "✘ A little low: just outside the tolerance.",
-            Verdict::Wrong { high: true, off: Off::Some } => "✘ Too high, by less than 25 %.",
-            Verdict::Wrong { high: false, off: Off::Some } => "✘ Too low, by less than 25 %.",
-            Verdict::Wrong { high: true, off: Off::Far } => "✘ Too high, by 25 % or more (less than twice the value).",
-            Verdict::Wrong { high: false, off: Off::Far } => "✘ Too low, by 25 % or more (more than half the value).",
-            Verdict::Wrong { high: true, off: Off::VeryFar } => "✘ Far too high: more than twice the value.",
-            Verdict::Wrong { high: false, off: Off::VeryFar } => "✘ Far too low: less than half the value.",
-        }
-    }
-}
-
-/// Compares `answer` with `truth` within `tol`.
-pub fn check(answer: f64, truth: f64, tol: Tolerance) -> Verdict {
-    let allowed = tol.allowed(truth);
-    let d = answer - truth;
-    // The edge of the tolerance counts as within it (to rounding: 2 % of 1.2 is 0.024, and
-    // 1.224 − 1.2 is a hair above it in binary); a relative tolerance on a zero answer: only
-    // zero is right.
-    if d.abs() <= allowed * (1.0 + 1e-9) + 1e-12 * truth.abs() || (truth == 0.0 && answer.abs() <= 1e-12) {
-        return Verdict::Right;
-    }
-    let high = d > 0.0;
-    let off = if d.abs() <= 2.0 * allowed {
-        Off::Close
-    } else if truth != 0.0 && answer / truth > 0.0 {
-        let r = answer / truth;
-        if (0.75..=1.25).contains(&r) {
-            Off::Some
-        } else if (0.5..=2.0).contains(&r) {
-            Off::Far
-        } else {
-            Off::VeryFar
-        }
-    } else {
-        Off::VeryFar
-    };
-    Verdict::Wrong { high, off }
-}
-
-/// Reads a typed answer: a number, a decimal comma allowed, the quantity's unit allowed after
-/// it; the message says what was expected.
-pub fn parse_answer(text: &str, unit: &str) -> Result<f64, String> {
-    let t = text.trim();
-    let t = if unit.is_empty() { t } else { t.strip_suffix(unit).unwrap_or(t).trim_end() };
-    let t = if t.contains('.') { t.to_string() } else { t.replacen(',', ".", 1) };
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(if unit.is_empty() {
-            "Answer: type a number, e.g. 0.25".to_string()
-        } else {
-            format!("Answer: type a number in {unit}, e.g. 1.25")
-        }),
-    }
-}
-
-fn short(s: &str) -> String {
-    let mut t: String = s.chars().take(24).collect();
-    if s.chars().count() > 24 {
-        t.push('…');
-    }
-    t
-}
-
-/// A parameter key an exercise can hide: a car parameter's, or `cs` (both damper
-/// coefficients). The road's are not: the panels name the bump and the speed in their words.
-fn hideable(key: &str) -> Option<Vec<&'static str>> {
+/// The car parameters a key names: a car parameter's own key, or `cs` (both damper
+/// coefficients): what an exercise can hide, vary and change. The road's cannot be hidden:
+/// the panels name the bump and the speed in their words.
+pub fn car_params(key: &str) -> Option<&'static [CarParam]> {
     if key == "cs" {
-        return Some(vec![CarParam::CompressionDamping.spec().key, CarParam::ReboundDamping.spec().key]);
+        return Some(&DAMPER);
     }
-    CarParam::ALL.iter().map(|p| p.spec().key).find(|k| *k == key).map(|k| vec![k])
+    CAR_PARAMS.iter().position(|p| p.spec().key == key).map(|i| std::slice::from_ref(&CAR_PARAMS[i]))
 }
 
 impl Exercise {
@@ -262,7 +120,7 @@ impl Exercise {
         for i in 1..=MAX_QUESTIONS {
             let Some(key) = get(&format!("q{i}")) else { continue };
             let quantity = Quantity::from_key(key.trim()).ok_or_else(|| {
-                format!("q{i} \"{}\": not a quantity an exercise can ask (e.g. body-bounce-hz, wheel-hop-hz, peak-body-accel, ms)", short(key))
+                format!("q{i} \"{}\": not a quantity an exercise can ask (e.g. body-bounce-hz, wheel-hop-hz, peak-body-accel, ms)", shortened(key))
             })?;
             let tolerance = match get(&format!("tol{i}")) {
                 Some(t) => Tolerance::parse(t).map_err(|e| format!("tol{i}: {e}"))?,
@@ -278,7 +136,7 @@ impl Exercise {
             (Some(q), Some(c)) => {
                 let quantity = Quantity::from_key(q.trim())
                     .filter(|q| !matches!(q, Quantity::Param(_) | Quantity::MeanDamping))
-                    .ok_or_else(|| format!("predict \"{}\": a computed quantity (e.g. peak-body-accel, body-bounce-hz), not a parameter", short(q)))?;
+                    .ok_or_else(|| format!("predict \"{}\": a computed quantity (e.g. peak-body-accel, body-bounce-hz), not a parameter", shortened(q)))?;
                 Some(Prediction { change: Change::parse(c)?, quantity })
             }
             (Some(_), None) => return Err("predict: give the change too (change=cr*2)".into()),
@@ -289,22 +147,22 @@ impl Exercise {
         }
         if let Some(t) = get("tries") {
             ex.tries = t.trim().parse::<u32>().ok().filter(|n| *n <= 20).ok_or_else(|| {
-                format!("tries \"{}\": a whole number from 0 to 20 (0: the answer only on \"Reveal\")", short(t))
+                format!("tries \"{}\": a whole number from 0 to 20 (0: the answer only on \"Reveal\")", shortened(t))
             })?;
         }
         if let Some(r) = get("reveal") {
             ex.reveal = match r.trim() {
                 "0" | "no" => false,
                 "1" | "yes" => true,
-                other => return Err(format!("reveal \"{}\": 0 or 1", short(other))),
+                other => return Err(format!("reveal \"{}\": 0 or 1", shortened(other))),
             };
         }
         if let Some(list) = get("hide") {
             for key in list.split(',').map(str::trim).filter(|k| !k.is_empty()) {
-                let keys = hideable(key).ok_or_else(|| {
-                    format!("hide \"{}\": a car parameter's key (ms, mu, ks, kt, ct, cc, cr, cs)", short(key))
+                let params = car_params(key).ok_or_else(|| {
+                    format!("hide \"{}\": a car parameter's key (ms, mu, ks, kt, ct, cc, cr, cs)", shortened(key))
                 })?;
-                for k in keys {
+                for k in params.iter().map(|p| p.spec().key) {
                     if !ex.hidden.contains(&k) {
                         ex.hidden.push(k);
                     }
@@ -319,7 +177,7 @@ impl Exercise {
                     let p = PANELS
                         .into_iter()
                         .find(|p| *p == key)
-                        .ok_or_else(|| format!("show \"{}\": panels from {}", short(key), PANELS.join(", ")))?;
+                        .ok_or_else(|| format!("show \"{}\": panels from {}", shortened(key), PANELS.join(", ")))?;
                     if let Some(k) = shows_hidden(p, &ex.hidden) {
                         return Err(format!(
                             "show: the {p} panel shows {k}, which the exercise hides (leave one of them out)"
@@ -411,41 +269,6 @@ pub fn case_pairs(case: &Case) -> Vec<(String, String)> {
     case.input.link_pairs("", &mut out);
     out.push(("class".into(), case.class.key().into()));
     out
-}
-
-/// Base64 with the URL-safe alphabet and no padding (RFC 4648 §5), tested against the RFC's
-/// vectors: thirty lines, where the `base64` crate would be a new dependency for two functions.
-mod base64url {
-    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
-
-    pub fn encode(bytes: &[u8]) -> String {
-        let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-        for chunk in bytes.chunks(3) {
-            let n = chunk.iter().enumerate().fold(0u32, |n, (i, b)| n | u32::from(*b) << (16 - 8 * i));
-            for i in 0..=chunk.len() {
-                out.push(char::from(ALPHABET[(n >> (18 - 6 * i) & 63) as usize]));
-            }
-        }
-        out
-    }
-
-    pub fn decode(text: &str) -> Option<Vec<u8>> {
-        let mut out = Vec::with_capacity(text.len() * 3 / 4);
-        for chunk in text.as_bytes().chunks(4) {
-            if chunk.len() == 1 {
-                return None;
-            }
-            let mut n = 0u32;
-            for (i, c) in chunk.iter().enumerate() {
-                let v = ALPHABET.iter().position(|a| a == c)? as u32;
-                n |= v << (18 - 6 * i);
-            }
-            for i in 0..chunk.len() - 1 {
-                out.push((n >> (16 - 8 * i)) as u8);
-            }
-        }
-        Some(out)
-    }
 }
 
 #[cfg(test)]

@@ -2,8 +2,7 @@
 //! 900 N·s/m both ways) and a quantity the student predicts the direction and size of the
 //! change of, before the page applies it and shows both results side by side.
 
-use super::{Case, Quantity};
-use crate::quarter_car::CarParam;
+use super::{Case, Quantity, car_params};
 use crate::solve::SolverSettings;
 
 /// How the change moves its parameter.
@@ -24,14 +23,6 @@ pub struct Change {
     pub amount: Amount,
 }
 
-/// The parameters a change of `key` sets.
-fn params(key: &str) -> Option<Vec<CarParam>> {
-    if key == "cs" {
-        return Some(vec![CarParam::CompressionDamping, CarParam::ReboundDamping]);
-    }
-    CarParam::ALL.into_iter().find(|p| p.spec().key == key).map(|p| vec![p])
-}
-
 impl Change {
     /// Reads `cr*2` or `cs:900`; the message says what is allowed.
     pub fn parse(text: &str) -> Result<Change, String> {
@@ -49,11 +40,8 @@ impl Change {
         } else {
             return Err(bad());
         };
-        let key = if key == "cs" {
-            "cs"
-        } else {
-            CarParam::ALL.iter().map(|p| p.spec().key).find(|k| *k == key).ok_or_else(bad)?
-        };
+        let params = car_params(key).ok_or_else(bad)?;
+        let key = if params.len() == 1 { params[0].spec().key } else { "cs" };
         Ok(Change { key, amount })
     }
 
@@ -69,7 +57,7 @@ impl Change {
     /// refused with the table's message).
     pub fn apply(self, case: &Case) -> Result<Case, String> {
         let mut out = *case;
-        for p in params(self.key).unwrap_or_default() {
+        for &p in car_params(self.key).unwrap_or_default() {
             let v = match self.amount {
                 Amount::Factor(f) => case.input.car.get(p) * f,
                 Amount::Value(v) => v,
@@ -84,14 +72,14 @@ impl Change {
         let symbol = if self.key == "cs" {
             "the damper (Cc and Cr)".to_string()
         } else {
-            params(self.key).and_then(|p| p.first().map(|p| p.spec().symbol.to_string())).unwrap_or_default()
+            car_params(self.key).and_then(|p| p.first().map(|p| p.spec().symbol.to_string())).unwrap_or_default()
         };
         match self.amount {
             Amount::Factor(2.0) => format!("Doubling {symbol}"),
             Amount::Factor(0.5) => format!("Halving {symbol}"),
             Amount::Factor(f) => format!("Multiplying {symbol} by {f}"),
             Amount::Value(v) => {
-                let unit = params(self.key).and_then(|p| p.first().map(|p| p.spec().unit)).unwrap_or("");
+                let unit = car_params(self.key).and_then(|p| p.first().map(|p| p.spec().unit)).unwrap_or("");
                 format!("Setting {symbol} to {v} {unit}")
             }
         }

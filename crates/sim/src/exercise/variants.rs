@@ -1,17 +1,15 @@
 //! One car per student: each varied parameter drawn uniformly from its range with a seed,
 //! rounded to three significant digits (numbers a student can type), checked by the table.
 
-use super::Case;
+use super::{Case, car_params};
 use crate::quarter_car::CarParam;
 use crate::random_road::SplitMix64;
 
 /// A parameter varied over `[lo, hi]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Vary {
-    /// Which parameter (`cs` varies Cc and Cr together: `both_dampers`).
-    pub param: CarParam,
-    /// Whether Cc and Cr are varied together (a symmetric damper, key `cs`).
-    pub both_dampers: bool,
+    /// The parameters set to each draw (`cs`: Cc and Cr together, a symmetric damper).
+    pub params: &'static [CarParam],
     /// The range, SI.
     pub lo: f64,
     /// The range's top, SI.
@@ -24,24 +22,17 @@ impl Vary {
         let (key, range) =
             text.split_once('=').ok_or_else(|| format!("--vary \"{text}\": KEY=LO..HI, e.g. ms=200..320"))?;
         let key = key.trim();
-        let (param, both_dampers) = if key == "cs" {
-            (CarParam::CompressionDamping, true)
-        } else {
-            let p = CarParam::ALL
-                .into_iter()
-                .find(|p| p.spec().key == key)
-                .ok_or_else(|| format!("--vary \"{key}\": a car parameter (ms, mu, ks, kt, ct, cc, cr, cs)"))?;
-            (p, false)
-        };
+        let params = car_params(key)
+            .ok_or_else(|| format!("--vary \"{key}\": a car parameter (ms, mu, ks, kt, ct, cc, cr, cs)"))?;
         let (lo, hi) =
             range.split_once("..").ok_or_else(|| format!("--vary {key}: a range LO..HI, e.g. {key}=200..320"))?;
-        let spec = param.spec();
+        let spec = params[0].spec();
         let lo = spec.parse(lo.trim()).map_err(|e| format!("--vary {key}: {e}"))?;
         let hi = spec.parse(hi.trim()).map_err(|e| format!("--vary {key}: {e}"))?;
         if lo > hi {
             return Err(format!("--vary {key}: the range's low end {lo} is above its high end {hi}"));
         }
-        Ok(Vary { param, both_dampers, lo, hi })
+        Ok(Vary { params, lo, hi })
     }
 }
 
@@ -63,12 +54,7 @@ pub fn variants(base: &Case, vary: &[Vary], n: usize, seed: u64) -> Result<Vec<C
         let mut case = *base;
         for v in vary {
             let x = round3(v.lo + (v.hi - v.lo) * rng.next_f64()).clamp(v.lo, v.hi);
-            let params: &[CarParam] = if v.both_dampers {
-                &[CarParam::CompressionDamping, CarParam::ReboundDamping]
-            } else {
-                std::slice::from_ref(&v.param)
-            };
-            for p in params {
+            for p in v.params {
                 case.input.car.set(*p, x).map_err(|e| e.to_string())?;
             }
         }
