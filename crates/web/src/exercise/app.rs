@@ -93,7 +93,9 @@ pub fn exercise_app() -> Html {
     // Predict, then reveal: once committed, the car part shows the changed car over the original.
     let committed = use_state(|| false);
     let prediction = exercise.and_then(|e| e.predict);
-    let outcome = use_memo((case, prediction), |(case, p)| p.map(|p| p.outcome(case, &solver_settings())));
+    // Its two runs only once committed: nothing is shown before, and the start stays light.
+    let outcome =
+        use_memo((case, prediction.filter(|_| *committed)), |(case, p)| p.map(|p| p.outcome(case, &solver_settings())));
     let on_commit = {
         let committed = committed.clone();
         Callback::from(move |()| committed.set(true))
@@ -112,8 +114,8 @@ pub fn exercise_app() -> Html {
                     <QuestionCard key={i} index={i + 1} question={q.clone()} answer={answers.0.get(i).cloned()}
                         tries={e.tries} reveal={e.reveal} />
                 }) }
-                if let (Some(p), Some(o)) = (prediction, (*outcome).clone()) {
-                    <PredictCard prediction={p} outcome={o} committed={*committed} on_commit={on_commit.clone()} />
+                if let Some(p) = prediction {
+                    <PredictCard prediction={p} outcome={(*outcome).clone()} on_commit={on_commit.clone()} />
                 }
                 <p class="note">{ "The answers are the model's for the car as handed out: move the sliders to explore, then \"Back to the exercise's car\". Hidden values travel in the link encoded, out of sight but not secret." }</p>
             </section>

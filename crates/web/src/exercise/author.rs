@@ -6,7 +6,7 @@
 
 use qcar_plot::ticks::format_sig;
 use qcar_sim::CarParam;
-use qcar_sim::exercise::{Case, DEFAULT_TRIES, Exercise, MAX_QUESTIONS, PANELS, Quantity, prints};
+use qcar_sim::exercise::{Case, DEFAULT_TRIES, Exercise, MAX_QUESTIONS, PANELS, Quantity, shows_hidden};
 use yew::prelude::*;
 
 use crate::dom::{checked, copy_to_clipboard, input_value, page_url, select_value};
@@ -59,7 +59,7 @@ impl Default for Form {
 impl Form {
     /// The panels that can be shown with what is hidden.
     fn allowed(&self, panel: &str) -> bool {
-        !prints(panel).iter().any(|k| self.hidden.contains(k))
+        shows_hidden(panel, &self.hidden).is_none()
     }
 
     /// The link's own pairs, read back by the simulation's reader.
@@ -95,6 +95,29 @@ fn link(ex: &Exercise, case: &Case) -> String {
     format!("{}?{query}", page_url())
 }
 
+/// Puts `key` in `list` or takes it out.
+fn toggle(list: &mut Vec<&'static str>, key: &'static str, on: bool) {
+    list.retain(|k| *k != key);
+    if on {
+        list.push(key);
+    }
+}
+
+/// A callback that edits the form with `f` (and forgets what was copied: it is stale).
+fn editor<E: 'static>(
+    form: &UseStateHandle<Form>,
+    copied: &UseStateHandle<Option<&'static str>>,
+    f: impl Fn(&mut Form, E) + 'static,
+) -> Callback<E> {
+    let (form, copied) = (form.clone(), copied.clone());
+    Callback::from(move |e: E| {
+        let mut next = (*form).clone();
+        f(&mut next, e);
+        form.set(next);
+        copied.set(None);
+    })
+}
+
 /// Properties of [`Author`].
 #[derive(Properties, PartialEq)]
 pub struct AuthorProps {
@@ -107,48 +130,17 @@ pub struct AuthorProps {
 pub fn author(props: &AuthorProps) -> Html {
     let form = use_state(Form::default);
     let copied = use_state(|| None::<&'static str>);
-    let edit = |f: fn(&mut Form, String)| {
-        let (form, copied) = (form.clone(), copied.clone());
-        move |text: String| {
-            let mut next = (*form).clone();
-            f(&mut next, text);
-            form.set(next);
-            copied.set(None);
+    let edit = |f: fn(&mut Form, Event)| editor(&form, &copied, f);
+    let on_title = editor(&form, &copied, |f, e: InputEvent| f.title = input_value(&e).chars().take(120).collect());
+    let on_tries = edit(|f, e| f.tries = input_value(&e).trim().parse::<u32>().map_or(f.tries, |n| n.min(20)));
+    let on_reveal = edit(|f, e| f.reveal = checked(&e));
+    let on_add = editor(&form, &copied, |f, _: MouseEvent| {
+        if f.questions.len() < MAX_QUESTIONS {
+            f.questions.push(Draft::default());
         }
-    };
-    let on_title = {
-        let set = edit(|f, t| f.title = t.chars().take(120).collect());
-        Callback::from(move |e: InputEvent| set(input_value(&e)))
-    };
-    let on_tries = {
-        let set = edit(|f, t| f.tries = t.trim().parse::<u32>().map_or(f.tries, |n| n.min(20)));
-        Callback::from(move |e: Event| set(input_value(&e)))
-    };
-    let on_reveal = {
-        let set = edit(|f, t| f.reveal = t == "1");
-        Callback::from(move |e: Event| set(if checked(&e) { "1".into() } else { "0".into() }))
-    };
-    let on_add = {
-        let set = edit(|f, _| {
-            if f.questions.len() < MAX_QUESTIONS {
-                f.questions.push(Draft::default());
-            }
-        });
-        Callback::from(move |_: MouseEvent| set(String::new()))
-    };
-    let on_predict = {
-        let (form, copied) = (form.clone(), copied.clone());
-        Callback::from(move |e: Event| {
-            let mut next = (*form).clone();
-            next.predict = Quantity::from_key(&select_value(&e)).map(Quantity::key);
-            form.set(next);
-            copied.set(None);
-        })
-    };
-    let on_change = {
-        let set = edit(|f, t| f.change = t.chars().take(40).collect());
-        Callback::from(move |e: InputEvent| set(input_value(&e)))
-    };
+    });
+    let on_predict = edit(|f, e| f.predict = Quantity::from_key(&select_value(&e)).map(Quantity::key));
+    let on_change = editor(&form, &copied, |f, e: InputEvent| f.change = input_value(&e).chars().take(40).collect());
     let predictable: Vec<Quantity> =
         Quantity::all().into_iter().filter(|q| !matches!(q, Quantity::Param(_) | Quantity::MeanDamping)).collect();
     let exercise = form.exercise();
@@ -158,49 +150,27 @@ pub fn author(props: &AuthorProps) -> Html {
         ex.as_ref().map(|e| e.answers(case, &solver_settings())).unwrap_or_default()
     });
     let question_row = |i: usize, q: &Draft| {
-        let (fh, ch) = (form.clone(), copied.clone());
-        let set = move |f: Box<dyn Fn(&mut Draft)>| {
-            let mut next = (*fh).clone();
-            if let Some(d) = next.questions.get_mut(i) {
-                f(d);
+        // An edit of question i's draft.
+        let draft = |f: fn(&mut Draft, String)| {
+            editor(&form, &copied, move |form: &mut Form, text: String| {
+                if let Some(d) = form.questions.get_mut(i) {
+                    f(d, text);
+                }
+            })
+        };
+        let on_key = draft(|d, key| {
+            if let Some(q) = Quantity::from_key(&key) {
+                d.key = q.key();
             }
-            fh.set(next);
-            ch.set(None);
-        };
-        let on_key = {
-            let set = set.clone();
-            Callback::from(move |e: Event| {
-                let key = select_value(&e);
-                if let Some(q) = Quantity::from_key(&key) {
-                    set(Box::new(move |d| d.key = q.key()));
-                }
-            })
-        };
-        let on_tol = {
-            let set = set.clone();
-            Callback::from(move |e: InputEvent| {
-                let t = input_value(&e);
-                set(Box::new(move |d| d.tolerance = t.clone()));
-            })
-        };
-        let on_hint = {
-            let set = set.clone();
-            Callback::from(move |e: InputEvent| {
-                let t = input_value(&e);
-                set(Box::new(move |d| d.hint = t.chars().take(300).collect()));
-            })
-        };
-        let on_remove = {
-            let (form, copied) = (form.clone(), copied.clone());
-            Callback::from(move |_: MouseEvent| {
-                let mut next = (*form).clone();
-                if next.questions.len() > 1 {
-                    next.questions.remove(i);
-                }
-                form.set(next);
-                copied.set(None);
-            })
-        };
+        })
+        .reform(|e: Event| select_value(&e));
+        let on_tol = draft(|d, t| d.tolerance = t).reform(|e: InputEvent| input_value(&e));
+        let on_hint = draft(|d, t| d.hint = t.chars().take(300).collect()).reform(|e: InputEvent| input_value(&e));
+        let on_remove = editor(&form, &copied, move |f, _: MouseEvent| {
+            if f.questions.len() > 1 {
+                f.questions.remove(i);
+            }
+        });
         let n = i + 1;
         let answer = match answers.get(i) {
             Some(Ok(v)) => {
@@ -233,33 +203,15 @@ pub fn author(props: &AuthorProps) -> Html {
     };
     let hide_box = |p: CarParam| {
         let key = p.spec().key;
-        let (fh, ch) = (form.clone(), copied.clone());
-        let on = Callback::from(move |e: Event| {
-            let mut next = (*fh).clone();
-            next.hidden.retain(|k| *k != key);
-            if checked(&e) {
-                next.hidden.push(key);
-            }
-            fh.set(next);
-            ch.set(None);
-        });
+        let on = editor(&form, &copied, move |f, e: Event| toggle(&mut f.hidden, key, checked(&e)));
         html! {
             <label class="check" key={key}><input type="checkbox" id={format!("author-hide-{key}")} checked={form.hidden.contains(&key)} onchange={on} />
                 { format!(" {}", p.spec().symbol) }</label>
         }
     };
     let show_box = |panel: &'static str| {
-        let (fh, ch) = (form.clone(), copied.clone());
         let allowed = form.allowed(panel);
-        let on = Callback::from(move |e: Event| {
-            let mut next = (*fh).clone();
-            next.shown.retain(|k| *k != panel);
-            if checked(&e) {
-                next.shown.push(panel);
-            }
-            fh.set(next);
-            ch.set(None);
-        });
+        let on = editor(&form, &copied, move |f, e: Event| toggle(&mut f.shown, panel, checked(&e)));
         let title = Panel::ALL.into_iter().find(|p| p.key() == panel).map_or(panel, Panel::title);
         html! {
             <label class="check" key={panel}><input type="checkbox" id={format!("author-show-{panel}")}

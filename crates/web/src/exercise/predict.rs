@@ -14,10 +14,9 @@ use crate::dom::{input_value, select_value};
 pub struct PredictCardProps {
     /// What is predicted.
     pub prediction: Prediction,
-    /// Before and after (a message when the model has no value).
-    pub outcome: Result<Outcome, String>,
-    /// Whether the prediction is committed (the change is applied).
-    pub committed: bool,
+    /// Before and after (a message when the model has no value), once the prediction is
+    /// committed (the change is applied); `None` before.
+    pub outcome: Option<Result<Outcome, String>>,
     /// Commit: apply the change.
     pub on_commit: Callback<()>,
 }
@@ -62,7 +61,8 @@ pub fn predict_card(props: &PredictCardProps) -> Html {
         })
     };
     let said_by = by.trim().trim_end_matches('%').replace(',', ".").parse::<f64>().ok().filter(|v| v.is_finite());
-    let result = props.committed.then(|| match &props.outcome {
+    let committed = props.outcome.is_some();
+    let result = props.outcome.as_ref().map(|outcome| match outcome {
         Err(msg) => html! { <p class="notice" role="alert">{ msg.clone() }</p> },
         Ok(o) => {
             let r = o.relative();
@@ -106,16 +106,16 @@ pub fn predict_card(props: &PredictCardProps) -> Html {
             <p class="ask" id="predict-text">{ format!("Predict, then see. {}", p.question()) }</p>
             <form class="answer-row" onsubmit={on_submit}>
                 <label for="predict-way">{ "It will go" }</label>
-                <select id="predict-way" onchange={on_way} disabled={props.committed}>
+                <select id="predict-way" onchange={on_way} disabled={committed}>
                     <option value="" selected={way.is_none()} disabled=true>{ "choose" }</option>
                     <option value="up" selected={*way == Some(Direction::Up)}>{ "up" }</option>
                     <option value="same" selected={*way == Some(Direction::Same)}>{ "about the same" }</option>
                     <option value="down" selected={*way == Some(Direction::Down)}>{ "down" }</option>
                 </select>
                 <label for="predict-by">{ "by about" }</label>
-                <input type="text" inputmode="decimal" id="predict-by" value={(*by).clone()} oninput={on_by} disabled={props.committed} />
+                <input type="text" inputmode="decimal" id="predict-by" value={(*by).clone()} oninput={on_by} disabled={committed} />
                 <span class="unit">{ "%" }</span>
-                <button type="submit" id="predict-commit" disabled={props.committed || way.is_none()}>{ "Commit, then see" }</button>
+                <button type="submit" id="predict-commit" disabled={committed || way.is_none()}>{ "Commit, then see" }</button>
             </form>
             { for result }
         </div>
