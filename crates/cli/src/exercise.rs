@@ -124,10 +124,9 @@ pub fn from_matches(m: &ArgMatches) -> Result<ExerciseCommand, UsageError> {
             pairs.push((format!("hint{n}"), (*h).into()));
         }
     }
-    let joined = |name: &str| items(m, name).join(",");
-    for (key, name) in [("hide", "hide"), ("show", "show")] {
-        if m.contains_id(name) && m.get_many::<String>(name).is_some() {
-            pairs.push((key.into(), joined(name)));
+    for name in ["hide", "show"] {
+        if m.get_many::<String>(name).is_some() {
+            pairs.push((name.into(), items(m, name).join(",")));
         }
     }
     if let Some(t) = value::<u32>(m, "tries") {
@@ -143,20 +142,12 @@ pub fn from_matches(m: &ArgMatches) -> Result<ExerciseCommand, UsageError> {
         pairs.push(("predict".into(), q.into()));
         pairs.push(("change".into(), c.into()));
     }
-    let cli_name = |e: String| {
-        let e = e.replacen("q1 ", "--ask ", 1);
-        UsageError(
-            e.split_once(": ")
-                .filter(|(k, _)| k.starts_with('q') || k.starts_with("tol"))
-                .map_or(e.clone(), |(_, rest)| format!("--ask/--tolerance: {rest}")),
-        )
-    };
     let exercise = Exercise::from_pairs(&pairs)
-        .map_err(cli_name)?
+        .map_err(|e| UsageError(flag_named(&e)))?
         .ok_or_else(|| UsageError("--ask: at least one question".into()))?;
-    let variants = value::<u64>(m, "variants").map(|n| n as usize).map(|n| {
+    let variants = value::<u64>(m, "variants").map(|n| {
         let vary = items(m, "vary").into_iter().map(Vary::parse).collect::<Result<Vec<_>, _>>();
-        vary.map(|v| (n, value::<u64>(m, "seed").unwrap_or(1), v))
+        vary.map(|v| (n as usize, value::<u64>(m, "seed").unwrap_or(1), v))
     });
     let variants = variants.transpose().map_err(UsageError)?;
     Ok(ExerciseCommand {
@@ -166,6 +157,21 @@ pub fn from_matches(m: &ArgMatches) -> Result<ExerciseCommand, UsageError> {
         variants,
         json: flag(m, "json"),
     })
+}
+
+/// The reader's message with the link's key it starts with (`q2`, `tol1`, `hide`, …) named
+/// as the flag that gave it (`--ask`, `--tolerance`, `--hide`, …).
+fn flag_named(msg: &str) -> String {
+    let end = msg.find([' ', ':']).unwrap_or(msg.len());
+    let flag = match msg[..end].trim_end_matches(|c: char| c.is_ascii_digit()) {
+        "q" => "--ask",
+        "tol" => "--tolerance",
+        "hint" => "--hint",
+        "reveal" => "--no-reveal",
+        key @ ("hide" | "show" | "tries" | "title" | "predict" | "change") => return format!("--{key}{}", &msg[end..]),
+        _ => return msg.to_string(),
+    };
+    format!("{flag}{}", &msg[end..])
 }
 
 /// A link's query (with `?`), or the whole link when the page's address is given.

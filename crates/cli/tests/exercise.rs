@@ -92,6 +92,7 @@ fn hidden_values_leave_the_link_and_variants_give_one_per_student() {
 fn usage_errors_name_the_flag_and_what_it_allows() {
     for (args, says) in [
         (vec!["exercise", "--ask", "colour"], "--ask \"colour\": not a quantity"),
+        (vec!["exercise", "--ask", "ms,colour"], "--ask \"colour\": not a quantity"),
         (vec!["exercise", "--ask", "ms", "--tolerance", "abc"], "tolerance \"abc\": a percentage from 0.1% to 100%"),
         (vec!["exercise", "--ask", "ms,ks", "--tolerance", "1%,2%,3%"], "one for all questions, or one per --ask"),
         (vec!["exercise", "--ask", "ms", "--hide", "colour"], "hide \"colour\": a car parameter's key"),
