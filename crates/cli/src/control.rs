@@ -107,6 +107,15 @@ pub(crate) fn ride_table(
     Ok(s)
 }
 
+/// [`table`] for a semi-active damper on a random road, and which figures are whose.
+pub(crate) fn semi_active_ride_table(lin: &LinearModel, control: &Control) -> Result<String, qcar_sim::SimError> {
+    let mut s = table(lin, control)?;
+    s.push_str(
+        "  the semi-active damper replaces the car's in the time-domain run above; the linear figures are the passive car's (a switching damper has no linear response)\n",
+    );
+    Ok(s)
+}
+
 /// The trade-off fronts as a table per law.
 pub(crate) fn tradeoff_table(fronts: &[Front]) -> String {
     let mut s = String::from("\nTrade-off (each law's coefficient swept; comfort, road holding, travel)\n");

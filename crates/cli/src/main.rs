@@ -82,7 +82,8 @@ fn run(cmd: Command) -> Result<String, Failure> {
             tradeoff,
         } => {
             let lin = LinearModel::from_car(&car);
-            let ride = if control.is_active() {
+            let semi_active = control.semi_active();
+            let ride = if control.is_active() && semi_active.is_none() {
                 Some(qcar_sim::control::linear::ride(&lin, &control, class, speed_m_per_s).map_err(usage)?)
             } else {
                 None
@@ -106,7 +107,14 @@ fn run(cmd: Command) -> Result<String, Failure> {
             let td = match time_domain {
                 Some((seed, duration)) => {
                     let mut bar = progress::Progress::on_stderr("random road");
-                    let run = if control.is_active() {
+                    let run = if let Some(damper) = &semi_active {
+                        qcar_sim::control::time::random_road_run_semi_active(
+                            &car,
+                            damper,
+                            (class, seed, speed_m_per_s, duration),
+                            &mut |f| bar.show(f),
+                        )
+                    } else if control.is_active() {
                         let force = qcar_sim::control::linear::force(&lin, &control).map_err(usage)?;
                         qcar_sim::control::time::random_road_run(
                             &car,
@@ -131,6 +139,11 @@ fn run(cmd: Command) -> Result<String, Failure> {
                     if control.is_active() {
                         v["control"] = export::control_json(&lin, &control, ride.as_ref()).map_err(usage)?;
                     }
+                    if semi_active.is_some() {
+                        v["control"]["linear_figures"] = serde_json::json!(
+                            "the passive car's (rms, time_domain.linear_expectation): the semi-active damper's are time_domain.rms"
+                        );
+                    }
                     if let Some(f) = &fronts {
                         v["tradeoff"] = serde_json::json!(f);
                     }
@@ -140,6 +153,8 @@ fn run(cmd: Command) -> Result<String, Failure> {
                     let mut s = output::random_table(&car, &r, map.as_ref(), td.as_ref());
                     if let Some(ride) = &ride {
                         s.push_str(&control::ride_table(&lin, &control, ride).map_err(usage)?);
+                    } else if semi_active.is_some() {
+                        s.push_str(&control::semi_active_ride_table(&lin, &control).map_err(usage)?);
                     }
                     if let Some(f) = &fronts {
                         s.push_str(&control::tradeoff_table(f));

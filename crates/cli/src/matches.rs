@@ -45,9 +45,10 @@ pub(crate) fn text<'a>(m: &'a ArgMatches, name: &str) -> Option<&'a str> {
     m.try_get_one::<String>(name).ok().flatten().map(String::as_str)
 }
 
-/// The time-domain run asked for ([`crate::flags::time_domain_args`]): (seed, duration s).
-pub(crate) fn time_domain(m: &ArgMatches) -> Option<(u64, f64)> {
-    flag(m, "time-domain").then(|| {
+/// The time-domain run asked for ([`crate::flags::time_domain_args`]), or run `always`: (seed,
+/// duration s).
+pub(crate) fn time_domain(m: &ArgMatches, always: bool) -> Option<(u64, f64)> {
+    (always || flag(m, "time-domain")).then(|| {
         (
             value(m, "seed").unwrap_or(qcar_sim::random_road::DEFAULT_SEED),
             value(m, "duration").unwrap_or(qcar_sim::random_road::RECORD_DURATION.default),

@@ -170,7 +170,7 @@ fn plot_draws_the_tradeoff_with_every_law() {
 
 #[test]
 fn a_semi_active_damper_runs_in_the_bump_and_is_refused_where_it_has_no_meaning() {
-    for law in ["skyhook", "groundhook"] {
+    for law in ["skyhook", "skyhook-on-off", "groundhook", "add"] {
         let v = json(&["bump", "--control", law, "--json"]);
         assert_eq!(v["control"]["law"], law);
         assert!(v["actuator"]["force_limit_n"].is_null(), "{law}: bounded by its c range, not a force limit");
@@ -184,7 +184,7 @@ fn a_semi_active_damper_runs_in_the_bump_and_is_refused_where_it_has_no_meaning(
         (vec!["bump", "--control", "skyhook", "--c-min", "4000"], "c_min = 4000 N·s/m is above c_max = 3000"),
         (vec!["bump", "--control", "skyhook", "--force-limit", "100"], "limited by --c-min and --c-max"),
         (vec!["frf", "--control", "skyhook"], "skyhook is a semi-active damper"),
-        (vec!["random", "--control", "groundhook"], "the random-road run of a semi-active damper is not available yet"),
+        (vec!["random", "--control", "add", "--force-limit", "100"], "limited by --c-min and --c-max"),
         (
             vec!["bump", "--control", "skyhook-ideal", "--c-min", "100"],
             "--c-min: the skyhook-ideal law does not read it",
@@ -194,4 +194,32 @@ fn a_semi_active_damper_runs_in_the_bump_and_is_refused_where_it_has_no_meaning(
         assert_eq!(code, 2, "{args:?}");
         assert!(err.contains(says), "{args:?}: {err}");
     }
+}
+
+#[test]
+fn a_semi_active_damper_rides_the_random_road_in_the_time_domain() {
+    // Its RMS can only come from the nonlinear run, so `random` runs it without --time-domain;
+    // the linear figures beside it are the passive car's, and said to be.
+    let passive = json(&["random", "--time-domain", "--json"]);
+    for law in ["skyhook", "skyhook-on-off", "groundhook", "add"] {
+        let v = json(&["random", "--control", law, "--json"]);
+        assert_eq!(v["control"]["law"], law);
+        assert!(v["control"]["linear_figures"].as_str().is_some_and(|s| s.contains("passive car's")));
+        let (td, p) = (&v["time_domain"], &passive["time_domain"]);
+        assert_eq!(td["seed"], p["seed"], "{law}: the same road");
+        assert_eq!(td["linear_expectation"], p["linear_expectation"], "{law}: the passive car's expectation");
+        let (a, a0) = (num(&td["rms"]["shocks"]["weighted_rms_m_s2"]), num(&p["rms"]["shocks"]["weighted_rms_m_s2"]));
+        assert!(a > 0.0 && (a / a0 - 1.0).abs() > 0.02, "{law}: the damper changes the ride ({a} vs {a0})");
+    }
+    // Skyhook's aim is comfort, groundhook's road holding, on the same road.
+    let rms = |law: &str, key: &str| {
+        let v = json(&["random", "--control", law, "--json"]);
+        if key == "aw" {
+            num(&v["time_domain"]["rms"]["shocks"]["weighted_rms_m_s2"])
+        } else {
+            num(&v["time_domain"]["rms"][key])
+        }
+    };
+    assert!(rms("skyhook", "aw") < rms("groundhook", "aw"));
+    assert!(rms("groundhook", "dynamic_tire_load_n") < rms("skyhook", "dynamic_tire_load_n"));
 }

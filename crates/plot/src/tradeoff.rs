@@ -21,7 +21,7 @@ fn sweep_label(f: &Front) -> String {
         Law::GroundhookIdeal => "c_ground",
         Law::HybridIdeal => "α",
         Law::Lqr => "q_tire",
-        Law::Skyhook | Law::Groundhook => "c",
+        Law::Skyhook | Law::Groundhook | Law::SkyhookOnOff | Law::Add => "c",
     };
     format!("{}, {what} {} → {}", f.law.label(), format_sig(first, 2), format_sig(last, 2))
 }

@@ -5,7 +5,6 @@
 use serde::{Deserialize, Serialize};
 
 use crate::params::ParamSpec;
-use crate::road::Bump;
 
 /// The inputs of a bump test other than the car: the bump's height and length (the road),
 /// the vehicle's speed and the simulated time.
@@ -24,23 +23,6 @@ pub enum BumpParam {
 }
 
 impl BumpParam {
-    /// The field this parameter names among a bump test's road, speed and duration, which
-    /// both models' inputs hold alike: the one match their `value` and `set` read and write
-    /// through.
-    pub(crate) fn field<'a>(
-        self,
-        road: &'a mut Bump,
-        speed_m_per_s: &'a mut f64,
-        duration_s: &'a mut f64,
-    ) -> &'a mut f64 {
-        match self {
-            BumpParam::Height => &mut road.height_m,
-            BumpParam::Length => &mut road.length_m,
-            BumpParam::Speed => speed_m_per_s,
-            BumpParam::SimulatedTime => duration_s,
-        }
-    }
-
     /// All bump-test parameters in table order.
     pub const ALL: [BumpParam; 4] = [BumpParam::Height, BumpParam::Length, BumpParam::Speed, BumpParam::SimulatedTime];
 

@@ -19,7 +19,8 @@
 //! - [`quarter_car`]: the quarter car (its closed forms kept as the general path's oracles).
 //! - [`half_car`]: the half car, pitch and bounce on two of the quarter car's corners.
 //! - [`control`]: skyhook, groundhook, hybrid and LQR on the quarter car, the invariant points,
-//!   the trade-off between comfort, road holding and travel.
+//!   the trade-off between comfort, road holding and travel; the semi-active dampers (clipped
+//!   and on-off skyhook, groundhook, ADD) in the time domain.
 //!
 //! Around them:
 //!

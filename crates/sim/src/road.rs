@@ -133,6 +133,23 @@ impl Default for Bump {
 }
 
 impl Bump {
+    /// The field a bump-test parameter names among a test's road (this bump), speed and
+    /// duration, which both models' inputs hold alike: the one match their `value` and `set`
+    /// read and write through.
+    pub(crate) fn test_field<'a>(
+        &'a mut self,
+        p: BumpParam,
+        speed_m_per_s: &'a mut f64,
+        duration_s: &'a mut f64,
+    ) -> &'a mut f64 {
+        match p {
+            BumpParam::Height => &mut self.height_m,
+            BumpParam::Length => &mut self.length_m,
+            BumpParam::Speed => speed_m_per_s,
+            BumpParam::SimulatedTime => duration_s,
+        }
+    }
+
     /// Builds a checked profile.
     pub fn new(shape: BumpShape, height_m: f64, length_m: f64) -> Result<Self, ParamError> {
         Ok(Self {

@@ -221,15 +221,13 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
         }
         "random" => {
             let control = control(sm)?;
-            if control.law.is_semi_active() {
+            let limit = value::<f64>(sm, FORCE_LIMIT.key);
+            if limit.is_some() && control.law.is_semi_active() {
                 return Err(UsageError(format!(
-                    "--control {}: the random-road run of a semi-active damper is not available yet (its bump test is: qcar bump --control {}; {}-ideal gives the linear RMS)",
-                    control.law.key(),
-                    control.law.key(),
+                    "--force-limit: {} is a semi-active damper, limited by --c-min and --c-max",
                     control.law.key()
                 )));
             }
-            let limit = value::<f64>(sm, FORCE_LIMIT.key);
             if limit.is_some() && !(control.is_active() && flag(sm, "time-domain")) {
                 return Err(UsageError(
                     "--force-limit: only the time-domain run of a control law has an actuator (give --control and --time-domain)".into(),
@@ -240,7 +238,8 @@ pub fn from_matches(m: &ArgMatches) -> Result<Command, UsageError> {
                 class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
                 speed_m_per_s: value(sm, "speed").unwrap_or(BumpParam::Speed.spec().default),
                 format: format(sm),
-                time_domain: time_domain(sm),
+                // A semi-active damper has no linear response: its RMS is the time-domain run's.
+                time_domain: time_domain(sm, control.law.is_semi_active()),
                 design_map: flag(sm, "design-map"),
                 control: (control, limit.unwrap_or(FORCE_LIMIT.default)),
                 tradeoff: flag(sm, "tradeoff"),

@@ -114,7 +114,7 @@ pub fn from_matches(m: &ArgMatches) -> Result<HalfCarCommand, UsageError> {
                 car,
                 class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
                 speed_m_per_s: speed(sm),
-                time_domain: time_domain(sm),
+                time_domain: time_domain(sm, false),
                 format: format(sm),
             }
         }

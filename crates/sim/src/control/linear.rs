@@ -40,14 +40,14 @@ pub fn force(lin: &LinearModel, control: &Control) -> Result<ControlForce, SimEr
         Law::GroundhookIdeal => ControlForce { vel: [0.0, ground], ..ControlForce::default() },
         Law::HybridIdeal => ControlForce { vel: [-alpha * sky, (1.0 - alpha) * ground], ..ControlForce::default() },
         Law::Lqr => super::lqr::design(lin, control)?.force(),
-        Law::Skyhook | Law::Groundhook => {
+        Law::Skyhook | Law::Groundhook | Law::SkyhookOnOff | Law::Add => {
             return Err(SimError::Param(crate::params::ParamError::Invalid {
                 field: "control",
                 reason: format!(
                     "{} is a semi-active damper (its coefficient switches with the motion): it has no linear response; \
-                     run it in the bump test, or take {}-ideal for the linear analyses",
+                     run it in the time domain (the bump test, the random road's run), or take {} for the linear analyses",
                     control.law.key(),
-                    control.law.key()
+                    control.law.ideal_counterpart().key()
                 ),
             }));
         }
@@ -215,7 +215,7 @@ mod tests {
                 Law::GroundhookIdeal => [0.0, 0.0, 0.0, -ground],
                 Law::HybridIdeal => [0.0, alpha * sky, 0.0, -(1.0 - alpha) * ground],
                 Law::Lqr => crate::control::lqr::design(&l, &c).expect("a design").gains,
-                Law::Skyhook | Law::Groundhook => unreachable!("linear laws only"),
+                _ => unreachable!("linear laws only"),
             };
             let sys = system(&l, &u);
             for omega in [0.5, 6.0, 8.6, 25.0, 69.0, 300.0] {

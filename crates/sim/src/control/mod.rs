@@ -9,7 +9,11 @@
 //! groundhook (ideal) u = +c_ground·żu                        Valášek et al. (1997)
 //! hybrid (ideal)     u = α(−c_sky·żs) + (1 − α)(c_ground·żu)  Ahmadian (1999)
 //! LQR (active)       u = −k·x,  x = [zs − zu, żs, zu − z0, żu]   (Riccati: [`care`], [`lqr`])
-//! semi-active        u = −c(t)·v, c in [c_min, c_max] (skyhook, groundhook; the time domain only)
+//! semi-active        u = −c(t)·v, c in [c_min, c_max]        (the time domain only)
+//!   skyhook          c = clip(c_sky·żs/v) while żs·v > 0     Karnopp et al. (1974)
+//!   on-off skyhook   c = c_max while żs·v > 0, else c_min    Karnopp et al. (1974)
+//!   groundhook       c = clip(−c_ground·żu/v) while −żu·v > 0 Valášek et al. (1997)
+//!   ADD              c = c_max while z̈s·v > 0, else c_min    Savaresi et al. (2005)
 //! ```
 //!
 //! The linear analyses of a law ([`linear`]): its frequency response on the seam's general path,
@@ -47,18 +51,24 @@ pub enum Law {
     Skyhook,
     /// Semi-active, clipped continuous groundhook (in place of the passive damper).
     Groundhook,
+    /// Semi-active, on-off skyhook (in place of the passive damper).
+    SkyhookOnOff,
+    /// Semi-active, the acceleration-driven damper (in place of the passive damper).
+    Add,
 }
 
 impl Law {
     /// Every law, in the order the CLI and the page list them.
-    pub const ALL: [Law; 7] = [
+    pub const ALL: [Law; 9] = [
         Law::Passive,
         Law::SkyhookIdeal,
         Law::GroundhookIdeal,
         Law::HybridIdeal,
         Law::Lqr,
         Law::Skyhook,
+        Law::SkyhookOnOff,
         Law::Groundhook,
+        Law::Add,
     ];
 
     /// The laws linear in the state (the frequency response and the analytic RMS apply).
@@ -66,7 +76,18 @@ impl Law {
 
     /// Whether the law is a semi-active damper (nonlinear: the time domain only).
     pub fn is_semi_active(self) -> bool {
-        matches!(self, Law::Skyhook | Law::Groundhook)
+        matches!(self, Law::Skyhook | Law::Groundhook | Law::SkyhookOnOff | Law::Add)
+    }
+
+    /// The linear law a semi-active one approximates (itself for a linear law): skyhook's for
+    /// the skyhook laws and ADD (which, like skyhook, aims at the body's comfort), groundhook's
+    /// for groundhook.
+    pub fn ideal_counterpart(self) -> Law {
+        match self {
+            Law::Skyhook | Law::SkyhookOnOff | Law::Add => Law::SkyhookIdeal,
+            Law::Groundhook => Law::GroundhookIdeal,
+            linear => linear,
+        }
     }
 
     /// Key in the CLI (`--control`), the URL and JSON.
@@ -79,6 +100,8 @@ impl Law {
             Law::Lqr => "lqr",
             Law::Skyhook => "skyhook",
             Law::Groundhook => "groundhook",
+            Law::SkyhookOnOff => "skyhook-on-off",
+            Law::Add => "add",
         }
     }
 
@@ -97,6 +120,8 @@ impl Law {
             Law::Lqr => "LQR active",
             Law::Skyhook => "Skyhook (semi-active)",
             Law::Groundhook => "Groundhook (semi-active)",
+            Law::SkyhookOnOff => "On-off skyhook (semi-active)",
+            Law::Add => "Acceleration-driven damper (semi-active)",
         }
     }
 
@@ -110,6 +135,10 @@ impl Law {
             Law::Lqr => "u = −(k1·(zs − zu) + k2·żs + k3·(zu − z0) + k4·żu)",
             Law::Skyhook => "u = −c·v, c = clip(c_sky·żs/v, c_min, c_max) while żs·v > 0, else c_min",
             Law::Groundhook => "u = −c·v, c = clip(−c_ground·żu/v, c_min, c_max) while −żu·v > 0, else c_min",
+            Law::SkyhookOnOff => {
+                "u = −c·v, c = c_max while żs·v > 0, else c_min (on żs = 0 the body held while it can be)"
+            }
+            Law::Add => "u = −c·v, c = c_max while z̈s·v > 0, else c_min (on z̈s = 0 the body held while it can be)",
         }
     }
 
@@ -123,6 +152,7 @@ impl Law {
             Law::Lqr => &[ControlParam::LqrTravelWeight, ControlParam::LqrTireWeight, ControlParam::LqrForceWeight],
             Law::Skyhook => &[ControlParam::CSky, ControlParam::CMin, ControlParam::CMax],
             Law::Groundhook => &[ControlParam::CGround, ControlParam::CMin, ControlParam::CMax],
+            Law::SkyhookOnOff | Law::Add => &[ControlParam::CMin, ControlParam::CMax],
         }
     }
 }
@@ -336,6 +366,8 @@ impl Control {
         let (law, gain) = match self.law {
             Law::Skyhook => (SemiActiveLaw::Skyhook, self.get(ControlParam::CSky)),
             Law::Groundhook => (SemiActiveLaw::Groundhook, self.get(ControlParam::CGround)),
+            Law::SkyhookOnOff => (SemiActiveLaw::SkyhookOnOff, 0.0),
+            Law::Add => (SemiActiveLaw::Add, 0.0),
             _ => return None,
         };
         Some(SemiActiveDamper {

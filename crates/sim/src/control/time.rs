@@ -13,7 +13,7 @@ use super::ControlForce;
 use crate::corner::metrics::CORNER_TRACKS;
 use crate::error::SimError;
 use crate::params::ParamSpec;
-use crate::quarter_car::{Actuator, BumpInput, BumpResponse, SemiActiveDamper};
+use crate::quarter_car::{Actuator, BumpInput, BumpResponse, QuarterCar, SemiActiveDamper};
 use crate::solve::SolverSettings;
 
 /// The actuator's force limit F_max (`--force-limit`).
@@ -83,14 +83,9 @@ pub fn simulate_bump_semi_active(
     run(&without_damper(input), Actuator::SemiActive(*damper), None, settings)
 }
 
-/// The input with the car's damper taken out (Cc = Cr = 0, no second stage).
+/// The input with the car's damper taken out ([`QuarterCar::without_damper`]).
 pub fn without_damper(input: &BumpInput) -> BumpInput {
-    let mut i = *input;
-    i.car.compression_damping_n_s_per_m = 0.0;
-    i.car.rebound_damping_n_s_per_m = 0.0;
-    i.car.suspension.high_speed_compression_damping_n_s_per_m = None;
-    i.car.suspension.high_speed_rebound_damping_n_s_per_m = None;
-    i
+    BumpInput { car: input.car.without_damper(), ..*input }
 }
 
 fn run(
@@ -121,15 +116,20 @@ pub fn random_road_run(
     progress: &mut dyn FnMut(f64),
 ) -> Result<crate::random_road::TimeDomainRun, SimError> {
     FORCE_LIMIT.check(limit_n)?;
-    crate::random_road::time_domain_run_with(
-        car,
-        Some((*force, limit_n)),
-        class,
-        seed,
-        speed_m_per_s,
-        duration_s,
-        progress,
-    )
+    let actuator = Actuator::Force { force: *force, limit_n };
+    crate::random_road::time_domain_run_with(car, Some(actuator), class, seed, speed_m_per_s, duration_s, progress)
+}
+
+/// The random-road time-domain run with a semi-active damper in place of the car's own (the
+/// linear expectation beside it is the passive car's).
+pub fn random_road_run_semi_active(
+    car: &QuarterCar,
+    damper: &SemiActiveDamper,
+    (class, seed, speed_m_per_s, duration_s): (crate::iso8608::RoadClass, u64, f64, f64),
+    progress: &mut dyn FnMut(f64),
+) -> Result<crate::random_road::TimeDomainRun, SimError> {
+    let actuator = Actuator::SemiActive(*damper);
+    crate::random_road::time_domain_run_with(car, Some(actuator), class, seed, speed_m_per_s, duration_s, progress)
 }
 
 #[cfg(test)]
@@ -206,7 +206,7 @@ mod tests {
     #[test]
     fn a_semi_active_damper_only_dissipates_and_keeps_its_coefficient_within_its_range() {
         let i = input();
-        for law in [Law::Skyhook, Law::Groundhook] {
+        for law in Law::ALL.into_iter().filter(|l| l.is_semi_active()) {
             let c = Control::with_law(law);
             let d = c.semi_active().expect("semi-active");
             let r = simulate_bump_semi_active(&i, &d, &SolverSettings::default()).expect("runs");

@@ -59,14 +59,14 @@ impl HalfCarBumpInput {
     /// The value of one bump-test parameter, SI.
     pub fn value(&self, p: BumpParam) -> f64 {
         let (mut road, mut speed, mut duration) = (self.road, self.speed_m_per_s, self.duration_s);
-        *p.field(&mut road, &mut speed, &mut duration)
+        *road.test_field(p, &mut speed, &mut duration)
     }
 
     /// Sets one bump-test parameter after checking it against the table; on error nothing
     /// changes (the quarter car's `BumpInput::set`).
     pub fn set(&mut self, p: BumpParam, value: f64) -> Result<(), ParamError> {
         let v = p.spec().check(value)?;
-        *p.field(&mut self.road, &mut self.speed_m_per_s, &mut self.duration_s) = v;
+        *self.road.test_field(p, &mut self.speed_m_per_s, &mut self.duration_s) = v;
         Ok(())
     }
 }

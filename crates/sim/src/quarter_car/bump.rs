@@ -60,7 +60,7 @@ impl BumpInput {
     /// The value of one bump-test parameter, SI.
     pub fn value(&self, p: BumpParam) -> f64 {
         let (mut road, mut speed, mut duration) = (self.road, self.speed_m_per_s, self.duration_s);
-        *p.field(&mut road, &mut speed, &mut duration)
+        *road.test_field(p, &mut speed, &mut duration)
     }
 
     /// The input as a link's pairs (the page's and an exercise's), each key after `prefix`
@@ -86,7 +86,7 @@ impl BumpInput {
     /// Sets one bump-test parameter after checking it against the table; on error nothing changes.
     pub fn set(&mut self, p: BumpParam, value: f64) -> Result<(), ParamError> {
         let v = p.spec().check(value)?;
-        *p.field(&mut self.road, &mut self.speed_m_per_s, &mut self.duration_s) = v;
+        *self.road.test_field(p, &mut self.speed_m_per_s, &mut self.duration_s) = v;
         Ok(())
     }
 }

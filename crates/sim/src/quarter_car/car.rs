@@ -247,6 +247,17 @@ impl QuarterCar {
         0.5 * (self.compression_damping_n_s_per_m + self.rebound_damping_n_s_per_m)
     }
 
+    /// The car with its damper taken out (Cc = Cr = 0, no second stage): where a semi-active
+    /// damper takes its place.
+    pub fn without_damper(&self) -> QuarterCar {
+        let mut c = *self;
+        c.compression_damping_n_s_per_m = 0.0;
+        c.rebound_damping_n_s_per_m = 0.0;
+        c.suspension.high_speed_compression_damping_n_s_per_m = None;
+        c.suspension.high_speed_rebound_damping_n_s_per_m = None;
+        c
+    }
+
     /// Static tire load Fst = (Ms + Mu)·g, N ([`static_tire_load_n`]).
     pub fn static_tire_load_n(&self) -> f64 {
         static_tire_load_n(self.sprung_mass_kg, self.unsprung_mass_kg)

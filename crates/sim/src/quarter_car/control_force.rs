@@ -31,6 +31,44 @@ pub enum SemiActiveLaw {
     /// Clipped continuous groundhook: c = clip(−c_ground·żu/v, c_min, c_max) while −żu·v > 0,
     /// else c_min.
     Groundhook,
+    /// On-off skyhook: c_max while żs·v > 0, else c_min; on żs = 0 the body is held still while
+    /// the coefficient that holds it lies in the range (see [`SemiActiveDamper::coefficient`]).
+    SkyhookOnOff,
+    /// Acceleration-driven damper (Savaresi): c_max while z̈s·v > 0, else c_min; in between the
+    /// switching surface z̈s = 0 holds (see [`SemiActiveDamper::coefficient`]).
+    Add,
+}
+
+/// The half-width ε of the on-off skyhook's switching band |żs| < ε, m/s (0.01 % of a bump's
+/// body velocity): inside it the damper holds the body ([`SemiActiveDamper::coefficient`]).
+pub const HOLD_BAND_M_S: f64 = 1e-4;
+
+/// The time constant τ with which the on-off skyhook's band returns żs to 0, s (a tenth of the
+/// wheel-hop period of any car in the tables: the hold is over before the wheel moves much).
+pub const HOLD_TIME_S: f64 = 1e-3;
+
+/// Where the body's velocity is against the on-off skyhook's band: the branch the solver holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Band {
+    /// żs > ε.
+    Above,
+    /// |żs| ≤ ε.
+    Inside,
+    /// żs < −ε.
+    Below,
+}
+
+impl Band {
+    /// The band of a body velocity żs, m/s.
+    pub fn of(body_vel_m_s: f64) -> Band {
+        if body_vel_m_s > HOLD_BAND_M_S {
+            Band::Above
+        } else if body_vel_m_s < -HOLD_BAND_M_S {
+            Band::Below
+        } else {
+            Band::Inside
+        }
+    }
 }
 
 /// A semi-active damper in place of the passive one.
@@ -38,7 +76,7 @@ pub enum SemiActiveLaw {
 pub struct SemiActiveDamper {
     /// Which law.
     pub law: SemiActiveLaw,
-    /// c_sky or c_ground, N·s/m.
+    /// c_sky or c_ground, N·s/m (not read by ADD and on-off skyhook).
     pub gain_n_s_per_m: f64,
     /// Least coefficient, N·s/m.
     pub c_min_n_s_per_m: f64,
@@ -47,19 +85,54 @@ pub struct SemiActiveDamper {
 }
 
 impl SemiActiveDamper {
-    /// The coefficient at a state [zs, zu, żs, żu], N·s/m. Continuous in the state (at v → 0
-    /// the ideal ratio runs to c_max, and c·v to 0 from both sides; at żs → 0 it runs to c_min):
-    /// no switch to locate, only kinks.
-    pub fn coefficient(&self, y: &[f64; 4]) -> f64 {
+    /// Whether the law switches (the on-off skyhook: its band's two edges are switching
+    /// functions, located as events).
+    pub fn switches(&self) -> bool {
+        self.law == SemiActiveLaw::SkyhookOnOff
+    }
+
+    /// The coefficient at a state [zs, zu, żs, żu], N·s/m, with `body_n` the force on the body
+    /// from everything but this damper (N) and `ms` the body's mass (kg); `band`, the on-off
+    /// skyhook's band as the solver holds it (`None`: the state's), and `rebound` whether v > 0
+    /// as it holds it.
+    ///
+    /// The clipped laws are continuous in the state (at v → 0 the ideal ratio runs to c_max, and
+    /// c·v to 0 from both sides; at żs → 0 it runs to c_min): no switch to locate, only kinks.
+    ///
+    /// The switching laws slide (Filippov): with c_eq = body_n/v, the coefficient that makes
+    /// z̈s = 0, z̈s = (c_eq − c)·v/Ms. **ADD** asks c_max while z̈s·v > 0, i.e. while c_eq > c_max
+    /// with c_max acting; with c_eq < c_min, c_min acting gives z̈s·v < 0, as it asks; in between
+    /// c_max gives z̈s·v < 0 and c_min z̈s·v > 0: both push the motion back onto z̈s = 0, and an
+    /// ideal switch chatters there infinitely fast. The limit of that chattering (Filippov's
+    /// solution, what a fast valve averages to) is c_eq: so ADD is c = clip(c_eq, c_min, c_max),
+    /// exactly, continuous in the state. **On-off skyhook** jumps between c_max and c_min where żs
+    /// changes sign, and on żs = 0 both sides push back while c_min < c_eq < c_max (the same
+    /// condition for either sign of v): the body is then held still. Its jumps are events (the
+    /// band's edges żs = ±ε, [`HOLD_BAND_M_S`]); inside the band c = clip(c_eq + Ms·żs/(τ·v)),
+    /// which gives z̈s = −żs/τ ([`HOLD_TIME_S`]) while it lies in the range — the hold, its żs
+    /// returned to 0 — and leaves the band only saturated, on the side where the law gives the
+    /// same coefficient (so the exit is continuous). The band changes the motion by at most
+    /// ε·τ = 1e-7 m of body travel per hold.
+    pub fn coefficient(&self, y: &[f64; 4], body_n: f64, ms: f64, band: Option<Band>, rebound: bool) -> f64 {
         let v = y[2] - y[3];
-        let wanted = match self.law {
-            SemiActiveLaw::Skyhook => self.gain_n_s_per_m * y[2],
-            SemiActiveLaw::Groundhook => -self.gain_n_s_per_m * y[3],
+        let (lo, hi) = (self.c_min_n_s_per_m, self.c_max_n_s_per_m);
+        let clipped = |wanted: f64| {
+            if v != 0.0 && wanted * v > 0.0 { (wanted / v).clamp(lo, hi) } else { lo }
         };
-        if v != 0.0 && wanted * v > 0.0 {
-            (wanted / v).clamp(self.c_min_n_s_per_m, self.c_max_n_s_per_m)
-        } else {
-            self.c_min_n_s_per_m
+        match self.law {
+            SemiActiveLaw::Skyhook => clipped(self.gain_n_s_per_m * y[2]),
+            SemiActiveLaw::Groundhook => clipped(-self.gain_n_s_per_m * y[3]),
+            SemiActiveLaw::Add => clipped(body_n),
+            SemiActiveLaw::SkyhookOnOff => match band.unwrap_or(Band::of(y[2])) {
+                Band::Inside => clipped(body_n + ms * y[2] / HOLD_TIME_S),
+                side => {
+                    if (side == Band::Above) == rebound {
+                        hi
+                    } else {
+                        lo
+                    }
+                }
+            },
         }
     }
 }
@@ -80,13 +153,26 @@ pub enum Actuator {
 
 impl Actuator {
     /// u (N, up on the body) and the semi-active coefficient (NaN for an active force) at a state
-    /// over a road height z0.
-    pub fn force_and_coefficient(&self, y: &[f64; 4], z0: f64) -> (f64, f64) {
+    /// over a road height z0, with `body_n` the other forces on the body (N), `ms` its mass, and
+    /// the switches' branches as the solver holds them (`None`: the state's; see
+    /// [`SemiActiveDamper::coefficient`]).
+    pub fn force_and_coefficient(
+        &self,
+        y: &[f64; 4],
+        z0: f64,
+        (body_n, ms): (f64, f64),
+        frozen: Option<(Band, bool)>,
+    ) -> (f64, f64) {
         match self {
             Actuator::Force { force, limit_n } => (force.at(y, z0).clamp(-limit_n, *limit_n), f64::NAN),
             Actuator::SemiActive(d) => {
-                let c = d.coefficient(y);
-                (-c * (y[2] - y[3]), c)
+                let v = y[2] - y[3];
+                let (band, rebound) = match frozen {
+                    Some((b, r)) => (Some(b), r),
+                    None => (None, v > 0.0),
+                };
+                let c = d.coefficient(y, body_n, ms, band, rebound);
+                (-c * v, c)
             }
         }
     }

@@ -10,16 +10,19 @@
 //!
 //! u is zero for the passive car; [`Model::with_control`] adds a force linear in the state and
 //! the road ([`ControlForce`]: the ideal skyhook, groundhook, hybrid and LQR laws), limited to
-//! ±F_max if asked (an actuator's saturation), with two more channels and three more tracks.
+//! ±F_max if asked (an actuator's saturation), with two more channels and three more tracks;
+//! [`Model::with_actuator`] may instead put a semi-active damper in the car's damper's place,
+//! the on-off skyhook's with two more switches (its band's edges, [`Band`]).
 
 use super::car::QuarterCar;
-use super::control_force::{Actuator, ControlForce};
+use super::control_force::{Actuator, Band, ControlForce, HOLD_BAND_M_S};
 use super::linear::LinearModel;
 use crate::corner::metrics::{CORNER_TRACKS, CornerMotion, corner_track_kinds, corner_track_value};
 use crate::corner::{CORNER_SWITCHES, Corner, CornerForces, Switch};
 use crate::road::Road;
 use crate::solve::Record;
 use crate::system::channels::{Channel, Channels};
+use crate::system::events::EventKind;
 use crate::system::{Branches, MAX_SWITCHES, SwitchMeaning, SwitchValues, SwitchedSystem, TrackKind};
 
 pub use crate::corner::metrics::SETTLING_ACCEL_M_S2;
@@ -36,8 +39,10 @@ pub struct Model<'a> {
     speed: f64,
     /// The tracks for this car (the stop force's only with a stop), then the control's.
     tracks: [TrackKind; CORNER_TRACKS + CONTROL_TRACKS],
-    /// The actuator (`None`: passive).
-    control: Option<Actuator>,
+    /// The actuator (`None`: passive) and the function that evaluates it: a pointer set only by
+    /// [`Model::with_actuator`], so that a program that never controls a car (the quarter car's
+    /// page) never links the laws' code.
+    control: Option<(Actuator, ActuatorFn)>,
 }
 
 /// The control's tracks after the corner's: ∫u·v dt (the actuator's work on the suspension),
@@ -111,7 +116,7 @@ impl<'a> Model<'a> {
     /// The car with an actuator between the masses. A semi-active damper takes the place of the
     /// car's own: build the model from a car whose damper is off (Cc = Cr = 0, no second stage).
     pub fn with_actuator(mut self, actuator: Actuator) -> Self {
-        self.control = Some(actuator);
+        self.control = Some((actuator, controlled_force));
         self
     }
 
@@ -230,11 +235,32 @@ impl<'a> Model<'a> {
     }
 }
 
-/// u and a semi-active coefficient (out of line: the passive car's evaluation, the integrator's
-/// innermost function, stays as small as it was).
-#[inline(never)]
-fn controlled_force(actuator: &Actuator, y: &[f64; 4], z0: f64) -> (f64, f64) {
-    actuator.force_and_coefficient(y, z0)
+/// The actuator's two switches after the corner's (an on-off semi-active damper's: the edges
+/// żs = ±ε of its band, [`Band`]).
+const BAND_ABOVE: usize = CORNER_SWITCHES;
+const BAND_BELOW: usize = CORNER_SWITCHES + 1;
+
+/// How the model evaluates its actuator: [`controlled_force`].
+type ActuatorFn = fn(&Actuator, &[f64; 4], f64, (f64, f64), Option<&Branches>) -> (f64, f64);
+
+/// u and a semi-active coefficient (called through a pointer: the passive car's evaluation, the
+/// integrator's innermost function, stays as small as it was).
+fn controlled_force(
+    actuator: &Actuator,
+    y: &[f64; 4],
+    z0: f64,
+    body: (f64, f64),
+    frozen: Option<&Branches>,
+) -> (f64, f64) {
+    let frozen = frozen.map(|b| {
+        let band = match (b[BAND_ABOVE], b[BAND_BELOW]) {
+            (true, _) => Band::Above,
+            (false, true) => Band::Inside,
+            (false, false) => Band::Below,
+        };
+        (band, b[Switch::DamperDirection as usize])
+    });
+    actuator.force_and_coefficient(y, z0, body, frozen)
 }
 
 impl Channels<4> for Model<'_> {
@@ -267,7 +293,7 @@ impl SwitchedSystem<4> for Model<'_> {
         );
         let (control_n, semi_active_coeff) = match &self.control {
             None => (0.0, f64::NAN),
-            Some(actuator) => controlled_force(actuator, y, z0),
+            Some((actuator, f)) => f(actuator, y, z0, (corner.on_body_n, self.car.sprung_mass_kg), frozen),
         };
         Eval {
             corner,
@@ -283,18 +309,23 @@ impl SwitchedSystem<4> for Model<'_> {
     }
 
     fn n_switches(&self) -> usize {
-        CORNER_SWITCHES
+        CORNER_SWITCHES + 2
     }
 
     fn active_switches(&self) -> Branches {
         let mut b = [false; MAX_SWITCHES];
         b[..CORNER_SWITCHES].copy_from_slice(&self.corner.active_switches());
+        let band = matches!(self.control, Some((Actuator::SemiActive(d), _)) if d.switches());
+        b[BAND_ABOVE] = band;
+        b[BAND_BELOW] = band;
         b
     }
 
     fn switches(&self, y: &[f64; 4], e: &Eval) -> SwitchValues {
         let mut g = [-1.0; MAX_SWITCHES];
         g[..CORNER_SWITCHES].copy_from_slice(&self.corner.switches(&e.corner, y[0] - y[1]));
+        g[BAND_ABOVE] = y[2] - HOLD_BAND_M_S;
+        g[BAND_BELOW] = y[2] + HOLD_BAND_M_S;
         g
     }
 
@@ -303,6 +334,8 @@ impl SwitchedSystem<4> for Model<'_> {
         let mut b = [false; MAX_SWITCHES];
         b[..CORNER_SWITCHES]
             .copy_from_slice(&self.corner.start_branches(&g, e.sprung_accel_m_s2 - e.unsprung_accel_m_s2));
+        b[BAND_ABOVE] = y[2] - HOLD_BAND_M_S > 0.0;
+        b[BAND_BELOW] = y[2] + HOLD_BAND_M_S > 0.0;
         b
     }
 
@@ -311,11 +344,17 @@ impl SwitchedSystem<4> for Model<'_> {
     }
 
     fn break_order(&self) -> Vec<usize> {
-        Switch::BREAK_ORDER.iter().map(|s| *s as usize).collect()
+        Switch::BREAK_ORDER.iter().map(|s| *s as usize).chain([BAND_ABOVE, BAND_BELOW]).collect()
     }
 
     fn meaning(&self, i: usize, positive: bool) -> SwitchMeaning {
-        SwitchMeaning { kind: Switch::ALL[i % CORNER_SWITCHES].event(positive), corner: None }
+        let kind = match i {
+            // Leaving the band upwards (above's function turning positive) or downwards.
+            BAND_ABOVE | BAND_BELOW if positive == (i == BAND_ABOVE) => EventKind::SwitchBandExit,
+            BAND_ABOVE | BAND_BELOW => EventKind::SwitchBandEntry,
+            _ => Switch::ALL[i % CORNER_SWITCHES].event(positive),
+        };
+        SwitchMeaning { kind, corner: None }
     }
 
     fn break_times(&self) -> Vec<f64> {

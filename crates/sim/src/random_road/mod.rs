@@ -34,7 +34,7 @@ use crate::error::SimError;
 use crate::frf::transfer;
 use crate::iso8608::{RoadClass, iso_band_hz};
 use crate::params::ParamSpec;
-use crate::quarter_car::{BumpResponse, ControlForce, FrfOutput, LinearModel, Model, QuarterCar, simulate_model};
+use crate::quarter_car::{Actuator, BumpResponse, FrfOutput, LinearModel, Model, QuarterCar, simulate_model};
 use crate::road::Road;
 use crate::solve::SolverSettings;
 use crate::system::linear::LinearSystem;
@@ -238,10 +238,11 @@ pub fn run_random_road(
     run_random_road_with(car, None, road, speed_m_per_s, duration_s, skip_s, progress)
 }
 
-/// [`run_random_road`] with a control force between the masses (and its limit, N), if any.
+/// [`run_random_road`] with an actuator between the masses, if any (a semi-active damper runs
+/// on `car` as given: take its own damper out first, [`QuarterCar::without_damper`]).
 fn run_random_road_with(
     car: &QuarterCar,
-    control: Option<(ControlForce, f64)>,
+    control: Option<Actuator>,
     road: &RandomRoad,
     speed_m_per_s: f64,
     duration_s: f64,
@@ -253,8 +254,8 @@ fn run_random_road_with(
     // The road from a table: within 1e-9 of the sum of cosines, at a fraction of its cost.
     let table = table::TabulatedRoad::new(road);
     let mut model = Model::new(car, &table, speed_m_per_s);
-    if let Some((force, limit)) = control {
-        model = model.with_control(force, Some(limit));
+    if let Some(actuator) = control {
+        model = model.with_actuator(actuator);
     }
     let r = simulate_model(&model, (duration_s, &RECORD_DURATION), &settings, progress)?;
     let keys = ["sprung_accel_m_s2", "travel_m", "tire_force_n", "in_contact", "zs_vel_m_s", "zu_vel_m_s"];
@@ -323,11 +324,13 @@ pub fn time_domain_run(
     time_domain_run_with(car, None, class, seed, speed_m_per_s, duration_s, progress)
 }
 
-/// [`time_domain_run`] with a control force u between the masses limited to ±F_max N (the
-/// linear expectation is the controlled car's, without the limit).
+/// [`time_domain_run`] with an actuator between the masses: a control force u limited to ±F_max
+/// N (the linear expectation is the controlled car's, without the limit), or a semi-active
+/// damper in place of the car's own (the linear expectation is the passive car's, the damper it
+/// replaces: the comparison a student makes).
 pub fn time_domain_run_with(
     car: &QuarterCar,
-    control: Option<(ControlForce, f64)>,
+    control: Option<Actuator>,
     class: RoadClass,
     seed: u64,
     speed_m_per_s: f64,
@@ -335,11 +338,13 @@ pub fn time_domain_run_with(
     progress: &mut dyn FnMut(f64),
 ) -> Result<TimeDomainRun, SimError> {
     let road = RandomRoad::iso8608(class, seed, speed_m_per_s, iso_band_hz(speed_m_per_s), N_COMPONENTS)?;
-    let (_, rms) = run_random_road_with(car, control, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
+    let semi_active = matches!(control, Some(Actuator::SemiActive(_)));
+    let run_car = if semi_active { car.without_damper() } else { *car };
+    let (_, rms) = run_random_road_with(&run_car, control, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
     let lin = LinearModel::from_car(car);
     let sys = match &control {
-        Some((force, _)) => lin.controlled_system(force),
-        None => lin.system(),
+        Some(Actuator::Force { force, .. }) => lin.controlled_system(force),
+        None | Some(Actuator::SemiActive(_)) => lin.system(),
     };
     let expect = |o: FrfOutput| road.linear_variance_of(&sys, o as usize, speed_m_per_s).sqrt();
     Ok(TimeDomainRun {

@@ -50,6 +50,11 @@ pub enum EventKind {
     ReboundStopContact,
     /// It left the rebound stop.
     ReboundStopRelease,
+    /// The body's velocity entered an on-off skyhook damper's switching band |żs| ≤ ε: the
+    /// damper switches between c_max and c_min across it, or holds the body still in it.
+    SwitchBandEntry,
+    /// It left the band: the damper gives c_max or c_min again.
+    SwitchBandExit,
 }
 
 /// A located event.
