@@ -2,8 +2,8 @@
 // switch (model=control); the law's frequency response against the passive car's with the
 // invariant points where the car's numbers put them; the ride on a random road with what the
 // actuator does; the LQR's gains; the trade-off drawn once the sliders rest; the link under the
-// CLI's flag names; a semi-active law refused with a message naming the linear one; axe at
-// both widths.
+// CLI's flag names; a semi-active damper over the bump (its force inside its fan, the link
+// carrying the chart); axe at both widths.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveDist, launch, waitForDraws, screenshot, axe } from './harness.mjs';
@@ -28,7 +28,7 @@ test('control: the law against the passive car, the invariant points, the ride, 
     await waitForDraws(page, '#control-frf-chart');
     assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Control');
     assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)),
-      ['law', 'frf', 'random', 'tradeoff']);
+      ['law', 'frf', 'bump', 'random', 'tradeoff']);
     // Skyhook by default: the formula, and the invariant points from the car on the sliders.
     assert.match(await page.locator('#law-formula').innerText(), /Skyhook \(ideal\): u = −c_sky·żs/);
     const kt = Number(await page.locator('.param-number[data-key="kt"]').inputValue());
@@ -80,16 +80,36 @@ test('control: the law against the passive car, the invariant points, the ride, 
   }
 });
 
-test('control: a semi-active law or a bad value in a link is named, the page still works', async () => {
+test('control: a semi-active damper over the bump, its force inside its fan; a bad value in a link is named', async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {
-    await page.goto(`${server.url}?model=control&control=skyhook&c-sky=-4&class=Q`);
-    await waitForDraws(page, '#control-frf-chart');
+    await page.goto(`${server.url}?model=control&control=skyhook-on-off&c-sky=-4&class=Q`);
+    await waitForDraws(page, '#control-bump-chart');
     const notice = await page.locator('#notice').innerText();
-    for (const needle of ['skyhook-ideal', 'c-sky', "class: 'Q'"]) assert.ok(notice.includes(needle), `${needle} in ${notice}`);
-    await setNumber(page, 'c-sky', 1e9);
-    await page.waitForFunction(() => /c-sky/.test(document.querySelector('#notice')?.innerText ?? ''));
+    for (const needle of ['c-sky', "class: 'Q'"]) assert.ok(notice.includes(needle), `${needle} in ${notice}`);
+    assert.equal(await page.locator('#control-law').inputValue(), 'skyhook-on-off');
+    assert.match(await page.locator('#law-formula').innerText(), /On-off skyhook \(semi-active\): u = −c·v, c = c_max while żs·v > 0/);
+    // No frequency response for a switching damper: said, and the passive car's shown.
+    assert.match(await page.locator('#control-frf-error').innerText(), /semi-active damper .* no linear response/);
+    assert.match(await page.locator('#control-ride-semi-active').innerText(), /qcar random --control skyhook-on-off/);
+    // Over the bump: it only dissipates, within its range; the chart of force against velocity in the link.
+    const law = async (q) => Number(await page.locator(`#control-bump-table td[data-q="${q}"][data-design="law"]`).innerText());
+    assert.ok((await law('work')) < 0, 'a damper absorbs work');
+    assert.ok((await law('peak-force')) > 0 && (await law('peak-accel')) > 0);
+    const draws = Number(await page.locator('#control-bump-chart').getAttribute('data-draws'));
+    await page.locator('#control-bump-chart-choice').selectOption('control-fv');
+    await waitForDraws(page, '#control-bump-chart', draws + 1);
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('bump') === 'control-fv');
+    // ADD from the select, and the coefficient chart a semi-active law offers.
+    await page.locator('#control-law').selectOption('add');
+    await page.locator('#control-bump-chart-choice').selectOption('damper-coeff');
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('control') === 'add');
+    await setNumber(page, 'c-max', 1e9);
+    await page.waitForFunction(() => /c-max/.test(document.querySelector('#notice')?.innerText ?? ''));
+    await page.locator('#bump-panel').scrollIntoViewIfNeeded();
+    await screenshot(page, 'control-semi-active-1440');
     assert.equal(await page.locator('body').evaluate((b) => /NaN/.test(b.innerText)), false, 'no NaN shown');
+    assert.deepEqual(await axe(page), [], 'axe at 1440 px');
     assert.deepEqual(errors, []);
   } finally {
     await close();

@@ -18,6 +18,7 @@ use crate::control::control_args;
 use crate::flags::{
     bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
 };
+use qcar_plot::actuator::ControlBumpChart;
 
 /// `qcar plot bump --chart damper-fv`: the force–velocity chart.
 pub const DAMPER_FV: &str = "damper-fv";
@@ -119,12 +120,19 @@ fn plot_cmd() -> Command {
         .arg(px("height", format!("Figure height [default: {}]", FIGURE_SIZE_PX.1)));
     let mut charts = BumpChart::ALL.map(BumpChart::key).to_vec();
     charts.push(DAMPER_FV);
+    charts.extend([ControlBumpChart::Force.key(), ControlBumpChart::ForceVelocity.key()]);
     let bump = Command::new("bump")
-        .about("One chart of the bump response, or the damper's force against velocity")
+        .about("One chart of the bump response, or the damper's force against velocity (with --control: the law's run against the passive car's)")
         .args(car_args())
         .args(suspension_args())
         .args(bump_args())
-        .arg(choice("chart", "CHART", "Which chart [default: sprung-accel]", charts));
+        .args(control_args())
+        .arg(choice(
+            "chart",
+            "CHART",
+            "Which chart [default: sprung-accel]; control-force and control-fv (the law's force over time, and against the damper velocity) with --control",
+            charts,
+        ));
     let modes = Command::new("modes")
         .about("The mode-shape picture")
         .args(car_args())

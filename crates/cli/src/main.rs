@@ -202,34 +202,20 @@ fn run(cmd: Command) -> Result<String, Failure> {
         }
         Command::Bump { input, control: (control, limit), format } if control.is_active() => {
             let settings = qcar_sim::SolverSettings::default();
-            let (run, actuator, run_input) = match control.semi_active() {
-                Some(damper) => (
-                    qcar_sim::control::time::simulate_bump_semi_active(&input, &damper, &settings).map_err(usage)?,
-                    qcar_sim::quarter_car::Actuator::SemiActive(damper),
-                    qcar_sim::control::time::without_damper(&input),
-                ),
-                None => {
-                    let force = qcar_sim::control::linear::force(&LinearModel::from_car(&input.car), &control)
-                        .map_err(usage)?;
-                    (
-                        qcar_sim::control::time::simulate_bump(&input, &force, limit, &settings).map_err(usage)?,
-                        qcar_sim::quarter_car::Actuator::Force { force, limit_n: limit },
-                        input,
-                    )
-                }
-            };
+            let law = qcar_sim::control::time::simulate_law(&input, &control, limit, &settings).map_err(usage)?;
+            let (run, run_input) = (&law.run, &law.input);
             match format {
                 Format::Json => {
                     format!(
                         "{:#}\n",
-                        export::controlled_bump_json(&run_input, &run, &actuator, &control).map_err(usage)?
+                        export::controlled_bump_json(run_input, run, &law.actuator, &control).map_err(usage)?
                     )
                 }
-                Format::Csv => run_input.model().with_actuator(actuator).traces(&run.response.record, None).to_csv(),
+                Format::Csv => law.traces().to_csv(),
                 Format::Table => {
-                    let mut s = output::bump_table(&run_input, &run.response);
+                    let mut s = output::bump_table(run_input, &run.response);
                     s.push_str(
-                        &control::bump_table(&LinearModel::from_car(&input.car), &control, &run).map_err(usage)?,
+                        &control::bump_table(&LinearModel::from_car(&input.car), &control, run).map_err(usage)?,
                     );
                     s
                 }

@@ -53,6 +53,23 @@ pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
                 None => Figure::Xy(damper_fv_chart(&input.car, &traces, None, None)),
             }
         }
+        Plot::LawBump { input, control, chart } => {
+            let settings = qcar_sim::SolverSettings::default();
+            let limit = qcar_sim::control::time::FORCE_LIMIT.default;
+            let law = qcar_sim::control::time::simulate_law(input, control, limit, &settings)?;
+            let passive = simulate(input)?;
+            let (law_traces, passive_traces) = (law.traces(), passive.traces(input));
+            let names = qcar_plot::DesignNames { current: control.law.label().into(), baseline: "passive".into() };
+            let fan = control.semi_active().map(|d| (d.c_min_n_s_per_m, d.c_max_n_s_per_m));
+            Figure::Xy(qcar_plot::actuator::law_bump_chart(
+                *chart,
+                Shown { response: &law.run.response, traces: &law_traces },
+                Shown { response: &passive, traces: &passive_traces },
+                fan,
+                0.5 * (input.car.compression_damping_n_s_per_m + input.car.rebound_damping_n_s_per_m),
+                &names,
+            ))
+        }
         Plot::Modes { car } => Figure::Modes(analyse(&LinearModel::from_car(car)), 0.0),
         Plot::Tradeoff { car, control, class, speed_m_per_s } => {
             use qcar_sim::control::tradeoff;

@@ -223,3 +223,33 @@ fn a_semi_active_damper_rides_the_random_road_in_the_time_domain() {
     assert!(rms("skyhook", "aw") < rms("groundhook", "aw"));
     assert!(rms("groundhook", "dynamic_tire_load_n") < rms("skyhook", "dynamic_tire_load_n"));
 }
+
+#[test]
+fn plot_draws_a_law_over_the_bump_against_the_passive_car() {
+    let path = std::env::temp_dir().join(format!("qcar-law-bump-{}.svg", std::process::id()));
+    let p = path.to_string_lossy().into_owned();
+    for (law, chart, labels) in [
+        ("skyhook-on-off", "control-fv", vec!["c_min·v", "c_max·v", "Force against damper velocity"]),
+        ("add", "damper-coeff", vec!["(passive)", "Acceleration-driven damper"]),
+        ("lqr", "control-force", vec!["force of the law (LQR active)", "damper force (passive)"]),
+    ] {
+        let (code, _, err) = qcar(&["plot", "bump", "--control", law, "--chart", chart, "--svg", &p]);
+        assert_eq!(code, 0, "{law} {chart}: {err}");
+        let svg = std::fs::read_to_string(&path).expect("written");
+        for label in labels {
+            assert!(svg.contains(label), "{law} {chart}: {label} missing");
+        }
+    }
+    std::fs::remove_file(&path).ok();
+    for (args, says) in [
+        (vec!["plot", "bump", "--control", "lqr", "--chart", "damper-coeff"], "a semi-active damper's"),
+        (vec!["plot", "bump", "--chart", "control-fv"], "give --control"),
+        (vec!["plot", "bump", "--control", "add", "--chart", "damper-fv"], "with --control, one of"),
+    ] {
+        let mut args = args;
+        args.extend(["--svg", &p]);
+        let (code, _, err) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}

@@ -6,6 +6,7 @@
 //!
 //! Architecture invariant: this crate knows plotters and `qcar-sim`, nothing of the DOM.
 
+pub mod actuator;
 pub mod bump;
 pub mod caption;
 pub mod chart;
@@ -26,6 +27,7 @@ pub mod tradeoff;
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
 
+pub use actuator::{actuator_force_chart, actuator_fv_chart};
 pub use bump::{BumpChart, bump_chart, decimate};
 pub use chart::{Axis, Band, BandKind, Chart, Dot, Geometry, Marker, PALETTE, Series, draw};
 pub use damper::{damper_fv_chart, damper_fv_csv};

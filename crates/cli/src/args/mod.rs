@@ -7,6 +7,7 @@ pub use crate::matches::{Format, UsageError};
 use crate::matches::{flag, format, grid, size, text, time_domain, value};
 use clap::ArgMatches;
 use clap_complete::Shell;
+use qcar_plot::actuator::ControlBumpChart;
 use qcar_plot::{BumpChart, FreqUnit, FrfView};
 use qcar_sim::control::Control;
 use qcar_sim::control::time::FORCE_LIMIT;
@@ -84,6 +85,8 @@ pub enum Plot {
     Frf { car: QuarterCar, control: Control, grid: FrequencyGrid, view: FrfView },
     /// One bump chart (`None`: the damper's force–velocity chart).
     Bump { input: BumpInput, chart: Option<BumpChart> },
+    /// One chart of a control law's bump run against the passive car's.
+    LawBump { input: BumpInput, control: Control, chart: ControlBumpChart },
     /// The mode-shape picture.
     Modes { car: QuarterCar },
     /// The control laws' trade-off on a random road (the chosen law's design marked).
@@ -122,6 +125,29 @@ fn plot(kind: &str, m: &ArgMatches) -> Result<Command, UsageError> {
                 ));
             }
             Plot::Frf { car: car(m, QuarterCar::report_car())?, control, grid: grid(m)?, view }
+        }
+        "bump" if control(m)?.is_active() => {
+            let control = control(m)?;
+            let chart = match text(m, "chart") {
+                None => ControlBumpChart::SprungAccel,
+                Some(k) => ControlBumpChart::from_key(k).ok_or_else(|| {
+                    UsageError(format!(
+                        "--chart {k}: with --control, one of {}",
+                        ControlBumpChart::ALL.map(ControlBumpChart::key).join(", ")
+                    ))
+                })?,
+            };
+            if chart.for_law(control.law.is_semi_active()) != chart {
+                return Err(UsageError(format!(
+                    "--chart {}: the coefficient c(t) is a semi-active damper's ({} acts beside the car's damper)",
+                    chart.key(),
+                    control.law.key()
+                )));
+            }
+            Plot::LawBump { input: bump_input(m)?, control, chart }
+        }
+        "bump" if text(m, "chart").is_some_and(|k| k.starts_with("control-")) => {
+            return Err(UsageError("--chart: control-force and control-fv are a control law's: give --control".into()));
         }
         "bump" => Plot::Bump {
             input: bump_input(m)?,

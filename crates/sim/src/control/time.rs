@@ -83,6 +83,50 @@ pub fn simulate_bump_semi_active(
     run(&without_damper(input), Actuator::SemiActive(*damper), None, settings)
 }
 
+/// A law's bump run as the page and the CLI show it: the run, the actuator that acted and the
+/// input it ran on (for a semi-active law, the car without its own damper).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LawRun {
+    /// The run.
+    pub run: ControlledBump,
+    /// The actuator.
+    pub actuator: Actuator,
+    /// The input the model ran.
+    pub input: BumpInput,
+}
+
+impl LawRun {
+    /// Every channel of the run, the actuator's two among them.
+    pub fn traces(&self) -> crate::Traces {
+        self.input.model().with_actuator(self.actuator).traces(&self.run.response.record, None)
+    }
+}
+
+/// The bump test of `input` under `control`: a linear law's force beside the car's damper
+/// (limited to ±`limit_n`), or a semi-active damper in its place.
+pub fn simulate_law(
+    input: &BumpInput,
+    control: &super::Control,
+    limit_n: f64,
+    settings: &SolverSettings,
+) -> Result<LawRun, SimError> {
+    match control.semi_active() {
+        Some(d) => Ok(LawRun {
+            run: simulate_bump_semi_active(input, &d, settings)?,
+            actuator: Actuator::SemiActive(d),
+            input: without_damper(input),
+        }),
+        None => {
+            let force = super::linear::force(&crate::quarter_car::LinearModel::from_car(&input.car), control)?;
+            Ok(LawRun {
+                run: simulate_bump(input, &force, limit_n, settings)?,
+                actuator: Actuator::Force { force, limit_n },
+                input: *input,
+            })
+        }
+    }
+}
+
 /// The input with the car's damper taken out ([`QuarterCar::without_damper`]).
 pub fn without_damper(input: &BumpInput) -> BumpInput {
     BumpInput { car: input.car.without_damper(), ..*input }

@@ -3,12 +3,13 @@
 
 use yew::prelude::*;
 
+use super::panels::bump::ControlBumpPanel;
 use super::panels::frf::ControlFrfPanel;
 use super::panels::law::LawPanel;
 use super::panels::ride::ControlRidePanel;
 use super::panels::tradeoff::TradeoffPanel;
 use super::params::ControlParams;
-use super::results::{analysis, tradeoff};
+use super::results::{analysis, bump, tradeoff};
 use super::state::{ControlAction, ControlState};
 use super::url;
 use crate::hooks::use_debounced;
@@ -33,6 +34,7 @@ pub fn control_app() -> Html {
     use_query_sync(url::encode(&ControlState { notice: None, ..(*state).clone() }));
     let inputs = (state.car, state.control, state.class, state.speed_m_per_s.to_bits());
     let a = use_memo(inputs, analysis);
+    let b = use_memo((state.car, state.control, state.speed_m_per_s.to_bits()), bump);
     let rested = use_debounced(inputs, TRADEOFF_REST_MS);
     let t = use_memo(rested, tradeoff);
     // The last fronts stay on screen while the sliders move (marked as such).
@@ -42,17 +44,24 @@ pub fn control_app() -> Html {
         let d = dispatch.clone();
         Callback::from(move |o| d.dispatch(ControlAction::SetOutput(o)))
     };
+    let on_bump_chart = {
+        let d = dispatch.clone();
+        Callback::from(move |c| d.dispatch(ControlAction::SetBumpChart(c)))
+    };
     let (car, control) = (state.car, state.control);
     html! {
         <main class="layout control" data-model={url::MODEL}>
             <header class="masthead">
                 <h1>{ "Quarter-Car Lab: semi-active and active suspension" }</h1>
-                <p class="tagline">{ "A force between body and wheel: skyhook, groundhook, their hybrid and the LQR against the passive damper." }</p>
+                <p class="tagline">{ "A force between body and wheel: skyhook, groundhook, their hybrid and the LQR against the passive damper; the semi-active dampers over a bump." }</p>
             </header>
             <ControlParams state={(*state).clone()} dispatch={dispatch.clone()} />
             <div class="panel-slot" data-panel="law"><LawPanel {control} analysis={(*a).clone()} /></div>
             <div class="panel-slot" data-panel="frf">
                 <ControlFrfPanel {car} {control} analysis={(*a).clone()} output={state.output} {on_output} />
+            </div>
+            <div class="panel-slot" data-panel="bump">
+                <ControlBumpPanel {car} {control} bump={(*b).clone()} chart={state.bump_chart} on_chart={on_bump_chart} />
             </div>
             <div class="panel-slot" data-panel="random">
                 <ControlRidePanel {control} class={state.class} speed_m_per_s={state.speed_m_per_s} analysis={(*a).clone()} />

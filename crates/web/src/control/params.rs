@@ -85,7 +85,7 @@ pub fn control_params(props: &ControlParamsProps) -> Html {
             <h3>{ "Control" }</h3>
             <label class="row">{ "Law " }
                 <select id="control-law" onchange={on_law}>
-                    { for Law::LINEAR.into_iter().map(|l| html! { <option value={l.key()} selected={l == s.control.law}>{ l.label() }</option> }) }
+                    { for Law::ALL.into_iter().map(|l| html! { <option value={l.key()} selected={l == s.control.law}>{ l.label() }</option> }) }
                 </select>
             </label>
             { for s.control.law.params().iter().copied().map(coefficient) }

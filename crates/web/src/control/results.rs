@@ -1,16 +1,19 @@
 //! What the control page computes, each memoised on exactly its inputs: the law's linear
 //! analysis (the passive and the controlled frequency responses, the LQR's design, the
-//! invariant points, both rides on the road) and, once the sliders rest, the trade-off fronts.
+//! invariant points, both rides on the road), the bump test of the car with the law and
+//! without it (every law, the semi-active dampers too) and, once the sliders rest, the
+//! trade-off fronts.
 
 use std::rc::Rc;
 
 use qcar_sim::control::linear::{ControlRide, InvariantPoints, force, invariant_points, ride_of, system};
 use qcar_sim::control::lqr::{LqrDesign, design};
+use qcar_sim::control::time::{ControlledBump, FORCE_LIMIT, simulate_law};
 use qcar_sim::control::tradeoff::{Front, TRADEOFF_POINTS, TradeoffPoint, fronts, point};
 use qcar_sim::control::{Control, ControlForce, Law};
 use qcar_sim::frf::{Frf, frequency_response};
 use qcar_sim::iso8608::RoadClass;
-use qcar_sim::{LinearModel, QuarterCar, analyse};
+use qcar_sim::{BumpInput, BumpResponse, LinearModel, QuarterCar, SolverSettings, Traces, analyse, simulate};
 
 /// The law's analysis on one car and road.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,6 +60,41 @@ pub fn analysis(&(car, control, class, v): &Inputs) -> Rc<Analysis> {
     })
 }
 
+/// The bump test with the law and without it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlBump {
+    /// The passive car's run (its damper Cs both ways) and its channels.
+    pub passive: Result<(BumpResponse, Traces), String>,
+    /// The law's run (for a semi-active law, its damper in place of the car's) and its channels,
+    /// the actuator's two among them.
+    pub law: Result<(ControlledBump, Traces), String>,
+    /// A semi-active damper's range (c_min, c_max), N·s/m.
+    pub fan: Option<(f64, f64)>,
+}
+
+/// The inputs of the bump test: the car, the law and the bits of the speed.
+pub type BumpInputs = (QuarterCar, Control, u64);
+
+/// The default bump at the page's speed, the car with `control` and without it.
+pub fn bump(&(car, control, v): &BumpInputs) -> Rc<ControlBump> {
+    let input = BumpInput { car, speed_m_per_s: f64::from_bits(v), ..BumpInput::default() };
+    let settings = SolverSettings::default();
+    let passive = simulate(&input).map(|r| {
+        let t = r.traces(&input);
+        (r, t)
+    });
+    let semi = control.semi_active();
+    let law = simulate_law(&input, &control, FORCE_LIMIT.default, &settings).map(|l| {
+        let t = l.traces();
+        (l.run, t)
+    });
+    Rc::new(ControlBump {
+        passive: passive.map_err(|e| e.to_string()),
+        law: law.map_err(|e| e.to_string()),
+        fan: semi.map(|d| (d.c_min_n_s_per_m, d.c_max_n_s_per_m)),
+    })
+}
+
 /// The trade-off chart's data: every law's front, the passive car and the chosen law.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tradeoff {
@@ -74,6 +112,8 @@ pub fn tradeoff(&(car, control, class, v): &Inputs) -> Result<Rc<Tradeoff>, Stri
     let lin = LinearModel::from_car(&car);
     let at = |c: &Control| point(&lin, c, class, v, 0.0).map_err(|e| e.to_string());
     let passive = at(&Control::passive())?;
-    let chosen = if control.is_active() { Some((control.law, at(&control)?)) } else { None };
+    // A semi-active law has no linear point: its fronts are the ideal laws'.
+    let chosen =
+        if control.is_active() && !control.law.is_semi_active() { Some((control.law, at(&control)?)) } else { None };
     Ok(Rc::new(Tradeoff { fronts: fronts(&lin, &control, class, v, TRADEOFF_POINTS), passive, chosen }))
 }

@@ -11,6 +11,7 @@ use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{BumpParam, CarParam, FrfOutput, QuarterCar};
 use yew::Reducible;
 
+use super::panels::bump::ControlBumpChart;
 use crate::state::Entered;
 
 /// Everything the control page shows, all of it in the URL.
@@ -22,6 +23,8 @@ pub struct ControlState {
     pub control: Control,
     /// The frequency response's output.
     pub output: FrfOutput,
+    /// The bump test's chart.
+    pub bump_chart: ControlBumpChart,
     /// The road of the ride and the trade-off.
     pub class: RoadClass,
     /// Their speed, m/s.
@@ -36,6 +39,7 @@ impl Default for ControlState {
             car: QuarterCar::default(),
             control: Control::with_law(Law::SkyhookIdeal),
             output: FrfOutput::SprungAccel,
+            bump_chart: ControlBumpChart::SprungAccel,
             class: RoadClass::C,
             speed_m_per_s: BumpParam::Speed.spec().default,
             notice: None,
@@ -54,6 +58,8 @@ pub enum ControlAction {
     SetCoefficient(ControlParam, Entered),
     /// The frequency response's output.
     SetOutput(FrfOutput),
+    /// The bump test's chart.
+    SetBumpChart(ControlBumpChart),
     /// The road class.
     SetClass(RoadClass),
     /// The speed.
@@ -77,14 +83,10 @@ pub fn apply(s: &mut ControlState, action: ControlAction) -> Result<(), String> 
             s.car = car;
         }
         ControlAction::SetLaw(law) => {
-            if law.is_semi_active() {
-                return Err(format!(
-                    "control: {} switches with the motion and has no linear response; the page shows the linear laws ({})",
-                    law.key(),
-                    Law::LINEAR.map(Law::key).join(", ")
-                ));
-            }
-            s.control.law = law;
+            let mut c = s.control;
+            c.law = law;
+            c.validate().map_err(msg)?;
+            s.control = c;
         }
         ControlAction::SetCoefficient(p, v) => {
             let mut c = s.control;
@@ -93,6 +95,7 @@ pub fn apply(s: &mut ControlState, action: ControlAction) -> Result<(), String> 
             s.control = c;
         }
         ControlAction::SetOutput(o) => s.output = o,
+        ControlAction::SetBumpChart(c) => s.bump_chart = c,
         ControlAction::SetClass(c) => s.class = c,
         ControlAction::SetSpeed(v) => s.speed_m_per_s = BumpParam::Speed.spec().check(v?).map_err(msg)?,
     }
@@ -119,9 +122,14 @@ mod tests {
         let bad = one.clone().reduce(ControlAction::SetCoefficient(ControlParam::CSky, Ok(-5.0)));
         assert_eq!(bad.control, one.control);
         assert!(bad.notice.as_deref().is_some_and(|m| m.contains("c-sky")), "{:?}", bad.notice);
-        let semi = one.clone().reduce(ControlAction::SetLaw(Law::Skyhook));
-        assert_eq!(semi.control.law, one.control.law);
-        assert!(semi.notice.as_deref().is_some_and(|m| m.contains("skyhook-ideal")), "{:?}", semi.notice);
+        // A semi-active law is taken; one whose range is upside down is refused, named.
+        let semi = one.clone().reduce(ControlAction::SetLaw(Law::Add));
+        assert_eq!((semi.control.law, semi.notice.as_deref()), (Law::Add, None));
+        let upside_down = one.clone().reduce(ControlAction::SetCoefficient(ControlParam::CMin, Ok(5000.0)));
+        assert_eq!(upside_down.control.get(ControlParam::CMin), 5000.0, "a linear law does not read it");
+        let refused = upside_down.reduce(ControlAction::SetLaw(Law::SkyhookOnOff));
+        assert_eq!(refused.control.law, one.control.law);
+        assert!(refused.notice.as_deref().is_some_and(|m| m.contains("c-min, c-max")), "{:?}", refused.notice);
         let nan = one.reduce(ControlAction::SetSpeed(Ok(f64::NAN)));
         assert!(nan.notice.as_deref().is_some_and(|m| m.contains("speed")), "{:?}", nan.notice);
     }

@@ -1,6 +1,7 @@
 //! The control page's permalinks: `model=control`, the car (`ms, mu, ks, kt, ct`, and `cs` for
 //! the damper), `control` (the law's key, as the CLI's `--control`), each coefficient under the
-//! CLI's flag name (`c-sky`, `lqr-tire-weight`, …), `frf` (an output key), `class`, `speed`.
+//! CLI's flag name (`c-sky`, `lqr-tire-weight`, …), `frf` (an output key), `bump` (the bump
+//! test's chart), `class`, `speed`.
 //! Only what differs from the page's default is written; state → URL → state is the identity.
 //! Decoding never fails: a bad value keeps the default and adds a notice naming the key.
 
@@ -8,6 +9,7 @@ use qcar_sim::control::{ControlParam, Law};
 use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{BumpParam, CarParam, FrfOutput};
 
+use super::panels::bump::ControlBumpChart;
 use super::state::{ControlAction, ControlState, apply};
 use crate::state::parsed;
 
@@ -45,6 +47,9 @@ pub fn encode(s: &ControlState) -> String {
         }
     }
     q.append_pair("frf", s.output.key());
+    if s.bump_chart != d.bump_chart {
+        q.append_pair("bump", s.bump_chart.key());
+    }
     q.append_pair("class", s.class.key());
     if s.speed_m_per_s != d.speed_m_per_s {
         q.append_pair(BumpParam::Speed.spec().key, &num(s.speed_m_per_s));
@@ -71,10 +76,8 @@ pub fn decode(query: &str) -> (ControlState, Vec<String>) {
                 "control" => match Law::from_key(&v) {
                     Some(l) => Some(ControlAction::SetLaw(l)),
                     None => {
-                        notices.push(format!(
-                            "control: '{v}' is not a law; one of {}",
-                            Law::LINEAR.map(Law::key).join(", ")
-                        ));
+                        notices
+                            .push(format!("control: '{v}' is not a law; one of {}", Law::ALL.map(Law::key).join(", ")));
                         None
                     }
                 },
@@ -84,6 +87,16 @@ pub fn decode(query: &str) -> (ControlState, Vec<String>) {
                         notices.push(format!(
                             "frf: '{v}' is not an output; one of {}",
                             FrfOutput::ALL.map(FrfOutput::key).join(", ")
+                        ));
+                        None
+                    }
+                },
+                "bump" => match ControlBumpChart::from_key(&v) {
+                    Some(c) => Some(ControlAction::SetBumpChart(c)),
+                    None => {
+                        notices.push(format!(
+                            "bump: '{v}' is not a chart; one of {}",
+                            ControlBumpChart::ALL.map(ControlBumpChart::key).join(", ")
                         ));
                         None
                     }
@@ -119,18 +132,29 @@ mod tests {
         apply(&mut s, ControlAction::SetCar(CarParam::ReboundDamping, Ok(900.0))).expect("in range");
         s.class = RoadClass::D;
         s.output = FrfOutput::Travel;
+        s.bump_chart = ControlBumpChart::ForceVelocity;
         let q = encode(&s);
         assert!(
             q.starts_with("model=control&") && q.contains("control=lqr") && q.contains("lqr-tire-weight=12345"),
             "{q}"
         );
-        assert!(q.contains("cs=900") && q.contains("class=D") && q.contains("frf=travel"), "{q}");
+        assert!(
+            q.contains("cs=900") && q.contains("class=D") && q.contains("frf=travel") && q.contains("bump=control-fv"),
+            "{q}"
+        );
         assert_eq!(decode(&q), (s, vec![]));
     }
 
     #[test]
+    fn a_semi_active_law_travels_in_the_link() {
+        let (s, notices) = decode("model=control&control=skyhook-on-off&c-max=4000");
+        assert_eq!((s.control.law, s.control.get(ControlParam::CMax), notices.len()), (Law::SkyhookOnOff, 4000.0, 0));
+        assert_eq!(decode(&encode(&s)).0, s);
+    }
+
+    #[test]
     fn bad_values_are_named_and_the_defaults_kept() {
-        let (s, notices) = decode("model=control&c-sky=-1&control=bogus&ms=abc&class=Z&control=lqr");
+        let (s, notices) = decode("model=control&c-sky=-1&control=bogus&ms=abc&class=Z&control=lqr&bump=nope");
         assert_eq!(s.control, ControlState::default().control);
         let all = notices.join(" | ");
         for needle in [
@@ -138,6 +162,7 @@ mod tests {
             "control: 'bogus'",
             "(ms): 'abc' is not a number: allowed",
             "class: 'Z'",
+            "bump: 'nope' is not a chart",
             "URL parameter control is given more than once",
         ] {
             assert!(all.contains(needle), "{needle} in {all}");

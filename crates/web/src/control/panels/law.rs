@@ -47,7 +47,13 @@ pub fn law_panel(props: &LawPanelProps) -> Html {
         <section class="panel law-panel" id="law-panel" aria-label="Control law">
             <h2>{ "The control law" }</h2>
             <p class="equation" id="law-formula">{ format!("{}: {}", c.law.label(), c.law.formula()) }</p>
-            <p class="note">{ "u is a force between body and wheel, up on the body and down on the wheel, beside the passive spring Ks and damper Cs." }</p>
+            if c.law.is_semi_active() {
+                <p class="note">{ "A semi-active damper in place of the passive one: u = −c·v with its valve's coefficient c(t) between c_min and c_max \
+                    chosen from the motion, so that it can only dissipate. It switches with the motion and has no frequency response: \
+                    the bump test shows it." }</p>
+            } else {
+                <p class="note">{ "u is a force between body and wheel, up on the body and down on the wheel, beside the passive spring Ks and damper Cs." }</p>
+            }
             if c.law == Law::Passive {
                 <p class="note">{ "No control: the car's own spring and damper." }</p>
             } else {

@@ -1,7 +1,9 @@
 //! The control page's panels: the law (its formula, coefficients, the LQR's gains, the
-//! invariant points), the frequency response against the passive car's, the ride on a random
-//! road with what the actuator does, and the trade-off of every law.
+//! invariant points), the frequency response against the passive car's, the bump test of the
+//! car with the law and without it, the ride on a random road with what the actuator does, and
+//! the trade-off of every law.
 
+pub mod bump;
 pub mod frf;
 pub mod law;
 pub mod ride;

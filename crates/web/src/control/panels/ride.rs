@@ -68,8 +68,14 @@ pub fn control_ride_panel(props: &ControlRideProps) -> Html {
                     }) }
                 </tbody>
             </table>
-            <p class="note">{ "An ideal skyhook or groundhook force needs power part of the time: a semi-active damper can only give the other part, \
-                which is why its clipped version does less (the bump test on the command line: qcar bump --control skyhook)." }</p>
+            if props.control.law.is_semi_active() {
+                <p class="note" id="control-ride-semi-active">{ "A semi-active damper switches with the motion: its ride is a nonlinear run over a synthesised road \
+                    (on the command line: qcar random --control " }{ props.control.law.key() }{ "), not the linear integral of this table; \
+                    the bump test above runs it on this page." }</p>
+            } else {
+                <p class="note">{ "An ideal skyhook or groundhook force needs power part of the time: a semi-active damper can only give the other part, \
+                    which is why its clipped version does less (the bump test above: choose a semi-active law)." }</p>
+            }
         </section>
     }
 }
