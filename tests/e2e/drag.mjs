@@ -37,7 +37,8 @@ try {
   if (QUERY) {
     await page.goto(`${server.url}${QUERY}`);
     await page.locator('canvas.chart').first().waitFor();
-    await current(page);
+    // Pages whose panels defer off-screen work (the slots) say when they have caught up.
+    if (await page.locator('.panel-slot[data-current]').count()) await current(page);
   } else if (HALF) {
     await page.goto(`${server.url}?model=half-car`);
     await waitForDraws(page, '#hc-frf-chart');

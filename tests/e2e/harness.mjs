@@ -114,7 +114,7 @@ export async function screenshot(page, name) {
 export async function current(page, ...panels) {
   await page.waitForFunction(
     (names) => {
-      const slots = [...document.querySelectorAll('.panel-slot')];
+      const slots = [...document.querySelectorAll('.panel-slot[data-current]')];
       const wanted = names.length ? slots.filter((s) => names.includes(s.dataset.panel)) : slots;
       return wanted.length > 0 && wanted.every((s) => s.dataset.current === 'true');
     },

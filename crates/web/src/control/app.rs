@@ -9,11 +9,12 @@ use super::panels::law::LawPanel;
 use super::panels::ride::ControlRidePanel;
 use super::panels::tradeoff::TradeoffPanel;
 use super::params::ControlParams;
-use super::results::{analysis, bump, tradeoff};
+use super::results::{BumpInputs, analysis, bump, tradeoff};
 use super::state::{ControlAction, ControlState};
 use super::url;
 use crate::hooks::use_debounced;
 use crate::hooks::use_query_sync;
+use crate::hooks::{use_deferred, use_on_screen};
 
 /// How long the sliders must rest before the trade-off (15 designs a law) is computed, ms.
 const TRADEOFF_REST_MS: u32 = 200;
@@ -27,6 +28,38 @@ fn from_location() -> ControlState {
     state
 }
 
+/// Properties of [`BumpSlot`].
+#[derive(Properties, PartialEq)]
+struct BumpSlotProps {
+    inputs: BumpInputs,
+    chart: super::panels::bump::ControlBumpChart,
+    on_chart: Callback<super::panels::bump::ControlBumpChart>,
+}
+
+/// The bump panel in its slot: its two runs only while it is on screen (off screen, once the
+/// sliders have rested), as the quarter car's slots do (`crate::slots`).
+#[function_component(BumpSlot)]
+fn bump_slot(props: &BumpSlotProps) -> Html {
+    let node = use_node_ref();
+    let on_screen = use_on_screen(node.clone(), false);
+    let inputs = use_deferred(props.inputs, on_screen);
+    let current = inputs == Some(props.inputs);
+    let runs = use_memo(inputs, |i| i.as_ref().map(bump));
+    let body = match (inputs, (*runs).clone()) {
+        (Some((car, control, _)), Some(b)) => html! {
+            <ControlBumpPanel {car} {control} bump={b} chart={props.chart} on_chart={props.on_chart.clone()} />
+        },
+        _ => html! {
+            <section class="panel placeholder placeholder-bump" id="bump-panel" aria-label="Bump test" aria-busy="true">
+                <h2>{ "Over a bump: the law against the passive car" }</h2>
+            </section>
+        },
+    };
+    html! {
+        <div class="panel-slot" ref={node} data-panel="bump" data-current={if current { "true" } else { "false" }}>{ body }</div>
+    }
+}
+
 /// The control page.
 #[function_component(ControlApp)]
 pub fn control_app() -> Html {
@@ -34,7 +67,6 @@ pub fn control_app() -> Html {
     use_query_sync(url::encode(&ControlState { notice: None, ..(*state).clone() }));
     let inputs = (state.car, state.control, state.class, state.speed_m_per_s.to_bits());
     let a = use_memo(inputs, analysis);
-    let b = use_memo((state.car, state.control, state.speed_m_per_s.to_bits()), bump);
     let rested = use_debounced(inputs, TRADEOFF_REST_MS);
     let t = use_memo(rested, tradeoff);
     // The last fronts stay on screen while the sliders move (marked as such).
@@ -60,9 +92,7 @@ pub fn control_app() -> Html {
             <div class="panel-slot" data-panel="frf">
                 <ControlFrfPanel {car} {control} analysis={(*a).clone()} output={state.output} {on_output} />
             </div>
-            <div class="panel-slot" data-panel="bump">
-                <ControlBumpPanel {car} {control} bump={(*b).clone()} chart={state.bump_chart} on_chart={on_bump_chart} />
-            </div>
+            <BumpSlot inputs={(car, control, state.speed_m_per_s.to_bits())} chart={state.bump_chart} on_chart={on_bump_chart} />
             <div class="panel-slot" data-panel="random">
                 <ControlRidePanel {control} class={state.class} speed_m_per_s={state.speed_m_per_s} analysis={(*a).clone()} />
             </div>
