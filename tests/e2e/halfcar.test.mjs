@@ -137,6 +137,25 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
   }
 });
 
+test("the half car: an axle's quarter car beside its output, in the link", async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car&frf=body_accel_front`);
+    await waitForDraws(page, '#hc-frf-chart');
+    const draws = Number(await page.locator('#hc-frf-chart').getAttribute('data-draws'));
+    await page.locator('#hc-quarter-overlay').check();
+    await waitForDraws(page, '#hc-frf-chart', draws + 1);
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('quarter') === '1');
+    // Heave has no quarter car: no switch for it.
+    await page.locator('#hc-frf-output').selectOption('heave');
+    await page.waitForFunction(() => !document.querySelector('#hc-quarter-overlay'));
+    assert.deepEqual(await axe(page), [], 'axe at 1440 px');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('a bad half-car link names the field and its range, and the page still works', async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {

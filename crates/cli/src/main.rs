@@ -214,9 +214,7 @@ fn run(cmd: Command) -> Result<String, Failure> {
                 Format::Csv => law.traces().to_csv(),
                 Format::Table => {
                     let mut s = output::bump_table(run_input, &run.response);
-                    s.push_str(
-                        &control::bump_table(&LinearModel::from_car(&input.car), &control, run).map_err(usage)?,
-                    );
+                    s.push_str(&control::bump_table(&LinearModel::from_car(&input.car), &control, run).map_err(usage)?);
                     s
                 }
             }

@@ -265,3 +265,36 @@ fn random_road_rms_of_two_quarter_cars_and_the_time_domain_run() {
         close(a.dynamic_tire_load_n, a.linear_expectation[2], 0.05, "tire vs linear");
     }
 }
+
+#[test]
+fn each_axle_output_is_its_quarter_cars_at_dynamic_index_one_and_not_otherwise() {
+    // Iy = M·a·b with a ≠ b (the default car's body): the body's point above each axle moves as
+    // that axle's quarter car (Ms = M·b/L front, M·a/L rear) — the rear delayed, so equal in
+    // magnitude — to rounding. The default car (dynamic index ≠ 1) couples them: its outputs
+    // differ from the quarter cars' by more than 1 % somewhere below 3 Hz.
+    let coupled = HalfCar::default();
+    assert!((coupled.dynamic_index() - 1.0).abs() > 0.05, "{}", coupled.dynamic_index());
+    let mut uncoupled = coupled;
+    uncoupled.pitch_inertia_kg_m2 = coupled.mass_kg * coupled.cg_to_front_m * coupled.cg_to_rear_m;
+    assert!(coupled.cg_to_front_m != coupled.cg_to_rear_m);
+    let freqs = [0.5, 0.9, 1.2, 1.5, 2.0, 2.8, 6.0, 10.0, 14.0];
+    let worst = |car: &HalfCar| {
+        let sys = frf_system(car, 15.0, 0.0);
+        let mut worst = 0.0f64;
+        for o in HalfCarOutput::ALL {
+            let Some((axle, q_out)) = o.of_axle_quarter_car() else { continue };
+            let q = LinearModel::from_car(&car.axle_quarter_car(axle)).system();
+            for f in freqs {
+                let w = std::f64::consts::TAU * f;
+                let (h, hq) = (transfers(&sys, w)[o as usize].norm(), transfers(&q, w)[q_out as usize].norm());
+                worst = worst.max((h / hq - 1.0).abs());
+            }
+        }
+        worst
+    };
+    let (u, c) = (worst(&uncoupled), worst(&coupled));
+    assert!(u < 1e-9, "dynamic index 1: {u:e}");
+    assert!(c > 0.01, "coupled: {c}");
+    assert_eq!(HalfCarOutput::Heave.of_axle_quarter_car(), None);
+    assert_eq!(coupled.axle_quarter_car(Axle::Rear).sprung_mass_kg, coupled.axle_body_mass_kg(Axle::Rear));
+}

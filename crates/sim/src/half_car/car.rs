@@ -347,6 +347,23 @@ impl HalfCar {
         self.mass_kg * lever / self.wheelbase_m()
     }
 
+    /// The quarter car of one axle: its corner under the body mass it carries, M·b/L (front) or
+    /// M·a/L (rear). At dynamic index 1 the half car is these two quarter cars, uncoupled; beside
+    /// the half car's response they show what the coupling through pitch changes.
+    pub fn axle_quarter_car(&self, axle: Axle) -> crate::quarter_car::QuarterCar {
+        let c = self.corner(axle);
+        crate::quarter_car::QuarterCar {
+            sprung_mass_kg: self.axle_body_mass_kg(axle),
+            unsprung_mass_kg: c.unsprung_mass_kg,
+            spring_rate_n_per_m: c.spring_rate_n_per_m,
+            tire_rate_n_per_m: c.tire_rate_n_per_m,
+            tire_damping_n_s_per_m: c.tire_damping_n_s_per_m,
+            compression_damping_n_s_per_m: c.compression_damping_n_s_per_m,
+            rebound_damping_n_s_per_m: c.rebound_damping_n_s_per_m,
+            suspension: c.suspension,
+        }
+    }
+
     /// The static tire load of an axle's corner: (M·b/L + Muf)·g front, (M·a/L + Mur)·g rear, N.
     pub fn static_tire_load_n(&self, axle: Axle) -> f64 {
         (self.axle_body_mass_kg(axle) + self.corner(axle).unsprung_mass_kg) * GRAVITY_M_PER_S2

@@ -88,6 +88,22 @@ impl HalfCarOutput {
         HalfCarOutput::TireForceRear,
     ];
 
+    /// The axle this output belongs to and the same output of that axle's quarter car
+    /// ([`HalfCar::axle_quarter_car`]); `None` for heave, pitch and the seat, which a quarter car
+    /// has not.
+    pub fn of_axle_quarter_car(self) -> Option<(Axle, crate::quarter_car::FrfOutput)> {
+        use crate::quarter_car::FrfOutput as Q;
+        Some(match self {
+            HalfCarOutput::BodyAccelFront => (Axle::Front, Q::SprungAccel),
+            HalfCarOutput::BodyAccelRear => (Axle::Rear, Q::SprungAccel),
+            HalfCarOutput::TravelFront => (Axle::Front, Q::Travel),
+            HalfCarOutput::TravelRear => (Axle::Rear, Q::Travel),
+            HalfCarOutput::TireForceFront => (Axle::Front, Q::TireForce),
+            HalfCarOutput::TireForceRear => (Axle::Rear, Q::TireForce),
+            HalfCarOutput::Heave | HalfCarOutput::Pitch | HalfCarOutput::BodyAccelSeat => return None,
+        })
+    }
+
     /// Key used in JSON, CSV headers, URLs and CLI flags.
     pub fn key(self) -> &'static str {
         match self {

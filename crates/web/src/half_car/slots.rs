@@ -34,7 +34,13 @@ fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
     match panel {
         HalfCarPanel::Equations => HalfCarState { input: car_and_speed, ..d },
         HalfCarPanel::Modes => HalfCarState { input: HalfCarBumpInput { car: s.input.car, ..d.input }, ..d },
-        HalfCarPanel::Frf => HalfCarState { input: car_and_speed, seat_m: s.seat_m, output: s.output, ..d },
+        HalfCarPanel::Frf => HalfCarState {
+            input: car_and_speed,
+            seat_m: s.seat_m,
+            output: s.output,
+            quarter_overlay: s.quarter_overlay,
+            ..d
+        },
         HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, ..d },
         HalfCarPanel::Random => HalfCarState { input: car_and_speed, seat_m: s.seat_m, class: s.class, ..d },
     }
@@ -105,8 +111,13 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                 (HalfCarPanel::Equations, ..) => html! { <HalfCarEquations {car} speed_m_per_s={v} /> },
                 (HalfCarPanel::Modes, Some(modes), Some(flat)) => html! { <HalfCarModesPanel {car} {modes} {flat} /> },
                 (HalfCarPanel::Frf, Some(modes), _) => {
+                    let on_overlay = {
+                        let d = d.clone();
+                        Callback::from(move |on| d.dispatch(HalfCarAction::SetQuarterOverlay(on)))
+                    };
                     let on_output = Callback::from(move |o| d.dispatch(HalfCarAction::SetOutput(o)));
-                    html! { <HalfCarFrfPanel {car} {modes} speed_m_per_s={v} seat_m={s.seat_m} output={s.output} {on_output} /> }
+                    html! { <HalfCarFrfPanel {car} {modes} speed_m_per_s={v} seat_m={s.seat_m} output={s.output} {on_output}
+                    quarter_overlay={s.quarter_overlay} {on_overlay} /> }
                 }
                 (HalfCarPanel::Bump, ..) => {
                     let on_chart = Callback::from(move |c| d.dispatch(HalfCarAction::SetChart(c)));

@@ -25,6 +25,8 @@ pub struct HalfCarState {
     pub seat_m: f64,
     /// The frequency response's output.
     pub output: HalfCarOutput,
+    /// Whether the frequency response shows the axle's quarter car beside an axle's output.
+    pub quarter_overlay: bool,
     /// The bump panel's chart.
     pub chart: HalfCarBumpChart,
     /// The random road's class.
@@ -41,6 +43,7 @@ impl Default for HalfCarState {
             input: HalfCarBumpInput::default(),
             seat_m: SEAT_POSITION.default,
             output: HalfCarOutput::Heave,
+            quarter_overlay: false,
             chart: HalfCarBumpChart::Displacement,
             class: RoadClass::C,
             rear_same: false,
@@ -67,6 +70,8 @@ pub enum HalfCarAction {
     SetSeat(Entered),
     /// The frequency response's output.
     SetOutput(HalfCarOutput),
+    /// The axle's quarter car beside the frequency response, or not.
+    SetQuarterOverlay(bool),
     /// The bump panel's chart.
     SetChart(HalfCarBumpChart),
     /// The random road's class.
@@ -107,6 +112,7 @@ pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), Stri
             state.seat_m = check_seat(state.car(), v)?;
         }
         HalfCarAction::SetOutput(o) => state.output = o,
+        HalfCarAction::SetQuarterOverlay(on) => state.quarter_overlay = on,
         HalfCarAction::SetChart(c) => state.chart = c,
         HalfCarAction::SetClass(c) => state.class = c,
         HalfCarAction::SetRearSame(on) => {

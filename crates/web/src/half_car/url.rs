@@ -1,6 +1,6 @@
 //! The half car's permalinks: `model=half-car`, then every car parameter under the CLI's flag
 //! name (`mass`, `iy`, `a`, `b`, `ks-front`, `cr-rear`, … from the table), the bump test's
-//! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `chart`:
+//! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `quarter=1`: the axle's quarter car beside it, `chart`:
 //! a bump chart key, `class`: the random road's), `rear-same=1` and `embed`. Only what differs from the default car is
 //! written, so a link stays short; state → URL → state is the identity.
 //!
@@ -46,6 +46,9 @@ pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
         q.append_pair(SEAT_POSITION.key, &num(state.seat_m));
     }
     q.append_pair("frf", state.output.key());
+    if state.quarter_overlay {
+        q.append_pair("quarter", "1");
+    }
     q.append_pair("chart", state.chart.key());
     q.append_pair("class", state.class.key());
     if state.rear_same {
@@ -98,6 +101,7 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) 
                         None
                     }
                 },
+                "quarter" => Some(HalfCarAction::SetQuarterOverlay(v == "1")),
                 "rear-same" => {
                     rear_same = v == "1";
                     None
@@ -147,7 +151,9 @@ mod tests {
         s.chart = HalfCarBumpChart::Pitch;
         s.class = RoadClass::E;
         s.rear_same = true;
+        s.quarter_overlay = true;
         let q = encode(&s, Some(HalfCarPanel::Frf));
+        assert!(q.contains("quarter=1"), "{q}");
         assert!(q.starts_with("model=half-car&"), "{q}");
         assert!(q.contains("cr-rear=2345.5") && q.contains("speed=17.25") && q.contains("seat=-0.4"), "{q}");
         assert!(!q.contains("ks-front") && q.contains("class=E"), "defaults are not written: {q}");

@@ -38,6 +38,14 @@ pub struct HalfCarFrfProps {
     pub output: HalfCarOutput,
     /// Called with a newly chosen output.
     pub on_output: Callback<HalfCarOutput>,
+    /// Whether the axle's quarter car is drawn beside an axle's output.
+    pub quarter_overlay: bool,
+    /// Called when the overlay is switched.
+    pub on_overlay: Callback<bool>,
+}
+
+fn sig(x: f64) -> String {
+    qcar_plot::ticks::format_sig(x, 4)
 }
 
 fn hz(x: f64) -> String {
@@ -63,18 +71,44 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
         HalfCarOutput::Pitch => &pitch_nulls,
         _ => &[],
     };
+    // The axle's quarter car (its corner under the body mass it carries), for an axle's output.
+    let axle = output.of_axle_quarter_car().filter(|_| props.quarter_overlay);
+    let quarter = use_memo((car, axle), |(car, axle)| {
+        axle.map(|(a, q_out)| {
+            let mut sys = qcar_sim::LinearModel::from_car(&car.axle_quarter_car(a)).system();
+            sys.outputs.retain(|o| o.key == q_out.key());
+            Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
+        })
+    });
     let figure = {
         let modes = props.modes.clone();
+        let quarter = (*quarter).clone();
         let nulls: Vec<f64> = nulls.iter().copied().take(NULLS_SHOWN).collect();
         let frf = Rc::clone(&frf);
-        use_memo((Rc::clone(&frf), output, nulls.iter().map(|x| x.to_bits()).collect::<Vec<_>>()), move |_| {
+        let q_key = quarter.as_ref().map(|_| axle.map(|(_, q)| q.key()));
+        use_memo((Rc::clone(&frf), output, nulls.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), q_key), move |_| {
             let mut marks: Vec<(String, f64)> =
                 modes.undamped.iter().map(|m| (m.mode.label().to_string(), m.freq_hz)).collect();
             let null_name = if output == HalfCarOutput::Pitch { "pitch null" } else { "heave null" };
             marks.extend(nulls.iter().map(|f| (null_name.to_string(), *f)));
             let title = format!("{} at {} km/h (wheelbase {} m)", output.label(), kmh_text(v), car.wheelbase_m());
-            Figure::Xy(half_car_frf_chart(&frf, &[output.key()], &title, &marks))
+            let mut chart = half_car_frf_chart(&frf, &[output.key()], &title, &marks);
+            if let (Some(q), Some((a, q_out))) = (quarter.as_ref(), axle)
+                && let Some(c) = q.curve(q_out.key())
+            {
+                chart.series.push(qcar_plot::Series {
+                    label: format!("{} quarter car alone (Ms = {} kg)", a.key(), sig(car.axle_body_mass_kg(a))),
+                    points: q.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
+                    color: 5,
+                    dashed: true,
+                });
+            }
+            Figure::Xy(chart)
         })
+    };
+    let on_overlay = {
+        let cb = props.on_overlay.clone();
+        Callback::from(move |e: Event| cb.emit(crate::dom::checked(&e)))
     };
     let on_output = {
         let cb = props.on_output.clone();
@@ -106,6 +140,10 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
                     }) }
                 </select>
             </label>
+            if output.of_axle_quarter_car().is_some() {
+                <label class="check"><input type="checkbox" id="hc-quarter-overlay" checked={props.quarter_overlay}
+                    onchange={on_overlay} />{ " Beside it: this axle's quarter car alone (its corner under the body mass it carries, no pitch)" }</label>
+            }
             <ChartCanvas id="hc-frf-chart" figure={Rc::clone(&figure)}
                 aria_label={AttrValue::from(format!("Frequency response: {} against frequency", output.label()))} />
             { export_bar("hc-frf-export", buttons) }
