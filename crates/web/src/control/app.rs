@@ -72,14 +72,9 @@ pub fn control_app() -> Html {
     // The last fronts stay on screen while the sliders move (marked as such).
     let stale = rested != inputs;
     let dispatch = state.dispatcher();
-    let on_output = {
-        let d = dispatch.clone();
-        Callback::from(move |o| d.dispatch(ControlAction::SetOutput(o)))
-    };
-    let on_bump_chart = {
-        let d = dispatch.clone();
-        Callback::from(move |c| d.dispatch(ControlAction::SetBumpChart(c)))
-    };
+    // Made once: a new closure each render would re-render the panel it is given.
+    let on_output = use_callback(dispatch.clone(), |o, d| d.dispatch(ControlAction::SetOutput(o)));
+    let on_bump_chart = use_callback(dispatch.clone(), |c, d| d.dispatch(ControlAction::SetBumpChart(c)));
     let (car, control) = (state.car, state.control);
     html! {
         <main class="layout control" data-model={url::MODEL}>

@@ -22,6 +22,7 @@ fn from_location() -> (HalfCarState, Option<HalfCarPanel>) {
 /// The half car's page.
 #[function_component(HalfCarApp)]
 pub fn half_car_app() -> Html {
+    crate::perf::count_render("hc-app");
     let initial = use_memo((), |()| from_location());
     let state = use_reducer({
         let s = initial.0.clone();

@@ -101,7 +101,13 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
     });
     let flat =
         use_memo(car.filter(|_| props.panel == HalfCarPanel::Modes), |car| car.as_ref().map(|c| Rc::new(flat_ride(c))));
+    // The panels' callbacks made once (a new closure each render would differ from the last and
+    // re-render the panel on every change of the page).
     let d = props.dispatch.clone();
+    let on_output = use_callback(d.clone(), |o, d| d.dispatch(HalfCarAction::SetOutput(o)));
+    let on_overlay = use_callback(d.clone(), |on, d| d.dispatch(HalfCarAction::SetQuarterOverlay(on)));
+    let on_chart = use_callback(d.clone(), |c, d| d.dispatch(HalfCarAction::SetChart(c)));
+    let on_class = use_callback(d, |c, d| d.dispatch(HalfCarAction::SetClass(c)));
     let rms = (*rms).clone();
     let body = match (shown, (*modes).clone(), (*flat).clone()) {
         (None, ..) => placeholder(props.panel),
@@ -111,23 +117,12 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                 (HalfCarPanel::Equations, ..) => html! { <HalfCarEquations {car} speed_m_per_s={v} /> },
                 (HalfCarPanel::Modes, Some(modes), Some(flat)) => html! { <HalfCarModesPanel {car} {modes} {flat} /> },
                 (HalfCarPanel::Frf, Some(modes), _) => {
-                    let on_overlay = {
-                        let d = d.clone();
-                        Callback::from(move |on| d.dispatch(HalfCarAction::SetQuarterOverlay(on)))
-                    };
-                    let on_output = Callback::from(move |o| d.dispatch(HalfCarAction::SetOutput(o)));
                     html! { <HalfCarFrfPanel {car} {modes} speed_m_per_s={v} seat_m={s.seat_m} output={s.output} {on_output}
                     quarter_overlay={s.quarter_overlay} {on_overlay} /> }
                 }
-                (HalfCarPanel::Bump, ..) => {
-                    let on_chart = Callback::from(move |c| d.dispatch(HalfCarAction::SetChart(c)));
-                    html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} /> }
-                }
+                (HalfCarPanel::Bump, ..) => html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} /> },
                 (HalfCarPanel::Random, ..) => match rms {
-                    Some(rms) => {
-                        let on_class = Callback::from(move |c| d.dispatch(HalfCarAction::SetClass(c)));
-                        html! { <HalfCarRandomPanel {rms} {on_class} /> }
-                    }
+                    Some(rms) => html! { <HalfCarRandomPanel {rms} {on_class} /> },
                     None => placeholder(HalfCarPanel::Random),
                 },
                 (p, ..) => placeholder(p),

@@ -61,6 +61,7 @@ fn n(x: f64, scale: f64, digits: i32) -> String {
 /// The bump panel.
 #[function_component(HalfCarBumpPanel)]
 pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
+    crate::perf::count_render("hc-bump-panel");
     // A run and its chart cost several frames' worth of a drag: while a slider moves they follow
     // at most every BUMP_EVERY_MS (the last value always lands), the other panels every move.
     let input = use_throttled(props.input, BUMP_EVERY_MS);
@@ -199,6 +200,7 @@ impl PartialEq for PlaybackProps {
 /// re-renders this component alone (the chart draws only its cursor).
 #[function_component(HalfCarPlayback)]
 fn half_car_playback(props: &PlaybackProps) -> Html {
+    crate::perf::count_render("hc-playback");
     let (input, r) = (props.input, &props.run.0);
     let duration = r.duration_s();
     let playing = use_state(|| false);

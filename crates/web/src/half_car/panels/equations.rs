@@ -29,6 +29,27 @@ fn matrix_table(id: &'static str, name: &'static str, what: &'static str, m: &Ma
     }
 }
 
+/// Properties of [`HalfCarMatrices`].
+#[derive(Properties, PartialEq)]
+struct MatricesProps {
+    car: HalfCar,
+}
+
+/// M, C and K: the car's alone, so that a road slider (the speed, in the delay below them)
+/// does not lay the three tables out again.
+#[function_component(HalfCarMatrices)]
+fn half_car_matrices(props: &MatricesProps) -> Html {
+    crate::perf::count_render("hc-matrices");
+    let (m, c, k) = matrices(&props.car);
+    html! {
+        <div class="matrices" id="equations-math" tabindex="0" role="region" aria-label="The matrices M, C and K">
+            { matrix_table("hc-mass-matrix", "M", "mass (kg, kg·m²)", &m) }
+            { matrix_table("hc-damping-matrix", "C", "damping (N·s/m and its moments)", &c) }
+            { matrix_table("hc-stiffness-matrix", "K", "stiffness (N/m and its moments)", &k) }
+        </div>
+    }
+}
+
 /// Properties of [`HalfCarEquations`].
 #[derive(Properties, PartialEq)]
 pub struct HalfCarEquationsProps {
@@ -41,8 +62,8 @@ pub struct HalfCarEquationsProps {
 /// The equations panel.
 #[function_component(HalfCarEquations)]
 pub fn half_car_equations(props: &HalfCarEquationsProps) -> Html {
+    crate::perf::count_render("hc-equations-panel");
     let car = &props.car;
-    let (m, c, k) = matrices(car);
     let n = qcar_plot::ticks::format_number;
     let delay = car.wheelbase_m() / props.speed_m_per_s;
     html! {
@@ -52,11 +73,7 @@ pub fn half_car_equations(props: &HalfCarEquationsProps) -> Html {
             <p class="note">{ "z: the body's heave at the CG (up), θ: its pitch (nose up), zuf, zur: the wheels. \
                 Each axle's corner is the quarter car's: spring Ks, damper at the mean (Cc + Cr)/2 in these linear \
                 equations, tire Kt and Ct in contact; the body's point above the front axle is z + a θ, above the rear z − b θ." }</p>
-            <div class="matrices" id="equations-math" tabindex="0" role="region" aria-label="The matrices M, C and K">
-                { matrix_table("hc-mass-matrix", "M", "mass (kg, kg·m²)", &m) }
-                { matrix_table("hc-damping-matrix", "C", "damping (N·s/m and its moments)", &c) }
-                { matrix_table("hc-stiffness-matrix", "K", "stiffness (N/m and its moments)", &k) }
-            </div>
+            <HalfCarMatrices car={*car} />
             <p class="equation" id="hc-road-input">{ format!(
                 "F(t) = [0, 0, Ktf z0(t) + Ctf ż0(t), Ktr z0(t − τ) + Ctr ż0(t − τ)],  τ = L/V = {} m / {} km/h = {} s",
                 n(car.wheelbase_m()), kmh_text(props.speed_m_per_s), qcar_plot::ticks::format_number((delay * 1e4).round() / 1e4)

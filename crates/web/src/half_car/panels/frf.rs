@@ -55,6 +55,7 @@ fn hz(x: f64) -> String {
 /// The frequency response panel.
 #[function_component(HalfCarFrfPanel)]
 pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
+    crate::perf::count_render("hc-frf-panel");
     let (car, v, seat, output) = (props.car, props.speed_m_per_s, props.seat_m, props.output);
     // The chart's output only, without the peak search (heave's and pitch's ripple with the
     // delay: a peak every V/L Hz, each refined): the downloads compute everything when asked.

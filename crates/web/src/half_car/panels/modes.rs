@@ -39,6 +39,7 @@ pub struct HalfCarModesProps {
 /// The modes panel.
 #[function_component(HalfCarModesPanel)]
 pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
+    crate::perf::count_render("hc-modes-panel");
     let (modes, flat, car) = (&props.modes, &props.flat, props.car);
     let rows = modes.undamped.iter().map(|u| {
         let d = modes.damped.iter().find(|d| d.mode == u.mode);

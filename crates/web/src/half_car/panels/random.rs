@@ -29,6 +29,7 @@ fn sig(x: f64) -> String {
 /// The random-road panel.
 #[function_component(HalfCarRandomPanel)]
 pub fn half_car_random_panel(props: &HalfCarRandomProps) -> Html {
+    crate::perf::count_render("hc-random-panel");
     let r = &props.rms;
     let on_class = {
         let cb = props.on_class.clone();
