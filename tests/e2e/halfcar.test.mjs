@@ -1,12 +1,13 @@
 // The half car on the page: its own bundle, chosen by the model switch (model=half-car in the
 // link; the quarter car stays the default), its parameters in the URL under the CLI's flag
 // names, the sliders moving the equations, the modes and flat-ride card, the frequency response
-// with the wheelbase-filtering nulls moving with the speed, and the bump; a bad link value is
-// named; the downloads carry the CLI's JSON keys; axe finds nothing at either width.
+// with the wheelbase-filtering nulls moving with the speed (an axle's quarter car beside it),
+// the modes drawn and animated, and the bump; a bad link value is named; the downloads carry the CLI's JSON keys; axe finds nothing at either width.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { serveDist, launch, waitForDraws, screenshot, axe } from './harness.mjs';
+import { join } from 'node:path';
+import { serveDist, launch, waitForDraws, screenshot, axe, SHOTS } from './harness.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -137,7 +138,7 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
   }
 });
 
-test("the half car: an axle's quarter car beside its output, in the link", async () => {
+test("the half car: an axle's quarter car beside its output, in the link; the modes animated", async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {
     await page.goto(`${server.url}?model=half-car&frf=body_accel_front`);
@@ -149,6 +150,18 @@ test("the half car: an axle's quarter car beside its output, in the link", async
     // Heave has no quarter car: no switch for it.
     await page.locator('#hc-frf-output').selectOption('heave');
     await page.waitForFunction(() => !document.querySelector('#hc-quarter-overlay'));
+    // The modes drawn: pitch at its largest, then animated (the pitch changes sign), stopped.
+    await page.locator('#modes-panel').scrollIntoViewIfNeeded();
+    const pitchIndex = await page.locator('#hc-mode-choice option').evaluateAll((os) => os.findIndex((o) => o.textContent === 'pitch'));
+    assert.ok(pitchIndex >= 0, 'a pitch mode');
+    await page.locator('#hc-mode-choice').selectOption(String(pitchIndex));
+    await waitForDraws(page, '#hc-mode-chart');
+    const still = Number(await page.locator('#hc-mode-chart').getAttribute('data-pitch-mrad'));
+    assert.ok(Math.abs(still) > 5, `the pitch mode pitches: ${still} mrad`);
+    await page.locator('#hc-animate-modes').click();
+    await page.waitForFunction((p) => Number(document.querySelector('#hc-mode-chart')?.dataset.pitchMrad) * p < 0, still, { timeout: 10000 });
+    await page.locator('#hc-animate-modes').click();
+    await page.locator('#modes-panel').screenshot({ path: join(SHOTS, 'half-car-modes-1440.png') });
     assert.deepEqual(await axe(page), [], 'axe at 1440 px');
     assert.deepEqual(errors, []);
   } finally {

@@ -35,6 +35,10 @@ pub struct HalfCarFrame {
     pub road_x_m: Vec<f64>,
     /// Vertical exaggeration factor (≥ 1).
     pub exaggeration: f64,
+    /// A body point to mark, m ahead of the CG: a mode's centre of oscillation (`None`: none).
+    pub node_x_m: Option<f64>,
+    /// The first line of the picture's text (`None`: the time).
+    pub title: Option<String>,
 }
 
 /// Wheel centre and body heights at rest, m (the picture's layout).
@@ -108,12 +112,23 @@ pub fn draw_half_car<DB: DrawingBackend>(
         PALETTE[0].mix(0.85).filled(),
     )))?;
     cc.draw_series(std::iter::once(Circle::new((0.0, body_y(0.0)), (4.0 * scale) as u32, WHITE.filled())))?;
+    // The centre of oscillation: a mark under the body where it stays still (beyond the picture,
+    // at its edge with the distance said in the text).
+    let node = f.node_x_m.filter(|x| x.is_finite());
+    if let Some(x) = node {
+        let shown = x.clamp(x_mid - half_w + 0.1, x_mid + half_w - 0.1);
+        let y = body_y(shown) - BODY_H - 0.06;
+        cc.draw_series(std::iter::once(Polygon::new(
+            vec![(shown, y + 0.05), (shown - 0.06, y - 0.05), (shown + 0.06, y - 0.05)],
+            BLACK.filled(),
+        )))?;
+    }
 
     let size = 12.0 * scale;
     let left = Pos::new(HPos::Left, VPos::Top);
     let style = (FontFamily::SansSerif, size).into_font().color(&BLACK).pos(left);
     let mut lines = vec![
-        format!("t = {} s", format_sig(f.t_s, 3)),
+        f.title.clone().unwrap_or_else(|| format!("t = {} s", format_sig(f.t_s, 3))),
         format!("vertical motion and pitch ×{}", format_sig(ex, 2)),
         format!(
             "heave {} mm, pitch {} mrad (nose up +)",
@@ -121,6 +136,10 @@ pub fn draw_half_car<DB: DrawingBackend>(
             format_sig(f.pitch_rad * 1000.0, 3)
         ),
     ];
+    if let Some(x) = node {
+        let side = if x >= 0.0 { "ahead of" } else { "behind" };
+        lines.push(format!("▲ centre of oscillation {} m {side} the CG", format_sig(x.abs(), 3)));
+    }
     for (i, axle) in ["front", "rear"].into_iter().enumerate() {
         if !f.in_contact[i] {
             lines.push(format!("{axle} wheel airborne: tire force 0"));
@@ -152,6 +171,8 @@ mod tests {
             road_x_m: (0..=50).map(|i| -2.5 + 0.1 * i as f64).collect(),
             road_z_m: (0..=50).map(|i| if (20..30).contains(&i) { 0.05 } else { 0.0 }).collect(),
             exaggeration: 3.0,
+            node_x_m: None,
+            title: None,
         }
     }
 
@@ -169,5 +190,22 @@ mod tests {
             &svg[..200.min(svg.len())]
         );
         assert!(svg.contains("pitch 20"), "{}", svg.split("heave").nth(1).unwrap_or(""));
+    }
+
+    #[test]
+    fn a_mode_frame_marks_its_centre_and_says_where_it_is() {
+        let mut svg = String::new();
+        let f = HalfCarFrame { node_x_m: Some(-4.2), title: Some("Pitch 1.4 Hz".into()), ..frame(0.02) };
+        {
+            let root = SVGBackend::with_string(&mut svg, (600, 300)).into_drawing_area();
+            draw_half_car(&root, &f, 1.0).expect("draws");
+            root.present().expect("presents");
+        }
+        assert!(svg.contains("Pitch 1.4 Hz") && !svg.contains("t = 0.1"), "the title replaces the time");
+        assert!(
+            svg.contains("centre of oscillation 4.20 m behind the CG"),
+            "{}",
+            svg.split("centre").nth(1).unwrap_or("none")
+        );
     }
 }

@@ -71,6 +71,8 @@ pub fn frame_at(input: &HalfCarBumpInput, r: &HalfCarResponse, t_s: f64, exagger
         road_z_m,
         road_x_m,
         exaggeration,
+        node_x_m: None,
+        title: None,
     }
 }
 
@@ -79,6 +81,12 @@ pub fn frame_at(input: &HalfCarBumpInput, r: &HalfCarResponse, t_s: f64, exagger
 pub struct HalfCarCanvasProps {
     /// What to draw.
     pub frame: Rc<HalfCarFrame>,
+    /// The canvas's id.
+    #[prop_or(AttrValue::Static("hc-car-chart"))]
+    pub id: AttrValue,
+    /// What it shows, for a screen reader.
+    #[prop_or(AttrValue::Static("The half car over the bump: the body heaving and pitching on its two corners"))]
+    pub aria_label: AttrValue,
 }
 
 /// The schematic, drawn after each change at the device's resolution.
@@ -95,9 +103,9 @@ pub fn half_car_canvas(props: &HalfCarCanvasProps) -> Html {
     }
     html! {
         // The instant drawn, for the end-to-end tests (the picture itself is pixels).
-        <canvas ref={node} id="hc-car-chart" class="chart car" role="img"
+        <canvas ref={node} id={props.id.clone()} class="chart car" role="img"
             data-t={format!("{:.4}", props.frame.t_s)} data-pitch-mrad={format!("{:.3}", props.frame.pitch_rad * 1000.0)}
-            aria-label="The half car over the bump: the body heaving and pitching on its two corners" />
+            aria-label={props.aria_label.clone()} />
     }
 }
 

@@ -6,6 +6,7 @@ pub mod animation;
 pub mod bump;
 pub mod equations;
 pub mod frf;
+pub mod mode_picture;
 pub mod modes;
 pub mod random;
 

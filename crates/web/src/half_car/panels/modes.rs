@@ -80,6 +80,7 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
                 <tbody>{ for rows }</tbody>
             </table>
             </div>
+            <super::mode_picture::HalfCarModePicture {car} modes={modes.clone()} />
             <div class="flat-ride" id="flat-ride">
                 <h3>{ "Flat ride (Olley)" }</h3>
                 <p>{ format!(
