@@ -150,6 +150,12 @@ test("the half car: an axle's quarter car beside its output, in the link; the mo
     // Heave has no quarter car: no switch for it.
     await page.locator('#hc-frf-output').selectOption('heave');
     await page.waitForFunction(() => !document.querySelector('#hc-quarter-overlay'));
+    // The front axle's stops, folded at first: on, their gap in the link, the rear without them.
+    await page.locator('#axle-front details.nonlinear summary').click();
+    await page.locator('#bump-stops-front').check();
+    await page.locator('.param-number[data-key="stop-gap-compression-front"]').waitFor();
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('stop-gap-compression-front') !== null);
+    assert.equal(await page.locator('.param-number[data-key="stop-gap-compression-rear"]').count(), 0);
     // The modes drawn: pitch at its largest, then animated (the pitch changes sign), stopped.
     await page.locator('#modes-panel').scrollIntoViewIfNeeded();
     const pitchIndex = await page.locator('#hc-mode-choice option').evaluateAll((os) => os.findIndex((o) => o.textContent === 'pitch'));

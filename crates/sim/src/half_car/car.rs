@@ -281,7 +281,8 @@ impl HalfCar {
         }
     }
 
-    fn corner_mut(&mut self, axle: Axle) -> &mut AxleCorner {
+    /// One axle's corner, to edit (its values unchecked: [`HalfCar::validate`] after).
+    pub fn corner_mut(&mut self, axle: Axle) -> &mut AxleCorner {
         match axle {
             Axle::Front => &mut self.front,
             Axle::Rear => &mut self.rear,

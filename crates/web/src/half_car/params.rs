@@ -2,6 +2,7 @@
 //! quarter car's corner controls (Mu, Ks, Kt, Ct, Cc, Cr, log sliders), "rear same as front",
 //! the speed, the seat and the bump; the link. Every control comes from a table row.
 
+use qcar_sim::SuspensionParam;
 use qcar_sim::half_car::{BodyParam, CornerParam, HalfCarParam, SEAT_POSITION, half_car_presets, spec_of};
 use qcar_sim::{BumpParam, corner::Axle};
 use yew::prelude::*;
@@ -69,6 +70,31 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
         })
     };
     let preset = half_car_presets().into_iter().find(|p| p.car == car);
+    // An axle's two-stage damper and stops, folded unless one is on (the quarter car's rows).
+    let nonlinear = |a: Axle| {
+        let sus = car.corner(a).suspension;
+        let (two_stage, stops) = (sus.is_two_stage(), sus.has_stops());
+        let toggle = |make: fn(Axle, bool) -> HalfCarAction| {
+            let act = act.clone();
+            Callback::from(move |e: Event| act(make(a, checked(&e))))
+        };
+        let row = |p: SuspensionParam| slider(HalfCarParam::Corner(a, CornerParam::Suspension(p)));
+        html! {
+            <details class="nonlinear" open={two_stage || stops}>
+                <summary>{ "Two-stage damper and stops" }</summary>
+                <label class="check"><input type="checkbox" id={format!("two-stage-{}", a.key())} checked={two_stage}
+                    onchange={toggle(HalfCarAction::SetTwoStage)} />{ " two-stage damper (blow-off above a knee velocity)" }</label>
+                if two_stage {
+                    { for [SuspensionParam::KneeVelocity, SuspensionParam::HighSpeedRebound, SuspensionParam::HighSpeedCompression].map(row) }
+                }
+                <label class="check"><input type="checkbox" id={format!("bump-stops-{}", a.key())} checked={stops}
+                    onchange={toggle(HalfCarAction::SetStops)} />{ " bump stops (travel limits)" }</label>
+                if stops {
+                    { for [SuspensionParam::StopGapCompression, SuspensionParam::StopGapRebound, SuspensionParam::StopRate, SuspensionParam::StopCubic].map(row) }
+                }
+            </details>
+        }
+    };
     let axle = |a: Axle| {
         let shown = a == Axle::Front || !s.rear_same;
         let title = match (a, s.rear_same) {
@@ -81,6 +107,7 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
                 <fieldset class="axle" id={format!("axle-{}", a.key())}>
                     <legend>{ title }</legend>
                     { for CornerParam::all().filter(|c| matches!(c, CornerParam::Car(_))).map(|c| slider(HalfCarParam::Corner(a, c))) }
+                    { nonlinear(a) }
                 </fieldset>
             }
         })

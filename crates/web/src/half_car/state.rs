@@ -6,12 +6,12 @@
 use std::rc::Rc;
 
 use qcar_plot::HalfCarBumpChart;
-use qcar_sim::BumpParam;
 use qcar_sim::corner::Axle;
 use qcar_sim::half_car::{
     HalfCar, HalfCarBumpInput, HalfCarOutput, HalfCarParam, SEAT_POSITION, check_seat, half_car_preset,
 };
 use qcar_sim::iso8608::RoadClass;
+use qcar_sim::{BumpParam, SuspensionParam};
 use yew::Reducible;
 
 use crate::state::Entered;
@@ -78,6 +78,11 @@ pub enum HalfCarAction {
     SetClass(RoadClass),
     /// "Rear same as front": on copies the front corner to the rear.
     SetRearSame(bool),
+    /// An axle's two-stage damper on (its high-speed slopes at Cr and Cc) or off (with "rear
+    /// same as front", both axles').
+    SetTwoStage(Axle, bool),
+    /// An axle's bump and rebound stops on (at the table's default gaps) or off.
+    SetStops(Axle, bool),
     /// A preset's car, by key.
     ApplyPreset(String),
 }
@@ -121,6 +126,23 @@ pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), Stri
                 state.input.car.rear = state.input.car.front;
             }
         }
+        HalfCarAction::SetTwoStage(axle, on) | HalfCarAction::SetStops(axle, on) => {
+            let axles: Vec<Axle> = if state.rear_same { Axle::ALL.to_vec() } else { vec![axle] };
+            let two_stage = matches!(action, HalfCarAction::SetTwoStage(..));
+            for a in axles {
+                let corner = state.input.car.corner_mut(a);
+                let (cc, cr) = (corner.compression_damping_n_s_per_m, corner.rebound_damping_n_s_per_m);
+                let s = &mut corner.suspension;
+                if two_stage {
+                    s.high_speed_rebound_damping_n_s_per_m = on.then_some(cr);
+                    s.high_speed_compression_damping_n_s_per_m = on.then_some(cc);
+                } else {
+                    let gap = |p: SuspensionParam| on.then_some(p.spec().default);
+                    s.stop_gap_compression_m = gap(SuspensionParam::StopGapCompression);
+                    s.stop_gap_rebound_m = gap(SuspensionParam::StopGapRebound);
+                }
+            }
+        }
         HalfCarAction::ApplyPreset(key) => {
             let car = half_car_preset(&key).ok_or_else(|| format!("preset: no half car '{key}'"))?.car;
             state.input.car = car;
@@ -162,6 +184,23 @@ mod tests {
         assert!(msg.contains("ks-front") && msg.contains("1000"), "{msg}");
         let nan = both.clone().reduce(HalfCarAction::Set(HalfCarParam::Body(BodyParam::Mass), Ok(f64::NAN)));
         assert!(nan.notice.as_deref().is_some_and(|m| m.contains("mass")), "{:?}", nan.notice);
+    }
+
+    #[test]
+    fn each_axle_has_its_two_stage_damper_and_stops_and_rear_same_switches_both() {
+        let mut s = HalfCarState::default();
+        apply(&mut s, HalfCarAction::SetTwoStage(Axle::Front, true)).expect("on");
+        let f = s.car().front;
+        assert_eq!(f.suspension.high_speed_rebound_damping_n_s_per_m, Some(f.rebound_damping_n_s_per_m));
+        assert!(!s.car().rear.suspension.is_two_stage(), "the rear keeps its damper");
+        apply(&mut s, HalfCarAction::SetStops(Axle::Rear, true)).expect("on");
+        assert!(s.car().rear.suspension.has_stops() && !s.car().front.suspension.has_stops());
+        let link = super::super::url::encode(&s, None);
+        assert!(link.contains("crh-front=") && link.contains("stop-gap-compression-rear="), "{link}");
+        assert_eq!(super::super::url::decode(&link).0.input.car, s.input.car, "the link keeps them");
+        apply(&mut s, HalfCarAction::SetRearSame(true)).expect("on");
+        apply(&mut s, HalfCarAction::SetStops(Axle::Front, false)).expect("off");
+        assert!(!s.car().front.suspension.has_stops() && !s.car().rear.suspension.has_stops(), "both off");
     }
 
     #[test]
