@@ -175,6 +175,33 @@ test("the half car: an axle's quarter car beside its output, in the link; the mo
   }
 });
 
+test('the half car embedded: one panel with the controls its link lists; the embed code from the page', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car&embed=frf&controls=speed,ks-front&frf=pitch`);
+    await waitForDraws(page, '#hc-frf-chart');
+    assert.deepEqual(await page.locator('.param-number').evaluateAll((xs) => xs.map((x) => x.dataset.key)), ['ks-front', 'speed']);
+    assert.equal(await page.locator('#hc-preset').count(), 0, 'no preset in an embed');
+    assert.equal(await page.locator('.panel-slot').count(), 1, 'one panel');
+    assert.deepEqual(await axe(page), [], 'axe on the embed');
+    // The whole page writes the code: the panel, its controls and the car as it is.
+    await page.goto(`${server.url}?model=half-car&ks-rear=25000`);
+    await waitForDraws(page, '#hc-frf-chart');
+    await page.locator('#embed-code summary').click();
+    await page.locator('#embed-panel').selectOption('bump');
+    await page.locator('#embed-controls').fill('speed, height');
+    await page.locator('#embed-controls').press('Tab');
+    await page.locator('#copy-embed').click();
+    const code = await page.locator('#embed-snippet').inputValue();
+    for (const needle of ['<iframe src="', 'model=half-car', 'ks-rear=25000', 'embed=bump&amp;controls=speed%2Cheight', 'qcar-lab:height']) {
+      assert.ok(code.includes(needle), `${needle} in ${code}`);
+    }
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('a bad half-car link names the field and its range, and the page still works', async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {

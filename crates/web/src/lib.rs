@@ -36,7 +36,7 @@ pub fn start() {
     // An embedded panel tells its parent page its height (publish.rs documents the message).
     let query = crate::dom::location_query();
     if let Some(panel) = url::decode(query.trim_start_matches('?')).1.panel {
-        publish::start_height_reports(panel);
+        publish::start_height_reports(panel.key());
     }
     mount::<App>();
 }

@@ -53,12 +53,15 @@ fn html_escape(text: &str) -> String {
 /// of the page at `page_url` (origin and path, no query) in the current state.
 pub fn embed_code(state: &AppState, page_url: &str, panel: Panel, controls: &[String]) -> String {
     let embed = Embed { panel: Some(panel), controls: (!controls.is_empty()).then(|| controls.to_vec()) };
-    let src = format!("{page_url}?{}", url::encode(state, &embed));
+    iframe_code(&format!("{page_url}?{}", url::encode(state, &embed)), panel.title(), fallback_height_px(panel))
+}
+
+/// The iframe of the page at `src` titled "Quarter-Car Lab: `title`", `height_px` high until
+/// the resize script ([`RESIZE_SCRIPT`], after it) hears its height: any model's embed code.
+pub fn iframe_code(src: &str, title: &str, height_px: u32) -> String {
     format!(
-        "<iframe src=\"{}\" title=\"Quarter-Car Lab: {}\" width=\"100%\" height=\"{}\" style=\"border:0\" loading=\"lazy\"></iframe>\n{RESIZE_SCRIPT}",
-        html_escape(&src),
-        panel.title(),
-        fallback_height_px(panel)
+        "<iframe src=\"{}\" title=\"Quarter-Car Lab: {title}\" width=\"100%\" height=\"{height_px}\" style=\"border:0\" loading=\"lazy\"></iframe>\n{RESIZE_SCRIPT}",
+        html_escape(src)
     )
 }
 
@@ -69,7 +72,7 @@ pub fn parse_controls(text: &str) -> Vec<String> {
 
 /// In an embedded page (inside a frame), reports the document's height to the parent now and
 /// whenever it changes (a `ResizeObserver` on the root element). Does nothing at top level.
-pub fn start_height_reports(panel: Panel) {
+pub fn start_height_reports(panel_key: &'static str) {
     let Some(window) = web_sys::window() else { return };
     let framed = window.parent().ok().flatten().is_some_and(|p| !js_sys::Object::is(&p, &window));
     if !framed {
@@ -87,7 +90,7 @@ pub fn start_height_reports(panel: Panel) {
         last.set(height);
         let msg = js_sys::Object::new();
         let set = |k: &str, v: wasm_bindgen::JsValue| js_sys::Reflect::set(&msg, &k.into(), &v).is_ok();
-        if set("type", HEIGHT_MESSAGE_TYPE.into()) && set("height", height.into()) && set("panel", panel.key().into()) {
+        if set("type", HEIGHT_MESSAGE_TYPE.into()) && set("height", height.into()) && set("panel", panel_key.into()) {
             if let Ok(Some(parent)) = w.parent() {
                 let _ = parent.post_message(&msg, "*");
             }

@@ -10,7 +10,7 @@ use super::state::HalfCarState;
 use super::url;
 use crate::hooks::use_query_sync;
 
-fn from_location() -> (HalfCarState, Option<HalfCarPanel>) {
+fn from_location() -> (HalfCarState, Option<url::HalfCarEmbed>) {
     let query = crate::dom::location_query();
     let (mut state, embed, notices) = url::decode(&query);
     if !notices.is_empty() {
@@ -28,16 +28,16 @@ pub fn half_car_app() -> Html {
         let s = initial.0.clone();
         move || s
     });
-    let embed = initial.1;
-    use_query_sync(url::encode(&HalfCarState { notice: None, ..(*state).clone() }, embed));
+    let embed = initial.1.clone();
+    use_query_sync(url::encode(&HalfCarState { notice: None, ..(*state).clone() }, embed.as_ref()));
     let dispatch = state.dispatcher();
     // The panels at the top of the page (or the one embedded) guess they are seen.
     let panel = |p: HalfCarPanel| -> Html {
         let top = embed.is_some() || matches!(p, HalfCarPanel::Equations | HalfCarPanel::Modes | HalfCarPanel::Frf);
         html! { <HalfCarSlot key={p.key()} panel={p} state={(*state).clone()} dispatch={dispatch.clone()} {top} /> }
     };
-    let params = html! { <HalfCarParams state={(*state).clone()} dispatch={dispatch.clone()} /> };
-    match embed {
+    let params = html! { <HalfCarParams state={(*state).clone()} dispatch={dispatch.clone()} embed={embed.clone()} /> };
+    match embed.as_ref().map(|e| e.panel) {
         None => html! {
             <main class="layout half-car" data-model={url::MODEL}>
                 <header class="masthead">

@@ -20,5 +20,9 @@ pub use app::HalfCarApp;
 pub fn start() {
     crate::perf::mark("qcar:start");
     crate::panic::install();
+    // An embedded panel tells its parent page its height (crate::publish documents the message).
+    if let Some(e) = url::decode(&crate::dom::location_query()).1 {
+        crate::publish::start_height_reports(e.panel.key());
+    }
     crate::mount::<HalfCarApp>();
 }

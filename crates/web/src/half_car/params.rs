@@ -1,13 +1,17 @@
 //! The half car's controls: a preset, the body (M, Iy, a, b), one group per axle with the
 //! quarter car's corner controls (Mu, Ks, Kt, Ct, Cc, Cr, log sliders), "rear same as front",
-//! the speed, the seat and the bump; the link. Every control comes from a table row.
+//! the speed, the seat and the bump; the link and the embed code. In an embed, only the
+//! controls its link lists (`controls=`). Every control comes from a table row.
 
 use qcar_sim::SuspensionParam;
 use qcar_sim::half_car::{BodyParam, CornerParam, HalfCarParam, SEAT_POSITION, half_car_presets, spec_of};
 use qcar_sim::{BumpParam, corner::Axle};
 use yew::prelude::*;
 
+use super::panels::HalfCarPanel;
 use super::state::{HalfCarAction, HalfCarState};
+use super::url::HalfCarEmbed;
+use crate::components::export_bar::static_note;
 use crate::components::param_slider::ParamSlider;
 use crate::components::params_frame::params_frame;
 use crate::dom::{checked, copy_to_clipboard, select_value};
@@ -20,6 +24,20 @@ pub struct HalfCarParamsProps {
     pub state: HalfCarState,
     /// The reducer's dispatcher.
     pub dispatch: UseReducerDispatcher<HalfCarState>,
+    /// The embed the page shows (`None`: the whole page).
+    #[prop_or_default]
+    pub embed: Option<HalfCarEmbed>,
+}
+
+/// A fixed height (px) for a half-car embed's iframe before the resize script hears its height.
+fn fallback_height_px(panel: HalfCarPanel) -> u32 {
+    match panel {
+        HalfCarPanel::Equations => 900,
+        HalfCarPanel::Modes => 1500,
+        HalfCarPanel::Frf => 1000,
+        HalfCarPanel::Bump => 1500,
+        HalfCarPanel::Random => 1000,
+    }
 }
 
 /// The controls.
@@ -31,7 +49,14 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
         let d = props.dispatch.clone();
         move |a: HalfCarAction| d.dispatch(a)
     };
+    let embedded = props.embed.is_some();
+    let controls = props.embed.as_ref().and_then(|e| e.controls.clone());
+    let shows = |key: &str| controls.as_ref().is_none_or(|c| c.iter().any(|k| k == key));
+    let shows_param = |p: HalfCarParam| shows(spec_of(p).key);
     let slider = |p: HalfCarParam| {
+        if !shows_param(p) {
+            return html! {};
+        }
         let act = act.clone();
         let spec = spec_of(p);
         let on_change = Callback::from(move |v| act(HalfCarAction::Set(p, v)));
@@ -43,6 +68,9 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
         html! { <ParamSlider key={spec.key} {spec} {label} value={car.get(p).unwrap_or(spec.default)} {on_change} /> }
     };
     let bump_slider = |p: BumpParam, display| {
+        if !shows(p.spec().key) {
+            return html! {};
+        }
         let act = act.clone();
         let on_change = Callback::from(move |v| act(HalfCarAction::SetBump(p, v)));
         let value = s.input.value(p);
@@ -79,6 +107,11 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
             Callback::from(move |e: Event| act(make(a, checked(&e))))
         };
         let row = |p: SuspensionParam| slider(HalfCarParam::Corner(a, CornerParam::Suspension(p)));
+        let any =
+            SuspensionParam::ALL.into_iter().any(|p| shows_param(HalfCarParam::Corner(a, CornerParam::Suspension(p))));
+        if controls.is_some() && !any {
+            return html! {};
+        }
         html! {
             <details class="nonlinear" open={two_stage || stops}>
                 <summary>{ "Two-stage damper and stops" }</summary>
@@ -102,7 +135,8 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
             (Axle::Front, false) => "Front axle",
             _ => "Rear axle",
         };
-        shown.then(|| {
+        let any = CornerParam::all().any(|c| shows_param(HalfCarParam::Corner(a, c)));
+        (shown && any).then(|| {
             html! {
                 <fieldset class="axle" id={format!("axle-{}", a.key())}>
                     <legend>{ title }</legend>
@@ -114,9 +148,45 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
     };
     let notice = s.notice.clone().map(|n| html! { <div class="notice" role="alert" id="notice">{ n }</div> });
     let folded = use_state(|| false);
+    let body_shown = BodyParam::ALL.into_iter().any(|b| shows_param(HalfCarParam::Body(b)));
+    let road_shown = ["speed", SEAT_POSITION.key, "height", "length"].into_iter().any(shows);
+    // The embed code: a panel, its controls (keys), copied with the page's current state.
+    let embed_panel = use_state(|| HalfCarPanel::Frf);
+    let embed_controls = use_state(String::new);
+    let embed_shown = use_state(|| None::<String>);
+    let on_embed_panel = {
+        let embed_panel = embed_panel.clone();
+        Callback::from(move |e: Event| {
+            if let Some(p) = HalfCarPanel::ALL.into_iter().find(|p| p.key() == select_value(&e)) {
+                embed_panel.set(p);
+            }
+        })
+    };
+    let on_embed_controls = {
+        let embed_controls = embed_controls.clone();
+        Callback::from(move |e: Event| embed_controls.set(crate::dom::input_value(&e)))
+    };
+    let on_copy_embed = {
+        let (embed_panel, embed_controls, embed_shown) =
+            (embed_panel.clone(), embed_controls.clone(), embed_shown.clone());
+        let s = HalfCarState { notice: None, ..s.clone() };
+        Callback::from(move |_: MouseEvent| {
+            let listed = crate::publish::parse_controls(&embed_controls);
+            let embed = HalfCarEmbed { panel: *embed_panel, controls: (!listed.is_empty()).then_some(listed) };
+            let src = format!("{}?{}", crate::dom::page_url(), super::url::encode(&s, Some(&embed)));
+            let code = crate::publish::iframe_code(
+                &src,
+                &format!("the half car, {}", embed.panel.title()),
+                fallback_height_px(embed.panel),
+            );
+            copy_to_clipboard(&code);
+            embed_shown.set(Some(code));
+        })
+    };
     let body = html! {
         <>
             { for notice }
+            if !embedded {
             <label class="row">{ "Preset " }
                 <select id="hc-preset" onchange={on_preset}>
                     <option value="" selected={preset.is_none()} disabled=true>{ "(edited)" }</option>
@@ -126,24 +196,53 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
                 </select>
             </label>
             { for preset.map(|p| html! { <p class="note" id="preset-source">{ format!("Source: {}", p.source) }</p> }) }
+            }
+            if body_shown {
             <h3>{ "Body (one side of the car)" }</h3>
             { for BodyParam::ALL.into_iter().map(|b| slider(HalfCarParam::Body(b))) }
             <p class="note">{ format!("Wheelbase L = a + b = {} m; dynamic index Iy/(M a b) = {}.",
                 qcar_plot::ticks::format_number(car.wheelbase_m()),
                 qcar_plot::ticks::format_number((car.dynamic_index() * 1000.0).round() / 1000.0)) }</p>
+            }
+            if controls.is_none() {
             <label class="check"><input type="checkbox" id="rear-same" checked={s.rear_same} onchange={on_same} />
                 { " rear same as front (edit both axles at once)" }</label>
+            }
             { for axle(Axle::Front) }
             { for axle(Axle::Rear) }
+            if road_shown {
             <h3>{ "Road and seat" }</h3>
+            }
             { bump_slider(BumpParam::Speed, Some(KMH)) }
-            <ParamSlider spec={&SEAT_POSITION} value={s.seat_m} on_change={on_seat} />
+            if shows(SEAT_POSITION.key) {
+                <ParamSlider spec={&SEAT_POSITION} value={s.seat_m} on_change={on_seat} />
+            }
             { bump_slider(BumpParam::Height, Some(MM)) }
             { bump_slider(BumpParam::Length, None) }
             <p><button type="button" id="copy-link" onclick={on_copy}>{ "Copy link" }</button></p>
             { for (*link_shown).clone().map(|l| html! {
                 <p class="note">{ "Link: " }<input type="text" id="permalink" readonly=true value={l} /></p>
             }) }
+            if !embedded {
+            <details class="embed-code" id="embed-code">
+                <summary>{ "Embed in course notes" }</summary>
+                <label class="row">{ "Panel " }
+                    <select id="embed-panel" onchange={on_embed_panel}>
+                        { for HalfCarPanel::ALL.into_iter().map(|p| html! {
+                            <option value={p.key()} selected={*embed_panel == p}>{ p.title() }</option>
+                        }) }
+                    </select>
+                </label>
+                <label class="row">{ "Controls (keys, optional) " }
+                    <input type="text" id="embed-controls" placeholder="e.g. speed, ks-front, ks-rear" value={(*embed_controls).clone()} onchange={on_embed_controls} />
+                </label>
+                <button type="button" id="copy-embed" onclick={on_copy_embed}>{ "Copy embed code" }</button>
+                if let Some(code) = (*embed_shown).clone() {
+                    { static_note("embed-note", "note") }
+                    <textarea id="embed-snippet" readonly=true rows="8" value={code} />
+                }
+            </details>
+            }
         </>
     };
     params_frame(&folded, body)

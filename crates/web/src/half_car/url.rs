@@ -1,7 +1,7 @@
 //! The half car's permalinks: `model=half-car`, then every car parameter under the CLI's flag
 //! name (`mass`, `iy`, `a`, `b`, `ks-front`, `cr-rear`, … from the table), the bump test's
 //! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `quarter=1`: the axle's quarter car beside it, `chart`:
-//! a bump chart key, `class`: the random road's), `rear-same=1` and `embed`. Only what differs from the default car is
+//! a bump chart key, `class`: the random road's), `rear-same=1`, `embed` and `controls` (an embed's controls, their keys). Only what differs from the default car is
 //! written, so a link stays short; state → URL → state is the identity.
 //!
 //! Decoding never fails: an unknown key is ignored, a bad value keeps that field's default and
@@ -24,8 +24,25 @@ fn num(x: f64) -> String {
     format!("{x}")
 }
 
+/// One panel shown alone (`embed=`) and, if listed (`controls=`, the controls' keys), only
+/// those controls beside it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarEmbed {
+    /// The panel.
+    pub panel: HalfCarPanel,
+    /// The controls shown (`None`: every one).
+    pub controls: Option<Vec<String>>,
+}
+
+impl HalfCarEmbed {
+    /// The panel alone with every control.
+    pub fn of(panel: HalfCarPanel) -> Self {
+        Self { panel, controls: None }
+    }
+}
+
 /// The query of `state` (without `?`), `embed` naming one panel shown alone.
-pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
+pub fn encode(state: &HalfCarState, embed: Option<&HalfCarEmbed>) -> String {
     let default = HalfCarState::default();
     let mut q = form_urlencoded::Serializer::new(String::new());
     q.append_pair("model", MODEL);
@@ -54,17 +71,20 @@ pub fn encode(state: &HalfCarState, embed: Option<HalfCarPanel>) -> String {
     if state.rear_same {
         q.append_pair("rear-same", "1");
     }
-    if let Some(p) = embed {
-        q.append_pair("embed", p.key());
+    if let Some(e) = embed {
+        q.append_pair("embed", e.panel.key());
+        if let Some(c) = &e.controls {
+            q.append_pair("controls", &c.join(","));
+        }
     }
     q.finish()
 }
 
 /// The state a query asks for, the panel it embeds and a notice per bad value.
-pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) {
+pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarEmbed>, Vec<String>) {
     let mut state = HalfCarState::default();
     let (pairs, mut notices) = crate::url::query_pairs(query);
-    let mut embed = None;
+    let (mut embed, mut controls) = (None, None);
     let (mut seat, mut rear_same) = (None, false);
     for (k, v) in pairs {
         let action = if let Some(p) = param_of_key(&k) {
@@ -106,6 +126,10 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) 
                     rear_same = v == "1";
                     None
                 }
+                "controls" => {
+                    controls = Some(crate::publish::parse_controls(&v));
+                    None
+                }
                 "embed" => {
                     embed = HalfCarPanel::ALL.into_iter().find(|p| p.key() == v);
                     if embed.is_none() {
@@ -130,6 +154,7 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarPanel>, Vec<String>) 
     {
         notices.push(msg);
     }
+    let embed = embed.map(|panel| HalfCarEmbed { panel, controls });
     (state, embed, notices)
 }
 
@@ -152,13 +177,15 @@ mod tests {
         s.class = RoadClass::E;
         s.rear_same = true;
         s.quarter_overlay = true;
-        let q = encode(&s, Some(HalfCarPanel::Frf));
+        let embed = HalfCarEmbed { panel: HalfCarPanel::Frf, controls: Some(vec!["speed".into(), "cr-rear".into()]) };
+        let q = encode(&s, Some(&embed));
+        assert!(q.contains("embed=frf&controls=speed%2Ccr-rear"), "{q}");
         assert!(q.contains("quarter=1"), "{q}");
         assert!(q.starts_with("model=half-car&"), "{q}");
         assert!(q.contains("cr-rear=2345.5") && q.contains("speed=17.25") && q.contains("seat=-0.4"), "{q}");
         assert!(!q.contains("ks-front") && q.contains("class=E"), "defaults are not written: {q}");
-        let (back, embed, notices) = decode(&q);
-        assert_eq!((back, embed, notices), (s, Some(HalfCarPanel::Frf), vec![]));
+        let (back, embed_back, notices) = decode(&q);
+        assert_eq!((back, embed_back, notices), (s, Some(embed), vec![]));
     }
 
     #[test]
