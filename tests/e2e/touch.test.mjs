@@ -1,4 +1,4 @@
-// Touch as well as the mouse (a 390×844 phone): a press on a chart shows the read-out; a
+// Touch as well as the mouse (a 390×844 phone), on the quarter car and the half car: a press on a chart shows the read-out; a
 // horizontal drag on a bump chart seeks the time cursor; a vertical one still
 // scrolls the page (touch-action: pan-y). Trusted touch input through CDP.
 import { test, before, after } from 'node:test';
@@ -92,6 +92,54 @@ test('phone: every slider and the chart it moves are on screen together, no page
     await page.locator('#fold-params').click();
     const h = await page.locator('.params').evaluate((e) => e.getBoundingClientRect().height);
     assert.ok(h < 80, `folded strip ${h} px`);
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('touch on the half car (390×844): a sideways drag on the bump chart seeks, an upward one scrolls, a slider follows a finger, nothing overflows sideways', async () => {
+  const { page, errors, close } = await launch({ width: 390, height: 844, touch: true });
+  try {
+    await page.goto(`${server.url}?model=half-car`);
+    await waitForDraws(page, '#hc-bump-chart-canvas');
+    assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= 390), 'no sideways overflow');
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+    const time = () => page.locator('#hc-time').evaluate((e) => Number(e.value));
+
+    const chart = page.locator('#hc-bump-chart-canvas');
+    await chart.scrollIntoViewIfNeeded();
+    await sleep(300);
+    assert.equal(await chart.evaluate((c) => getComputedStyle(c).touchAction), 'pan-y');
+    const box = await chart.boundingBox();
+    const [x, y] = [box.x + box.width * 0.3, box.y + box.height * 0.5];
+    const t1 = await time();
+    await touch('touchStart', x, y);
+    for (let i = 1; i <= 10; i++) { await touch('touchMove', x + 12 * i, y); await sleep(16); }
+    await touch('touchEnd', x + 120, y);
+    await sleep(100);
+    const t2 = await time();
+    assert.ok(t2 > t1 + 0.1, `a sideways drag seeks: ${t1} → ${t2}`);
+    const scrollBefore = await page.evaluate(() => window.scrollY);
+    await touch('touchStart', x, y + 40);
+    for (let i = 1; i <= 10; i++) { await touch('touchMove', x, y + 40 - 20 * i); await sleep(16); }
+    await touch('touchEnd', x, y - 160);
+    await sleep(400);
+    assert.ok((await page.evaluate(() => window.scrollY)) > scrollBefore + 50, 'the page scrolled');
+
+    // The speed slider under a finger: its value and the link follow.
+    const slider = page.locator('#param-speed');
+    await slider.scrollIntoViewIfNeeded();
+    await sleep(200);
+    const s = await slider.boundingBox();
+    const before = await slider.inputValue();
+    const [sx, sy] = [s.x + s.width * 0.2, s.y + s.height / 2];
+    await touch('touchStart', sx, sy);
+    for (let i = 1; i <= 8; i++) { await touch('touchMove', sx + 15 * i, sy); await sleep(16); }
+    await touch('touchEnd', sx + 120, sy);
+    await page.waitForFunction((b) => document.querySelector('#param-speed').value !== b, before);
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('speed') !== null);
     assert.deepEqual(errors, []);
   } finally {
     await close();
