@@ -150,6 +150,25 @@ test("the half car: an axle's quarter car beside its output, in the link; the mo
     // Heave has no quarter car: no switch for it.
     await page.locator('#hc-frf-output').selectOption('heave');
     await page.waitForFunction(() => !document.querySelector('#hc-quarter-overlay'));
+    // A pinned car: drawn dashed beside the edited one on the response and over the bump, and
+    // carried by the link under b.
+    await page.locator('#pin').click();
+    await page.locator('.param-number[data-key="ks-front"]').fill('30000');
+    await page.locator('.param-number[data-key="ks-front"]').press('Enter');
+    await page.waitForFunction(() => {
+      const q = new URLSearchParams(location.search);
+      return q.get('b.mass') !== null && q.get('b.ks-front') !== q.get('ks-front') && q.get('ks-front') === '30000';
+    });
+    const svgOf = async (sel) => {
+      const [d] = await Promise.all([page.waitForEvent('download'), page.locator(sel).click()]);
+      return readFile(await d.path(), 'utf8');
+    };
+    assert.match(await svgOf('#hc-frf-export button[data-export="SVG"]'), /\(baseline\)/, 'the response draws the baseline');
+    await page.locator('#bump-panel').scrollIntoViewIfNeeded();
+    await waitForDraws(page, '#hc-bump-chart-canvas');
+    assert.match(await svgOf('#hc-bump-export button[data-export="SVG"]'), /\(baseline\)/, 'the bump draws the baseline');
+    await page.locator('#unpin').click();
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('b.mass') === null);
     // The front axle's stops, folded at first: on, their gap in the link, the rear without them.
     await page.locator('#axle-front details.nonlinear summary').click();
     await page.locator('#bump-stops-front').check();

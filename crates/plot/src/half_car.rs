@@ -74,6 +74,30 @@ fn bands(r: &HalfCarResponse) -> Vec<Band> {
 
 /// One half-car bump chart.
 pub fn half_car_bump_chart(which: HalfCarBumpChart, r: &HalfCarResponse, s: &Traces) -> Chart {
+    half_car_bump_chart_with(which, r, s, None)
+}
+
+/// [`half_car_bump_chart`] with a pinned design's run (`baseline`: its traces) drawn dashed
+/// beside each line but the road's, its legend entries marked "(baseline)".
+pub fn half_car_bump_chart_with(
+    which: HalfCarBumpChart,
+    r: &HalfCarResponse,
+    s: &Traces,
+    baseline: Option<&Traces>,
+) -> Chart {
+    let mut chart = half_car_bump_series(which, r, s);
+    if let Some(b) = baseline {
+        let base = half_car_bump_series(which, r, b);
+        chart.series.extend(base.series.into_iter().filter(|x| !x.label.starts_with("road")).map(|x| Series {
+            label: format!("{} (baseline)", x.label),
+            dashed: true,
+            ..x
+        }));
+    }
+    chart
+}
+
+fn half_car_bump_series(which: HalfCarBumpChart, r: &HalfCarResponse, s: &Traces) -> Chart {
     let t = &s.t_s;
     let pair = |front: &str, rear: &str, scale: f64, what: &str| {
         vec![

@@ -34,7 +34,7 @@ pub use damper::{damper_fv_chart, damper_fv_csv};
 pub use design_map::design_map_chart;
 pub use designs::{DesignNames, design_names};
 pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart, report_view_chart};
-pub use half_car::{HalfCarBumpChart, half_car_bump_chart, half_car_frf_chart};
+pub use half_car::{HalfCarBumpChart, half_car_bump_chart, half_car_bump_chart_with, half_car_frf_chart};
 pub use half_car_frame::{HalfCarFrame, draw_half_car};
 pub use modes::draw_modes;
 pub use profile::{iri_segments_chart, profile_chart};

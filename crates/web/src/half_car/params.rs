@@ -88,6 +88,10 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
         let act = act.clone();
         Callback::from(move |e: Event| act(HalfCarAction::ApplyPreset(select_value(&e))))
     };
+    let on_pin = |on: bool| {
+        let act = act.clone();
+        Callback::from(move |_: MouseEvent| act(HalfCarAction::PinBaseline(on)))
+    };
     let link_shown = use_state(|| None::<String>);
     let on_copy = {
         let (link_shown, s) = (link_shown.clone(), HalfCarState { notice: None, ..s.clone() });
@@ -219,7 +223,17 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
             }
             { bump_slider(BumpParam::Height, Some(MM)) }
             { bump_slider(BumpParam::Length, None) }
-            <p><button type="button" id="copy-link" onclick={on_copy}>{ "Copy link" }</button></p>
+            <div class="buttons">
+                if s.baseline.is_some() {
+                    <button type="button" id="unpin" onclick={on_pin(false)}>{ "Clear baseline" }</button>
+                } else {
+                    <button type="button" id="pin" onclick={on_pin(true)}>{ "Pin as baseline" }</button>
+                }
+                <button type="button" id="copy-link" onclick={on_copy}>{ "Copy link" }</button>
+            </div>
+            if s.baseline.is_some() {
+                <p class="note" id="baseline-note">{ "Baseline pinned: the pinned car drawn dashed on the frequency response and over the bump (the same road and speed)." }</p>
+            }
             { for (*link_shown).clone().map(|l| html! {
                 <p class="note">{ "Link: " }<input type="text" id="permalink" readonly=true value={l} /></p>
             }) }

@@ -39,9 +39,10 @@ fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
             seat_m: s.seat_m,
             output: s.output,
             quarter_overlay: s.quarter_overlay,
+            baseline: s.baseline,
             ..d
         },
-        HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, ..d },
+        HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, baseline: s.baseline, ..d },
         HalfCarPanel::Random => HalfCarState { input: car_and_speed, seat_m: s.seat_m, class: s.class, ..d },
     }
 }
@@ -118,9 +119,11 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                 (HalfCarPanel::Modes, Some(modes), Some(flat)) => html! { <HalfCarModesPanel {car} {modes} {flat} /> },
                 (HalfCarPanel::Frf, Some(modes), _) => {
                     html! { <HalfCarFrfPanel {car} {modes} speed_m_per_s={v} seat_m={s.seat_m} output={s.output} {on_output}
-                    quarter_overlay={s.quarter_overlay} {on_overlay} /> }
+                    quarter_overlay={s.quarter_overlay} {on_overlay} baseline={s.baseline} /> }
                 }
-                (HalfCarPanel::Bump, ..) => html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} /> },
+                (HalfCarPanel::Bump, ..) => {
+                    html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} baseline={s.baseline} /> }
+                }
                 (HalfCarPanel::Random, ..) => match rms {
                     Some(rms) => html! { <HalfCarRandomPanel {rms} {on_class} /> },
                     None => placeholder(HalfCarPanel::Random),

@@ -33,6 +33,9 @@ pub struct HalfCarState {
     pub class: RoadClass,
     /// Every axle control edits both axles.
     pub rear_same: bool,
+    /// A pinned car, drawn dashed beside the current one on the frequency response and the
+    /// bump (same road and speed).
+    pub baseline: Option<HalfCar>,
     /// The last message for the user (a refused value, a bad link).
     pub notice: Option<String>,
 }
@@ -47,6 +50,7 @@ impl Default for HalfCarState {
             chart: HalfCarBumpChart::Displacement,
             class: RoadClass::C,
             rear_same: false,
+            baseline: None,
             notice: None,
         }
     }
@@ -85,6 +89,8 @@ pub enum HalfCarAction {
     SetStops(Axle, bool),
     /// A preset's car, by key.
     ApplyPreset(String),
+    /// Keep the current car as the baseline (`false`: drop it).
+    PinBaseline(bool),
 }
 
 /// The seat kept on the body when a or b changes.
@@ -143,6 +149,7 @@ pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), Stri
                 }
             }
         }
+        HalfCarAction::PinBaseline(on) => state.baseline = on.then_some(state.input.car),
         HalfCarAction::ApplyPreset(key) => {
             let car = half_car_preset(&key).ok_or_else(|| format!("preset: no half car '{key}'"))?.car;
             state.input.car = car;

@@ -1,7 +1,7 @@
 //! The half car's permalinks: `model=half-car`, then every car parameter under the CLI's flag
 //! name (`mass`, `iy`, `a`, `b`, `ks-front`, `cr-rear`, … from the table), the bump test's
 //! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `quarter=1`: the axle's quarter car beside it, `chart`:
-//! a bump chart key, `class`: the random road's), `rear-same=1`, `embed` and `controls` (an embed's controls, their keys). Only what differs from the default car is
+//! a bump chart key, `class`: the random road's), `rear-same=1`, the baseline (`b.` + a car key, every one when pinned), `embed` and `controls` (an embed's controls, their keys). Only what differs from the default car is
 //! written, so a link stays short; state → URL → state is the identity.
 //!
 //! Decoding never fails: an unknown key is ignored, a bad value keeps that field's default and
@@ -9,7 +9,7 @@
 
 use qcar_plot::HalfCarBumpChart;
 use qcar_sim::BumpParam;
-use qcar_sim::half_car::{HalfCarOutput, SEAT_POSITION, half_car_params, param_of_key, spec_of};
+use qcar_sim::half_car::{HalfCar, HalfCarOutput, SEAT_POSITION, half_car_params, param_of_key, spec_of};
 use qcar_sim::iso8608::RoadClass;
 
 use super::panels::HalfCarPanel;
@@ -71,6 +71,14 @@ pub fn encode(state: &HalfCarState, embed: Option<&HalfCarEmbed>) -> String {
     if state.rear_same {
         q.append_pair("rear-same", "1");
     }
+    // The baseline: every value of the pinned car under `b.` (a default car pinned too).
+    if let Some(b) = &state.baseline {
+        for (p, spec) in half_car_params() {
+            if let Some(v) = b.get(*p) {
+                q.append_pair(&format!("b.{}", spec.key), &num(v));
+            }
+        }
+    }
     if let Some(e) = embed {
         q.append_pair("embed", e.panel.key());
         if let Some(c) = &e.controls {
@@ -86,7 +94,20 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarEmbed>, Vec<String>) 
     let (pairs, mut notices) = crate::url::query_pairs(query);
     let (mut embed, mut controls) = (None, None);
     let (mut seat, mut rear_same) = (None, false);
+    let mut base: Option<HalfCar> = None;
     for (k, v) in pairs {
+        if let Some(bkey) = k.strip_prefix("b.") {
+            // Only a known parameter key pins a baseline (an unknown `b.x` is ignored like any
+            // unknown key); a bad value is named and the default kept.
+            if let Some(p) = param_of_key(bkey) {
+                let car = base.get_or_insert_with(HalfCar::default);
+                match parsed(spec_of(p), &v).and_then(|x| car.set(p, x).map_err(|e| e.to_string())) {
+                    Ok(()) => {}
+                    Err(msg) => notices.push(format!("baseline: {msg}")),
+                }
+            }
+            continue;
+        }
         let action = if let Some(p) = param_of_key(&k) {
             Some(HalfCarAction::Set(p, parsed(spec_of(p), &v)))
         } else if let Some(p) = BumpParam::ALL.into_iter().find(|p| p.spec().key == k) {
@@ -154,6 +175,7 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarEmbed>, Vec<String>) 
     {
         notices.push(msg);
     }
+    state.baseline = base;
     let embed = embed.map(|panel| HalfCarEmbed { panel, controls });
     (state, embed, notices)
 }
@@ -164,6 +186,24 @@ mod tests {
     use qcar_sim::CarParam;
     use qcar_sim::corner::Axle;
     use qcar_sim::half_car::{CornerParam, HalfCarParam};
+
+    #[test]
+    fn a_pinned_car_travels_under_b_and_a_bad_value_of_it_is_named() {
+        let mut s = HalfCarState::default();
+        apply(&mut s, HalfCarAction::PinBaseline(true)).expect("pinned");
+        let ks_front = HalfCarParam::Corner(Axle::Front, CornerParam::Car(CarParam::SpringRate));
+        apply(&mut s, HalfCarAction::Set(ks_front, Ok(31_000.0))).expect("in range");
+        let q = encode(&s, None);
+        assert!(q.contains("b.mass=") && q.contains("b.ks-front=") && q.contains("&ks-front=31000"), "{q}");
+        assert_eq!(decode(&q).0.baseline, Some(HalfCar::default()), "the default car pinned comes back");
+        assert_eq!(decode(&q).0, s);
+        let (back, _, notices) = decode("model=half-car&b.ks-front=-3&b.nope=1");
+        assert_eq!(back.baseline, Some(HalfCar::default()), "a known key pins, its bad value kept at the default");
+        assert!(notices.iter().any(|n| n.contains("baseline") && n.contains("ks-front")), "{notices:?}");
+        assert_eq!(decode("model=half-car&b.nope=1").0.baseline, None, "an unknown key pins nothing");
+        apply(&mut s, HalfCarAction::PinBaseline(false)).expect("dropped");
+        assert!(!encode(&s, None).contains("b."));
+    }
 
     #[test]
     fn a_link_round_trips_the_state_under_the_cli_flag_names() {

@@ -6,7 +6,7 @@
 
 use std::rc::Rc;
 
-use qcar_plot::{Figure, HalfCarBumpChart, half_car_bump_chart};
+use qcar_plot::{Figure, HalfCarBumpChart, half_car_bump_chart_with};
 use qcar_sim::Traces;
 use qcar_sim::corner::Axle;
 use qcar_sim::half_car::{self, HalfCarBumpInput, HalfCarResponse};
@@ -40,6 +40,9 @@ pub struct HalfCarBumpProps {
     pub chart: HalfCarBumpChart,
     /// Called with a newly chosen chart.
     pub on_chart: Callback<HalfCarBumpChart>,
+    /// A pinned car, run over the same bump and drawn dashed.
+    #[prop_or_default]
+    pub baseline: Option<qcar_sim::half_car::HalfCar>,
 }
 
 fn chart_label(c: HalfCarBumpChart) -> &'static str {
@@ -68,6 +71,9 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
     // The last good run stays on screen while a run fails (its message above it).
     let last_good = use_mut_ref(|| None::<Rc<(HalfCarResponse, Traces)>>);
     let result = use_memo(input, run);
+    // The pinned car over the same bump (only its traces are drawn; a failed run draws none).
+    let base_input = props.baseline.map(|car| HalfCarBumpInput { car, ..input });
+    let base = use_memo(base_input, |i| i.as_ref().and_then(|i| run(i).ok()));
     let (shown, error) = match &*result {
         Ok(r) => {
             *last_good.borrow_mut() = Some(Rc::clone(r));
@@ -96,7 +102,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
     let error = error.map(|e| html! { <div class="notice" role="alert" id="hc-bump-error">{ e }</div> });
     let body = match shown {
         None => html! {},
-        Some(run) => html! { <BumpResult {input} {chart} {run} /> },
+        Some(run) => html! { <BumpResult {input} {chart} {run} base={(*base).clone()} /> },
     };
     html! {
         <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
@@ -119,11 +125,17 @@ struct BumpResultProps {
     input: HalfCarBumpInput,
     chart: HalfCarBumpChart,
     run: Rc<(HalfCarResponse, Traces)>,
+    base: Option<Rc<(HalfCarResponse, Traces)>>,
 }
 
 impl PartialEq for BumpResultProps {
     fn eq(&self, other: &Self) -> bool {
-        self.input == other.input && self.chart == other.chart && Rc::ptr_eq(&self.run, &other.run)
+        let same_base = match (&self.base, &other.base) {
+            (Some(a), Some(b)) => Rc::ptr_eq(a, b),
+            (None, None) => true,
+            _ => false,
+        };
+        self.input == other.input && self.chart == other.chart && Rc::ptr_eq(&self.run, &other.run) && same_base
     }
 }
 
@@ -131,8 +143,11 @@ impl PartialEq for BumpResultProps {
 fn bump_result(props: &BumpResultProps) -> Html {
     let (input, chart) = (props.input, props.chart);
     let figure = {
-        let run = Rc::clone(&props.run);
-        use_memo((chart, input), move |_| Figure::Xy(half_car_bump_chart(chart, &run.0, &run.1)))
+        let (run, base) = (Rc::clone(&props.run), props.base.clone());
+        let base_key = base.as_ref().map(Rc::as_ptr);
+        use_memo((chart, input, base_key), move |_| {
+            Figure::Xy(half_car_bump_chart_with(chart, &run.0, &run.1, base.as_ref().map(|b| &b.1)))
+        })
     };
     let (r, _) = &*props.run;
     let m = &r.metrics;

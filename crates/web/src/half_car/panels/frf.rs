@@ -42,6 +42,9 @@ pub struct HalfCarFrfProps {
     pub quarter_overlay: bool,
     /// Called when the overlay is switched.
     pub on_overlay: Callback<bool>,
+    /// A pinned car, drawn dashed.
+    #[prop_or_default]
+    pub baseline: Option<HalfCar>,
 }
 
 fn sig(x: f64) -> String {
@@ -81,31 +84,54 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
             Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
         })
     });
+    // The pinned car's response, the same output at the same speed and seat.
+    let base = use_memo((props.baseline, v.to_bits(), seat.to_bits(), output), move |(b, ..)| {
+        b.map(|b| {
+            let mut sys = frf_system(&b, v, seat);
+            sys.outputs.retain(|o| o.key == output.key());
+            Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
+        })
+    });
     let figure = {
         let modes = props.modes.clone();
         let quarter = (*quarter).clone();
+        let base = (*base).clone();
         let nulls: Vec<f64> = nulls.iter().copied().take(NULLS_SHOWN).collect();
         let frf = Rc::clone(&frf);
         let q_key = quarter.as_ref().map(|_| axle.map(|(_, q)| q.key()));
-        use_memo((Rc::clone(&frf), output, nulls.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), q_key), move |_| {
-            let mut marks: Vec<(String, f64)> =
-                modes.undamped.iter().map(|m| (m.mode.label().to_string(), m.freq_hz)).collect();
-            let null_name = if output == HalfCarOutput::Pitch { "pitch null" } else { "heave null" };
-            marks.extend(nulls.iter().map(|f| (null_name.to_string(), *f)));
-            let title = format!("{} at {} km/h (wheelbase {} m)", output.label(), kmh_text(v), car.wheelbase_m());
-            let mut chart = half_car_frf_chart(&frf, &[output.key()], &title, &marks);
-            if let (Some(q), Some((a, q_out))) = (quarter.as_ref(), axle)
-                && let Some(c) = q.curve(q_out.key())
-            {
-                chart.series.push(qcar_plot::Series {
-                    label: format!("{} quarter car alone (Ms = {} kg)", a.key(), sig(car.axle_body_mass_kg(a))),
-                    points: q.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
-                    color: 5,
-                    dashed: true,
-                });
-            }
-            Figure::Xy(chart)
-        })
+        let base_key = base.as_ref().map(Rc::as_ptr);
+        use_memo(
+            (Rc::clone(&frf), output, nulls.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), q_key, base_key),
+            move |_| {
+                let mut marks: Vec<(String, f64)> =
+                    modes.undamped.iter().map(|m| (m.mode.label().to_string(), m.freq_hz)).collect();
+                let null_name = if output == HalfCarOutput::Pitch { "pitch null" } else { "heave null" };
+                marks.extend(nulls.iter().map(|f| (null_name.to_string(), *f)));
+                let title = format!("{} at {} km/h (wheelbase {} m)", output.label(), kmh_text(v), car.wheelbase_m());
+                let mut chart = half_car_frf_chart(&frf, &[output.key()], &title, &marks);
+                if let (Some(q), Some((a, q_out))) = (quarter.as_ref(), axle)
+                    && let Some(c) = q.curve(q_out.key())
+                {
+                    chart.series.push(qcar_plot::Series {
+                        label: format!("{} quarter car alone (Ms = {} kg)", a.key(), sig(car.axle_body_mass_kg(a))),
+                        points: q.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
+                        color: 5,
+                        dashed: true,
+                    });
+                }
+                if let Some(b) = base.as_ref()
+                    && let Some(c) = b.curve(output.key())
+                {
+                    chart.series.push(qcar_plot::Series {
+                        label: format!("{} (baseline)", output.key()),
+                        points: b.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
+                        color: 0,
+                        dashed: true,
+                    });
+                }
+                Figure::Xy(chart)
+            },
+        )
     };
     let on_overlay = {
         let cb = props.on_overlay.clone();
