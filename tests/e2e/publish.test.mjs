@@ -98,6 +98,32 @@ test('printing gives a handout: parameters at the top, charts, no controls', asy
   }
 });
 
+test('the half car prints a handout too: its values at the top, every panel charted, no controls', async () => {
+  const { page, errors, close } = await launch({ width: 1280, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car&ks-rear=26000&speed=15`);
+    await waitForDraws(page, '#hc-frf-chart');
+    await page.emulateMedia({ media: 'print' });
+    assert.equal(await page.locator('.params').isVisible(), false, 'no controls');
+    const summary = await page.locator('#print-summary').innerText();
+    assert.match(summary, /Body mass \(one side\) M = 420 kg/);
+    assert.doesNotMatch(summary, /Knee velocity/, 'no two-stage damper, no knee');
+    assert.match(summary, /Spring rate, rear Ksr = 26000 N\/m/);
+    assert.match(summary, /Speed V = 15 m\/s/);
+    assert.match(summary, /model=half-car/);
+    // Before printing every panel counts as seen: the bump below the fold is drawn too.
+    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+    await waitForDraws(page, '#hc-bump-chart-canvas');
+    const pdf = await page.pdf({ format: 'A4', printBackground: true });
+    const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page(?!s)/g) ?? []).length;
+    assert.ok(pages >= 2 && pages <= 14, `${pages} pages`);
+    await page.emulateMedia({ media: 'screen' });
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('offline after the first visit, and a new page is fetched when online', async () => {
   const { context, page, errors, close } = await launch({ width: 1280, height: 900 });
   try {

@@ -44,6 +44,7 @@ pub fn half_car_app() -> Html {
                     <h1>{ "Quarter-Car Lab: the half car" }</h1>
                     <p class="tagline">{ "Bounce and pitch: the body on two corners, the rear wheel on the same road one wheelbase later." }</p>
                 </header>
+                <super::print_summary::HalfCarPrintSummary state={(*state).clone()} />
                 { params }
                 { for HalfCarPanel::ALL.into_iter().map(panel) }
             </main>

@@ -5,11 +5,13 @@
 //! - [`state`]: the state and its reducer (values checked against the table rows).
 //! - [`url`]: its permalinks, the CLI's flag names as keys.
 //! - [`params`]: the controls; [`panels`]: equations, modes and flat ride, frequency
-//!   response, bump; [`slots`]: each panel computed while it is seen; [`app`]: the shell.
+//!   response, bump; [`slots`]: each panel computed while it is seen; [`print_summary`]: the
+//!   values at the top of a printed handout; [`app`]: the shell.
 
 pub mod app;
 pub mod panels;
 pub mod params;
+pub mod print_summary;
 pub mod slots;
 pub mod state;
 pub mod url;
