@@ -4,8 +4,6 @@
 //! line), the class only the random road, the bump's height only the bump.
 #![cfg(target_arch = "wasm32")]
 
-use std::time::Duration;
-
 use qcar_web::half_car::HalfCarApp;
 use qcar_web::perf::render_count;
 use wasm_bindgen_test::*;
@@ -13,7 +11,7 @@ use web_sys::{Element, HtmlInputElement};
 
 mod common;
 
-use common::{find, fire};
+use common::{find, fire, mount_wide, rerendered, wait};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -29,28 +27,12 @@ const PANELS: [&str; 8] = [
     "hc-random-panel",
 ];
 
-async fn wait(ms: u64) {
-    yew::platform::time::sleep(Duration::from_millis(ms)).await;
-}
-
 fn counts() -> Vec<(&'static str, u32)> {
-    PANELS.iter().map(|p| (*p, render_count(p))).collect()
+    common::counts(&PANELS)
 }
 
-fn rerendered(before: &[(&'static str, u32)]) -> Vec<&'static str> {
-    before.iter().filter(|(p, n)| render_count(p) > *n).map(|(p, _)| *p).collect()
-}
-
-/// Waits until no panel has rendered for 300 ms (the first render, the bump's throttle), at
-/// most 10 s.
 async fn quiet() {
-    for _ in 0..40 {
-        let before = counts();
-        wait(300).await;
-        if rerendered(&before).is_empty() {
-            return;
-        }
-    }
+    common::quiet(&PANELS).await;
 }
 
 /// Sets the input `selector` to `value` with `kind` (input or change), waits out the
@@ -70,12 +52,7 @@ async fn change(root: &Element, selector: &str, value: &str, kind: &str) -> Vec<
 #[wasm_bindgen_test]
 async fn each_half_car_change_rerenders_only_what_it_changes() {
     // Every panel is read at once: off-screen panels do not wait.
-    qcar_web::hooks::set_deferring(false);
-    let doc = web_sys::window().and_then(|w| w.document()).expect("a document");
-    let root = doc.create_element("div").expect("div");
-    root.set_attribute("style", "width: 1200px").expect("style");
-    doc.body().expect("body").append_child(&root).expect("append");
-    yew::Renderer::<HalfCarApp>::with_root(root.clone()).render();
+    let root = mount_wide::<HalfCarApp>();
     quiet().await;
     assert!(PANELS.iter().all(|p| render_count(p) > 0), "every panel rendered: {:?}", counts());
 

@@ -3,8 +3,6 @@
 //! it changes.
 #![cfg(target_arch = "wasm32")]
 
-use std::time::Duration;
-
 use qcar_web::App;
 use qcar_web::perf::render_count;
 use wasm_bindgen_test::*;
@@ -12,37 +10,22 @@ use web_sys::{Element, HtmlElement, HtmlInputElement};
 
 mod common;
 
-use common::{find, fire};
+use common::{find, fire, mount_wide, rerendered, wait};
 
 wasm_bindgen_test_configure!(run_in_browser);
-
-async fn wait(ms: u64) {
-    yew::platform::time::sleep(Duration::from_millis(ms)).await;
-}
 
 async fn mount() -> Element {
     // The render-isolation checks read every panel: off-screen panels do not wait at first (the
     // last part of the test turns the deferral on).
-    qcar_web::hooks::set_deferring(false);
-    let doc = web_sys::window().and_then(|w| w.document()).expect("a document");
-    let root = doc.create_element("div").expect("div");
-    root.set_attribute("style", "width: 1200px").expect("style");
-    doc.body().expect("body").append_child(&root).expect("append");
-    yew::Renderer::<App>::with_root(root.clone()).render();
+    let root = mount_wide::<App>();
     quiet().await;
     root
 }
 
 /// Waits until no component has rendered for 300 ms (the first render and the design map's
-/// debounce are over), at most 10 s.
+/// debounce are over).
 async fn quiet() {
-    for _ in 0..40 {
-        let before = counts();
-        wait(300).await;
-        if rerendered(&before).is_empty() {
-            return;
-        }
-    }
+    common::quiet(&PANELS).await;
 }
 
 /// Every component that counts its renders (`qcar_web::perf::count_render`), panels and the
@@ -73,12 +56,7 @@ fn at(name: &str) -> usize {
 }
 
 fn counts() -> Vec<(&'static str, u32)> {
-    PANELS.iter().map(|p| (*p, render_count(p))).collect()
-}
-
-/// The panels that re-rendered between two snapshots.
-fn rerendered(before: &[(&'static str, u32)]) -> Vec<&'static str> {
-    before.iter().filter(|(p, n)| render_count(p) > *n).map(|(p, _)| *p).collect()
+    common::counts(&PANELS)
 }
 
 // One test, one app, the checks in sequence: the counts are per component name, so no other
