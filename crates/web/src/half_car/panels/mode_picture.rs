@@ -12,8 +12,12 @@ use yew::prelude::*;
 
 use super::animation::HalfCarCanvas;
 use crate::dom::select_value;
-use crate::hooks::use_animation_clock;
+use crate::hooks::{use_animation_clock, use_throttled};
 use crate::panels::modes::MODE_SLOWDOWN;
+
+/// How often, at most, the picture follows a changing car, ms (the table beside it follows
+/// every move): a drag's frame redraws the charts, not this too.
+const PICTURE_EVERY_MS: u32 = 100;
 
 /// The largest motion drawn, m (the body's ends and the wheels: the picture's scale is true).
 const AMPLITUDE_M: f64 = 0.08;
@@ -57,12 +61,13 @@ pub fn half_car_mode_picture(props: &ModePictureProps) -> Html {
     let chosen = use_state(|| 0usize);
     let animate = use_state(|| false);
     let t = use_animation_clock(*animate, MODE_SLOWDOWN);
-    let undamped = &props.modes.undamped;
+    let (car, modes) = use_throttled((props.car, Rc::clone(&props.modes)), PICTURE_EVERY_MS);
+    let undamped = &modes.undamped;
     let i = (*chosen).min(undamped.len().saturating_sub(1));
     let frame = undamped.get(i).map(|u| {
         // At rest the shape at its largest; animated, sin(ω t).
         let s = if *animate { (u.omega_rad_s * t).sin() } else { 1.0 };
-        Rc::new(mode_frame(&props.car, u, s, t))
+        Rc::new(mode_frame(&car, u, s, t))
     });
     let on_mode = {
         let chosen = chosen.clone();
