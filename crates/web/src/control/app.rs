@@ -14,7 +14,10 @@ use super::state::{ControlAction, ControlState};
 use super::url;
 use crate::hooks::use_debounced;
 use crate::hooks::use_query_sync;
-use crate::hooks::{use_deferred, use_on_screen};
+use crate::hooks::{use_deferred, use_on_screen, use_throttled};
+
+/// How often, at most, the bump panel's runs follow a moving slider, ms.
+const BUMP_EVERY_MS: u32 = 100;
 
 /// How long the sliders must rest before the trade-off (15 designs a law) is computed, ms.
 const TRADEOFF_REST_MS: u32 = 200;
@@ -37,12 +40,16 @@ struct BumpSlotProps {
 }
 
 /// The bump panel in its slot: its two runs only while it is on screen (off screen, once the
-/// sliders have rested), as the quarter car's slots do (`crate::slots`).
+/// sliders have rested), as the quarter car's slots do (`crate::slots`), at most every
+/// [`BUMP_EVERY_MS`] while a slider moves.
 #[function_component(BumpSlot)]
 fn bump_slot(props: &BumpSlotProps) -> Html {
     let node = use_node_ref();
     let on_screen = use_on_screen(node.clone(), false);
-    let inputs = use_deferred(props.inputs, on_screen);
+    // Two runs and a chart cost several frames' worth of a drag: on screen they follow a moving
+    // slider at most every BUMP_EVERY_MS (the last value always lands), as the half car's do.
+    let throttled = use_throttled(props.inputs, BUMP_EVERY_MS);
+    let inputs = use_deferred(throttled, on_screen);
     let current = inputs == Some(props.inputs);
     let runs = use_memo(inputs, |i| i.as_ref().map(bump));
     let body = match (inputs, (*runs).clone()) {
