@@ -107,19 +107,11 @@ fn run(cmd: Command) -> Result<String, Failure> {
             let td = match time_domain {
                 Some((seed, duration)) => {
                     let mut bar = progress::Progress::on_stderr("random road");
-                    let run = if let Some(damper) = &semi_active {
-                        qcar_sim::control::time::random_road_run_semi_active(
-                            &car,
-                            damper,
-                            (class, seed, speed_m_per_s, duration),
-                            &mut |f| bar.show(f),
-                        )
-                    } else if control.is_active() {
-                        let force = qcar_sim::control::linear::force(&lin, &control).map_err(usage)?;
+                    let run = if control.is_active() {
+                        let actuator = qcar_sim::control::time::actuator(&car, &control, limit).map_err(usage)?;
                         qcar_sim::control::time::random_road_run(
                             &car,
-                            &force,
-                            limit,
+                            &actuator,
                             (class, seed, speed_m_per_s, duration),
                             &mut |f| bar.show(f),
                         )

@@ -80,7 +80,7 @@ pub fn simulate_bump_semi_active(
     settings: &SolverSettings,
 ) -> Result<ControlledBump, SimError> {
     input.validate()?;
-    run(&without_damper(input), Actuator::SemiActive(*damper), None, settings)
+    run(input, Actuator::SemiActive(*damper), None, settings)
 }
 
 /// A law's bump run as the page and the CLI show it: the run, the actuator that acted and the
@@ -102,6 +102,20 @@ impl LawRun {
     }
 }
 
+/// What acts between the masses of `car` under `control`: a linear law's force (the LQR's
+/// designed here) limited to ±`limit_n`, or a semi-active damper.
+pub fn actuator(car: &QuarterCar, control: &super::Control, limit_n: f64) -> Result<Actuator, SimError> {
+    control.validate()?;
+    Ok(match control.semi_active() {
+        Some(d) => Actuator::SemiActive(d),
+        None => {
+            FORCE_LIMIT.check(limit_n)?;
+            let force = super::linear::force(&crate::quarter_car::LinearModel::from_car(car), control)?;
+            Actuator::Force { force, limit_n }
+        }
+    })
+}
+
 /// The bump test of `input` under `control`: a linear law's force beside the car's damper
 /// (limited to ±`limit_n`), or a semi-active damper in its place.
 pub fn simulate_law(
@@ -110,21 +124,14 @@ pub fn simulate_law(
     limit_n: f64,
     settings: &SolverSettings,
 ) -> Result<LawRun, SimError> {
-    match control.semi_active() {
-        Some(d) => Ok(LawRun {
-            run: simulate_bump_semi_active(input, &d, settings)?,
-            actuator: Actuator::SemiActive(d),
-            input: without_damper(input),
-        }),
-        None => {
-            let force = super::linear::force(&crate::quarter_car::LinearModel::from_car(&input.car), control)?;
-            Ok(LawRun {
-                run: simulate_bump(input, &force, limit_n, settings)?,
-                actuator: Actuator::Force { force, limit_n },
-                input: *input,
-            })
-        }
-    }
+    input.validate()?;
+    let actuator = actuator(&input.car, control, limit_n)?;
+    let limit = match actuator {
+        Actuator::Force { limit_n, .. } => Some(limit_n),
+        Actuator::SemiActive(_) => None,
+    };
+    let shown = if limit.is_some() { *input } else { without_damper(input) };
+    Ok(LawRun { run: run(input, actuator, limit, settings)?, actuator, input: shown })
 }
 
 /// The input with the car's damper taken out ([`QuarterCar::without_damper`]).
@@ -150,30 +157,19 @@ fn run(
     Ok(ControlledBump { response: BumpResponse::of_run(&model, input.duration_s, y0, out)?, actuator })
 }
 
-/// The random-road time-domain run ([`crate::random_road::time_domain_run`]) with the control
-/// force `force` limited to ±`limit_n`.
+/// The random-road time-domain run ([`crate::random_road::time_domain_run`]) with `actuator`
+/// ([`actuator`]): a control force beside the car's damper, or a semi-active damper in its place
+/// (the linear expectation beside it is then the passive car's).
 pub fn random_road_run(
-    car: &crate::quarter_car::QuarterCar,
-    force: &ControlForce,
-    limit_n: f64,
-    (class, seed, speed_m_per_s, duration_s): (crate::iso8608::RoadClass, u64, f64, f64),
-    progress: &mut dyn FnMut(f64),
-) -> Result<crate::random_road::TimeDomainRun, SimError> {
-    FORCE_LIMIT.check(limit_n)?;
-    let actuator = Actuator::Force { force: *force, limit_n };
-    crate::random_road::time_domain_run_with(car, Some(actuator), class, seed, speed_m_per_s, duration_s, progress)
-}
-
-/// The random-road time-domain run with a semi-active damper in place of the car's own (the
-/// linear expectation beside it is the passive car's).
-pub fn random_road_run_semi_active(
     car: &QuarterCar,
-    damper: &SemiActiveDamper,
+    actuator: &Actuator,
     (class, seed, speed_m_per_s, duration_s): (crate::iso8608::RoadClass, u64, f64, f64),
     progress: &mut dyn FnMut(f64),
 ) -> Result<crate::random_road::TimeDomainRun, SimError> {
-    let actuator = Actuator::SemiActive(*damper);
-    crate::random_road::time_domain_run_with(car, Some(actuator), class, seed, speed_m_per_s, duration_s, progress)
+    if let Actuator::Force { limit_n, .. } = actuator {
+        FORCE_LIMIT.check(*limit_n)?;
+    }
+    crate::random_road::time_domain_run_with(car, Some(*actuator), class, seed, speed_m_per_s, duration_s, progress)
 }
 
 #[cfg(test)]
@@ -227,14 +223,9 @@ mod tests {
         let lin = LinearModel::from_car(&car);
         for law in [Law::SkyhookIdeal, Law::Lqr] {
             let f = linear::force(&lin, &Control::with_law(law)).expect("a law");
-            let run = random_road_run(
-                &car,
-                &f,
-                FORCE_LIMIT.default,
-                (crate::iso8608::RoadClass::A, 11, 20.0, 45.0),
-                &mut |_| {},
-            )
-            .expect("runs");
+            let actuator = Actuator::Force { force: f, limit_n: FORCE_LIMIT.default };
+            let run = random_road_run(&car, &actuator, (crate::iso8608::RoadClass::A, 11, 20.0, 45.0), &mut |_| {})
+                .expect("runs");
             assert_eq!(run.rms.airborne_fraction, 0.0);
             let e = run.linear_expectation;
             for (what, got, want) in [

@@ -114,8 +114,13 @@ impl<'a> Model<'a> {
     }
 
     /// The car with an actuator between the masses. A semi-active damper takes the place of the
-    /// car's own: build the model from a car whose damper is off (Cc = Cr = 0, no second stage).
+    /// car's own: the car's damper is taken out here ([`QuarterCar::without_damper`]), so that no
+    /// caller can leave both acting.
     pub fn with_actuator(mut self, actuator: Actuator) -> Self {
+        if let Actuator::SemiActive(_) = actuator {
+            self.car = self.car.without_damper();
+            self.corner = Corner::new(self.car.corner_spec(), self.car.static_tire_load_n());
+        }
         self.control = Some((actuator, controlled_force));
         self
     }

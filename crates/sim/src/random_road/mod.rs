@@ -238,8 +238,8 @@ pub fn run_random_road(
     run_random_road_with(car, None, road, speed_m_per_s, duration_s, skip_s, progress)
 }
 
-/// [`run_random_road`] with an actuator between the masses, if any (a semi-active damper runs
-/// on `car` as given: take its own damper out first, [`QuarterCar::without_damper`]).
+/// [`run_random_road`] with an actuator between the masses, if any (a semi-active damper in
+/// place of the car's own: `Model::with_actuator`).
 fn run_random_road_with(
     car: &QuarterCar,
     control: Option<Actuator>,
@@ -338,9 +338,7 @@ pub fn time_domain_run_with(
     progress: &mut dyn FnMut(f64),
 ) -> Result<TimeDomainRun, SimError> {
     let road = RandomRoad::iso8608(class, seed, speed_m_per_s, iso_band_hz(speed_m_per_s), N_COMPONENTS)?;
-    let semi_active = matches!(control, Some(Actuator::SemiActive(_)));
-    let run_car = if semi_active { car.without_damper() } else { *car };
-    let (_, rms) = run_random_road_with(&run_car, control, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
+    let (_, rms) = run_random_road_with(car, control, &road, speed_m_per_s, duration_s, SETTLE_S, progress)?;
     let lin = LinearModel::from_car(car);
     let sys = match &control {
         Some(Actuator::Force { force, .. }) => lin.controlled_system(force),
