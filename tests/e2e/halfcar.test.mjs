@@ -14,6 +14,11 @@ before(async () => { server = await serveDist(); });
 after(async () => { await server?.close(); });
 
 const query = (page) => new URL(page.url()).searchParams;
+/** Clicks the download button `sel` and reads what it saves. */
+const grab = async (page, sel) => {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.locator(sel).click()]);
+  return { name: d.suggestedFilename(), text: await readFile(await d.path(), 'utf8') };
+};
 
 test('the half car: model switch, sliders, nulls that move with speed, the link, downloads', async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
@@ -106,14 +111,10 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
     assert.ok(Math.abs(ratio - 2) < 0.01, `class D over class C: ${ratio}`);
 
     // Downloads: the frequency response's JSON with the CLI's keys, the bump's CSV.
-    const grab = async (sel) => {
-      const [d] = await Promise.all([page.waitForEvent('download'), page.locator(sel).click()]);
-      return { name: d.suggestedFilename(), text: await readFile(await d.path(), 'utf8') };
-    };
-    const frf = await grab('#hc-frf-export button[data-export="JSON"]');
+    const frf = await grab(page, '#hc-frf-export button[data-export="JSON"]');
     const json = JSON.parse(frf.text);
     assert.ok(json.parameters && json.parameters.mass === 420, Object.keys(json).join(','));
-    const csv = await grab('#hc-bump-export button[data-export="CSV"]');
+    const csv = await grab(page, '#hc-bump-export button[data-export="CSV"]');
     assert.match(csv.text.split('\n')[0], /^t_s,/);
     assert.ok(csv.text.trim().split('\n').length > 100);
 
@@ -159,14 +160,10 @@ test("the half car: an axle's quarter car beside its output, in the link; the mo
       const q = new URLSearchParams(location.search);
       return q.get('b.mass') !== null && q.get('b.ks-front') !== q.get('ks-front') && q.get('ks-front') === '30000';
     });
-    const svgOf = async (sel) => {
-      const [d] = await Promise.all([page.waitForEvent('download'), page.locator(sel).click()]);
-      return readFile(await d.path(), 'utf8');
-    };
-    assert.match(await svgOf('#hc-frf-export button[data-export="SVG"]'), /\(baseline\)/, 'the response draws the baseline');
+    assert.match((await grab(page, '#hc-frf-export button[data-export="SVG"]')).text, /\(baseline\)/, 'the response draws the baseline');
     await page.locator('#bump-panel').scrollIntoViewIfNeeded();
     await waitForDraws(page, '#hc-bump-chart-canvas');
-    assert.match(await svgOf('#hc-bump-export button[data-export="SVG"]'), /\(baseline\)/, 'the bump draws the baseline');
+    assert.match((await grab(page, '#hc-bump-export button[data-export="SVG"]')).text, /\(baseline\)/, 'the bump draws the baseline');
     await page.locator('#unpin').click();
     await page.waitForFunction(() => new URLSearchParams(location.search).get('b.mass') === null);
     // The front axle's stops, folded at first: on, their gap in the link, the rear without them.

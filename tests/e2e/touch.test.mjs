@@ -10,6 +10,19 @@ before(async () => { server = await serveDist(); });
 after(async () => { await server?.close(); });
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/** Trusted touch through CDP: `touch(type, x, y)`, and `swipe`: a finger down at (x, y), moved
+ * by (dx, dy) in `steps` moves 16 ms apart, lifted. */
+async function finger(page) {
+  const cdp = await page.context().newCDPSession(page);
+  const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+  const swipe = async (x, y, dx, dy, steps = 10) => {
+    await touch('touchStart', x, y);
+    for (let i = 1; i <= steps; i++) { await touch('touchMove', x + (dx * i) / steps, y + (dy * i) / steps); await sleep(16); }
+    await touch('touchEnd', x + dx, y + dy);
+  };
+  return { touch, swipe };
+}
 const scrubber = (page) => page.locator('#time-scrubber').evaluate((e) => Number(e.value));
 
 test('touch: press shows the read-out, a sideways drag seeks, an upward drag scrolls', async () => {
@@ -22,8 +35,7 @@ test('touch: press shows the read-out, a sideways drag seeks, an upward drag scr
     await sleep(300);
     assert.equal(await chart.evaluate((c) => getComputedStyle(c).touchAction), 'pan-y');
     const box = await chart.boundingBox();
-    const cdp = await page.context().newCDPSession(page);
-    const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+    const { touch, swipe } = await finger(page);
     const [x, y] = [box.x + box.width * 0.3, box.y + box.height * 0.5];
 
     // A press: the read-out appears; the cursor stays (a finger seeks only by moving).
@@ -35,18 +47,14 @@ test('touch: press shows the read-out, a sideways drag seeks, an upward drag scr
     assert.equal(await scrubber(page), t1, 'a press alone does not seek');
 
     // A sideways drag seeks further right.
-    await touch('touchStart', x, y);
-    for (let i = 1; i <= 10; i++) { await touch('touchMove', x + 12 * i, y); await sleep(16); }
-    await touch('touchEnd', x + 120, y);
+    await swipe(x, y, 120, 0);
     await sleep(100);
     const t2 = await scrubber(page);
     assert.ok(t2 > t1 + 0.2, `a sideways drag seeks: ${t1} → ${t2}`);
 
     // An upward drag scrolls the page and leaves the cursor where it was.
     const scrollBefore = await page.evaluate(() => window.scrollY);
-    await touch('touchStart', x, y + 40);
-    for (let i = 1; i <= 10; i++) { await touch('touchMove', x, y + 40 - 20 * i); await sleep(16); }
-    await touch('touchEnd', x, y - 160);
+    await swipe(x, y + 40, 0, -200);
     await sleep(400);
     const scrollAfter = await page.evaluate(() => window.scrollY);
     assert.ok(scrollAfter > scrollBefore + 50, `the page scrolled: ${scrollBefore} → ${scrollAfter}`);
@@ -104,8 +112,7 @@ test('touch on the half car (390×844): a sideways drag on the bump chart seeks,
     await page.goto(`${server.url}?model=half-car`);
     await waitForDraws(page, '#hc-bump-chart-canvas');
     assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= 390), 'no sideways overflow');
-    const cdp = await page.context().newCDPSession(page);
-    const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+    const { swipe } = await finger(page);
     const time = () => page.locator('#hc-time').evaluate((e) => Number(e.value));
 
     const chart = page.locator('#hc-bump-chart-canvas');
@@ -115,16 +122,12 @@ test('touch on the half car (390×844): a sideways drag on the bump chart seeks,
     const box = await chart.boundingBox();
     const [x, y] = [box.x + box.width * 0.3, box.y + box.height * 0.5];
     const t1 = await time();
-    await touch('touchStart', x, y);
-    for (let i = 1; i <= 10; i++) { await touch('touchMove', x + 12 * i, y); await sleep(16); }
-    await touch('touchEnd', x + 120, y);
+    await swipe(x, y, 120, 0);
     await sleep(100);
     const t2 = await time();
     assert.ok(t2 > t1 + 0.1, `a sideways drag seeks: ${t1} → ${t2}`);
     const scrollBefore = await page.evaluate(() => window.scrollY);
-    await touch('touchStart', x, y + 40);
-    for (let i = 1; i <= 10; i++) { await touch('touchMove', x, y + 40 - 20 * i); await sleep(16); }
-    await touch('touchEnd', x, y - 160);
+    await swipe(x, y + 40, 0, -200);
     await sleep(400);
     assert.ok((await page.evaluate(() => window.scrollY)) > scrollBefore + 50, 'the page scrolled');
 
@@ -135,9 +138,7 @@ test('touch on the half car (390×844): a sideways drag on the bump chart seeks,
     const s = await slider.boundingBox();
     const before = await slider.inputValue();
     const [sx, sy] = [s.x + s.width * 0.2, s.y + s.height / 2];
-    await touch('touchStart', sx, sy);
-    for (let i = 1; i <= 8; i++) { await touch('touchMove', sx + 15 * i, sy); await sleep(16); }
-    await touch('touchEnd', sx + 120, sy);
+    await swipe(sx, sy, 120, 0, 8);
     await page.waitForFunction((b) => document.querySelector('#param-speed').value !== b, before);
     await page.waitForFunction(() => new URLSearchParams(location.search).get('speed') !== null);
     assert.deepEqual(errors, []);

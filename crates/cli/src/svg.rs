@@ -60,7 +60,7 @@ pub fn plot_svg(plot: &Plot, (w, h): (u32, u32)) -> Result<String, PlotError> {
             let passive = simulate(input)?;
             let (law_traces, passive_traces) = (law.traces(), passive.traces(input));
             let names = qcar_plot::DesignNames { current: control.law.label().into(), baseline: "passive".into() };
-            let fan = control.semi_active().map(|d| (d.c_min_n_s_per_m, d.c_max_n_s_per_m));
+            let fan = control.semi_active().map(|d| d.range());
             Figure::Xy(qcar_plot::actuator::law_bump_chart(
                 *chart,
                 Shown { response: &law.run.response, traces: &law_traces },

@@ -187,6 +187,22 @@ fn flag(key: &str, value: &str) -> Result<bool, String> {
     }
 }
 
+/// A link's choice among named options (an output, a chart): `from_key(value)`, or `None` and a
+/// notice naming `key`, what it chooses and every option (`keys`). Used by the models' pages.
+pub fn choice<T>(
+    key: &str,
+    value: &str,
+    (what, keys): (&str, &[&str]),
+    from_key: impl Fn(&str) -> Option<T>,
+    notices: &mut Vec<String>,
+) -> Option<T> {
+    let found = from_key(value);
+    if found.is_none() {
+        notices.push(format!("{key}: '{value}' is not {what}; one of {}", keys.join(", ")));
+    }
+    found
+}
+
 /// A query's key–value pairs, any page's: at most [`MAX_QUERY_LEN`] characters read, a
 /// repeated key's first value kept; a notice for each of those.
 pub fn query_pairs(query: &str) -> (Vec<(String, String)>, Vec<String>) {

@@ -85,6 +85,11 @@ pub struct SemiActiveDamper {
 }
 
 impl SemiActiveDamper {
+    /// Its range (c_min, c_max), N·s/m: the fan its force lies in, c·v.
+    pub fn range(&self) -> (f64, f64) {
+        (self.c_min_n_s_per_m, self.c_max_n_s_per_m)
+    }
+
     /// Whether the law switches (the on-off skyhook: its band's two edges are switching
     /// functions, located as events).
     pub fn switches(&self) -> bool {
@@ -115,7 +120,7 @@ impl SemiActiveDamper {
     /// ε·τ = 1e-7 m of body travel per hold.
     pub fn coefficient(&self, y: &[f64; 4], body_n: f64, ms: f64, band: Option<Band>, rebound: bool) -> f64 {
         let v = y[2] - y[3];
-        let (lo, hi) = (self.c_min_n_s_per_m, self.c_max_n_s_per_m);
+        let (lo, hi) = self.range();
         let clipped = |wanted: f64| {
             if v != 0.0 && wanted * v > 0.0 { (wanted / v).clamp(lo, hi) } else { lo }
         };

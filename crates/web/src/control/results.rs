@@ -68,8 +68,6 @@ pub struct ControlBump {
     /// The law's run (for a semi-active law, its damper in place of the car's) and its channels,
     /// the actuator's two among them.
     pub law: Result<(ControlledBump, Traces), String>,
-    /// A semi-active damper's range (c_min, c_max), N·s/m.
-    pub fan: Option<(f64, f64)>,
 }
 
 /// The inputs of the bump test: the car, the law and the bits of the speed.
@@ -83,16 +81,11 @@ pub fn bump(&(car, control, v): &BumpInputs) -> Rc<ControlBump> {
         let t = r.traces(&input);
         (r, t)
     });
-    let semi = control.semi_active();
     let law = simulate_law(&input, &control, FORCE_LIMIT.default, &settings).map(|l| {
         let t = l.traces();
         (l.run, t)
     });
-    Rc::new(ControlBump {
-        passive: passive.map_err(|e| e.to_string()),
-        law: law.map_err(|e| e.to_string()),
-        fan: semi.map(|d| (d.c_min_n_s_per_m, d.c_max_n_s_per_m)),
-    })
+    Rc::new(ControlBump { passive: passive.map_err(|e| e.to_string()), law: law.map_err(|e| e.to_string()) })
 }
 
 /// The trade-off chart's data: every law's front, the passive car and the chosen law.

@@ -12,6 +12,7 @@ use qcar_sim::{BumpParam, CarParam, FrfOutput};
 use super::panels::bump::ControlBumpChart;
 use super::state::{ControlAction, ControlState, apply};
 use crate::state::parsed;
+use crate::url::choice;
 
 /// The `model` value of the control page.
 pub const MODEL: &str = "control";
@@ -81,26 +82,15 @@ pub fn decode(query: &str) -> (ControlState, Vec<String>) {
                         None
                     }
                 },
-                "frf" => match FrfOutput::from_key(&v) {
-                    Some(o) => Some(ControlAction::SetOutput(o)),
-                    None => {
-                        notices.push(format!(
-                            "frf: '{v}' is not an output; one of {}",
-                            FrfOutput::ALL.map(FrfOutput::key).join(", ")
-                        ));
-                        None
-                    }
-                },
-                "bump" => match ControlBumpChart::from_key(&v) {
-                    Some(c) => Some(ControlAction::SetBumpChart(c)),
-                    None => {
-                        notices.push(format!(
-                            "bump: '{v}' is not a chart; one of {}",
-                            ControlBumpChart::ALL.map(ControlBumpChart::key).join(", ")
-                        ));
-                        None
-                    }
-                },
+                "frf" => {
+                    let outputs = ("an output", &FrfOutput::ALL.map(FrfOutput::key)[..]);
+                    choice("frf", &v, outputs, FrfOutput::from_key, &mut notices).map(ControlAction::SetOutput)
+                }
+                "bump" => {
+                    let charts = ("a chart", &ControlBumpChart::ALL.map(ControlBumpChart::key)[..]);
+                    choice("bump", &v, charts, ControlBumpChart::from_key, &mut notices)
+                        .map(ControlAction::SetBumpChart)
+                }
                 "class" => match RoadClass::from_key(&v) {
                     Some(c) => Some(ControlAction::SetClass(c)),
                     None => {

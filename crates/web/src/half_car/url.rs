@@ -15,6 +15,7 @@ use qcar_sim::iso8608::RoadClass;
 use super::panels::HalfCarPanel;
 use super::state::{HalfCarAction, HalfCarState, apply};
 use crate::state::parsed;
+use crate::url::choice;
 
 /// The `model` value of the half car.
 pub const MODEL: &str = "half-car";
@@ -119,22 +120,14 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarEmbed>, Vec<String>) 
                     seat = Some(parsed(&SEAT_POSITION, &v));
                     None
                 }
-                "frf" => match HalfCarOutput::from_key(&v) {
-                    Some(o) => Some(HalfCarAction::SetOutput(o)),
-                    None => {
-                        let keys: Vec<&str> = HalfCarOutput::ALL.iter().map(|o| o.key()).collect();
-                        notices.push(format!("frf: '{v}' is not an output; one of {}", keys.join(", ")));
-                        None
-                    }
-                },
-                "chart" => match HalfCarBumpChart::from_key(&v) {
-                    Some(c) => Some(HalfCarAction::SetChart(c)),
-                    None => {
-                        let keys: Vec<&str> = HalfCarBumpChart::ALL.iter().map(|c| c.key()).collect();
-                        notices.push(format!("chart: '{v}' is not a chart; one of {}", keys.join(", ")));
-                        None
-                    }
-                },
+                "frf" => {
+                    let outputs = ("an output", &HalfCarOutput::ALL.map(HalfCarOutput::key)[..]);
+                    choice("frf", &v, outputs, HalfCarOutput::from_key, &mut notices).map(HalfCarAction::SetOutput)
+                }
+                "chart" => {
+                    let charts = ("a chart", &HalfCarBumpChart::ALL.map(HalfCarBumpChart::key)[..]);
+                    choice("chart", &v, charts, HalfCarBumpChart::from_key, &mut notices).map(HalfCarAction::SetChart)
+                }
                 "class" => match RoadClass::from_key(&v) {
                     Some(c) => Some(HalfCarAction::SetClass(c)),
                     None => {

@@ -41,7 +41,10 @@ fn figure(b: &ControlBump, chart: ControlBumpChart, control: &Control, cs: f64) 
     let passive = Shown { response: passive, traces: passive_traces };
     let names = DesignNames { current: control.law.label().into(), baseline: "passive".into() };
     Some(Figure::Xy(match &b.law {
-        Ok((r, t)) => law_bump_chart(chart, Shown { response: &r.response, traces: t }, passive, b.fan, cs, &names),
+        Ok((r, t)) => {
+            let fan = control.semi_active().map(|d| d.range());
+            law_bump_chart(chart, Shown { response: &r.response, traces: t }, passive, fan, cs, &names)
+        }
         Err(_) => bump_chart(BumpChart::SprungAccel, passive, None, &DesignNames::default()),
     }))
 }

@@ -8,8 +8,10 @@
 use std::rc::Rc;
 
 use qcar_plot::{Figure, half_car_frf_chart};
+use qcar_sim::frf::Frf;
 use qcar_sim::half_car::export::{frf_json, wheelbase_nulls_hz};
 use qcar_sim::half_car::{HalfCar, HalfCarModes, HalfCarOutput, frequency_response, frf_system};
+use qcar_sim::system::linear::LinearSystem;
 use yew::prelude::*;
 
 use crate::components::export_bar::teaching_note;
@@ -51,6 +53,24 @@ fn sig(x: f64) -> String {
     qcar_plot::ticks::format_sig(x, 4)
 }
 
+/// The curve of output `key` of `sys` on the chart's grid alone, without the peak search: what
+/// the chart draws of the car, the pinned car and an axle's quarter car.
+fn chart_curve<const D: usize, const R: usize>(mut sys: LinearSystem<D, R>, key: &str) -> Rc<Frf> {
+    sys.outputs.retain(|o| o.key == key);
+    Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
+}
+
+/// Output `key` of `frf` as a dashed line beside the car's.
+fn dashed(frf: &Frf, key: &str, label: String, color: usize) -> Option<qcar_plot::Series> {
+    let c = frf.curve(key)?;
+    Some(qcar_plot::Series {
+        label,
+        points: frf.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
+        color,
+        dashed: true,
+    })
+}
+
 fn hz(x: f64) -> String {
     qcar_plot::ticks::format_number((x * 100.0).round() / 100.0)
 }
@@ -63,9 +83,7 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
     // The chart's output only, without the peak search (heave's and pitch's ripple with the
     // delay: a peak every V/L Hz, each refined): the downloads compute everything when asked.
     let frf = use_memo((car, v.to_bits(), seat.to_bits(), output), move |_| {
-        let mut sys = frf_system(&car, v, seat);
-        sys.outputs.retain(|o| o.key == output.key());
-        Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
+        chart_curve(frf_system(&car, v, seat), output.key())
     });
     let all = move || frequency_response(&car, v, seat, &qcar_plot::frf::chart_grid());
     let f_max = frf.freq_hz.last().copied().unwrap_or(0.0);
@@ -79,18 +97,12 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
     let axle = output.of_axle_quarter_car().filter(|_| props.quarter_overlay);
     let quarter = use_memo((car, axle), |(car, axle)| {
         axle.map(|(a, q_out)| {
-            let mut sys = qcar_sim::LinearModel::from_car(&car.axle_quarter_car(a)).system();
-            sys.outputs.retain(|o| o.key == q_out.key());
-            Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
+            chart_curve(qcar_sim::LinearModel::from_car(&car.axle_quarter_car(a)).system(), q_out.key())
         })
     });
     // The pinned car's response, the same output at the same speed and seat.
     let base = use_memo((props.baseline, v.to_bits(), seat.to_bits(), output), move |(b, ..)| {
-        b.map(|b| {
-            let mut sys = frf_system(&b, v, seat);
-            sys.outputs.retain(|o| o.key == output.key());
-            Rc::new(qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid()))
-        })
+        b.map(|b| chart_curve(frf_system(&b, v, seat), output.key()))
     });
     let figure = {
         let modes = props.modes.clone();
@@ -109,25 +121,12 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
                 marks.extend(nulls.iter().map(|f| (null_name.to_string(), *f)));
                 let title = format!("{} at {} km/h (wheelbase {} m)", output.label(), kmh_text(v), car.wheelbase_m());
                 let mut chart = half_car_frf_chart(&frf, &[output.key()], &title, &marks);
-                if let (Some(q), Some((a, q_out))) = (quarter.as_ref(), axle)
-                    && let Some(c) = q.curve(q_out.key())
-                {
-                    chart.series.push(qcar_plot::Series {
-                        label: format!("{} quarter car alone (Ms = {} kg)", a.key(), sig(car.axle_body_mass_kg(a))),
-                        points: q.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
-                        color: 5,
-                        dashed: true,
-                    });
+                if let (Some(q), Some((a, q_out))) = (quarter.as_ref(), axle) {
+                    let label = format!("{} quarter car alone (Ms = {} kg)", a.key(), sig(car.axle_body_mass_kg(a)));
+                    chart.series.extend(dashed(q, q_out.key(), label, 5));
                 }
-                if let Some(b) = base.as_ref()
-                    && let Some(c) = b.curve(output.key())
-                {
-                    chart.series.push(qcar_plot::Series {
-                        label: format!("{} (baseline)", output.key()),
-                        points: b.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
-                        color: 0,
-                        dashed: true,
-                    });
+                if let Some(b) = base.as_ref() {
+                    chart.series.extend(dashed(b, output.key(), format!("{} (baseline)", output.key()), 0));
                 }
                 Figure::Xy(chart)
             },
