@@ -36,6 +36,16 @@ for wasm in dist/*.wasm; do
     exit 1
   fi
 done
+# No page's bundle carries Rust's float parser (its table of powers of five, 10 KB that does not
+# compress, starts with 0xeef453d6923bd65a): pages read numbers with qcar_sim::number. The
+# worker's profile reader keeps it.
+for wasm in dist/*.wasm; do
+  case "$wasm" in *qcar-worker*) continue ;; esac
+  if LC_ALL=C grep -qaF "$(printf '\x5a\xd6\x3b\x92\xd6\x53\xf4\xee')" "$wasm"; then
+    echo "release wasm $wasm carries f64::from_str (str::parse::<f64>): read numbers with qcar_sim::number::parse_number" >&2
+    exit 1
+  fi
+done
 
 step "end-to-end tests (Playwright, Chromium)"
 node --test tests/e2e/

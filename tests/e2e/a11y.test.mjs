@@ -97,3 +97,77 @@ test('printed pages leave the index out', async () => {
     await close();
   }
 });
+
+/** Waits until the address bar's `fold` value is `want` (null: no `fold` key). */
+async function foldInUrl(page, want) {
+  await page.waitForFunction((w) => new URLSearchParams(location.search).get('fold') === w, want, { timeout: 5000 })
+    .catch(async (e) => { throw new Error(`fold in the URL is ${new URL(page.url()).searchParams.get('fold')}, not ${want}: ${e.message}`); });
+}
+
+test('a panel folds to its heading, stays folded in its link, and the index shows it again', async () => {
+  const { page, errors, close } = await launch({ width: 390, height: 844 });
+  try {
+    await page.goto(`${server.url}?fold=bump`);
+    await waitForDraws(page, '#frf-chart');
+    const bump = page.locator('#bump-panel');
+    assert.match(await bump.getAttribute('class'), /folded-panel/, 'the link folds the bump panel');
+    assert.equal(await page.locator('#bump-panel canvas').count(), 0, 'folded: nothing drawn');
+    const show = page.locator('#bump-panel [data-unfold]');
+    assert.equal(await show.getAttribute('aria-expanded'), 'false');
+    assert.equal(await show.getAttribute('aria-label'), 'Show Bump response');
+    // Fold another from its own button: both in the link, in the page's order.
+    const fold = page.locator('.panel-slot[data-panel="modes"] > .fold-panel');
+    assert.equal(await fold.getAttribute('aria-expanded'), 'true');
+    await fold.click();
+    await page.locator('#modes-panel.folded-panel').waitFor();
+    await foldInUrl(page, 'modes,bump');
+    // A road slider moves: the folded bump panel stays a heading, drawing nothing.
+    await page.locator('#param-height').fill('60');
+    await page.waitForTimeout(800);
+    assert.equal(await page.locator('#bump-panel canvas').count(), 0, 'still folded, nothing drawn');
+    // axe with folded panels, and printing leaves them out.
+    const violations = await axe(page);
+    assert.deepEqual(violations, [], JSON.stringify(violations, null, 1));
+    await page.emulateMedia({ media: 'print' });
+    assert.equal(await page.locator('.panel-slot[data-panel="modes"]').isVisible(), false, 'a folded panel is not printed');
+    assert.equal(await page.locator('.panel-slot[data-panel="frf"]').isVisible(), true);
+    await page.emulateMedia({ media: 'screen' });
+    // The link restores the folds.
+    await page.goto(page.url());
+    await page.locator('#modes-panel.folded-panel').waitFor();
+    assert.match(await page.locator('#bump-panel').getAttribute('class'), /folded-panel/);
+    // A jump from the index to a folded panel shows it, computed and on screen.
+    await jump(page, 'bump');
+    await waitForDraws(page, '#bump-tire-force');
+    assert.doesNotMatch(await page.locator('#bump-panel').getAttribute('class'), /folded-panel/);
+    await foldInUrl(page, 'modes');
+    // A bad value is named, with the panels allowed.
+    await page.goto(`${server.url}?fold=modes,wheels`);
+    await page.locator('#modes-panel.folded-panel').waitFor();
+    const notice = await page.locator('#notice').textContent();
+    assert.match(notice, /fold: no panel wheels; allowed \(comma-separated\) equations, modes/);
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+for (const [model, key, chart] of [['half-car', 'frf', '#hc-frf-chart'], ['control', 'tradeoff', '#tradeoff-panel canvas']]) {
+  test(`the ${model} page's panels fold too, in its link`, async () => {
+    const { page, errors, close } = await launch({ width: 1440, height: 900 });
+    try {
+      await page.goto(`${server.url}?model=${model}&fold=${key}`);
+      await page.locator(`#${key}-panel.folded-panel`).waitFor();
+      assert.equal(await page.locator(chart).count(), 0, 'folded: not drawn');
+      await page.locator(`#${key}-panel [data-unfold]`).click();
+      await page.locator(chart).first().waitFor();
+      await foldInUrl(page, null);
+      await page.locator(`.panel-slot[data-panel="${key}"] > .fold-panel`).click();
+      await page.locator(`#${key}-panel.folded-panel`).waitFor();
+      await foldInUrl(page, key);
+      assert.deepEqual(errors, []);
+    } finally {
+      await close();
+    }
+  });
+}

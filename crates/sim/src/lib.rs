@@ -49,6 +49,7 @@ pub mod half_car;
 pub mod iso8608;
 #[allow(clippy::needless_range_loop)]
 pub mod modal;
+pub mod number;
 pub mod numeric;
 pub mod ode;
 pub mod params;

@@ -132,9 +132,9 @@ impl ParamSpec {
     /// Parses text (as typed in a box, a URL or a CLI flag) and checks the range.
     pub fn parse(&self, text: &str) -> Result<f64, ParamError> {
         let trimmed = text.trim();
-        match trimmed.parse::<f64>() {
-            Ok(v) => self.check(v),
-            Err(_) => Err(ParamError::NotANumber {
+        match crate::number::parse_number(trimmed) {
+            Some(v) => self.check(v),
+            None => Err(ParamError::NotANumber {
                 key: self.key,
                 label: self.label,
                 text: trimmed.chars().take(40).collect(),

@@ -63,7 +63,9 @@ pub fn app() -> Html {
     let top = embed.panel.is_some();
     let panel = |p: Panel| -> Html {
         let top = top || matches!(p, Panel::Equations | Panel::Modes | Panel::Frf);
-        html! { <PanelSlot<AllPanels> key={p.key()} panel={p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} {top} /> }
+        // An embed shows one panel, never folded.
+        let folded = embed.panel.is_none().then(|| state.folds.has(p.index()));
+        html! { <PanelSlot<AllPanels> key={p.key()} panel={p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} {top} {folded} /> }
     };
     match embed.panel {
         None => html! {

@@ -11,6 +11,7 @@ pub mod control;
 pub mod dom;
 pub mod exercise;
 pub mod export;
+pub mod fold;
 pub mod half_car;
 pub mod hooks;
 pub mod masked;

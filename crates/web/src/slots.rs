@@ -13,10 +13,12 @@
 //! ```
 //!
 //! An off-screen slot renders its panel with the inputs it last used (or a placeholder of the
-//! panel's size before the first), so its props do not change and it does not re-render.
+//! panel's size before the first), so its props do not change and it does not re-render. A
+//! folded one (`crate::fold`) renders its heading and computes nothing until it is shown.
 
 use yew::prelude::*;
 
+use crate::fold;
 use crate::hooks::{use_deferred, use_on_screen};
 use crate::panels::bump::BumpPanel;
 use crate::panels::equations::EquationsPanel;
@@ -65,6 +67,9 @@ pub struct PanelSlotProps {
     /// Whether it is first on the page (above the fold, or embedded alone).
     #[prop_or_default]
     pub top: bool,
+    /// Whether it is folded to its heading (`None`: it cannot fold, as in an embed).
+    #[prop_or_default]
+    pub folded: Option<bool>,
 }
 
 /// The panels a page includes beyond the five every quarter-car page has: a type parameter of
@@ -101,6 +106,7 @@ pub fn panel_slot<P: PagePanels>(props: &PanelSlotProps) -> Html {
     // The panels at the top of the page (or the one embedded) guess they are seen.
     let guess = props.top;
     let on_screen = use_on_screen(node.clone(), guess);
+    let folded = props.folded == Some(true);
     let s = &props.state;
     // Each panel defers only what it reads: the equations do not wait for a bump change.
     let inputs = match props.panel {
@@ -110,7 +116,7 @@ pub fn panel_slot<P: PagePanels>(props: &PanelSlotProps) -> Html {
         Panel::Bump | Panel::Random => inputs_of(s),
     };
     let latest = inputs.clone();
-    let inputs = use_deferred(inputs, on_screen);
+    let inputs = use_deferred(inputs, on_screen, folded);
     // Whether the panel shows the latest inputs (`data-current`: what a test waits for).
     let current = inputs.as_ref() == Some(&latest);
     // Only the bump panel simulates, only the linear panels analyse (each hook runs in every
@@ -119,12 +125,23 @@ pub fn panel_slot<P: PagePanels>(props: &PanelSlotProps) -> Html {
     let bump = use_bump(inputs.as_ref().filter(|_| props.panel == Panel::Bump).map(|i| i.input));
     let linear_car = inputs.as_ref().filter(|_| matches!(props.panel, Panel::Equations | Panel::Modes | Panel::Frf));
     let linear = use_memo(linear_car.map(|i| i.car), |car| car.as_ref().map(linear_for));
-    let body = match (inputs, (*linear).clone()) {
-        (None, _) => placeholder(props.panel),
-        (Some(i), linear) => panel::<P>(props, &i, bump, linear),
+    let toggle = {
+        let (d, panel) = (props.dispatch.clone(), props.panel);
+        Callback::from(move |_: MouseEvent| d.dispatch(crate::state::Action::ToggleFold(panel.index())))
     };
+    let (key, title) = (props.panel.key(), capitalised(props.panel.title()));
+    let body = match (folded, inputs, (*linear).clone()) {
+        (true, ..) => fold::folded_panel(key, &title, toggle),
+        (false, None, _) => placeholder(props.panel),
+        (false, Some(i), linear) => {
+            let fold = props.folded.map(|_| fold::fold_button(key, &title, toggle));
+            html! { <>{ panel::<P>(props, &i, bump, linear) }{ for fold }</> }
+        }
+    };
+    // A folded panel is never waited for (`data-current` left out).
+    let current = (!folded).then_some(if current { "true" } else { "false" });
     html! {
-        <div class="panel-slot" ref={node} data-panel={props.panel.key()} data-current={if current { "true" } else { "false" }}>
+        <div class="panel-slot" ref={node} data-panel={key} data-current={current}>
             { body }
         </div>
     }

@@ -37,6 +37,8 @@ pub struct AppState {
     pub notice: Option<String>,
     /// The random road: ISO 8608 class and the seed of its time-domain synthesis.
     pub random: RandomRoadView,
+    /// The panels folded to their heading (by their place in `url::Panel::ALL`).
+    pub folds: crate::fold::Folds,
 }
 
 /// The random-road panel's settings.
@@ -64,6 +66,7 @@ impl Default for AppState {
             preset: Some("report-symmetric"),
             notice: None,
             random: RandomRoadView::default(),
+            folds: crate::fold::Folds::default(),
         }
     }
 }
@@ -132,8 +135,10 @@ pub enum Action {
     SetRoadClass(RoadClass),
     /// The random road's seed, as typed.
     SetSeed(String),
-    /// Back to the defaults.
+    /// Back to the defaults (the folded panels stay folded: a view of the page, not the car).
     Reset,
+    /// Fold a panel (by its place in `url::Panel::ALL`) to its heading, or show it again.
+    ToggleFold(usize),
 }
 
 /// A rejection already phrased by the control.
@@ -168,7 +173,8 @@ impl Reducible for AppState {
     fn reduce(self: Rc<Self>, action: Action) -> Rc<Self> {
         let mut input = self.input;
         match action {
-            Action::Reset => Rc::new(AppState::default()),
+            Action::Reset => Rc::new(AppState { folds: self.folds, ..AppState::default() }),
+            Action::ToggleFold(i) => Rc::new(AppState { folds: self.folds.toggled(i), ..(*self).clone() }),
             Action::SetCar(p, value) => {
                 let r = entered(p.spec(), value).and_then(|v| Ok(input.car.set(p, v)?)).map(|()| input);
                 self.edited(r)

@@ -3,8 +3,8 @@
 //! Keys come from the parameter tables (`ms, mu, ks, kt, ct, cc, cr`, `height, length, speed,
 //! duration`, and where they are on `knee, crh, cch, stop-gap-compression, stop-gap-rebound,
 //! stop-rate, stop-cubic`) plus `shape`, the view (`asym`, `frf`, `phase`, `unit`, `xlog`, `ylog`, `report`),
-//! the baseline (`b.` + a parameter key, present only when pinned) and embedding (`embed`,
-//! `controls`). Numbers are written with Rust's shortest round-trip formatting, so
+//! the baseline (`b.` + a parameter key, present only when pinned), the folded panels (`fold`,
+//! their keys, present only when one is folded) and embedding (`embed`, `controls`). Numbers are written with Rust's shortest round-trip formatting, so
 //! state → URL → state is the identity.
 //!
 //! Decoding never fails: unknown keys are ignored; a bad value (not a number, out of range)
@@ -51,6 +51,11 @@ impl Panel {
             Panel::Random => "random road",
             Panel::RealRoad => "real road and IRI",
         }
+    }
+
+    /// The place of `self` in [`Panel::ALL`] (its bit in `fold::Folds`).
+    pub fn index(self) -> usize {
+        self as usize
     }
 
     /// URL value (`embed=frf`).
@@ -103,6 +108,9 @@ pub fn encode(state: &AppState, embed: &Embed) -> String {
     pairs.push(("seed".into(), state.random.seed.to_string()));
     if let Some(b) = &state.baseline {
         car_pairs("b.", b, &mut pairs);
+    }
+    if let Some(f) = state.folds.link_value(&Panel::ALL.map(Panel::key)) {
+        pairs.push(("fold".into(), f));
     }
     if let Some(p) = embed.panel {
         pairs.push(("embed".into(), p.key().into()));
@@ -297,10 +305,16 @@ pub fn decode(query: &str) -> (AppState, Embed, Vec<String>) {
                             Ok(())
                         }
                         None => Err(format!(
-                            "URL parameter embed={}: allowed equations, modes, frf, bump, random; showing the full page",
-                            shortened(&value)
+                            "URL parameter embed={}: allowed {}; showing the full page",
+                            shortened(&value),
+                            Panel::ALL.map(Panel::key).join(", ")
                         )),
                     },
+                    "fold" => {
+                        let (folds, notice) = crate::fold::Folds::parse(&value, &Panel::ALL.map(Panel::key));
+                        state.folds = folds;
+                        notice.map_or(Ok(()), Err)
+                    }
                     "controls" => {
                         embed.controls =
                             Some(value.split(',').map(str::trim).filter(|s| !s.is_empty()).map(String::from).collect());
@@ -348,7 +362,8 @@ mod tests {
             ("kt=", "kt=: not a number"),
             ("ms=300&ms=400", "ms is given more than once"),
             ("shape=square", "not a road shape"),
-            ("embed=nope", "allowed equations, modes, frf, bump, random"),
+            ("embed=nope", "allowed equations, modes, frf, bump, random, real-road"),
+            ("fold=modes,wheels", "URL parameter fold: no panel wheels; allowed (comma-separated) equations, modes"),
             ("class=Z", "class=Z: allowed A to H"),
             ("seed=-1", "seed=-1: allowed a whole number"),
             ("frf=wobble", "allowed zs, zu, travel, sprung_accel, tire_force"),
@@ -374,6 +389,24 @@ mod tests {
         assert!(notices.iter().any(|n| n.contains("characters long")));
         let (s, _, _) = decode("%zz=%ff&%E2%82%AC=1&=&&&ms=%32%34%30");
         assert_eq!(s.input.car.sprung_mass_kg, 240.0);
+    }
+
+    #[test]
+    fn folded_panels_round_trip_and_a_bad_one_keeps_the_rest() {
+        let s = AppState {
+            preset: None,
+            folds: crate::fold::Folds::default().toggled(Panel::Modes.index()).toggled(Panel::RealRoad.index()),
+            ..AppState::default()
+        };
+        let q = encode(&s, &Embed::default());
+        assert!(q.contains("fold=modes%2Creal-road"), "{q}");
+        let (back, _, notices) = decode(&q);
+        assert_eq!((back, notices), (s, Vec::new()));
+        assert!(Panel::ALL.iter().enumerate().all(|(i, p)| p.index() == i), "a panel's bit is its place in ALL");
+        let (back, _, notices) = decode("fold=frf,nope");
+        assert!(back.folds.has(Panel::Frf.index()) && !back.folds.has(Panel::Modes.index()));
+        assert_eq!(notices.len(), 1, "{notices:?}");
+        assert!(!encode(&AppState::default(), &Embed::default()).contains("fold"), "nothing folded, no key");
     }
 
     #[test]

@@ -259,3 +259,33 @@ async fn scrubbing_into_the_flight_shows_airborne() {
     settle().await;
     assert_eq!(state(), "in contact");
 }
+
+/// In the browser a number's text is read by JavaScript's parser (`qcar_sim::number`): the same
+/// texts accepted as Rust's `str::parse::<f64>` and the same value, bit for bit, on edge cases
+/// and on 20 000 shortest and scientific texts of pseudo-random doubles.
+#[wasm_bindgen_test]
+fn numbers_read_in_the_browser_as_rust_reads_them() {
+    use qcar_sim::number::parse_number;
+    let same = |text: &str| {
+        let rust = text.parse::<f64>().ok();
+        let js = parse_number(text);
+        let equal = match (rust, js) {
+            (Some(a), Some(b)) => a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+            (None, None) => true,
+            _ => false,
+        };
+        assert!(equal, "{text:?}: Rust {rust:?}, the page {js:?}");
+    };
+    for t in qcar_sim::number::TRICKY_TEXTS {
+        same(t);
+    }
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    for _ in 0..20_000 {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        let x = f64::from_bits(seed);
+        same(&format!("{x}"));
+        same(&format!("{x:e}"));
+    }
+}

@@ -196,4 +196,29 @@ async fn each_change_rerenders_only_what_it_changes() {
     fire(&ms, "input");
     wait(100).await;
     assert_eq!(render_count("compute-bump"), in_view[at("compute-bump")].1 + 1, "in view, at once (Ms was {shown} kg)");
+
+    // Folded (its "Fold" button), the bump panel shows its heading and does no work at all, on
+    // screen or not, not even the catch-up once the slider rests; shown again, it computes once.
+    find::<HtmlElement>(&root, ".panel-slot[data-panel='bump'] > .fold-panel").click();
+    wait(100).await;
+    let folded = find::<Element>(&root, "#bump-panel");
+    let class = folded.get_attribute("class").unwrap_or_default();
+    assert!(class.contains("folded-panel"), "folded: {}", folded.outer_html());
+    folded.scroll_into_view();
+    wait(300).await;
+    let before = counts();
+    for position in (340..=380).step_by(4) {
+        ms.set_value(&position.to_string());
+        fire(&ms, "input");
+        wait(20).await;
+    }
+    wait(qcar_web::hooks::SETTLE_MS as u64 + 300).await;
+    let changed = rerendered(&before);
+    for idle in ["compute-bump", "bump-panel", "bump-playback"] {
+        assert!(!changed.contains(&idle), "folded, {idle} worked: {changed:?}");
+    }
+    find::<HtmlElement>(&root, "#bump-panel [data-unfold]").click();
+    wait(300).await;
+    assert_eq!(render_count("compute-bump"), before[at("compute-bump")].1 + 1, "shown: computed once");
+    assert!(rerendered(&before).contains(&"bump-panel"), "shown again");
 }

@@ -80,10 +80,12 @@ proptest! {
         panel in prop::option::of(prop::sample::select(Panel::ALL.to_vec())),
         class in prop::sample::select(RoadClass::ALL.to_vec()),
         seed in any::<u64>(),
+        folded in prop::collection::vec(prop::sample::select(Panel::ALL.to_vec()), 0..4),
     ) {
         let damper_mode = if asym || input.car.is_asymmetric() { DamperMode::Asymmetric } else { DamperMode::Symmetric };
         let random = RandomRoadView { class, seed };
-        let state = AppState { input, damper_mode, frf_view: view, baseline: base, preset: None, notice: None, random };
+        let folds = folded.iter().fold(qcar_web::fold::Folds::default(), |f, p| f.toggled(p.index()));
+        let state = AppState { input, damper_mode, frf_view: view, baseline: base, preset: None, notice: None, random, folds };
         let embed = Embed { panel, controls: panel.map(|_| vec!["cc".to_string(), "speed".to_string()]) };
         let (back, back_embed, notices) = decode(&encode(&state, &embed));
         prop_assert!(notices.is_empty(), "{:?}", notices);

@@ -2,6 +2,7 @@
 //! bands, how far: never the distance, which would give the answer away) and the typed
 //! answer's reader.
 
+use crate::number::parse_number;
 use crate::params::shortened;
 
 /// How close an answer must be.
@@ -27,13 +28,13 @@ impl Tolerance {
             format!("tolerance \"{}\": a percentage from 0.1% to 100% (2%) or a positive amount (0.05)", shortened(t))
         };
         if let Some(pct) = t.strip_suffix('%') {
-            let v: f64 = pct.trim().parse().map_err(|_| bad())?;
+            let v = parse_number(pct.trim()).ok_or_else(bad)?;
             if !(0.1..=100.0).contains(&v) {
                 return Err(bad());
             }
             Ok(Tolerance::Relative(v / 100.0))
         } else {
-            let v: f64 = t.parse().map_err(|_| bad())?;
+            let v = parse_number(t).ok_or_else(bad)?;
             if !(v.is_finite() && v > 0.0) {
                 return Err(bad());
             }
@@ -137,8 +138,8 @@ pub fn parse_answer(text: &str, unit: &str) -> Result<f64, String> {
     let t = text.trim();
     let t = if unit.is_empty() { t } else { t.strip_suffix(unit).unwrap_or(t).trim_end() };
     let t = if t.contains('.') { t.to_string() } else { t.replacen(',', ".", 1) };
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
+    match parse_number(&t) {
+        Some(v) if v.is_finite() => Ok(v),
         _ => Err(if unit.is_empty() {
             "Answer: type a number, e.g. 0.25".to_string()
         } else {

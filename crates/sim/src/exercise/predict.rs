@@ -3,6 +3,7 @@
 //! change of, before the page applies it and shows both results side by side.
 
 use super::{Case, Quantity, car_params};
+use crate::number::parse_number;
 use crate::solve::SolverSettings;
 
 /// How the change moves its parameter.
@@ -29,13 +30,13 @@ impl Change {
         let t = text.trim();
         let bad = || format!("change \"{t}\": a car parameter's key and *FACTOR or :VALUE, e.g. cr*2 or cs:900");
         let (key, amount) = if let Some((k, f)) = t.split_once('*') {
-            let f: f64 = f.trim().parse().map_err(|_| bad())?;
+            let f = parse_number(f.trim()).ok_or_else(bad)?;
             if !(f.is_finite() && f > 0.0 && f != 1.0) {
                 return Err(format!("change \"{t}\": the factor must be positive and not 1"));
             }
             (k.trim(), Amount::Factor(f))
         } else if let Some((k, v)) = t.split_once(':') {
-            let v: f64 = v.trim().parse().map_err(|_| bad())?;
+            let v = parse_number(v.trim()).ok_or_else(bad)?;
             (k.trim(), Amount::Value(v))
         } else {
             return Err(bad());

@@ -409,8 +409,12 @@ impl SwitchedSystem<4> for Model<'_> {
 
     fn describe(&self) -> String {
         let c = &self.car;
+        // The two-stage damper's and the stops' values by their keys, as a link writes them
+        // (not `{:?}`: Debug formatting would cost the page's WebAssembly for this message alone).
+        let suspension: String =
+            c.suspension.active_params().iter().map(|(p, v)| format!(", {} {v}", p.spec().key)).collect();
         format!(
-            "Ms {} kg, Mu {} kg, Ks {} N/m, Kt {} N/m, Ct {} N·s/m, Cc {} N·s/m, Cr {} N·s/m, {:?}, V {} m/s",
+            "Ms {} kg, Mu {} kg, Ks {} N/m, Kt {} N/m, Ct {} N·s/m, Cc {} N·s/m, Cr {} N·s/m{suspension}, V {} m/s",
             c.sprung_mass_kg,
             c.unsprung_mass_kg,
             c.spring_rate_n_per_m,
@@ -418,7 +422,6 @@ impl SwitchedSystem<4> for Model<'_> {
             c.tire_damping_n_s_per_m,
             c.compression_damping_n_s_per_m,
             c.rebound_damping_n_s_per_m,
-            c.suspension,
             self.speed,
         )
     }

@@ -10,8 +10,9 @@ use super::panels::ride::ControlRidePanel;
 use super::panels::tradeoff::TradeoffPanel;
 use super::params::ControlParams;
 use super::results::{BumpInputs, analysis, bump, tradeoff};
-use super::state::{ControlAction, ControlState};
+use super::state::{ControlAction, ControlState, PANELS};
 use super::url;
+use crate::fold::{self, Folds};
 use crate::hooks::use_debounced;
 use crate::hooks::use_query_sync;
 use crate::hooks::{use_deferred, use_on_screen, use_throttled};
@@ -37,11 +38,14 @@ struct BumpSlotProps {
     inputs: BumpInputs,
     chart: super::panels::bump::ControlBumpChart,
     on_chart: Callback<super::panels::bump::ControlBumpChart>,
+    /// Folded to its heading: no runs at all.
+    folded: bool,
+    on_fold: Callback<MouseEvent>,
 }
 
 /// The bump panel in its slot: its two runs only while it is on screen (off screen, once the
-/// sliders have rested), as the quarter car's slots do (`crate::slots`), at most every
-/// [`BUMP_EVERY_MS`] while a slider moves.
+/// sliders have rested; folded, not at all), as the quarter car's slots do (`crate::slots`), at
+/// most every [`BUMP_EVERY_MS`] while a slider moves.
 #[function_component(BumpSlot)]
 fn bump_slot(props: &BumpSlotProps) -> Html {
     let node = use_node_ref();
@@ -49,22 +53,44 @@ fn bump_slot(props: &BumpSlotProps) -> Html {
     // Two runs and a chart cost several frames' worth of a drag: on screen they follow a moving
     // slider at most every BUMP_EVERY_MS (the last value always lands), as the half car's do.
     let throttled = use_throttled(props.inputs, BUMP_EVERY_MS);
-    let inputs = use_deferred(throttled, on_screen);
+    let inputs = use_deferred(throttled, on_screen, props.folded);
     let current = inputs == Some(props.inputs);
     let runs = use_memo(inputs, |i| i.as_ref().map(bump));
-    let body = match (inputs, (*runs).clone()) {
-        (Some((car, control, _)), Some(b)) => html! {
+    let (key, title) = PANELS[BUMP];
+    let body = match (props.folded, inputs, (*runs).clone()) {
+        (true, ..) => fold::folded_panel(key, title, props.on_fold.clone()),
+        (false, Some((car, control, _)), Some(b)) => html! { <>
             <ControlBumpPanel {car} {control} bump={b} chart={props.chart} on_chart={props.on_chart.clone()} />
-        },
+            { fold::fold_button(key, title, props.on_fold.clone()) }
+        </> },
         _ => html! {
             <section class="panel placeholder placeholder-bump" id="bump-panel" aria-label="Bump test" aria-busy="true">
                 <h2>{ "Over a bump: the law against the passive car" }</h2>
             </section>
         },
     };
+    // A folded panel is never waited for (`data-current` left out).
+    let current = (!props.folded).then_some(if current { "true" } else { "false" });
     html! {
-        <div class="panel-slot" ref={node} data-panel="bump" data-current={if current { "true" } else { "false" }}>{ body }</div>
+        <div class="panel-slot" ref={node} data-panel={key} data-current={current}>{ body }</div>
     }
+}
+
+/// The place of the bump panel in [`PANELS`].
+const BUMP: usize = 2;
+
+/// A panel of the page in its slot: `panel` (made only while it is shown) with its "Fold"
+/// button, or its heading alone while folded.
+fn slot(i: usize, folds: Folds, dispatch: &UseReducerDispatcher<ControlState>, panel: impl FnOnce() -> Html) -> Html {
+    let (key, title) = PANELS[i];
+    let d = dispatch.clone();
+    let toggle = Callback::from(move |_: MouseEvent| d.dispatch(ControlAction::ToggleFold(i)));
+    let body = if folds.has(i) {
+        fold::folded_panel(key, title, toggle)
+    } else {
+        html! { <>{ panel() }{ fold::fold_button(key, title, toggle) }</> }
+    };
+    html! { <div class="panel-slot" data-panel={key}>{ body }</div> }
 }
 
 /// The control page.
@@ -72,17 +98,24 @@ fn bump_slot(props: &BumpSlotProps) -> Html {
 pub fn control_app() -> Html {
     let state = use_reducer(from_location);
     use_query_sync(url::encode(&ControlState { notice: None, ..(*state).clone() }));
+    let folds = state.folds;
     let inputs = (state.car, state.control, state.class, state.speed_m_per_s.to_bits());
-    let a = use_memo(inputs, analysis);
+    // The law, the frequency response and the ride read the analysis: none while all three are folded.
+    let analysed = [0, 1, 3].iter().any(|i| !folds.has(*i)).then_some(inputs);
+    let a = use_memo(analysed, |i| i.as_ref().map(analysis));
     let rested = use_debounced(inputs, TRADEOFF_REST_MS);
-    let t = use_memo(rested, tradeoff);
+    let t = use_memo((!folds.has(4)).then_some(rested), |r| r.as_ref().map(tradeoff));
     // The last fronts stay on screen while the sliders move (marked as such).
     let stale = rested != inputs;
     let dispatch = state.dispatcher();
     // Made once: a new closure each render would re-render the panel it is given.
     let on_output = use_callback(dispatch.clone(), |o, d| d.dispatch(ControlAction::SetOutput(o)));
     let on_bump_chart = use_callback(dispatch.clone(), |c, d| d.dispatch(ControlAction::SetBumpChart(c)));
+    let on_bump_fold = use_callback(dispatch.clone(), |_: MouseEvent, d| d.dispatch(ControlAction::ToggleFold(BUMP)));
     let (car, control) = (state.car, state.control);
+    let a = (*a).clone();
+    let output = state.output;
+    let (class, speed_m_per_s) = (state.class, state.speed_m_per_s);
     html! {
         <main class="layout control" data-model={url::MODEL}>
             <header class="masthead">
@@ -90,15 +123,19 @@ pub fn control_app() -> Html {
                 <p class="tagline">{ "A force between body and wheel: skyhook, groundhook, their hybrid and the LQR against the passive damper; the semi-active dampers over a bump." }</p>
             </header>
             <ControlParams state={(*state).clone()} dispatch={dispatch.clone()} />
-            <div class="panel-slot" data-panel="law"><LawPanel {control} analysis={(*a).clone()} /></div>
-            <div class="panel-slot" data-panel="frf">
-                <ControlFrfPanel {car} {control} analysis={(*a).clone()} output={state.output} {on_output} />
-            </div>
-            <BumpSlot inputs={(car, control, state.speed_m_per_s.to_bits())} chart={state.bump_chart} on_chart={on_bump_chart} />
-            <div class="panel-slot" data-panel="random">
-                <ControlRidePanel {control} class={state.class} speed_m_per_s={state.speed_m_per_s} analysis={(*a).clone()} />
-            </div>
-            <div class="panel-slot" data-panel="tradeoff"><TradeoffPanel car={rested.0} control={rested.1} tradeoff={(*t).clone()} {stale} /></div>
+            { slot(0, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! { <LawPanel {control} {analysis} /> }).unwrap_or_default() }) }
+            { slot(1, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
+                <ControlFrfPanel {car} {control} {analysis} {output} {on_output} />
+            }).unwrap_or_default() }) }
+            <BumpSlot inputs={(car, control, state.speed_m_per_s.to_bits())} chart={state.bump_chart} on_chart={on_bump_chart}
+                folded={folds.has(BUMP)} on_fold={on_bump_fold} />
+            { slot(3, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
+                <ControlRidePanel {control} {class} {speed_m_per_s} {analysis} />
+            }).unwrap_or_default() }) }
+            { slot(4, folds, &dispatch, || match (*t).clone() {
+                Some(tradeoff) => html! { <TradeoffPanel car={rested.0} control={rested.1} {tradeoff} {stale} /> },
+                None => Html::default(),
+            }) }
         </main>
     }
 }

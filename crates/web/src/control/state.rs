@@ -31,7 +31,18 @@ pub struct ControlState {
     pub speed_m_per_s: f64,
     /// The last message for the user.
     pub notice: Option<String>,
+    /// The panels folded to their heading (by their place in [`PANELS`]).
+    pub folds: crate::fold::Folds,
 }
+
+/// The page's panels in page order: their keys (`#law-panel`, `fold=law`) and names.
+pub const PANELS: [(&str, &str); 5] = [
+    ("law", "The control law"),
+    ("frf", "Frequency response"),
+    ("bump", "Over a bump"),
+    ("random", "Ride on a random road"),
+    ("tradeoff", "Comfort against road holding"),
+];
 
 impl Default for ControlState {
     fn default() -> Self {
@@ -43,6 +54,7 @@ impl Default for ControlState {
             class: RoadClass::C,
             speed_m_per_s: BumpParam::Speed.spec().default,
             notice: None,
+            folds: crate::fold::Folds::default(),
         }
     }
 }
@@ -64,6 +76,8 @@ pub enum ControlAction {
     SetClass(RoadClass),
     /// The speed.
     SetSpeed(Entered),
+    /// Fold the panel at this place in [`PANELS`] to its heading, or show it again.
+    ToggleFold(usize),
 }
 
 /// Applies one action; `Err` names the field and its range, the state unchanged.
@@ -98,6 +112,7 @@ pub fn apply(s: &mut ControlState, action: ControlAction) -> Result<(), String> 
         ControlAction::SetBumpChart(c) => s.bump_chart = c,
         ControlAction::SetClass(c) => s.class = c,
         ControlAction::SetSpeed(v) => s.speed_m_per_s = BumpParam::Speed.spec().check(v?).map_err(msg)?,
+        ControlAction::ToggleFold(i) => s.folds = s.folds.toggled(i),
     }
     Ok(())
 }

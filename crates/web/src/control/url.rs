@@ -1,7 +1,7 @@
 //! The control page's permalinks: `model=control`, the car (`ms, mu, ks, kt, ct`, and `cs` for
 //! the damper), `control` (the law's key, as the CLI's `--control`), each coefficient under the
 //! CLI's flag name (`c-sky`, `lqr-tire-weight`, …), `frf` (an output key), `bump` (the bump
-//! test's chart), `class`, `speed`.
+//! test's chart), `class`, `speed`, `fold` (the folded panels' keys).
 //! Only what differs from the page's default is written; state → URL → state is the identity.
 //! Decoding never fails: a bad value keeps the default and adds a notice naming the key.
 
@@ -10,7 +10,7 @@ use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{BumpParam, CarParam, FrfOutput};
 
 use super::panels::bump::ControlBumpChart;
-use super::state::{ControlAction, ControlState, apply};
+use super::state::{ControlAction, ControlState, PANELS, apply};
 use crate::state::parsed;
 use crate::url::choice;
 
@@ -55,6 +55,9 @@ pub fn encode(s: &ControlState) -> String {
     if s.speed_m_per_s != d.speed_m_per_s {
         q.append_pair(BumpParam::Speed.spec().key, &num(s.speed_m_per_s));
     }
+    if let Some(f) = s.folds.link_value(&PANELS.map(|(k, _)| k)) {
+        q.append_pair("fold", &f);
+    }
     q.finish()
 }
 
@@ -98,6 +101,12 @@ pub fn decode(query: &str) -> (ControlState, Vec<String>) {
                         None
                     }
                 },
+                "fold" => {
+                    let (folds, notice) = crate::fold::Folds::parse(&v, &PANELS.map(|(k, _)| k));
+                    s.folds = folds;
+                    notices.extend(notice);
+                    None
+                }
                 _ => None,
             }
         };
@@ -123,7 +132,9 @@ mod tests {
         s.class = RoadClass::D;
         s.output = FrfOutput::Travel;
         s.bump_chart = ControlBumpChart::ForceVelocity;
+        apply(&mut s, ControlAction::ToggleFold(4)).expect("folds");
         let q = encode(&s);
+        assert!(q.contains("fold=tradeoff"), "{q}");
         assert!(
             q.starts_with("model=control&") && q.contains("control=lqr") && q.contains("lqr-tire-weight=12345"),
             "{q}"
@@ -133,6 +144,13 @@ mod tests {
             "{q}"
         );
         assert_eq!(decode(&q), (s, vec![]));
+    }
+
+    #[test]
+    fn a_bad_fold_is_named_and_the_known_panels_fold() {
+        let (s, notices) = decode("model=control&fold=law,modes");
+        assert!(s.folds.has(0) && !s.folds.has(1));
+        assert!(notices.iter().any(|n| n.contains("no panel modes") && n.contains("law, frf, bump")), "{notices:?}");
     }
 
     #[test]

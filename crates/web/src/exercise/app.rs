@@ -182,7 +182,7 @@ fn car_part(props: &CarPartProps) -> Html {
                 <Author case={Case { input: state.input, class: state.random.class }} />
             }
             { for props.panels.iter().enumerate().map(|(i, p)| html! {
-                <PanelSlot<CorePanels> key={p.key()} panel={*p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} top={i < 2} />
+                <PanelSlot<CorePanels> key={p.key()} panel={*p} state={(*state).clone()} baseline={baseline.clone()} dispatch={dispatch.clone()} top={i < 2} folded={Some(state.folds.has(p.index()))} />
             }) }
         </>
     }

@@ -60,7 +60,8 @@ pub fn predict_card(props: &PredictCardProps) -> Html {
             }
         })
     };
-    let said_by = by.trim().trim_end_matches('%').replace(',', ".").parse::<f64>().ok().filter(|v| v.is_finite());
+    let said_by = by.trim().trim_end_matches('%').replace(',', ".");
+    let said_by = qcar_sim::number::parse_number(&said_by).filter(|v| v.is_finite());
     let committed = props.outcome.is_some();
     let result = props.outcome.as_ref().map(|outcome| match outcome {
         Err(msg) => html! { <p class="notice" role="alert">{ msg.clone() }</p> },

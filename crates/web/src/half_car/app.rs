@@ -34,7 +34,9 @@ pub fn half_car_app() -> Html {
     // The panels at the top of the page (or the one embedded) guess they are seen.
     let panel = |p: HalfCarPanel| -> Html {
         let top = embed.is_some() || matches!(p, HalfCarPanel::Equations | HalfCarPanel::Modes | HalfCarPanel::Frf);
-        html! { <HalfCarSlot key={p.key()} panel={p} state={(*state).clone()} dispatch={dispatch.clone()} {top} /> }
+        // An embed shows one panel, never folded.
+        let folded = embed.is_none().then(|| state.folds.has(p.index()));
+        html! { <HalfCarSlot key={p.key()} panel={p} state={(*state).clone()} dispatch={dispatch.clone()} {top} {folded} /> }
     };
     let params = html! { <HalfCarParams state={(*state).clone()} dispatch={dispatch.clone()} embed={embed.clone()} /> };
     match embed.as_ref().map(|e| e.panel) {

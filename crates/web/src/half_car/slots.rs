@@ -24,6 +24,7 @@ use super::panels::frf::HalfCarFrfPanel;
 use super::panels::modes::HalfCarModesPanel;
 use super::panels::random::HalfCarRandomPanel;
 use super::state::{HalfCarAction, HalfCarState};
+use crate::fold;
 use crate::hooks::{use_deferred, use_on_screen};
 
 /// What `panel` reads of `s`, the rest at its default (so that a change it does not read
@@ -80,6 +81,9 @@ pub struct HalfCarSlotProps {
     /// Whether it is at the top of the page (or embedded alone): it guesses it is seen.
     #[prop_or_default]
     pub top: bool,
+    /// Whether it is folded to its heading (`None`: it cannot fold, as in an embed).
+    #[prop_or_default]
+    pub folded: Option<bool>,
 }
 
 /// One half-car panel, computed while it is seen.
@@ -87,8 +91,9 @@ pub struct HalfCarSlotProps {
 pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
     let node = use_node_ref();
     let on_screen = use_on_screen(node.clone(), props.top);
+    let folded = props.folded == Some(true);
     let latest = read_by(props.panel, &props.state);
-    let shown = use_deferred(latest.clone(), on_screen);
+    let shown = use_deferred(latest.clone(), on_screen, folded);
     let current = shown.as_ref() == Some(&latest);
     let car = shown.as_ref().map(|s| s.input.car);
     let wants_modes = matches!(props.panel, HalfCarPanel::Modes | HalfCarPanel::Frf);
@@ -108,9 +113,14 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
     let on_output = use_callback(d.clone(), |o, d| d.dispatch(HalfCarAction::SetOutput(o)));
     let on_overlay = use_callback(d.clone(), |on, d| d.dispatch(HalfCarAction::SetQuarterOverlay(on)));
     let on_chart = use_callback(d.clone(), |c, d| d.dispatch(HalfCarAction::SetChart(c)));
-    let on_class = use_callback(d, |c, d| d.dispatch(HalfCarAction::SetClass(c)));
+    let on_class = use_callback(d.clone(), |c, d| d.dispatch(HalfCarAction::SetClass(c)));
+    let panel = props.panel;
+    let toggle = Callback::from(move |_: MouseEvent| d.dispatch(HalfCarAction::ToggleFold(panel)));
     let rms = (*rms).clone();
+    let (key, title) = (panel.key(), panel.title());
+    let fold = props.folded.filter(|f| !f).map(|_| fold::fold_button(key, title, toggle.clone()));
     let body = match (shown, (*modes).clone(), (*flat).clone()) {
+        _ if folded => fold::folded_panel(key, title, toggle),
         (None, ..) => placeholder(props.panel),
         (Some(s), modes, flat) => {
             let (car, v) = (s.input.car, s.input.speed_m_per_s);
@@ -132,9 +142,11 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
             }
         }
     };
+    // A folded panel is never waited for (`data-current` left out).
+    let current = (!folded).then_some(if current { "true" } else { "false" });
     html! {
-        <div class="panel-slot" ref={node} data-panel={props.panel.key()} data-current={if current { "true" } else { "false" }}>
-            { body }
+        <div class="panel-slot" ref={node} data-panel={key} data-current={current}>
+            { body }{ for fold }
         </div>
     }
 }

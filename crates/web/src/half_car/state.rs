@@ -38,6 +38,8 @@ pub struct HalfCarState {
     pub baseline: Option<HalfCar>,
     /// The last message for the user (a refused value, a bad link).
     pub notice: Option<String>,
+    /// The panels folded to their heading (by their place in `HalfCarPanel::ALL`).
+    pub folds: crate::fold::Folds,
 }
 
 impl Default for HalfCarState {
@@ -52,6 +54,7 @@ impl Default for HalfCarState {
             rear_same: false,
             baseline: None,
             notice: None,
+            folds: crate::fold::Folds::default(),
         }
     }
 }
@@ -91,6 +94,8 @@ pub enum HalfCarAction {
     ApplyPreset(String),
     /// Keep the current car as the baseline (`false`: drop it).
     PinBaseline(bool),
+    /// Fold a panel to its heading, or show it again.
+    ToggleFold(super::panels::HalfCarPanel),
 }
 
 /// The seat kept on the body when a or b changes.
@@ -150,6 +155,7 @@ pub fn apply(state: &mut HalfCarState, action: HalfCarAction) -> Result<(), Stri
             }
         }
         HalfCarAction::PinBaseline(on) => state.baseline = on.then_some(state.input.car),
+        HalfCarAction::ToggleFold(panel) => state.folds = state.folds.toggled(panel.index()),
         HalfCarAction::ApplyPreset(key) => {
             let car = half_car_preset(&key).ok_or_else(|| format!("preset: no half car '{key}'"))?.car;
             state.input.car = car;

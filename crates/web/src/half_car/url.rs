@@ -1,7 +1,7 @@
 //! The half car's permalinks: `model=half-car`, then every car parameter under the CLI's flag
 //! name (`mass`, `iy`, `a`, `b`, `ks-front`, `cr-rear`, … from the table), the bump test's
 //! (`height`, `length`, `speed`, `duration`), `seat`, the view (`frf`: an output key, `quarter=1`: the axle's quarter car beside it, `chart`:
-//! a bump chart key, `class`: the random road's), `rear-same=1`, the baseline (`b.` + a car key, every one when pinned), `embed` and `controls` (an embed's controls, their keys). Only what differs from the default car is
+//! a bump chart key, `class`: the random road's), `rear-same=1`, the baseline (`b.` + a car key, every one when pinned), the folded panels (`fold`, their keys), `embed` and `controls` (an embed's controls, their keys). Only what differs from the default car is
 //! written, so a link stays short; state → URL → state is the identity.
 //!
 //! Decoding never fails: an unknown key is ignored, a bad value keeps that field's default and
@@ -80,6 +80,9 @@ pub fn encode(state: &HalfCarState, embed: Option<&HalfCarEmbed>) -> String {
             }
         }
     }
+    if let Some(f) = state.folds.link_value(&HalfCarPanel::ALL.map(HalfCarPanel::key)) {
+        q.append_pair("fold", &f);
+    }
     if let Some(e) = embed {
         q.append_pair("embed", e.panel.key());
         if let Some(c) = &e.controls {
@@ -144,6 +147,12 @@ pub fn decode(query: &str) -> (HalfCarState, Option<HalfCarEmbed>, Vec<String>) 
                     controls = Some(crate::publish::parse_controls(&v));
                     None
                 }
+                "fold" => {
+                    let (folds, notice) = crate::fold::Folds::parse(&v, &HalfCarPanel::ALL.map(HalfCarPanel::key));
+                    state.folds = folds;
+                    notices.extend(notice);
+                    None
+                }
                 "embed" => {
                     embed = HalfCarPanel::ALL.into_iter().find(|p| p.key() == v);
                     if embed.is_none() {
@@ -179,6 +188,23 @@ mod tests {
     use qcar_sim::CarParam;
     use qcar_sim::corner::Axle;
     use qcar_sim::half_car::{CornerParam, HalfCarParam};
+
+    #[test]
+    fn folded_panels_travel_in_the_link() {
+        let mut s = HalfCarState::default();
+        apply(&mut s, HalfCarAction::ToggleFold(HalfCarPanel::Bump)).expect("folds");
+        apply(&mut s, HalfCarAction::ToggleFold(HalfCarPanel::Equations)).expect("folds");
+        let q = encode(&s, None);
+        assert!(q.contains("fold=equations%2Cbump"), "{q}");
+        assert_eq!(decode(&q).0, s);
+        assert!(HalfCarPanel::ALL.iter().enumerate().all(|(i, p)| p.index() == i));
+        let (back, _, notices) = decode("model=half-car&fold=random,tradeoff");
+        assert!(back.folds.has(HalfCarPanel::Random.index()));
+        assert!(
+            notices.iter().any(|n| n.contains("no panel tradeoff") && n.contains("equations, modes")),
+            "{notices:?}"
+        );
+    }
 
     #[test]
     fn a_pinned_car_travels_under_b_and_a_bad_value_of_it_is_named() {

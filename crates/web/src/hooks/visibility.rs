@@ -57,22 +57,24 @@ pub fn use_on_screen(node: NodeRef, guess: bool) -> bool {
 }
 
 /// `value` as the panel should use it: the latest while `on_screen`; while off screen, the
-/// last one it used until `value` has rested [`SETTLE_MS`] (`None` before the first).
+/// last one it used until `value` has rested [`SETTLE_MS`] (`None` before the first); while
+/// `folded` (the panel shows its heading only, `crate::fold`), the last one it used, with no
+/// catch-up, whether on screen or not.
 #[hook]
-pub fn use_deferred<T>(value: T, on_screen: bool) -> Option<T>
+pub fn use_deferred<T>(value: T, on_screen: bool, folded: bool) -> Option<T>
 where
     T: Clone + PartialEq + 'static,
 {
     let used: Rc<RefCell<Option<T>>> = use_mut_ref(|| None);
     // A catch-up re-renders the panel through this counter.
     let caught_up = use_state(|| 0u32);
-    if on_screen {
+    if on_screen && !folded {
         *used.borrow_mut() = Some(value.clone());
     }
     {
         let (used, caught_up) = (used.clone(), caught_up.clone());
-        use_effect_with((value, on_screen), move |(value, on_screen)| {
-            let stale = !*on_screen && used.borrow().as_ref() != Some(value);
+        use_effect_with((value, on_screen || folded), move |(value, waits)| {
+            let stale = !*waits && used.borrow().as_ref() != Some(value);
             // Rested for SETTLE_MS, then at the first idle moment (after what is on screen has
             // been drawn), at most `viewport::IDLE_TIMEOUT_MS` later.
             let pending: Rc<RefCell<Option<Idle>>> = Rc::new(RefCell::new(None));

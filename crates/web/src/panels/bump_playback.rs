@@ -3,6 +3,7 @@
 //! cursor. It owns the playback: a tick or a scrubber move re-renders this component (and the
 //! charts' cursor overlays) only, never the rest of the page.
 
+use qcar_sim::number::parse_number;
 use std::rc::Rc;
 
 use qcar_plot::ticks::{format_number, format_sig};
@@ -166,7 +167,7 @@ pub fn bump_playback(props: &BumpPlaybackProps) -> Html {
     let on_speed = {
         let speed = dispatch_of(PlayAction::Speed);
         Callback::from(move |e: Event| {
-            if let Ok(v) = select_value(&e).parse::<f64>() {
+            if let Some(v) = parse_number(&select_value(&e)) {
                 speed(v);
             }
         })

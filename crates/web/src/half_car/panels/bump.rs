@@ -250,7 +250,7 @@ fn half_car_playback(props: &PlaybackProps) -> Html {
         let seek = seek.clone();
         Callback::from(move |e: InputEvent| {
             let el: web_sys::HtmlInputElement = e.target_unchecked_into();
-            if let Ok(x) = el.value().parse::<f64>() {
+            if let Some(x) = qcar_sim::number::parse_number(&el.value()) {
                 seek.emit(x);
             }
         })

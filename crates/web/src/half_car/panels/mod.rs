@@ -51,6 +51,11 @@ impl HalfCarPanel {
         }
     }
 
+    /// Its place in [`HalfCarPanel::ALL`] (its bit in `fold::Folds`).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
     /// URL value and id stem (`embed=frf`, `#frf-panel`).
     pub fn key(self) -> &'static str {
         match self {

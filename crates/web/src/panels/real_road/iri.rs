@@ -2,6 +2,7 @@
 //! channel (and the MRI of the wheel paths), per segment as bars, the profile itself, and their
 //! downloads.
 
+use qcar_sim::number::parse_number;
 use std::rc::Rc;
 
 use qcar_plot::ticks::{format_number, format_sig as fmt};
@@ -89,7 +90,7 @@ pub fn iri_report(props: &IriReportProps) -> Html {
     let on_segment = {
         let segment = segment.clone();
         Callback::from(move |e: Event| {
-            if let Ok(v) = select_value(&e).parse::<f64>() {
+            if let Some(v) = parse_number(&select_value(&e)) {
                 segment.set(v);
             }
         })

@@ -1,6 +1,7 @@
 //! The car on the real road: the stretch, the speed, the ride over it (run by the worker once
 //! the controls rest), its summary and the bump panel's charts and animation over the stretch.
 
+use qcar_sim::number::parse_number;
 use std::rc::Rc;
 
 use qcar_plot::ticks::{format_number, format_sig as fmt};
@@ -163,15 +164,15 @@ pub fn road_ride(props: &RoadRideProps) -> Html {
     let from_draft = use_draft();
     let on_from = {
         let (from, error) = (from.clone(), error.clone());
-        Callback::from(move |e: Event| match input_value(&e).trim().parse::<f64>() {
-            Ok(v) if v.is_finite() && v >= 0.0 => from.set(v),
+        Callback::from(move |e: Event| match parse_number(input_value(&e).trim()) {
+            Some(v) if v.is_finite() && v >= 0.0 => from.set(v),
             _ => error.set(Some("Ride from: enter a distance in metres, 0 or more".into())),
         })
     };
     let on_ride_len = {
         let ride_len = ride_len.clone();
         Callback::from(move |e: Event| {
-            if let Ok(v) = select_value(&e).parse::<f64>() {
+            if let Some(v) = parse_number(&select_value(&e)) {
                 ride_len.set(v);
             }
         })

@@ -1,6 +1,7 @@
 //! Where the real-road panel's profile comes from: a file picked or dropped (read and parsed by
 //! the worker; nothing leaves the browser), or a synthetic ISO 8608 road made on the page.
 
+use qcar_sim::number::parse_number;
 use std::rc::Rc;
 
 use qcar_plot::ticks::format_number;
@@ -89,7 +90,7 @@ pub fn profile_source(props: &ProfileSourceProps) -> Html {
     let on_synth_len = {
         let synth_len = synth_len.clone();
         Callback::from(move |e: Event| {
-            if let Ok(v) = select_value(&e).parse::<f64>() {
+            if let Some(v) = parse_number(&select_value(&e)) {
                 synth_len.set(v);
             }
         })
