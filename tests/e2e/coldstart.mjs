@@ -9,15 +9,17 @@
 //
 //   node tests/e2e/coldstart.mjs [query]     (uses the existing dist/; '?model=half-car' for the
 //                                            half car, written to coldstart-half-car.json)
+//   CPU=1.75 node tests/e2e/coldstart.mjs   (the unthrottled runs' CPU slowed 1.75×)
 import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import os from 'node:os';
 import { serveDist, launch, ROOT } from './harness.mjs';
 
 const RUNS = Number(process.env.RUNS ?? 3);
+const CPU = Number(process.env.CPU ?? 1);
 const query = process.argv[2] ?? '';
 const server = await serveDist();
-const report = { date: new Date().toISOString(), query, machine: `${os.cpus().length} × ${os.cpus()[0]?.model}`, runs: [] };
+const report = { date: new Date().toISOString(), query, cpu_slowdown: CPU, machine: `${os.cpus().length} × ${os.cpus()[0]?.model}`, runs: [] };
 
 async function once(throttled) {
   const { page, close } = await launch({ width: 1440, height: 900 });
@@ -34,6 +36,8 @@ async function once(throttled) {
       }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-draws'] });
     });
     const cdp = await page.context().newCDPSession(page);
+    // CPU=1.75: the "fast" profile's renderer slowed 1.75× (a slower machine's stand-in).
+    if (!throttled && CPU > 1) await cdp.send('Emulation.setCPUThrottlingRate', { rate: CPU });
     if (throttled) {
       await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
       await cdp.send('Network.enable');

@@ -115,3 +115,28 @@ test('control: a semi-active damper over the bump, its force inside its fan; a b
     await close();
   }
 });
+
+test('control: a semi-active law rides the random road in the worker, beside the passive car', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=control&control=skyhook`);
+    await page.locator('#run-control-ride').scrollIntoViewIfNeeded();
+    await page.locator('#run-control-ride').click();
+    await page.locator('#control-ride-run').waitFor({ timeout: 60000 });
+    const cell = async (q, d) => Number(await page.locator(`#control-ride-run td[data-q="${q}"][data-design="${d}"]`).innerText());
+    const [passive, law] = [await cell('aw', 'passive'), await cell('aw', 'law')];
+    assert.ok(passive > 0 && law > 0, `${passive} ${law}`);
+    // The CLI's figures for the report car on class C at 36 km/h, seed 1 (qcar random --control
+    // skyhook): the clipped skyhook rides better than the passive damper.
+    assert.ok(law < passive, `skyhook ${law} against passive ${passive}`);
+    assert.match(await page.locator('#control-ride-run caption').innerText(), /class C road at 36 km\/h \(seed 1/);
+    // A slider moved: the run stays, marked as the sliders' before.
+    await setNumber(page, 'c-sky', 3000);
+    await page.locator('#control-ride-stale').waitFor();
+    await screenshot(page, 'control-ride-run-1440');
+    assert.equal(await page.locator('body').evaluate((b) => /NaN/.test(b.innerText)), false, 'no NaN shown');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});

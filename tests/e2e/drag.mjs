@@ -13,6 +13,7 @@
 //   MODEL=half-car node tests/e2e/drag.mjs   (the half car's page; writes drag-half-car.json)
 //   QUERY='?model=exercise&…' node tests/e2e/drag.mjs   (any link, e.g. an exercise's from
 //   `qcar exercise --json`; writes drag-query.json)
+//   CPU=1.75 node tests/e2e/drag.mjs   (the renderer's CPU slowed 1.75×: a slower machine's stand-in)
 import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import os from 'node:os';
@@ -22,6 +23,7 @@ const MOVE_MS = Number(process.env.MOVE_MS ?? 8);
 const RUNS = Number(process.env.RUNS ?? 3);
 const DRAG_MS = Number(process.env.DRAG_MS ?? 2000);
 const QUERY = process.env.QUERY;
+const CPU = Number(process.env.CPU ?? 1);
 const HALF = process.env.MODEL === 'half-car' || Boolean(QUERY);
 const pct = (xs, p) => {
   if (xs.length === 0) return 0;
@@ -32,7 +34,7 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 const server = await serveDist();
 const { page, errors, close } = await launch({ width: 1440, height: 1000 });
-const report = { date: new Date().toISOString(), move_ms: MOVE_MS, drag_ms: DRAG_MS, sliders: {} };
+const report = { date: new Date().toISOString(), move_ms: MOVE_MS, drag_ms: DRAG_MS, cpu_slowdown: CPU, sliders: {} };
 try {
   if (QUERY) {
     await page.goto(`${server.url}${QUERY}`);
@@ -52,6 +54,9 @@ try {
   }
   await sleep(1000);
   const cdp = await page.context().newCDPSession(page);
+  // CPU=2: the renderer slowed down twice (Chromium's CPU throttling), a slower machine's stand-in
+  // beside the calibration figure of this one.
+  if (CPU > 1) await cdp.send('Emulation.setCPUThrottlingRate', { rate: CPU });
   // The page-side recorder: frame times, event timings and long tasks, from start() to stop().
   await page.evaluate(() => {
     const rec = { on: false, frames: [], events: [], long: [] };

@@ -236,3 +236,29 @@ test('a bad half-car link names the field and its range, and the page still work
     await close();
   }
 });
+
+test('the half car rides a synthesised road in the worker: the nonlinear run beside the linear one', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car`);
+    await page.locator('#run-hc-random').scrollIntoViewIfNeeded();
+    await page.locator('#run-hc-random').click();
+    await page.locator('#hc-random-run').waitFor({ timeout: 60000 });
+    // The command line's run of the default car (qcar half-car random --time-domain: class C,
+    // 10 m/s, seed 1): front body 1.440 m/s² (linear 1.434), rear travel 7.811 mm, heave 0.8140.
+    const cell = (q, axle) => page.locator(`#hc-random-run td[data-q="${q}"][data-axle="${axle}"]`).innerText();
+    assert.equal(await cell('accel', 'front'), '1.44 (1.43)');
+    assert.equal(await cell('travel', 'rear'), '7.81 (7.91)');
+    assert.match(await page.locator('#hc-random-run-body').innerText(), /heave acceleration 0\.814 m\/s²/);
+    // A slider moved: the run stays, marked.
+    const mass = page.locator('input.param-number[data-key="mass"]');
+    await mass.fill('500');
+    await mass.press('Enter');
+    await page.locator('#hc-random-stale').waitFor();
+    await screenshot(page, 'halfcar-random-run-1440');
+    assert.equal(await page.locator('body').evaluate((b) => /NaN/.test(b.innerText)), false, 'no NaN shown');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});

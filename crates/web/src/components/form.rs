@@ -86,3 +86,16 @@ pub fn value_table(id: &'static str, caption: String, rows: Vec<(&'static str, S
         </table>
     }
 }
+
+/// A job under way in the worker: `what`, its progress bar at `fraction` (0 to 1) and its
+/// "Cancel" button (ids `{id}-running`, `{id}-progress`, `cancel-{id}`).
+pub fn running_note(id: &str, what: &str, fraction: f64, on_cancel: Callback<MouseEvent>) -> Html {
+    html! {
+        <p class="note" id={format!("{id}-running")} role="status">
+            { what }
+            <progress id={format!("{id}-progress")} max="1" value={fraction.to_string()}></progress>
+            { format!(" {} %", (fraction * 100.0).round()) }
+            <button type="button" class="small" id={format!("cancel-{id}")} onclick={on_cancel}>{ "Cancel" }</button>
+        </p>
+    }
+}

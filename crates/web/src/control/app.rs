@@ -130,7 +130,7 @@ pub fn control_app() -> Html {
             <BumpSlot inputs={(car, control, state.speed_m_per_s.to_bits())} chart={state.bump_chart} on_chart={on_bump_chart}
                 folded={folds.has(BUMP)} on_fold={on_bump_fold} />
             { slot(3, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
-                <ControlRidePanel {control} {class} {speed_m_per_s} {analysis} />
+                <ControlRidePanel {car} {control} {class} {speed_m_per_s} {analysis} />
             }).unwrap_or_default() }) }
             { slot(4, folds, &dispatch, || match (*t).clone() {
                 Some(tradeoff) => html! { <TradeoffPanel car={rested.0} control={rested.1} {tradeoff} {stale} /> },

@@ -135,7 +135,7 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                     html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} baseline={s.baseline} /> }
                 }
                 (HalfCarPanel::Random, ..) => match rms {
-                    Some(rms) => html! { <HalfCarRandomPanel {rms} {on_class} /> },
+                    Some(rms) => html! { <HalfCarRandomPanel {car} {rms} {on_class} /> },
                     None => placeholder(HalfCarPanel::Random),
                 },
                 (p, ..) => placeholder(p),

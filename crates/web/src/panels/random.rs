@@ -6,22 +6,21 @@ use std::rc::Rc;
 use qcar_plot::ticks::{format_number, format_sig as fmt};
 use qcar_plot::{Figure, design_map_chart};
 use qcar_sim::iso8608::RoadClass;
-use qcar_sim::random_road::RECORD_DURATION;
 use qcar_sim::random_road::spectral::above_knee_share;
 use qcar_sim::random_road::{DESIGN_MAP_POINTS, SpectralRms, design_map, spectral_rms};
+use qcar_sim::random_road::{RECORD_DURATION, TimeDomainRun};
 use qcar_sim::{BumpInput, LinearModel, QuarterCar};
 use yew::prelude::*;
 
 use super::time_domain::{RunOutcome, TimeDomainTable};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons, static_note, teaching_note};
-use crate::components::form::{number_input, use_draft};
+use crate::components::form::{number_input, running_note, use_draft};
 use crate::dom::{input_value, select_value};
 use crate::export::car_stem;
-use crate::hooks::use_debounced;
+use crate::hooks::{use_debounced, use_worker_job};
 use crate::results::Shared;
 use crate::state::{Action, AppState};
-use crate::worker::client::{self, Ticket};
 use crate::worker::protocol::{Answer, Export, Job, RandomRoadJob};
 
 /// Properties of [`RandomPanel`].
@@ -108,24 +107,13 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
         (map, base_map)
     });
     let design_figure = use_memo(Shared(Rc::clone(&design)), |d| Figure::Xy(design_map_chart(&d.0.0, d.0.1.as_ref())));
-    let outcome = use_state(|| None::<(RunKey, Shared<RunOutcome>)>);
     let key: RunKey = (car, class, speed.to_bits(), seed);
     // The run goes to the page's worker (crate::worker): the page stays interactive, shows the
-    // progress and can cancel. `job` is the run under way: its ticket, what it is for, the
-    // linear estimate to compare with.
-    let progress = use_state(|| None::<f64>);
-    let job = use_mut_ref(|| None::<(Option<Ticket>, RunKey, (f64, f64))>);
-    {
-        // A run still under way when the panel goes is cancelled.
-        let job = job.clone();
-        use_effect_with((), move |_| {
-            move || {
-                if let Some((Some(ticket), _, _)) = job.borrow_mut().take() {
-                    ticket.cancel();
-                }
-            }
-        });
-    }
+    // progress and can cancel. Its key carries the linear estimates to compare with.
+    let job = use_worker_job::<(RunKey, (f64, f64)), TimeDomainRun>(|a| match a {
+        Answer::RandomRoad(run) => Some(run),
+        _ => None,
+    });
 
     let on_class = {
         let dispatch = props.dispatch.clone();
@@ -145,59 +133,15 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
             ride.airborne_share_estimate,
             above_knee_share(ride.damper_velocity_m_s, car.suspension.knee_velocity_m_per_s),
         );
-        let (job, progress, outcome, estimate) = (job.clone(), progress.clone(), outcome.clone(), estimates);
+        let run = job.run.clone();
         Callback::from(move |_: MouseEvent| {
-            if let Some((Some(old), _, _)) = job.borrow_mut().take() {
-                old.cancel();
-            }
-            progress.set(Some(0.0));
-            *job.borrow_mut() = Some((None, key, estimate));
             let request = RandomRoadJob { car, class, seed, speed_m_per_s: speed, duration_s: RECORD_DURATION.default };
-            let on_progress = {
-                let progress = progress.clone();
-                Box::new(move |f: f64| progress.set(Some(f)))
-            };
-            let (job_done, progress, outcome) = (job.clone(), progress.clone(), outcome.clone());
-            let ticket = client::submit(Job::RandomRoad(request), None, Some(on_progress), move |answer| {
-                let Some((_, key, (airborne_estimate, above_knee_estimate))) = job_done.borrow_mut().take() else {
-                    return;
-                };
-                progress.set(None);
-                let result = match answer {
-                    Ok(Answer::RandomRoad(run)) => Ok(run),
-                    Ok(_) => Err("the worker answered another job".to_string()),
-                    Err(e) => Err(e),
-                };
-                outcome.set(Some((
-                    key,
-                    Shared(Rc::new(RunOutcome { class: key.1, result, airborne_estimate, above_knee_estimate })),
-                )));
-            });
-            // (A job done at once, without a worker, has taken its entry already.)
-            if let Some((slot, _, _)) = job.borrow_mut().as_mut() {
-                *slot = Some(ticket);
-            }
+            run.emit(((key, estimates), Job::RandomRoad(request)));
         })
     };
-    let on_cancel = {
-        let (job, progress) = (job.clone(), progress.clone());
-        Callback::from(move |_: MouseEvent| {
-            if let Some((Some(ticket), _, _)) = job.borrow_mut().take() {
-                ticket.cancel();
-            }
-            progress.set(None);
-        })
-    };
-    let running = (*progress).map(|f| {
-        html! {
-            <p class="note" id="random-running" role="status">
-                { "Running the nonlinear model in the background… " }
-                <progress id="random-progress" max="1" value={f.to_string()}></progress>
-                { format!(" {} %", (f * 100.0).round()) }
-                <button type="button" class="small" id="cancel-random" onclick={on_cancel}>{ "Cancel" }</button>
-            </p>
-        }
-    });
+    let running = job
+        .progress
+        .map(|f| running_note("random", "Running the nonlinear model in the background… ", f, job.cancel.clone()));
     let base_rows = base_ride.as_ref().as_ref().map(rows);
     let names = props.baseline_car.map_or_else(
         || qcar_plot::DesignNames { current: "value".into(), baseline: String::new() },
@@ -211,7 +155,23 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
             </tr>
         }
     });
-    let run = (*outcome).clone().map(|(k, o)| {
+    // One `RunOutcome` per finished run (the table compares it by identity: a slider's move
+    // does not re-render it).
+    let shown = use_memo(job.outcome.clone().map(|(k, r)| (k, Shared(r))), |o| {
+        o.as_ref().map(|((k, (airborne_estimate, above_knee_estimate)), r)| {
+            let (class, result) = (k.1, (*r.0).clone());
+            (
+                *k,
+                Shared(Rc::new(RunOutcome {
+                    class,
+                    result,
+                    airborne_estimate: *airborne_estimate,
+                    above_knee_estimate: *above_knee_estimate,
+                })),
+            )
+        })
+    });
+    let run = (*shown).clone().map(|(k, o)| {
         html! {
             <>
             if k != key {
@@ -242,7 +202,7 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
                 </label>
                 <span class="note">{ format!("at {kmh} km/h (the speed slider)") }</span>
                 <label>{ "seed " }{ number_input("random-seed", ("0", "1"), seed.to_string(), &seed_draft, on_seed) }</label>
-                <button type="button" id="run-random" onclick={on_run} disabled={progress.is_some()}>{ format!("Run the nonlinear model on this road ({} s record)", format_number(RECORD_DURATION.default - qcar_sim::random_road::SETTLE_S)) }</button>
+                <button type="button" id="run-random" onclick={on_run} disabled={job.progress.is_some()}>{ format!("Run the nonlinear model on this road ({} s record)", format_number(RECORD_DURATION.default - qcar_sim::random_road::SETTLE_S)) }</button>
             </div>
             <table id="random-rms">
                 <caption>{ "Linear model, analytic: σ² = ∫ |H(f)|² Gz(f) df over 0.011–2.83 cycles/m" }</caption>

@@ -174,12 +174,19 @@ fn on_reply(reply: Reply) {
 }
 
 /// The jobs the page does itself when no worker starts: with the `inline-jobs` feature (the
-/// component tests, which have no worker), the random road's run and a ride; otherwise none
+/// component tests, which have no worker), the random-road runs and a ride; otherwise none
 /// (their code stays out of the page: a published site always has its worker).
 fn run_here(job: Job) -> Result<Answer, String> {
     #[cfg(feature = "inline-jobs")]
     match job {
         Job::RandomRoad(j) => return super::jobs::random_road(&j, &mut |_| {}).map(Answer::RandomRoad),
+        Job::ControlRandomRoad(j, c) => {
+            return super::jobs::control_random_road(&j, &c, &mut |_| {})
+                .map(|r| Answer::ControlRandomRoad(Box::new(r)));
+        }
+        Job::HalfCarRandomRoad(j) => {
+            return super::jobs::half_car_random_road(&j, &mut |_| {}).map(|r| Answer::HalfCarRandomRoad(Box::new(r)));
+        }
         Job::Ride(j) => return super::jobs::ride(&j, &mut |_| {}).map(|r| Answer::Ride(Box::new(r))),
         Job::Svg { .. } | Job::ReadProfile { .. } | Job::Export(_) => {}
     }

@@ -5,6 +5,8 @@
 
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 use qcar_plot::Figure;
+use qcar_sim::control::Control;
+use qcar_sim::control::time as control_time;
 use qcar_sim::export;
 use qcar_sim::profile::Profile;
 use qcar_sim::profile::iri::{IriOptions, iri};
@@ -13,7 +15,7 @@ use qcar_sim::profile::ride::{RideSummary, ride_road};
 use qcar_sim::random_road::{DESIGN_MAP_POINTS, TimeDomainRun, design_map, time_domain_run};
 use qcar_sim::{BumpInput, BumpResponse, LinearModel, analyse, simulate_with};
 
-use super::protocol::{Answer, Export, Format, Job, RandomRoadJob, RideJob, Run};
+use super::protocol::{Answer, Export, Format, HalfCarRandomJob, Job, RandomRoadJob, RideJob, Run};
 
 /// Runs `job`. `file_text` reads the file that came with a [`Job::ReadProfile`]; `progress`
 /// hears the fraction done of a long run.
@@ -24,6 +26,10 @@ pub fn run(
 ) -> Result<Answer, String> {
     match job {
         Job::RandomRoad(j) => random_road(&j, progress).map(Answer::RandomRoad),
+        Job::ControlRandomRoad(j, control) => {
+            control_random_road(&j, &control, progress).map(|r| Answer::ControlRandomRoad(Box::new(r)))
+        }
+        Job::HalfCarRandomRoad(j) => half_car_random_road(&j, progress).map(|r| Answer::HalfCarRandomRoad(Box::new(r))),
         Job::Svg { figure, size, caption } => figure_svg(&figure, size, &caption).map(Answer::Svg),
         Job::ReadProfile { unit } => {
             let (name, text) = file_text()?;
@@ -53,6 +59,31 @@ pub fn figure_svg(figure: &Figure, (width, height): (u32, u32), caption: &str) -
 /// The random road's run (the worker's longest job).
 pub fn random_road(j: &RandomRoadJob, progress: &mut dyn FnMut(f64)) -> Result<TimeDomainRun, String> {
     time_domain_run(&j.car, j.class, j.seed, j.speed_m_per_s, j.duration_s, progress).map_err(|e| e.to_string())
+}
+
+/// The random road's run of the passive car, then of the car under `control` on the same road
+/// (the progress: half each).
+pub fn control_random_road(
+    j: &RandomRoadJob,
+    control: &Control,
+    progress: &mut dyn FnMut(f64),
+) -> Result<(TimeDomainRun, TimeDomainRun), String> {
+    let passive = random_road(j, &mut |f| progress(0.5 * f))?;
+    let actuator =
+        control_time::actuator(&j.car, control, control_time::FORCE_LIMIT.default).map_err(|e| e.to_string())?;
+    let road = (j.class, j.seed, j.speed_m_per_s, j.duration_s);
+    let law = control_time::random_road_run(&j.car, &actuator, road, &mut |f| progress(0.5 + 0.5 * f))
+        .map_err(|e| e.to_string())?;
+    Ok((passive, law))
+}
+
+/// The half car's run over the random road (`qcar half-car random --time-domain`'s).
+pub fn half_car_random_road(
+    j: &HalfCarRandomJob,
+    progress: &mut dyn FnMut(f64),
+) -> Result<qcar_sim::half_car::random::HalfCarTimeDomain, String> {
+    qcar_sim::half_car::random::time_domain_run(&j.car, j.class, j.seed, j.speed_m_per_s, j.duration_s, progress)
+        .map_err(|e| e.to_string())
 }
 
 /// The ride over a stretch.
@@ -160,6 +191,49 @@ mod tests {
         assert!(err.starts_with("road.csv: line 3"), "{err}");
         let err = run(Job::ReadProfile { unit: LengthUnit::M }, no_file, &mut |_| {}).expect_err("no file");
         assert_eq!(err, "no file");
+    }
+
+    #[test]
+    fn a_law_on_the_random_road_is_the_simulation_crates_run_beside_the_passive_one() {
+        use qcar_sim::control::{Control, Law};
+        let j = RandomRoadJob {
+            car: QuarterCar::report_car(),
+            class: RoadClass::C,
+            seed: 1,
+            speed_m_per_s: 10.0,
+            duration_s: 12.0,
+        };
+        let control = Control::with_law(Law::Add);
+        let mut last = 0.0;
+        let (passive, law) = control_random_road(&j, &control, &mut |f| {
+            assert!(f >= last - 1e-12 && f <= 1.0, "progress {f} after {last}");
+            last = f;
+        })
+        .expect("runs");
+        assert_eq!(passive, random_road(&j, &mut |_| {}).expect("runs"));
+        let actuator = control_time::actuator(&j.car, &control, control_time::FORCE_LIMIT.default).expect("a law");
+        let direct =
+            control_time::random_road_run(&j.car, &actuator, (j.class, j.seed, 10.0, 12.0), &mut |_| {}).expect("runs");
+        assert_eq!(law, direct);
+        assert_ne!(law.rms, passive.rms, "the law moves the ride");
+        // Progress is reported now and then: the law's half was reached.
+        assert!(last > 0.75, "the progress went on through the law's run: {last}");
+    }
+
+    #[test]
+    fn the_half_cars_random_road_is_the_simulation_crates_run() {
+        use qcar_sim::half_car::HalfCar;
+        let j = HalfCarRandomJob {
+            car: HalfCar::default(),
+            class: RoadClass::C,
+            seed: 1,
+            speed_m_per_s: 15.0,
+            duration_s: 10.0,
+        };
+        let answer = run(Job::HalfCarRandomRoad(j.clone()), no_file, &mut |_| {}).expect("runs");
+        let direct =
+            qcar_sim::half_car::random::time_domain_run(&j.car, j.class, 1, 15.0, 10.0, &mut |_| {}).expect("runs");
+        assert_eq!(answer, Answer::HalfCarRandomRoad(Box::new(direct)));
     }
 
     #[test]

@@ -12,6 +12,9 @@
 //! and one `Done` per request.
 
 use qcar_plot::Figure;
+use qcar_sim::control::Control;
+use qcar_sim::half_car::HalfCar;
+use qcar_sim::half_car::random::HalfCarTimeDomain;
 use qcar_sim::iso8608::RoadClass;
 use qcar_sim::profile::ride::{ProfileRoad, RideSummary};
 use qcar_sim::profile::{LengthUnit, Profile};
@@ -33,6 +36,12 @@ pub struct Request {
 pub enum Job {
     /// The random road's nonlinear run: a synthesised ISO 8608 road, the RMS values.
     RandomRoad(RandomRoadJob),
+    /// The same road under a control law (the control page): the passive car's run and the
+    /// law's, a semi-active damper in place of the car's or an active force (limited to
+    /// `control::time::FORCE_LIMIT`'s default) beside it.
+    ControlRandomRoad(RandomRoadJob, Control),
+    /// The half car's nonlinear run over a synthesised ISO 8608 road (the half car's page).
+    HalfCarRandomRoad(HalfCarRandomJob),
     /// A figure drawn as SVG text, `size` px (the figure; the caption goes under it).
     Svg {
         /// The figure.
@@ -59,6 +68,21 @@ pub enum Job {
 pub struct RandomRoadJob {
     /// The car.
     pub car: QuarterCar,
+    /// The ISO 8608 class.
+    pub class: RoadClass,
+    /// The road's seed.
+    pub seed: u64,
+    /// Speed, m/s.
+    pub speed_m_per_s: f64,
+    /// Simulated time, s.
+    pub duration_s: f64,
+}
+
+/// The half car's random-road run to do.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HalfCarRandomJob {
+    /// The car.
+    pub car: HalfCar,
     /// The ISO 8608 class.
     pub class: RoadClass,
     /// The road's seed.
@@ -193,6 +217,10 @@ pub enum ReplyBody {
 pub enum Answer {
     /// [`Job::RandomRoad`].
     RandomRoad(TimeDomainRun),
+    /// [`Job::ControlRandomRoad`]: the passive car's run, then the law's, on the same road.
+    ControlRandomRoad(Box<(TimeDomainRun, TimeDomainRun)>),
+    /// [`Job::HalfCarRandomRoad`].
+    HalfCarRandomRoad(Box<HalfCarTimeDomain>),
     /// [`Job::Svg`]: the SVG text.
     Svg(String),
     /// [`Job::ReadProfile`].

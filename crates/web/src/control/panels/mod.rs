@@ -1,12 +1,14 @@
 //! The control page's panels: the law (its formula, coefficients, the LQR's gains, the
 //! invariant points), the frequency response against the passive car's, the bump test of the
-//! car with the law and without it, the ride on a random road with what the actuator does, and
-//! the trade-off of every law.
+//! car with the law and without it, the ride on a random road with what the actuator does (and
+//! both cars' nonlinear runs over a synthesised road, in the worker), and the trade-off of every
+//! law.
 
 pub mod bump;
 pub mod frf;
 pub mod law;
 pub mod ride;
+pub mod ride_run;
 pub mod tradeoff;
 
 use qcar_sim::control::Control;

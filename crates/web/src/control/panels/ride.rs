@@ -1,7 +1,8 @@
 //! The ride on a random road, the passive car beside the law: comfort (ISO 2631 weighted RMS
 //! body acceleration), road holding (RMS dynamic tire load over the static load), RMS travel,
 //! and what the actuator does: its RMS force, its mean power (negative: it dissipates on
-//! average) and the share of time it must put power in, which a damper cannot.
+//! average) and the share of time it must put power in, which a damper cannot; and below, both
+//! cars run over a synthesised road (`ride_run.rs`).
 
 use std::rc::Rc;
 
@@ -10,6 +11,7 @@ use qcar_sim::control::linear::ControlRide;
 use qcar_sim::iso8608::RoadClass;
 use yew::prelude::*;
 
+use super::ride_run::ControlRideRun;
 use super::sig;
 use crate::control::results::Analysis;
 use crate::export::kmh_text;
@@ -17,6 +19,8 @@ use crate::export::kmh_text;
 /// Properties of [`ControlRidePanel`].
 #[derive(Properties, PartialEq)]
 pub struct ControlRideProps {
+    /// The car.
+    pub car: qcar_sim::QuarterCar,
     /// The law.
     pub control: Control,
     /// The road class.
@@ -70,12 +74,12 @@ pub fn control_ride_panel(props: &ControlRideProps) -> Html {
             </table>
             if props.control.law.is_semi_active() {
                 <p class="note" id="control-ride-semi-active">{ "A semi-active damper switches with the motion: its ride is a nonlinear run over a synthesised road \
-                    (on the command line: qcar random --control " }{ props.control.law.key() }{ "), not the linear integral of this table; \
-                    the bump test above runs it on this page." }</p>
+                    (below, or on the command line: qcar random --control " }{ props.control.law.key() }{ "), not the linear integral of this table." }</p>
             } else {
                 <p class="note">{ "An ideal skyhook or groundhook force needs power part of the time: a semi-active damper can only give the other part, \
                     which is why its clipped version does less (the bump test above: choose a semi-active law)." }</p>
             }
+            <ControlRideRun car={props.car} control={props.control} class={props.class} speed_m_per_s={props.speed_m_per_s} />
         </section>
     }
 }

@@ -9,6 +9,7 @@ pub mod frf;
 pub mod mode_picture;
 pub mod modes;
 pub mod random;
+pub mod random_run;
 
 use std::rc::Rc;
 

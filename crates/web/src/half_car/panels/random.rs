@@ -1,7 +1,7 @@
 //! The half car's ride on a random road: the RMS of each output on an ISO 8608 road at the
 //! speed on the sliders (the linear model, each damper its mean, analytic over the band), the
 //! comfort at the seat chosen along the body (ISO 2631-1 Wk weighting), and each axle's travel,
-//! road holding and damper velocity.
+//! road holding and damper velocity; below, the nonlinear run in the worker (`random_run.rs`).
 
 use std::rc::Rc;
 
@@ -10,12 +10,15 @@ use qcar_sim::half_car::random::HalfCarSpectralRms;
 use qcar_sim::iso8608::RoadClass;
 use yew::prelude::*;
 
+use super::random_run::HalfCarRandomRun;
 use crate::dom::select_value;
 use crate::export::kmh_text;
 
 /// Properties of [`HalfCarRandomPanel`].
 #[derive(Properties, PartialEq)]
 pub struct HalfCarRandomProps {
+    /// The car (its nonlinear run).
+    pub car: qcar_sim::half_car::HalfCar,
     /// The RMS responses.
     pub rms: Rc<HalfCarSpectralRms>,
     /// Called with a newly chosen road class.
@@ -77,7 +80,8 @@ pub fn half_car_random_panel(props: &HalfCarRandomProps) -> Html {
                 </tbody>
             </table>
             <p class="note">{ "Move the seat along the body (the parameter panel): over the axles it feels each axle's bounce, near the CG less of the pitch. \
-                The time-domain run with lift-off and the asymmetric dampers is on the command line (qcar half-car random --time-domain)." }</p>
+                The nonlinear run with lift-off, the asymmetric and two-stage dampers and the stops is below (and on the command line: qcar half-car random --time-domain)." }</p>
+            <HalfCarRandomRun car={props.car} class={r.class} speed_m_per_s={r.speed_m_per_s} />
         </section>
     }
 }
