@@ -1,6 +1,7 @@
 //! The page's components, one file per role.
 
 pub mod chart_canvas;
+pub mod embed_code;
 pub mod equations;
 pub mod export_bar;
 pub mod file_drop;

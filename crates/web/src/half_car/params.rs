@@ -11,7 +11,7 @@ use yew::prelude::*;
 use super::panels::HalfCarPanel;
 use super::state::{HalfCarAction, HalfCarState};
 use super::url::HalfCarEmbed;
-use crate::components::export_bar::static_note;
+use crate::components::embed_code::EmbedCode;
 use crate::components::param_slider::ParamSlider;
 use crate::components::params_frame::params_frame;
 use crate::dom::{checked, copy_to_clipboard, select_value};
@@ -154,37 +154,14 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
     let folded = use_state(|| false);
     let body_shown = BodyParam::ALL.into_iter().any(|b| shows_param(HalfCarParam::Body(b)));
     let road_shown = ["speed", SEAT_POSITION.key, "height", "length"].into_iter().any(shows);
-    // The embed code: a panel, its controls (keys), copied with the page's current state.
-    let embed_panel = use_state(|| HalfCarPanel::Frf);
-    let embed_controls = use_state(String::new);
-    let embed_shown = use_state(|| None::<String>);
-    let on_embed_panel = {
-        let embed_panel = embed_panel.clone();
-        Callback::from(move |e: Event| {
-            if let Some(p) = HalfCarPanel::ALL.into_iter().find(|p| p.key() == select_value(&e)) {
-                embed_panel.set(p);
-            }
-        })
-    };
-    let on_embed_controls = {
-        let embed_controls = embed_controls.clone();
-        Callback::from(move |e: Event| embed_controls.set(crate::dom::input_value(&e)))
-    };
-    let on_copy_embed = {
-        let (embed_panel, embed_controls, embed_shown) =
-            (embed_panel.clone(), embed_controls.clone(), embed_shown.clone());
+    // The embed code: a panel, its controls (keys), with the page's current state.
+    let on_embed_code = {
         let s = HalfCarState { notice: None, ..s.clone() };
-        Callback::from(move |_: MouseEvent| {
-            let listed = crate::publish::parse_controls(&embed_controls);
-            let embed = HalfCarEmbed { panel: *embed_panel, controls: (!listed.is_empty()).then_some(listed) };
+        Callback::from(move |(i, listed): (usize, Vec<String>)| {
+            let embed = HalfCarEmbed { panel: HalfCarPanel::ALL[i], controls: (!listed.is_empty()).then_some(listed) };
             let src = format!("{}?{}", crate::dom::page_url(), super::url::encode(&s, Some(&embed)));
-            let code = crate::publish::iframe_code(
-                &src,
-                &format!("the half car, {}", embed.panel.title()),
-                fallback_height_px(embed.panel),
-            );
-            copy_to_clipboard(&code);
-            embed_shown.set(Some(code));
+            let title = format!("the half car, {}", embed.panel.title());
+            crate::publish::iframe_code(&src, &title, fallback_height_px(embed.panel))
         })
     };
     let body = html! {
@@ -238,24 +215,8 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
                 <p class="note">{ "Link: " }<input type="text" id="permalink" readonly=true value={l} /></p>
             }) }
             if !embedded {
-            <details class="embed-code" id="embed-code">
-                <summary>{ "Embed in course notes" }</summary>
-                <label class="row">{ "Panel " }
-                    <select id="embed-panel" onchange={on_embed_panel}>
-                        { for HalfCarPanel::ALL.into_iter().map(|p| html! {
-                            <option value={p.key()} selected={*embed_panel == p}>{ p.title() }</option>
-                        }) }
-                    </select>
-                </label>
-                <label class="row">{ "Controls (keys, optional) " }
-                    <input type="text" id="embed-controls" placeholder="e.g. speed, ks-front, ks-rear" value={(*embed_controls).clone()} onchange={on_embed_controls} />
-                </label>
-                <button type="button" id="copy-embed" onclick={on_copy_embed}>{ "Copy embed code" }</button>
-                if let Some(code) = (*embed_shown).clone() {
-                    { static_note("embed-note", "note") }
-                    <textarea id="embed-snippet" readonly=true rows="8" value={code} />
-                }
-            </details>
+            <EmbedCode panels={HalfCarPanel::ALL.map(|p| (p.key(), p.title())).to_vec()} first={HalfCarPanel::Frf.index()}
+                placeholder="e.g. speed, ks-front, ks-rear" code={on_embed_code} />
             }
         </>
     };

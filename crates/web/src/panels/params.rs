@@ -7,11 +7,12 @@ use qcar_sim::{BumpParam, BumpShape, CarParam, SuspensionParam, presets};
 use yew::prelude::*;
 
 use super::{KMH, MM};
+use crate::components::embed_code::EmbedCode;
 use crate::components::export_bar::static_note;
 use crate::components::param_slider::{DisplayUnit, ParamSlider};
 use crate::components::params_frame::params_frame;
-use crate::dom::{checked, copy_to_clipboard, input_value, page_url, permalink, select_value};
-use crate::publish::{embed_code, parse_controls};
+use crate::dom::{checked, copy_to_clipboard, page_url, permalink, select_value};
+use crate::publish::embed_code;
 use crate::state::{Action, AppState, DamperMode};
 use crate::url::{Embed, Panel};
 
@@ -38,9 +39,6 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
         move |a: Action| dispatch.dispatch(a)
     };
     let link_shown = use_state(|| None::<String>);
-    let embed_panel = use_state(|| Panel::Frf);
-    let embed_controls = use_state(String::new);
-    let embed_shown = use_state(|| None::<String>);
 
     let embedded = embed.panel.is_some();
     // A controls list applies to an embedded panel only: the whole page shows every control.
@@ -148,25 +146,9 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
             link_shown.set(Some(link));
         })
     };
-    let on_copy_embed = {
-        let (embed_shown, panel, controls, s) = (embed_shown.clone(), *embed_panel, (*embed_controls).clone(), clean);
-        Callback::from(move |_: MouseEvent| {
-            let code = embed_code(&s, &page_url(), panel, &parse_controls(&controls));
-            copy_to_clipboard(&code);
-            embed_shown.set(Some(code));
-        })
-    };
-    let on_embed_panel = {
-        let embed_panel = embed_panel.clone();
-        Callback::from(move |e: Event| {
-            if let Some(p) = Panel::ALL.into_iter().find(|p| p.key() == select_value(&e)) {
-                embed_panel.set(p);
-            }
-        })
-    };
-    let on_embed_controls = {
-        let embed_controls = embed_controls.clone();
-        Callback::from(move |e: Event| embed_controls.set(input_value(&e)))
+    let on_embed_code = {
+        let s = clean;
+        Callback::from(move |(i, controls): (usize, Vec<String>)| embed_code(&s, &page_url(), Panel::ALL[i], &controls))
     };
     let preset_source = state
         .preset
@@ -250,26 +232,8 @@ pub fn params_panel(props: &ParamsPanelProps) -> Html {
             </div>
             { for link_html }
             if !embedded {
-            <details class="embed-code" id="embed-code">
-                <summary>{ "Embed in course notes" }</summary>
-                <label class="row">{ "Panel " }
-                    <select id="embed-panel" onchange={on_embed_panel}>
-                        { for Panel::ALL.into_iter().map(|p| html! {
-                            <option value={p.key()} selected={*embed_panel == p}>{ p.title() }</option>
-                        }) }
-                    </select>
-                </label>
-                <label class="row">{ "Controls (keys, optional) " }
-                    <input type="text" id="embed-controls" placeholder="e.g. cc, cr, speed" value={(*embed_controls).clone()} onchange={on_embed_controls} />
-                </label>
-                <button type="button" id="copy-embed" onclick={on_copy_embed}>{ "Copy embed code" }</button>
-                <span class="copied" id="embed-copied" role="status" aria-live="polite">
-                    { if embed_shown.is_some() { "Embed code copied" } else { "" } }</span>
-                if let Some(code) = (*embed_shown).clone() {
-                    { static_note("embed-note", "note") }
-                    <textarea id="embed-snippet" readonly=true rows="8" value={code} />
-                }
-            </details>
+            <EmbedCode panels={Panel::ALL.map(|p| (p.key(), p.title())).to_vec()} first={Panel::Frf.index()}
+                placeholder="e.g. cc, cr, speed" code={on_embed_code} />
             }
             if state.baseline.is_some() {
                 <p class="note">{ "Baseline pinned: shown dashed on every chart and as a second column in every table." }</p>
