@@ -45,6 +45,26 @@ pub(crate) fn place_label(
     })
 }
 
+/// The row (0 at the top) of each vertical marker's label, `spans` its left edge and width in
+/// pixels, in any order: each label takes the first of `rows` rows where it clears the labels
+/// already there by `gap` px (the markers left to right), so that close markers (the half car's
+/// four modes and its wheelbase nulls) do not overprint; `None` where no row is free (the
+/// marker's line is drawn without its label, rather than over another).
+pub(crate) fn marker_rows(spans: &[(i32, i32)], rows: usize, gap: i32) -> Vec<Option<usize>> {
+    let mut order: Vec<usize> = (0..spans.len()).collect();
+    order.sort_by_key(|&i| spans[i].0);
+    let mut ends = vec![i32::MIN; rows];
+    let mut row_of = vec![None; spans.len()];
+    for i in order {
+        let (x0, w) = spans[i];
+        if let Some(row) = ends.iter().position(|&e| e.saturating_add(gap) <= x0) {
+            ends[row] = x0 + w;
+            row_of[i] = Some(row);
+        }
+    }
+    row_of
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -71,5 +91,20 @@ mod tests {
         // Near the right edge the label goes left of its dot.
         let b = place_label((590, 200), size, 4, plot, &[]).expect("a place");
         assert!(b.x1 <= 590, "{b:?}");
+    }
+
+    #[test]
+    fn close_marker_labels_take_rows_and_far_ones_share_the_first() {
+        // Three labels 40 px wide 10 px apart, then one far to the right.
+        let rows = marker_rows(&[(100, 40), (110, 40), (120, 40), (400, 40)], 4, 4);
+        assert_eq!(rows, [Some(0), Some(1), Some(2), Some(0)]);
+        // Given in any order: the same rows by position.
+        assert_eq!(
+            marker_rows(&[(400, 40), (120, 40), (100, 40), (110, 40)], 4, 4),
+            [Some(0), Some(2), Some(0), Some(1)]
+        );
+        // More than the rows hold: the last is left without its label.
+        assert_eq!(marker_rows(&[(0, 50), (5, 50), (10, 50)], 2, 4), [Some(0), Some(1), None]);
+        assert!(marker_rows(&[], 4, 4).is_empty());
     }
 }
