@@ -82,7 +82,7 @@ pub fn half_car_random_run(props: &HalfCarRandomRunProps) -> Html {
                 <>
                 <table id="hc-random-run">
                     <caption>{ format!("Nonlinear run on a synthesised class {} road at {} km/h (seed {}, {} s after {} s of settling); in brackets, the linear model on the same road",
-                        class.key(), kmh_text(f64::from_bits(*v)), run.seed, sig(record_s), sig(SETTLE_S)) }</caption>
+                        class.key(), kmh_text(f64::from_bits(*v)), run.seed, sig(record_s), format_sig(SETTLE_S, 2)) }</caption>
                     <thead><tr><th scope="col"></th><th scope="col">{ "Front" }</th><th scope="col">{ "Rear" }</th></tr></thead>
                     <tbody>
                         { row("RMS body acceleration above the axle (m/s²)", "accel", run, |a| (a.body_accel_m_s2, Some(a.linear_expectation[0]))) }
