@@ -262,3 +262,30 @@ test('the half car rides a synthesised road in the worker: the nonlinear run bes
     await close();
   }
 });
+
+test("the half car's pinned car: a second column in the modes and random-road tables", async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car`);
+    await page.locator('#hc-modal-table').waitFor();
+    assert.equal(await page.locator('#hc-modal-table td[data-q="f-baseline"]').count(), 0, 'nothing pinned, no column');
+    await page.locator('#pin').click();
+    const mass = page.locator('input.param-number[data-key="mass"]');
+    await mass.fill('500');
+    await mass.press('Enter');
+    // The pinned bounce stays at the default car's 1.113 Hz while the heavier body's drops.
+    const bounce = (q) => page.locator(`#hc-modal-table tr[data-mode="bounce"] td[data-q="${q}"]`).innerText();
+    await page.waitForFunction(() => document.querySelector('#hc-modal-table tr[data-mode="bounce"] td[data-q="f-baseline"]'));
+    assert.equal(await bounce('f-baseline'), '1.113');
+    assert.ok(Number(await bounce('f')) < 1.113, `the heavier body bounces slower: ${await bounce('f')}`);
+    await page.locator('#random-panel').scrollIntoViewIfNeeded();
+    await page.locator('#hc-random-axles td[data-q="travel-baseline"][data-axle="front"]').waitFor();
+    const seat = await page.locator('#hc-random-body td[data-q="seat-aw-baseline"]').innerText();
+    assert.match(seat, /^0\.\d+ m\/s²/);
+    await screenshot(page, 'halfcar-baseline-tables-1440');
+    assert.deepEqual(await axe(page), [], 'axe with the pinned columns');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});

@@ -60,7 +60,9 @@ test('"Copy embed code" gives an iframe that loads, sizes itself and shows the c
     assert.match(code, /embed=bump&amp;controls=speed%2Cheight/);
     assert.match(code, /qcar-lab:height/);
     // Pasted into a page of notes (another origin here: the message works across origins).
-    await page.setContent(`<!DOCTYPE html><html><body><h1>Notes</h1>${code}</body></html>`);
+    // (Its own icon, as www/embed-example.html has: without one the browser asks this server
+    // for /favicon.ico whenever it gets round to it, which the missing-files checks would see.)
+    await page.setContent(`<!DOCTYPE html><html><head><link rel="icon" href="data:,"></head><body><h1>Notes</h1>${code}</body></html>`);
     const frame = page.frameLocator('iframe');
     await frame.locator('#param-speed').waitFor();
     assert.equal(await frame.locator('#param-ms').count(), 0, 'only the chosen controls');

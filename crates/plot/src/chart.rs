@@ -317,25 +317,20 @@ pub fn draw<DB: DrawingBackend>(
         }
     }
 
-    let shown: Vec<(f64, &str)> = chart
-        .markers
-        .iter()
-        .filter_map(|m| to_axis(m.x, x_log).filter(|v| *v >= ax0 && *v <= ax1).map(|x| (x, m.label.as_str())))
-        .collect();
-    let tops: Vec<(i32, i32)> = shown.iter().map(|(x, _)| cc.backend_coord(&(*x, ay1))).collect();
-    let spans: Vec<(i32, i32)> = shown
-        .iter()
-        .zip(&tops)
-        .map(|((_, label), (px, _))| (px + s(3.0) as i32, crate::labels::label_size(label, 11.0 * text_scale).0))
-        .collect();
-    // Each label in the first of four rows where it clears its neighbours (none: no label).
-    let rows = crate::labels::marker_rows(&spans, 4, s(4.0) as i32);
-    for (((xm, label), (x0, _)), (row, (_, py))) in shown.iter().zip(&spans).zip(rows.iter().zip(&tops)) {
-        let style = RGBColor(110, 110, 110).stroke_width(s(1.0));
-        cc.draw_series(DashedLineSeries::new(vec![(*xm, ay0), (*xm, ay1)], s(4.0), s(4.0), style))?;
-        if let Some(row) = row {
-            let dy = s(2.0) as i32 + *row as i32 * s(13.0) as i32;
-            root.draw(&Text::new(label.to_string(), (*x0, py + dy), font(11.0)))?;
+    // Each marker's label in the first of four rows where it clears the others (none: no label).
+    let mut placed: Vec<(usize, i32, i32)> = Vec::new();
+    for m in &chart.markers {
+        if let Some(xm) = to_axis(m.x, x_log).filter(|v| *v >= ax0 && *v <= ax1) {
+            let style = RGBColor(110, 110, 110).stroke_width(s(1.0));
+            cc.draw_series(DashedLineSeries::new(vec![(xm, ay0), (xm, ay1)], s(4.0), s(4.0), style))?;
+            let (px, py) = cc.backend_coord(&(xm, ay1));
+            let x0 = px + s(3.0) as i32;
+            let x1 = x0 + crate::labels::label_size(&m.label, 11.0 * text_scale).0;
+            if let Some(row) = crate::labels::marker_row(&placed, (x0, x1), 4, s(4.0) as i32) {
+                placed.push((row, x0, x1));
+                let dy = s(2.0) as i32 + row as i32 * s(13.0) as i32;
+                root.draw(&Text::new(m.label.clone(), (x0, py + dy), font(11.0)))?;
+            }
         }
     }
 

@@ -45,24 +45,13 @@ pub(crate) fn place_label(
     })
 }
 
-/// The row (0 at the top) of each vertical marker's label, `spans` its left edge and width in
-/// pixels, in any order: each label takes the first of `rows` rows where it clears the labels
-/// already there by `gap` px (the markers left to right), so that close markers (the half car's
-/// four modes and its wheelbase nulls) do not overprint; `None` where no row is free (the
-/// marker's line is drawn without its label, rather than over another).
-pub(crate) fn marker_rows(spans: &[(i32, i32)], rows: usize, gap: i32) -> Vec<Option<usize>> {
-    let mut order: Vec<usize> = (0..spans.len()).collect();
-    order.sort_by_key(|&i| spans[i].0);
-    let mut ends = vec![i32::MIN; rows];
-    let mut row_of = vec![None; spans.len()];
-    for i in order {
-        let (x0, w) = spans[i];
-        if let Some(row) = ends.iter().position(|&e| e.saturating_add(gap) <= x0) {
-            ends[row] = x0 + w;
-            row_of[i] = Some(row);
-        }
-    }
-    row_of
+/// The row (0 at the top) for a vertical marker's label spanning `x0..x1` px: the first of
+/// `rows` rows where it clears by `gap` px every label `placed` there (`(row, x0, x1)`), so that
+/// close markers (the half car's four modes and its wheelbase nulls) do not overprint; `None`
+/// where no row is free (the marker's line is drawn without its label, rather than over
+/// another).
+pub(crate) fn marker_row(placed: &[(usize, i32, i32)], (x0, x1): (i32, i32), rows: usize, gap: i32) -> Option<usize> {
+    (0..rows).find(|&r| !placed.iter().any(|&(pr, a, b)| pr == r && x0 < b + gap && a < x1 + gap))
 }
 
 #[cfg(test)]
@@ -95,16 +84,17 @@ mod tests {
 
     #[test]
     fn close_marker_labels_take_rows_and_far_ones_share_the_first() {
-        // Three labels 40 px wide 10 px apart, then one far to the right.
-        let rows = marker_rows(&[(100, 40), (110, 40), (120, 40), (400, 40)], 4, 4);
-        assert_eq!(rows, [Some(0), Some(1), Some(2), Some(0)]);
-        // Given in any order: the same rows by position.
-        assert_eq!(
-            marker_rows(&[(400, 40), (120, 40), (100, 40), (110, 40)], 4, 4),
-            [Some(0), Some(2), Some(0), Some(1)]
-        );
-        // More than the rows hold: the last is left without its label.
-        assert_eq!(marker_rows(&[(0, 50), (5, 50), (10, 50)], 2, 4), [Some(0), Some(1), None]);
-        assert!(marker_rows(&[], 4, 4).is_empty());
+        // Labels 40 px wide 10 px apart take rows 0, 1, 2; one far to the right row 0 again.
+        let mut placed = Vec::new();
+        for x0 in [100, 110, 120, 400] {
+            let row = marker_row(&placed, (x0, x0 + 40), 4, 4).expect("a row");
+            placed.push((row, x0, x0 + 40));
+        }
+        assert_eq!(placed.iter().map(|p| p.0).collect::<Vec<_>>(), [0, 1, 2, 0]);
+        // In any order: no two labels of a row overlap.
+        assert_eq!(marker_row(&[(0, 100, 140)], (60, 98), 4, 4), Some(1), "ends within the gap of the next");
+        assert_eq!(marker_row(&[(0, 100, 140)], (20, 50), 4, 4), Some(0));
+        // More than the rows hold: no row, no label.
+        assert_eq!(marker_row(&[(0, 0, 50), (1, 5, 55)], (10, 60), 2, 4), None);
     }
 }

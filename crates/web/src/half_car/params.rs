@@ -209,7 +209,7 @@ pub fn half_car_params_panel(props: &HalfCarParamsProps) -> Html {
                 <button type="button" id="copy-link" onclick={on_copy}>{ "Copy link" }</button>
             </div>
             if s.baseline.is_some() {
-                <p class="note" id="baseline-note">{ "Baseline pinned: the pinned car drawn dashed on the frequency response and over the bump (the same road and speed)." }</p>
+                <p class="note" id="baseline-note">{ "Baseline pinned: the pinned car drawn dashed on the frequency response and over the bump (the same road and speed), and a second column in the modes and random-road tables." }</p>
             }
             { for (*link_shown).clone().map(|l| html! {
                 <p class="note">{ "Link: " }<input type="text" id="permalink" readonly=true value={l} /></p>

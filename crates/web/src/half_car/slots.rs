@@ -6,10 +6,10 @@
 //! | panel | reads |
 //! |---|---|
 //! | equations | the car, the speed (the rear input's delay) |
-//! | modes | the car |
+//! | modes | the car, the pinned car |
 //! | frequency response | the car, the speed, the seat, the output |
 //! | bump | the bump test's input (car, bump, speed, time), the chart |
-//! | random road | the car, the speed, the seat, the class |
+//! | random road | the car, the speed, the seat, the class, the pinned car |
 
 use std::rc::Rc;
 
@@ -34,7 +34,9 @@ fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
     let car_and_speed = HalfCarBumpInput { car: s.input.car, speed_m_per_s: s.input.speed_m_per_s, ..d.input };
     match panel {
         HalfCarPanel::Equations => HalfCarState { input: car_and_speed, ..d },
-        HalfCarPanel::Modes => HalfCarState { input: HalfCarBumpInput { car: s.input.car, ..d.input }, ..d },
+        HalfCarPanel::Modes => {
+            HalfCarState { input: HalfCarBumpInput { car: s.input.car, ..d.input }, baseline: s.baseline, ..d }
+        }
         HalfCarPanel::Frf => HalfCarState {
             input: car_and_speed,
             seat_m: s.seat_m,
@@ -44,7 +46,9 @@ fn read_by(panel: HalfCarPanel, s: &HalfCarState) -> HalfCarState {
             ..d
         },
         HalfCarPanel::Bump => HalfCarState { input: s.input, chart: s.chart, baseline: s.baseline, ..d },
-        HalfCarPanel::Random => HalfCarState { input: car_and_speed, seat_m: s.seat_m, class: s.class, ..d },
+        HalfCarPanel::Random => {
+            HalfCarState { input: car_and_speed, seat_m: s.seat_m, class: s.class, baseline: s.baseline, ..d }
+        }
     }
 }
 
@@ -102,9 +106,16 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
         .as_ref()
         .filter(|_| props.panel == HalfCarPanel::Random)
         .map(|s| (s.input.car, s.input.speed_m_per_s.to_bits(), s.seat_m.to_bits(), s.class));
-    let rms = use_memo(random_inputs, |i| {
-        i.map(|(car, v, seat, class)| Rc::new(spectral_rms(&car, class, f64::from_bits(v), f64::from_bits(seat))))
-    });
+    let rms_of = |car: &HalfCar, (v, seat, class): (u64, u64, qcar_sim::iso8608::RoadClass)| {
+        Rc::new(spectral_rms(car, class, f64::from_bits(v), f64::from_bits(seat)))
+    };
+    let rms = use_memo(random_inputs, |i| i.map(|(car, v, seat, class)| rms_of(&car, (v, seat, class))));
+    // The pinned car's, on the same road and seat (its own memo: a slider leaves it be).
+    let base_inputs =
+        random_inputs.and_then(|(_, v, seat, class)| shown.as_ref()?.baseline.map(|b| (b, v, seat, class)));
+    let base_rms = use_memo(base_inputs, |i| i.map(|(b, v, seat, class)| rms_of(&b, (v, seat, class))));
+    let base_car = shown.as_ref().filter(|_| props.panel == HalfCarPanel::Modes).and_then(|s| s.baseline);
+    let base_modes = use_memo(base_car, |b| b.as_ref().map(|b| Rc::new(half_car_modes(b))));
     let flat =
         use_memo(car.filter(|_| props.panel == HalfCarPanel::Modes), |car| car.as_ref().map(|c| Rc::new(flat_ride(c))));
     // The panels' callbacks made once (a new closure each render would differ from the last and
@@ -126,7 +137,9 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
             let (car, v) = (s.input.car, s.input.speed_m_per_s);
             match (props.panel, modes, flat) {
                 (HalfCarPanel::Equations, ..) => html! { <HalfCarEquations {car} speed_m_per_s={v} /> },
-                (HalfCarPanel::Modes, Some(modes), Some(flat)) => html! { <HalfCarModesPanel {car} {modes} {flat} /> },
+                (HalfCarPanel::Modes, Some(modes), Some(flat)) => {
+                    html! { <HalfCarModesPanel {car} {modes} {flat} baseline={(*base_modes).clone()} /> }
+                }
                 (HalfCarPanel::Frf, Some(modes), _) => {
                     html! { <HalfCarFrfPanel {car} {modes} speed_m_per_s={v} seat_m={s.seat_m} output={s.output} {on_output}
                     quarter_overlay={s.quarter_overlay} {on_overlay} baseline={s.baseline} /> }
@@ -135,7 +148,7 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                     html! { <HalfCarBumpPanel input={s.input} chart={s.chart} {on_chart} baseline={s.baseline} /> }
                 }
                 (HalfCarPanel::Random, ..) => match rms {
-                    Some(rms) => html! { <HalfCarRandomPanel {car} {rms} {on_class} /> },
+                    Some(rms) => html! { <HalfCarRandomPanel {car} {rms} baseline={(*base_rms).clone()} {on_class} /> },
                     None => placeholder(HalfCarPanel::Random),
                 },
                 (p, ..) => placeholder(p),

@@ -34,6 +34,9 @@ pub struct HalfCarModesProps {
     pub modes: std::rc::Rc<HalfCarModes>,
     /// Its flat-ride analysis.
     pub flat: std::rc::Rc<FlatRide>,
+    /// The pinned car's modes (a second f and ζ for each mode).
+    #[prop_or_default]
+    pub baseline: Option<std::rc::Rc<HalfCarModes>>,
 }
 
 /// The modes panel.
@@ -41,14 +44,25 @@ pub struct HalfCarModesProps {
 pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
     crate::perf::count_render("hc-modes-panel");
     let (modes, flat, car) = (&props.modes, &props.flat, props.car);
+    let base = props.baseline.as_ref();
     let rows = modes.undamped.iter().map(|u| {
         let d = modes.damped.iter().find(|d| d.mode == u.mode);
+        // The pinned car's same mode (by its name): its f and ζ.
+        let pinned = base.map(|b| {
+            let f = b.undamped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| n(m.freq_hz, 4));
+            let z = b.damped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| n(m.zeta, 3));
+            html! { <>
+                <td class="num baseline" data-q="f-baseline">{ f }</td>
+                <td class="num baseline" data-q="zeta-baseline">{ z }</td>
+            </> }
+        });
         html! {
             <tr data-mode={u.mode.label()}>
                 <th scope="row">{ u.mode.label() }</th>
                 <td class="num" data-q="f">{ n(u.freq_hz, 4) }</td>
                 <td class="num" data-q="fd">{ d.map_or("overdamped".to_string(), |d| n(d.omega_d_rad_s / std::f64::consts::TAU, 4)) }</td>
                 <td class="num" data-q="zeta">{ d.map_or("—".to_string(), |d| n(d.zeta, 3)) }</td>
+                { for pinned }
                 <td data-q="node">{ node_text(u.node_m) }</td>
                 <td class="num">{ u.shape.iter().map(|x| n(*x, 3)).collect::<Vec<_>>().join(", ") }</td>
             </tr>
@@ -76,7 +90,9 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
             <table id="hc-modal-table">
                 <caption>{ "The four modes: undamped f, damped fd and ζ (each damper at (Cc + Cr)/2), the body's centre of oscillation, the shape [z, θ (rad), zuf, zur]" }</caption>
                 <thead><tr><th scope="col">{ "Mode" }</th><th scope="col">{ "f (Hz)" }</th><th scope="col">{ "fd (Hz)" }</th>
-                    <th scope="col">{ "ζ" }</th><th scope="col">{ "Centre" }</th><th scope="col">{ "Shape" }</th></tr></thead>
+                    <th scope="col">{ "ζ" }</th>
+                    if base.is_some() { <th scope="col" class="baseline">{ "f pinned (Hz)" }</th><th scope="col" class="baseline">{ "ζ pinned" }</th> }
+                    <th scope="col">{ "Centre" }</th><th scope="col">{ "Shape" }</th></tr></thead>
                 <tbody>{ for rows }</tbody>
             </table>
             </div>

@@ -21,6 +21,9 @@ pub struct HalfCarRandomProps {
     pub car: qcar_sim::half_car::HalfCar,
     /// The RMS responses.
     pub rms: Rc<HalfCarSpectralRms>,
+    /// The pinned car's, on the same road and seat (a second column).
+    #[prop_or_default]
+    pub baseline: Option<Rc<HalfCarSpectralRms>>,
     /// Called with a newly chosen road class.
     pub on_class: Callback<RoadClass>,
 }
@@ -42,10 +45,22 @@ pub fn half_car_random_panel(props: &HalfCarRandomProps) -> Html {
             }
         })
     };
+    let b = props.baseline.as_ref();
     let axle_row = |label: &'static str, q: &'static str, f: fn(&qcar_sim::half_car::random::AxleRms) -> String| {
         html! {
             <tr><th scope="row">{ label }</th>
                 { for Axle::ALL.into_iter().map(|a| html! { <td class="num" data-q={q} data-axle={a.key()}>{ f(r.axle(a)) }</td> }) }
+                { for b.into_iter().flat_map(|b| Axle::ALL.map(|a| html! {
+                    <td class="num baseline" data-q={format!("{q}-baseline")} data-axle={a.key()}>{ f(b.axle(a)) }</td>
+                })) }
+            </tr>
+        }
+    };
+    // A body row: this car's value and, when pinned, the pinned car's.
+    let body_row = |label: &'static str, q: &'static str, f: &dyn Fn(&HalfCarSpectralRms) -> String| {
+        html! {
+            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(r) }</td>
+                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
             </tr>
         }
     };
@@ -60,18 +75,21 @@ pub fn half_car_random_panel(props: &HalfCarRandomProps) -> Html {
             <table id="hc-random-body">
                 <caption>{ format!("Class {} at {} km/h, the seat {} m ahead of the CG (linear model, each damper (Cc + Cr)/2, analytic RMS over 0.011–2.83 cycles/m)",
                     r.class.key(), kmh_text(r.speed_m_per_s), qcar_plot::ticks::format_number(r.seat_m)) }</caption>
+                if b.is_some() {
+                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
+                }
                 <tbody>
-                    <tr><th scope="row">{ "Weighted RMS acceleration at the seat aw (ISO 2631-1 Wk)" }</th>
-                        <td class="num" data-q="seat-aw">{ format!("{} m/s² ({})", sig(r.weighted_seat_accel_m_s2), r.comfort) }</td></tr>
-                    <tr><th scope="row">{ "RMS acceleration at the seat (unweighted)" }</th>
-                        <td class="num" data-q="seat-accel">{ format!("{} m/s²", sig(r.seat_accel_m_s2)) }</td></tr>
-                    <tr><th scope="row">{ "RMS heave at the CG" }</th><td class="num" data-q="heave">{ format!("{} mm", sig(r.heave_m * 1000.0)) }</td></tr>
-                    <tr><th scope="row">{ "RMS pitch" }</th><td class="num" data-q="pitch">{ format!("{} mrad", sig(r.pitch_rad * 1000.0)) }</td></tr>
+                    { body_row("Weighted RMS acceleration at the seat aw (ISO 2631-1 Wk)", "seat-aw", &|r| format!("{} m/s² ({})", sig(r.weighted_seat_accel_m_s2), r.comfort)) }
+                    { body_row("RMS acceleration at the seat (unweighted)", "seat-accel", &|r| format!("{} m/s²", sig(r.seat_accel_m_s2))) }
+                    { body_row("RMS heave at the CG", "heave", &|r| format!("{} mm", sig(r.heave_m * 1000.0))) }
+                    { body_row("RMS pitch", "pitch", &|r| format!("{} mrad", sig(r.pitch_rad * 1000.0))) }
                 </tbody>
             </table>
             <table id="hc-random-axles">
                 <caption>{ "Each axle" }</caption>
-                <thead><tr><th scope="col"></th><th scope="col">{ "Front" }</th><th scope="col">{ "Rear" }</th></tr></thead>
+                <thead><tr><th scope="col"></th><th scope="col">{ "Front" }</th><th scope="col">{ "Rear" }</th>
+                    if b.is_some() { <th scope="col" class="baseline">{ "Front, pinned" }</th><th scope="col" class="baseline">{ "Rear, pinned" }</th> }
+                </tr></thead>
                 <tbody>
                     { axle_row("Weighted RMS body acceleration above the axle (m/s²)", "aw", |a| sig(a.weighted_body_accel_m_s2)) }
                     { axle_row("RMS suspension travel (mm)", "travel", |a| sig(a.travel_m * 1000.0)) }
