@@ -112,7 +112,7 @@ pub fn control_ride_run(props: &ControlRideRunProps) -> Html {
             <button type="button" id="run-control-ride" onclick={on_run} disabled={job.progress.is_some()}>
                 { format!("Run both cars over this road ({} s record, nonlinear)", sig(record_s, 3)) }</button>
             if active {
-                <p class="note">{ format!("The law's force is limited to ±{} N there, as over the bump.", sig(FORCE_LIMIT.default, 3)) }</p>
+                <p class="note">{ format!("There the law's force is limited to ±{} N ({}'s default: no limit in practice), as over the bump.", sig(FORCE_LIMIT.default, 3), FORCE_LIMIT.symbol) }</p>
             }
             { for running }
             { for table }
