@@ -1,6 +1,6 @@
 //! Folding a panel to its heading, on any model's page: which of a page's panels are folded
-//! ([`Folds`], in the link as `fold=modes,bump`), and the two buttons, "Fold" on a panel and
-//! "Show" on a folded one. A folded panel's slot draws its heading only and computes nothing,
+//! ([`Folds`], in the link as `fold=modes,bump`), and every page's slot element ([`slot`]) with
+//! its two buttons, "Fold" on a panel and "Show" on a folded one. A folded panel's slot draws its heading only and computes nothing,
 //! not even the catch-up an off-screen panel does once a drag rests
 //! (`hooks::use_deferred`'s `folded`), until it is shown again; printing leaves it out.
 //!
@@ -53,25 +53,53 @@ impl Folds {
     }
 }
 
-/// The "Fold" button of an open panel (`key`, `title`: its link key and its name), at its
-/// heading's right (`.panel-slot > .fold-panel`).
-pub fn fold_button(key: &str, title: &str, on_toggle: Callback<MouseEvent>) -> Html {
-    html! {
-        <button type="button" class="small fold-panel" onclick={on_toggle} aria-expanded="true"
-            aria-controls={format!("{key}-panel")} aria-label={format!("Fold {title}")}>{ "Fold" }</button>
-    }
+/// A panel's slot, any page's: what the element shows and says.
+pub struct Slot<'a> {
+    /// The element (the one a slot's `hooks::use_on_screen` watches).
+    pub node: NodeRef,
+    /// The panel's link key (`fold=`, `#<key>-panel`).
+    pub key: &'a str,
+    /// Its name (its heading while folded, the buttons' labels).
+    pub title: &'a str,
+    /// Whether it is folded (`None`: it cannot fold, as in an embed).
+    pub folded: Option<bool>,
+    /// Whether it shows the latest inputs (`data-current`, what the end-to-end tests wait for;
+    /// `None`: nothing waits for it). Left out while folded.
+    pub current: Option<bool>,
+    /// Folds or shows it.
+    pub toggle: Callback<MouseEvent>,
 }
 
-/// A folded panel: its heading and the "Show" button, with the panel's id (the index jumps to
-/// it) and nothing else.
-pub fn folded_panel(key: &str, title: &str, on_toggle: Callback<MouseEvent>) -> Html {
-    html! {
-        <section class="panel folded-panel" id={format!("{key}-panel")} aria-label={title.to_string()}>
-            <h2>{ title }</h2>
-            <button type="button" class="small fold-panel" data-unfold="" onclick={on_toggle} aria-expanded="false"
-                aria-controls={format!("{key}-panel")} aria-label={format!("Show {title}")}>{ "Show" }</button>
-        </section>
-    }
+/// The slot's element (`.panel-slot`, `data-panel`, `data-current`) holding the panel (`body`,
+/// made only while it is open) with its "Fold" button at its heading's right, or, folded, its
+/// heading and "Show" alone, with the panel's id (the index jumps to it).
+pub fn slot(s: Slot, body: impl FnOnce() -> Html) -> Html {
+    // Only the call is generic: the element is made once, by `frame`, for every page.
+    let body = (s.folded != Some(true)).then(body);
+    frame(s, body)
+}
+
+/// [`slot`]'s element, `body` the open panel (`None` while folded).
+fn frame(s: Slot, body: Option<Html>) -> Html {
+    let Slot { node, key, title, folded, current, toggle } = s;
+    let controls = format!("{key}-panel");
+    let inner = match (folded, body) {
+        (Some(true), _) | (_, None) => html! {
+            <section class="panel folded-panel" id={controls.clone()} aria-label={title.to_string()}>
+                <h2>{ title }</h2>
+                <button type="button" class="small fold-panel" data-unfold="" onclick={toggle} aria-expanded="false"
+                    aria-controls={controls} aria-label={format!("Show {title}")}>{ "Show" }</button>
+            </section>
+        },
+        (Some(false), Some(body)) => html! { <>
+            { body }
+            <button type="button" class="small fold-panel" onclick={toggle} aria-expanded="true"
+                aria-controls={controls} aria-label={format!("Fold {title}")}>{ "Fold" }</button>
+        </> },
+        (None, Some(body)) => body,
+    };
+    let current = current.filter(|_| folded != Some(true)).map(|c| if c { "true" } else { "false" });
+    html! { <div class="panel-slot" ref={node} data-panel={key.to_string()} data-current={current}>{ inner }</div> }
 }
 
 #[cfg(test)]

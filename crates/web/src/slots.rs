@@ -129,22 +129,19 @@ pub fn panel_slot<P: PagePanels>(props: &PanelSlotProps) -> Html {
         let (d, panel) = (props.dispatch.clone(), props.panel);
         Callback::from(move |_: MouseEvent| d.dispatch(crate::state::Action::ToggleFold(panel.index())))
     };
-    let (key, title) = (props.panel.key(), capitalised(props.panel.title()));
-    let body = match (folded, inputs, (*linear).clone()) {
-        (true, ..) => fold::folded_panel(key, &title, toggle),
-        (false, None, _) => placeholder(props.panel),
-        (false, Some(i), linear) => {
-            let fold = props.folded.map(|_| fold::fold_button(key, &title, toggle));
-            html! { <>{ panel::<P>(props, &i, bump, linear) }{ for fold }</> }
-        }
+    let title = capitalised(props.panel.title());
+    let slot = fold::Slot {
+        node,
+        key: props.panel.key(),
+        title: &title,
+        folded: props.folded,
+        current: Some(current),
+        toggle,
     };
-    // A folded panel is never waited for (`data-current` left out).
-    let current = (!folded).then_some(if current { "true" } else { "false" });
-    html! {
-        <div class="panel-slot" ref={node} data-panel={key} data-current={current}>
-            { body }
-        </div>
-    }
+    fold::slot(slot, || match (inputs, (*linear).clone()) {
+        (None, _) => placeholder(props.panel),
+        (Some(i), linear) => panel::<P>(props, &i, bump, linear),
+    })
 }
 
 fn inputs_of(s: &AppState) -> Inputs {

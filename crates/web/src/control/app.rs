@@ -10,7 +10,7 @@ use super::panels::ride::ControlRidePanel;
 use super::panels::tradeoff::TradeoffPanel;
 use super::params::ControlParams;
 use super::results::{BumpInputs, analysis, bump, tradeoff};
-use super::state::{ControlAction, ControlState, PANELS};
+use super::state::{BUMP, ControlAction, ControlState, FRF, LAW, PANELS, RIDE, TRADEOFF};
 use super::url;
 use crate::fold::{self, Folds};
 use crate::hooks::use_debounced;
@@ -57,27 +57,25 @@ fn bump_slot(props: &BumpSlotProps) -> Html {
     let current = inputs == Some(props.inputs);
     let runs = use_memo(inputs, |i| i.as_ref().map(bump));
     let (key, title) = PANELS[BUMP];
-    let body = match (props.folded, inputs, (*runs).clone()) {
-        (true, ..) => fold::folded_panel(key, title, props.on_fold.clone()),
-        (false, Some((car, control, _)), Some(b)) => html! { <>
+    let slot = fold::Slot {
+        node,
+        key,
+        title,
+        folded: Some(props.folded),
+        current: Some(current),
+        toggle: props.on_fold.clone(),
+    };
+    fold::slot(slot, || match (inputs, (*runs).clone()) {
+        (Some((car, control, _)), Some(b)) => html! {
             <ControlBumpPanel {car} {control} bump={b} chart={props.chart} on_chart={props.on_chart.clone()} />
-            { fold::fold_button(key, title, props.on_fold.clone()) }
-        </> },
+        },
         _ => html! {
             <section class="panel placeholder placeholder-bump" id="bump-panel" aria-label="Bump test" aria-busy="true">
                 <h2>{ "Over a bump: the law against the passive car" }</h2>
             </section>
         },
-    };
-    // A folded panel is never waited for (`data-current` left out).
-    let current = (!props.folded).then_some(if current { "true" } else { "false" });
-    html! {
-        <div class="panel-slot" ref={node} data-panel={key} data-current={current}>{ body }</div>
-    }
+    })
 }
-
-/// The place of the bump panel in [`PANELS`].
-const BUMP: usize = 2;
 
 /// A panel of the page in its slot: `panel` (made only while it is shown) with its "Fold"
 /// button, or its heading alone while folded.
@@ -85,12 +83,11 @@ fn slot(i: usize, folds: Folds, dispatch: &UseReducerDispatcher<ControlState>, p
     let (key, title) = PANELS[i];
     let d = dispatch.clone();
     let toggle = Callback::from(move |_: MouseEvent| d.dispatch(ControlAction::ToggleFold(i)));
-    let body = if folds.has(i) {
-        fold::folded_panel(key, title, toggle)
-    } else {
-        html! { <>{ panel() }{ fold::fold_button(key, title, toggle) }</> }
-    };
-    html! { <div class="panel-slot" data-panel={key}>{ body }</div> }
+    // Nothing here is deferred, so nothing waits for it (no `data-current`).
+    fold::slot(
+        fold::Slot { node: NodeRef::default(), key, title, folded: Some(folds.has(i)), current: None, toggle },
+        panel,
+    )
 }
 
 /// The control page.
@@ -101,10 +98,10 @@ pub fn control_app() -> Html {
     let folds = state.folds;
     let inputs = (state.car, state.control, state.class, state.speed_m_per_s.to_bits());
     // The law, the frequency response and the ride read the analysis: none while all three are folded.
-    let analysed = [0, 1, 3].iter().any(|i| !folds.has(*i)).then_some(inputs);
+    let analysed = [LAW, FRF, RIDE].iter().any(|i| !folds.has(*i)).then_some(inputs);
     let a = use_memo(analysed, |i| i.as_ref().map(analysis));
     let rested = use_debounced(inputs, TRADEOFF_REST_MS);
-    let t = use_memo((!folds.has(4)).then_some(rested), |r| r.as_ref().map(tradeoff));
+    let t = use_memo((!folds.has(TRADEOFF)).then_some(rested), |r| r.as_ref().map(tradeoff));
     // The last fronts stay on screen while the sliders move (marked as such).
     let stale = rested != inputs;
     let dispatch = state.dispatcher();
@@ -123,16 +120,16 @@ pub fn control_app() -> Html {
                 <p class="tagline">{ "A force between body and wheel: skyhook, groundhook, their hybrid and the LQR against the passive damper; the semi-active dampers over a bump." }</p>
             </header>
             <ControlParams state={(*state).clone()} dispatch={dispatch.clone()} />
-            { slot(0, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! { <LawPanel {control} {analysis} /> }).unwrap_or_default() }) }
-            { slot(1, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
+            { slot(LAW, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! { <LawPanel {control} {analysis} /> }).unwrap_or_default() }) }
+            { slot(FRF, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
                 <ControlFrfPanel {car} {control} {analysis} {output} {on_output} />
             }).unwrap_or_default() }) }
             <BumpSlot inputs={(car, control, state.speed_m_per_s.to_bits())} chart={state.bump_chart} on_chart={on_bump_chart}
                 folded={folds.has(BUMP)} on_fold={on_bump_fold} />
-            { slot(3, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
+            { slot(RIDE, folds, &dispatch, { let a = a.clone(); move || a.map(|analysis| html! {
                 <ControlRidePanel {car} {control} {class} {speed_m_per_s} {analysis} />
             }).unwrap_or_default() }) }
-            { slot(4, folds, &dispatch, || match (*t).clone() {
+            { slot(TRADEOFF, folds, &dispatch, || match (*t).clone() {
                 Some(tradeoff) => html! { <TradeoffPanel car={rested.0} control={rested.1} {tradeoff} {stale} /> },
                 None => Html::default(),
             }) }

@@ -44,6 +44,17 @@ pub const PANELS: [(&str, &str); 5] = [
     ("tradeoff", "Comfort against road holding"),
 ];
 
+/// The places of the panels in [`PANELS`] (their bits in `fold::Folds`).
+pub const LAW: usize = 0;
+/// The frequency response's.
+pub const FRF: usize = 1;
+/// The bump test's.
+pub const BUMP: usize = 2;
+/// The random road's ride.
+pub const RIDE: usize = 3;
+/// The trade-off's.
+pub const TRADEOFF: usize = 4;
+
 impl Default for ControlState {
     fn default() -> Self {
         Self {

@@ -132,7 +132,7 @@ mod tests {
         s.class = RoadClass::D;
         s.output = FrfOutput::Travel;
         s.bump_chart = ControlBumpChart::ForceVelocity;
-        apply(&mut s, ControlAction::ToggleFold(4)).expect("folds");
+        apply(&mut s, ControlAction::ToggleFold(crate::control::state::TRADEOFF)).expect("folds");
         let q = encode(&s);
         assert!(q.contains("fold=tradeoff"), "{q}");
         assert!(
@@ -149,7 +149,7 @@ mod tests {
     #[test]
     fn a_bad_fold_is_named_and_the_known_panels_fold() {
         let (s, notices) = decode("model=control&fold=law,modes");
-        assert!(s.folds.has(0) && !s.folds.has(1));
+        assert!(s.folds.has(crate::control::state::LAW) && !s.folds.has(crate::control::state::FRF));
         assert!(notices.iter().any(|n| n.contains("no panel modes") && n.contains("law, frf, bump")), "{notices:?}");
     }
 

@@ -128,10 +128,15 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
     let panel = props.panel;
     let toggle = Callback::from(move |_: MouseEvent| d.dispatch(HalfCarAction::ToggleFold(panel)));
     let rms = (*rms).clone();
-    let (key, title) = (panel.key(), panel.title());
-    let fold = props.folded.filter(|f| !f).map(|_| fold::fold_button(key, title, toggle.clone()));
-    let body = match (shown, (*modes).clone(), (*flat).clone()) {
-        _ if folded => fold::folded_panel(key, title, toggle),
+    let slot = fold::Slot {
+        node,
+        key: panel.key(),
+        title: panel.title(),
+        folded: props.folded,
+        current: Some(current),
+        toggle,
+    };
+    fold::slot(slot, || match (shown, (*modes).clone(), (*flat).clone()) {
         (None, ..) => placeholder(props.panel),
         (Some(s), modes, flat) => {
             let (car, v) = (s.input.car, s.input.speed_m_per_s);
@@ -154,14 +159,7 @@ pub fn half_car_slot(props: &HalfCarSlotProps) -> Html {
                 (p, ..) => placeholder(p),
             }
         }
-    };
-    // A folded panel is never waited for (`data-current` left out).
-    let current = (!folded).then_some(if current { "true" } else { "false" });
-    html! {
-        <div class="panel-slot" ref={node} data-panel={key} data-current={current}>
-            { body }{ for fold }
-        </div>
-    }
+    })
 }
 
 fn placeholder(panel: HalfCarPanel) -> Html {
