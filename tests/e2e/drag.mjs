@@ -10,7 +10,7 @@
 // day only is not met). Writes target/bench/drag.json.
 //
 //   node tests/e2e/drag.mjs            (uses the existing dist/; MOVE_MS=16 for a slower mouse)
-//   MODEL=half-car node tests/e2e/drag.mjs   (the half car's page; writes drag-half-car.json)
+//   MODEL=half-car node tests/e2e/drag.mjs   (any model's page: half-car, control, seat; writes drag-MODEL.json)
 //   QUERY='?model=exercise&…' node tests/e2e/drag.mjs   (any link, e.g. an exercise's from
 //   `qcar exercise --json`; writes drag-query.json)
 //   CPU=1.75 node tests/e2e/drag.mjs   (the renderer's CPU slowed 1.75×: a slower machine's stand-in)
@@ -24,7 +24,9 @@ const RUNS = Number(process.env.RUNS ?? 3);
 const DRAG_MS = Number(process.env.DRAG_MS ?? 2000);
 const QUERY = process.env.QUERY;
 const CPU = Number(process.env.CPU ?? 1);
-const HALF = process.env.MODEL === 'half-car' || Boolean(QUERY);
+const MODEL = process.env.MODEL && process.env.MODEL !== 'quarter-car' ? process.env.MODEL : null;
+// Any page but the quarter car's own (whose benchmark also times its random-road run).
+const HALF = Boolean(MODEL) || Boolean(QUERY);
 const pct = (xs, p) => {
   if (xs.length === 0) return 0;
   const s = [...xs].sort((a, b) => a - b);
@@ -42,9 +44,9 @@ try {
     // Pages whose panels defer off-screen work (the slots) say when they have caught up.
     if (await page.locator('.panel-slot[data-current]').count()) await current(page);
   } else if (HALF) {
-    await page.goto(`${server.url}?model=half-car`);
-    await waitForDraws(page, '#hc-frf-chart');
-    await waitForDraws(page, '#hc-bump-chart-canvas');
+    await page.goto(`${server.url}?model=${MODEL}`);
+    await page.locator('canvas.chart').first().waitFor();
+    await current(page);
   } else {
     await page.goto(`${server.url}?asym=1`);
     await waitForDraws(page, '#bump-tire-force');
@@ -151,7 +153,7 @@ try {
   report.machine = { cpus: os.cpus().length, model: os.cpus()[0]?.model, mem_gib: +(os.totalmem() / 2 ** 30).toFixed(1) };
   report.console_errors = errors;
   await mkdir(join(ROOT, 'target', 'bench'), { recursive: true });
-  const file = QUERY ? 'drag-query.json' : HALF ? 'drag-half-car.json' : 'drag.json';
+  const file = QUERY ? 'drag-query.json' : MODEL ? `drag-${MODEL}.json` : 'drag.json';
   await writeFile(join(ROOT, 'target', 'bench', file), JSON.stringify(report, null, 2));
   console.log(`machine: ${report.machine.cpus} × ${report.machine.model}; a move every ${MOVE_MS} ms for ${DRAG_MS} ms; worst of ${RUNS} rounds`);
   console.log('slider                      frames  p50   p95   max  >17ms >100ms  event p95/max  longest task');

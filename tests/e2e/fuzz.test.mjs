@@ -163,6 +163,13 @@ const PAGES = {
     keys: ['ms', 'mu', 'ks', 'kt', 'ct', 'cs', 'control', 'c-sky', 'c-ground', 'hybrid-alpha', 'lqr-travel-weight',
       'lqr-tire-weight', 'lqr-force-weight', 'frf', 'class', 'speed', 'zz'],
   },
+  seat: {
+    chart: '#seat-frf-chart',
+    selects: ['#preset', '#occupant', '#shape', '#seat-frf-view', '#seat-bump-chart', '#seat-random-class'],
+    toggles: ['#seat-stops', '#bump-stops', '#two-stage', '#copy-link', '#fold-params'],
+    keys: ['ms', 'seat-mass', 'seat-ks', 'seat-cs', 'seat-stop-gap-compression', 'occupant', 'occupant-mass', 'occupant-table',
+      'shape', 'frf', 'chart', 'class', 'speed', 'b.seat-ks', 'embed', 'zz'],
+  },
   // An exercise (a mystery car: Ms and the damper hidden): its answer boxes too; a random link
   // is mostly a damaged exercise (the notice, the ordinary page), then back to the exercise.
   exercise: {

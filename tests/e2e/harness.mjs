@@ -22,13 +22,13 @@ const TYPES = {
 };
 
 /**
- * Serves dist/ on an ephemeral loopback port, at the server's root or under `prefix` (e.g.
+ * Serves dist/ (or the folder `root`) on an ephemeral loopback port, at the server's root or under `prefix` (e.g.
  * '/qcar/', as a GitHub Pages project site or an LMS folder would); anything outside the
  * prefix is a 404, and every 404 is recorded in `missing`. Returns { url, close, missing }.
  */
-export async function serveDist({ prefix = '/', compressed = true } = {}) {
+export async function serveDist({ prefix = '/', compressed = true, root = DIST } = {}) {
   const missing = [];
-  if (!existsSync(join(DIST, 'index.html'))) {
+  if (!existsSync(join(root, 'index.html'))) {
     throw new Error('dist/index.html is missing: build first (scripts/test.sh does: trunk build --release)');
   }
   const server = createServer(async (req, res) => {
@@ -36,8 +36,8 @@ export async function serveDist({ prefix = '/', compressed = true } = {}) {
       const full = decodeURIComponent(new URL(req.url, 'http://x').pathname);
       if (!full.startsWith(prefix)) { missing.push(full); res.writeHead(404).end('not found'); return; }
       const path = '/' + full.slice(prefix.length);
-      let file = normalize(join(DIST, path));
-      if (!file.startsWith(DIST)) { res.writeHead(403).end(); return; }
+      let file = normalize(join(root, path));
+      if (!file.startsWith(root)) { res.writeHead(403).end(); return; }
       if (path.endsWith('/')) file = join(file, 'index.html');
       const type = TYPES[extname(file)] ?? 'application/octet-stream';
       // As a host that serves the precompressed files does (nginx gzip_static/brotli_static).

@@ -121,7 +121,7 @@ pub fn command() -> Command {
         .about("The suspension models on the command line: the quarter car (at the top level), the half car, …")
         .long_about(
             "The quarter-car suspension model on the command line: modal analysis, frequency response, \
-             bump response, random-road ride, the IRI of measured profiles and a car's ride over them, and the web page's charts, as tables, JSON, CSV or SVG; `qcar half-car` the same for the half car (pitch and bounce), `qcar quarter-car` the same commands as the top level's.\n\
+             bump response, random-road ride, the IRI of measured profiles and a car's ride over them, and the web page's charts, as tables, JSON, CSV or SVG; `qcar half-car` the same for the half car (pitch and bounce), `qcar seat` for the quarter car with a seat and its occupant, `qcar quarter-car` the same commands as the top level's.\n\
              All values are SI. The model and its sources: docs/model.md.",
         )
         .version(env!("CARGO_PKG_VERSION"))
@@ -130,7 +130,7 @@ pub fn command() -> Command {
         .subcommands(crate::model::subcommands::<QuarterCar>())
         .subcommands([iri_cmd(), ride_cmd(), synthetic_cmd()])
         .subcommands(crate::models::commands())
-        .subcommands([crate::exercise::exercise_cmd::<crate::models::quarter_car::QcExercise>(), completions_cmd()])
+        .subcommands([crate::exercise::exercise_cmd::<crate::models::quarter_car::QcExercise>(&crate::models::exercise_keys()), completions_cmd()])
         .after_help(
             "Bad flags or values: one line on stderr naming the field and its range, exit code 2.\n\
              A file that cannot be written: exit code 1.",

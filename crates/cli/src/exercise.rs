@@ -3,7 +3,7 @@
 //! link per student (each car drawn from the `--vary` ranges with the seed) and their answers as
 //! CSV for marking. The link's format and the answers are the simulation's, the same code the
 //! page checks with. A model's exercise is its case's flags ([`ExerciseCli`], in its folder)
-//! and a line in [`EXERCISES`]; `--model` chooses one (the quarter car without it).
+//! and a line in `crate::models::EXERCISES`; `--model` chooses one (the quarter car without it).
 
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use qcar_sim::SolverSettings;
@@ -30,37 +30,15 @@ pub trait ExerciseCli: 'static {
 pub struct ExerciseModel {
     /// `--model`'s value.
     pub key: &'static str,
-    /// The command with the model's flags.
-    pub command: fn() -> Command,
+    /// The command with the model's flags (given every model's key, `--model`'s values).
+    pub command: fn(&[&'static str]) -> Command,
     /// What it prints.
     pub run: fn(&ArgMatches) -> Result<String, UsageError>,
 }
 
-/// The models with exercises, one line each (the quarter car's first: the default).
-pub const EXERCISES: &[ExerciseModel] = &[
-    registered::<crate::models::quarter_car::QcExercise>(),
-    registered::<crate::models::half_car::HcExercise>(),
-    registered::<crate::models::quarter_car::ControlExercise>(),
-];
-
-/// The registration of `E`.
-const fn registered<E: ExerciseCli>() -> ExerciseModel {
+/// The registration of `E` (a line of `crate::models::EXERCISES`).
+pub const fn registered<E: ExerciseCli>() -> ExerciseModel {
     ExerciseModel { key: E::KEY, command: exercise_cmd::<E>, run: run_matches::<E> }
-}
-
-/// The model a command line's `qcar exercise --model KEY` names (`None`: not an exercise, or
-/// the quarter car's).
-pub fn model_of(args: &[std::ffi::OsString]) -> Option<&'static ExerciseModel> {
-    if args.get(1).and_then(|a| a.to_str()) != Some("exercise") {
-        return None;
-    }
-    let words: Vec<&str> = args.iter().filter_map(|a| a.to_str()).collect();
-    let key = words
-        .windows(2)
-        .find(|w| w[0] == "--model")
-        .map(|w| w[1])
-        .or_else(|| words.iter().find_map(|w| w.strip_prefix("--model=")))?;
-    EXERCISES.iter().skip(1).find(|m| m.key == key)
 }
 
 /// What `qcar exercise` was asked.
@@ -82,10 +60,10 @@ fn list(name: &'static str, value_name: &'static str, help: &'static str) -> Arg
     Arg::new(name).long(name).value_name(value_name).help(help).action(ArgAction::Append).help_heading("Exercise")
 }
 
-/// The command, with the case's flags of `E`.
-pub fn exercise_cmd<E: ExerciseCli>() -> Command {
+/// The command, with the case's flags of `E`; `models`: every model's key, the default first.
+pub fn exercise_cmd<E: ExerciseCli>(models: &[&'static str]) -> Command {
     let keys: Vec<&str> = <E::S as Subject>::Quantity::all().into_iter().map(|q| q.key()).collect();
-    let models: Vec<&str> = EXERCISES.iter().map(|m| m.key).collect();
+    let models = models.to_vec();
     Command::new("exercise")
         .about("An exercise as a link: questions the page checks, hidden parameters, one variant per student")
         .arg(
@@ -252,7 +230,11 @@ pub fn run<S: Subject>(cmd: &ExerciseCommand<S>) -> Result<String, UsageError> {
         .answers_on_screen()
         .into_iter()
         .map(|q| match q.params() {
-            [] => format!("{}: the {} panel shows the answer (leave it out with --show)", q.key(), q.panel()),
+            [] => format!(
+                "{}: the {} panel shows the answer (leave it out with --show)",
+                q.key(),
+                ex.panel_showing(q).unwrap_or(q.panel())
+            ),
             _ => format!("{}: its slider shows the answer (hide it with --hide {})", q.key(), q.key()),
         })
         .collect();

@@ -101,7 +101,7 @@ fn run(cmd: Command) -> Result<String, Failure> {
             let p = iso8608_profile(class, length_m, interval_m, seed).map_err(|e| Failure::Usage(e.to_string()))?;
             parse::to_csv(&p)
         }
-        Command::Exercise(m) => (exercise::EXERCISES[0].run)(&m)?,
+        Command::Exercise(m) => (models::EXERCISES[0].run)(&m)?,
     })
 }
 
@@ -122,8 +122,8 @@ fn main() -> ExitCode {
     use clap::error::ErrorKind;
     let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
     // `qcar exercise --model KEY`: that model's exercise command (its own flags) parses the line.
-    if let Some(model) = exercise::model_of(&args) {
-        return match (model.command)().try_get_matches_from(&args[1..]) {
+    if let Some(model) = models::model_of(&args) {
+        return match (model.command)(&models::exercise_keys()).try_get_matches_from(&args[1..]) {
             Ok(m) => match (model.run)(&m) {
                 Ok(text) => print(&text),
                 Err(e) => {

@@ -6,11 +6,11 @@
 use qcar_sim::Traces;
 use qcar_sim::quarter_car::BumpResponse;
 
-use crate::chart::{Axis, Chart};
+use crate::chart::Chart;
 use crate::designs::DesignNames;
 #[cfg(test)]
 use crate::traces::decimate;
-use crate::traces::{RunView, Trace, TraceChart, TraceLine, trace_chart};
+use crate::traces::{RunView, Trace, TraceChart, TraceLine, or_message, trace_chart};
 
 /// Which bump chart.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -140,20 +140,6 @@ impl BumpChart {
 /// adds the pinned design dashed, the legend naming both designs by `names`.
 pub fn bump_chart(which: BumpChart, now: Shown<'_>, baseline: Option<Shown<'_>>, names: &DesignNames) -> Chart {
     or_message(trace_chart(which.spec(), now.view(), baseline.map(Shown::view), names), which.spec())
-}
-
-/// A chart, or (a channel missing: a bug, never a user's input) an empty one whose title says
-/// what is missing, rather than a panic.
-pub fn or_message(chart: Result<Chart, qcar_sim::SimError>, spec: &TraceChart) -> Chart {
-    chart.unwrap_or_else(|e| Chart {
-        title: format!("{}: {e}", spec.title),
-        x: Axis { label: "Time t (s)".into(), log: false, range: None },
-        y: Axis { label: spec.y_label.into(), log: false, range: None },
-        series: Vec::new(),
-        markers: Vec::new(),
-        bands: Vec::new(),
-        dots: Vec::new(),
-    })
 }
 
 #[cfg(test)]

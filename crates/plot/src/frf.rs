@@ -197,3 +197,31 @@ pub fn report_view_chart(car: &qcar_sim::quarter_car::QuarterCar, grid: &qcar_si
         dots: Vec::new(),
     }
 }
+
+/// Any model's frequency response of the outputs `keys` (magnitudes, log axes) with `marks`
+/// (the modes, the half car's wheelbase-filtering nulls) as labelled lines.
+pub fn curves_chart(frf: &Frf, keys: &[&str], title: &str, marks: &[(String, f64)]) -> Chart {
+    let series: Vec<Series> = keys
+        .iter()
+        .enumerate()
+        .filter_map(|(i, k)| {
+            let c = frf.curve(k)?;
+            Some(Series {
+                label: (*k).to_string(),
+                points: frf.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
+                color: i % 6,
+                dashed: false,
+            })
+        })
+        .collect();
+    let unit = keys.first().and_then(|k| frf.curve(k)).map_or(String::new(), |c| c.unit.clone());
+    Chart {
+        title: title.into(),
+        x: Axis { label: "Frequency (Hz)".into(), log: true, range: None },
+        y: Axis { label: format!("|H| ({unit})"), log: true, range: None },
+        series,
+        markers: marks.iter().map(|(label, f)| Marker { x: *f, label: label.clone() }).collect(),
+        bands: Vec::new(),
+        dots: Vec::new(),
+    }
+}

@@ -1,15 +1,13 @@
 //! The half car's charts: its bump charts, each a description drawn by the seam's trace chart
-//! ([`crate::traces`]: front and rear together, each axle's flights shaded), and its frequency
-//! response at a speed with the wheelbase-filtering nulls and the modes marked.
+//! ([`crate::traces`]: front and rear together, each axle's flights shaded); its frequency
+//! response is the seam's [`crate::frf::curves_chart`].
 
-use qcar_sim::frf::Frf;
+use qcar_sim::Traces;
 use qcar_sim::half_car::{HalfCar, HalfCarResponse};
-use qcar_sim::{Model, Traces};
 
-use crate::bump::or_message;
-use crate::chart::{Axis, Chart, Marker, Series};
+use crate::chart::Chart;
 use crate::designs::DesignNames;
-use crate::traces::{RunView, TraceChart, TraceLine, trace_chart};
+use crate::traces::{TraceChart, TraceLine, model_chart};
 
 /// Which half-car bump chart.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -115,11 +113,6 @@ impl HalfCarBumpChart {
     }
 }
 
-/// A half-car run as the seam's chart reads it.
-fn view<'a>(r: &'a HalfCarResponse, traces: &'a Traces) -> RunView<'a> {
-    RunView { traces, events: &r.events, part_name: <HalfCar as Model>::part_name }
-}
-
 /// One half-car bump chart.
 pub fn half_car_bump_chart(which: HalfCarBumpChart, r: &HalfCarResponse, s: &Traces) -> Chart {
     half_car_bump_chart_with(which, r, s, None, &DesignNames::default())
@@ -134,36 +127,7 @@ pub fn half_car_bump_chart_with(
     baseline: Option<&Traces>,
     names: &DesignNames,
 ) -> Chart {
-    let base = baseline.map(|traces| RunView { traces, events: &[], part_name: <HalfCar as Model>::part_name });
-    or_message(trace_chart(which.spec(), view(r, s), base, names), which.spec())
-}
-
-/// The half car's frequency response of the outputs `keys` (magnitudes, log axes) with `marks`
-/// (the modes, the wheelbase-filtering nulls) as labelled lines.
-pub fn half_car_frf_chart(frf: &Frf, keys: &[&str], title: &str, marks: &[(String, f64)]) -> Chart {
-    let series: Vec<Series> = keys
-        .iter()
-        .enumerate()
-        .filter_map(|(i, k)| {
-            let c = frf.curve(k)?;
-            Some(Series {
-                label: (*k).to_string(),
-                points: frf.freq_hz.iter().copied().zip(c.mag.iter().copied()).collect(),
-                color: i % 6,
-                dashed: false,
-            })
-        })
-        .collect();
-    let unit = keys.first().and_then(|k| frf.curve(k)).map_or(String::new(), |c| c.unit.clone());
-    Chart {
-        title: title.into(),
-        x: Axis { label: "Frequency (Hz)".into(), log: true, range: None },
-        y: Axis { label: format!("|H| ({unit})"), log: true, range: None },
-        series,
-        markers: marks.iter().map(|(label, f)| Marker { x: *f, label: label.clone() }).collect(),
-        bands: Vec::new(),
-        dots: Vec::new(),
-    }
+    model_chart::<HalfCar>(which.spec(), &r.events, s, baseline, names)
 }
 
 #[cfg(test)]

@@ -21,6 +21,8 @@ mod legend;
 pub mod modes;
 pub mod profile;
 pub mod quarter_car;
+pub mod seat;
+pub mod seat_frame;
 pub mod ticks;
 pub mod traces;
 pub mod tradeoff;
@@ -34,13 +36,14 @@ pub use chart::{Axis, Band, BandKind, Chart, Dot, Geometry, Marker, PALETTE, Ser
 pub use damper::{damper_fv_chart, damper_fv_csv};
 pub use design_map::design_map_chart;
 pub use designs::{DesignNames, design_names};
-pub use frf::{FreqMark, FreqUnit, FrfView, frf_chart, report_view_chart};
-pub use half_car::{HalfCarBumpChart, half_car_bump_chart, half_car_bump_chart_with, half_car_frf_chart};
+pub use frf::{FreqMark, FreqUnit, FrfView, curves_chart, frf_chart, report_view_chart};
+pub use half_car::{HalfCarBumpChart, half_car_bump_chart, half_car_bump_chart_with};
 pub use half_car_frame::{HalfCarFrame, draw_half_car};
 pub use modes::draw_modes;
 pub use profile::{iri_segments_chart, profile_chart};
 pub use quarter_car::{CarFrame, draw_quarter_car};
-pub use traces::{RunView, Trace, TraceChart, TraceLine, decimate, trace_chart};
+pub use seat_frame::{SeatFrame, draw_seat_car};
+pub use traces::{RunView, Trace, TraceChart, TraceLine, chart_of, decimate, model_chart, trace_chart};
 pub use tradeoff::tradeoff_chart;
 
 /// Size of a figure drawn to a file (`qcar plot --svg`, the page's SVG downloads), px.
@@ -64,6 +67,8 @@ pub enum Figure {
     Modes(qcar_sim::quarter_car::ModalAnalysis, f64),
     /// The quarter-car schematic at one instant.
     Car(CarFrame),
+    /// The seat car's schematic at one instant.
+    SeatCar(SeatFrame),
 }
 
 /// Draws a figure; x–y charts return their geometry for pointer read-outs.
@@ -76,5 +81,6 @@ pub fn draw_figure<DB: DrawingBackend>(
         Figure::Xy(chart) => draw(root, chart, scale).map(Some),
         Figure::Modes(modal, clock) => draw_modes(root, modal, *clock, scale).map(|()| None),
         Figure::Car(frame) => draw_quarter_car(root, frame, scale).map(|()| None),
+        Figure::SeatCar(frame) => draw_seat_car(root, frame, scale).map(|()| None),
     }
 }

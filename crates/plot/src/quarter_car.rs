@@ -84,13 +84,39 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
     f: &CarFrame,
     scale: f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    draw_quarter_car_with(root, f, scale, 0.0, |_, _| Ok(Vec::new()))
+}
+
+/// What a schematic draws on the body (a seat and its occupant): given the chart and where it
+/// stands, it draws and returns its lines of text for the picture's corner (red ones first
+/// marked by a leading `!`).
+pub(crate) struct OnBody {
+    /// The body's top, world m.
+    pub top_y: f64,
+    /// The vertical exaggeration.
+    pub ex: f64,
+    /// The line width, px.
+    pub lw: u32,
+}
+
+/// [`draw_quarter_car`] with `extra_m` more world height above the body and `on_body` drawn on it.
+pub(crate) fn draw_quarter_car_with<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    f: &CarFrame,
+    scale: f64,
+    extra_m: f64,
+    on_body: impl FnOnce(
+        &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+        &OnBody,
+    ) -> Result<Vec<String>, DrawingAreaErrorKind<DB::ErrorType>>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let (w_px, h_px) = root.dim_in_pixel();
     let aspect = w_px as f64 / h_px.max(1) as f64;
     // World: 1.7 m tall (more on narrow screens, to leave the text room above the body), width
     // from the aspect ratio (same scale both ways).
     let y_lo = -0.35;
-    let y_hi = if aspect < 2.0 { 1.85 } else { 1.35 };
+    let y_hi = if aspect < 2.0 { 1.85 } else { 1.35 } + extra_m;
     let half_w = 0.5 * (y_hi - y_lo) * aspect;
     let mut cc = ChartBuilder::on(root).margin((4.0 * scale) as u32).build_cartesian_2d(-half_w..half_w, y_lo..y_hi)?;
     let ex = f.exaggeration.max(1.0);
@@ -163,6 +189,7 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
         [(-0.45, y_s - body_h), (0.45, y_s + body_h)],
         PALETTE[0].mix(0.85).filled(),
     )))?;
+    let extra = on_body(&mut cc, &OnBody { top_y: y_s + body_h, ex, lw })?;
 
     let size = 12.0 * scale;
     let left = Pos::new(HPos::Left, VPos::Top);
@@ -186,13 +213,15 @@ pub fn draw_quarter_car<DB: DrawingBackend>(
         ))?;
         row += 1.0;
     }
+    let mut warnings: Vec<String> = Vec::new();
     if !f.in_contact {
+        warnings.push("airborne: tire force 0".to_string());
+    }
+    warnings.extend(extra);
+    for text in warnings {
         let warn = (FontFamily::SansSerif, 14.0 * scale).into_font().color(&RGBColor(200, 30, 30)).pos(left);
-        root.draw(&Text::new(
-            "airborne: tire force 0".to_string(),
-            ((6.0 * scale) as i32, ((6.0 + 16.0 * row) * scale) as i32),
-            warn,
-        ))?;
+        root.draw(&Text::new(text, ((6.0 * scale) as i32, ((6.0 + 16.0 * row) * scale) as i32), warn))?;
+        row += 1.0;
     }
     Ok(())
 }

@@ -5,9 +5,10 @@
 //! line's legend names its design). A model's bump charts are tables of these.
 
 use qcar_sim::comfort::shocks::{RUNNING_RMS_TAU_S, running_rms, weighted_shocks};
-use qcar_sim::corner::{airborne_intervals, events, stop_intervals};
+use qcar_sim::corner::{airborne_intervals, events};
+use qcar_sim::elements::on_any_stop;
 use qcar_sim::solve::PartIndex;
-use qcar_sim::{Event, SimError, Traces};
+use qcar_sim::{Event, Model, SimError, Traces};
 
 use crate::chart::{Axis, Band, BandKind, Chart, Marker, Series};
 use crate::designs::DesignNames;
@@ -171,7 +172,8 @@ fn parts(events: &[Event]) -> Vec<Option<PartIndex>> {
     out
 }
 
-/// Every element's flights and time on a stop, over a run ending at `t_end`.
+/// Every element's flights and time on a stop (any element's end stops: the corner's, the
+/// seat's), over a run ending at `t_end`.
 pub fn run_bands(events: &[Event], t_end: f64) -> Vec<Band> {
     let mut out = Vec::new();
     for p in parts(events) {
@@ -180,11 +182,7 @@ pub fn run_bands(events: &[Event], t_end: f64) -> Vec<Band> {
             x1,
             kind: BandKind::Airborne,
         }));
-        out.extend(stop_intervals(events, p, t_end).into_iter().map(|(x0, x1)| Band {
-            x0,
-            x1,
-            kind: BandKind::OnStop,
-        }));
+        out.extend(on_any_stop(events, p, t_end).into_iter().map(|(x0, x1)| Band { x0, x1, kind: BandKind::OnStop }));
     }
     out
 }
@@ -266,6 +264,38 @@ pub fn trace_chart(
         bands: run_bands(now.events, t_end),
         dots: Vec::new(),
     })
+}
+
+/// A chart, or (a channel missing: a bug, never a user's input) an empty one whose title says
+/// what is missing, rather than a panic.
+pub fn or_message(chart: Result<Chart, SimError>, spec: &TraceChart) -> Chart {
+    chart.unwrap_or_else(|e| Chart {
+        title: format!("{}: {e}", spec.title),
+        x: Axis { label: "Time t (s)".into(), log: false, range: None },
+        y: Axis { label: spec.y_label.into(), log: false, range: None },
+        series: Vec::new(),
+        markers: Vec::new(),
+        bands: Vec::new(),
+        dots: Vec::new(),
+    })
+}
+
+/// Chart `spec` of a run of model `M` (its `events` and `traces`), a pinned run's traces dashed
+/// beside it, the legend naming both designs by `names`.
+pub fn model_chart<M: Model>(
+    spec: &TraceChart,
+    events: &[Event],
+    traces: &Traces,
+    baseline: Option<&Traces>,
+    names: &DesignNames,
+) -> Chart {
+    let view = |traces, events| RunView { traces, events, part_name: M::part_name };
+    or_message(trace_chart(spec, view(traces, events), baseline.map(|b| view(b, &[])), names), spec)
+}
+
+/// The chart of `charts` whose key is `key`.
+pub fn chart_of<'a>(charts: &'a [TraceChart], key: &str) -> Option<&'a TraceChart> {
+    charts.iter().find(|c| c.key == key)
 }
 
 #[cfg(test)]

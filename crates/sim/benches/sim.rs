@@ -38,6 +38,28 @@ mod benches {
         bencher.bench(|| qcar_sim::half_car::simulate(divan::black_box(&input)));
     }
 
+    /// The seat car's bump (the report car with its seat, the default bump, 2 s) with a rigid
+    /// occupant, Giacomin's one-mass body and a four-mass chain (a table of this bench's own:
+    /// the seat model's largest occupant).
+    #[divan::bench(args = ["rigid", "giacomin", "four-mass"])]
+    fn seat_bump_default_2s(bencher: divan::Bencher, occupant: &str) {
+        use qcar_sim::seat::{Lumped, OccupantKind, SeatBumpInput};
+        let mut input = SeatBumpInput::default();
+        match occupant {
+            "giacomin" => input.car.occupant = OccupantKind::Giacomin,
+            "four-mass" => {
+                input.car.occupant = OccupantKind::Table;
+                input.car.table = Lumped::from_json(
+                    r#"{"masses_kg": [30, 20, 15, 6], "rigid_kg": 4,
+                        "links": [[0, -1, 60000, 1200], [1, 0, 80000, 900], [2, 1, 90000, 700], [3, 2, 120000, 400]]}"#,
+                )
+                .expect("a valid table");
+            }
+            _ => {}
+        }
+        bencher.bench(|| qcar_sim::model::simulate(divan::black_box(&input)));
+    }
+
     /// The half car's frequency response: 1000 points × its nine outputs at 20 m/s.
     #[divan::bench]
     fn half_car_frf_1000_points(bencher: divan::Bencher) {

@@ -5,7 +5,31 @@
 use crate::system::events::EventKind;
 
 /// Every element's event kinds.
-pub const EVENT_KINDS: &[&[EventKind]] = &[&crate::corner::events::ALL, &crate::corner::actuator::events::ALL];
+pub const EVENT_KINDS: &[&[EventKind]] =
+    &[&crate::corner::events::ALL, &crate::corner::actuator::events::ALL, &crate::seat::system::events::ALL];
+
+/// Every element's end stops by their (contact, release) kinds: the corner's bump and rebound
+/// stops, the seat's compression and rebound stops.
+pub const STOP_KINDS: &[(EventKind, EventKind)] = &[
+    (crate::corner::events::BUMP_STOP_CONTACT, crate::corner::events::BUMP_STOP_RELEASE),
+    (crate::corner::events::REBOUND_STOP_CONTACT, crate::corner::events::REBOUND_STOP_RELEASE),
+    (
+        crate::seat::system::events::SEAT_STOP_COMPRESSION_CONTACT,
+        crate::seat::system::events::SEAT_STOP_COMPRESSION_RELEASE,
+    ),
+    (crate::seat::system::events::SEAT_STOP_REBOUND_CONTACT, crate::seat::system::events::SEAT_STOP_REBOUND_RELEASE),
+];
+
+/// The intervals element `part` spent on any end stop (contact to release), in time order, s.
+pub fn on_any_stop(
+    events: &[crate::solve::Event],
+    part: Option<crate::solve::PartIndex>,
+    t_end_s: f64,
+) -> Vec<(f64, f64)> {
+    STOP_KINDS.iter().fold(Vec::new(), |all, (on, off)| {
+        crate::solve::intervals::merged(all, crate::solve::intervals::intervals(events, *on, *off, part, t_end_s))
+    })
+}
 
 /// An event kind is read back by its key, among the kinds the elements define (here, so that
 /// the seam, `crate::system`, imports no element).

@@ -109,11 +109,22 @@ pub fn bump_json<M: Model>(test: &BumpTest<M>, r: &Response<M>, traces: &Traces)
         "parameters": parameters_json(&test.car),
         "road": road_json(&test.road, test.speed_m_per_s, test.duration_s, test.start),
         "metrics": r.metrics,
-        "energy": r.energy,
+        "energy": energy_json(&r.energy),
         "series": traces.to_json(),
         "events": events_json::<M>(&r.events),
         "solver": {"n_steps": r.n_steps, "n_rejected": r.n_rejected},
     })
+}
+
+/// The energy budget's keys; `other_damping_j` only for a model with other dampers.
+fn energy_json(e: &crate::corner::metrics::EnergyBudget) -> Value {
+    let mut v = json!(e);
+    if e.other_damping_j == 0.0 {
+        if let Some(o) = v.as_object_mut() {
+            o.remove("other_damping_j");
+        }
+    }
+    v
 }
 
 /// Any model's ride on a random road (`qcar … random --json`): the parameters, the road class

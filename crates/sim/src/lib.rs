@@ -59,6 +59,7 @@ pub mod profile;
 pub mod quarter_car;
 pub mod random_road;
 pub mod road;
+pub mod seat;
 pub mod solve;
 pub mod system;
 

@@ -16,20 +16,18 @@ use crate::matches::{Format, UsageError, format, value};
 
 /// The bump command of model `M`.
 pub fn bump_cmd<M: CliModel>() -> Command {
-    Command::new("bump")
-        .about(M::BUMP_ABOUT)
-        .args(car_args::<M>(true))
-        .args(bump_args())
-        .args(control_args())
-        .arg(param_arg(&FORCE_LIMIT, crate::control::HEADING))
-        .arg(json_arg())
-        .arg(csv_arg())
-        .after_help(M::BUMP_NOTE)
+    let cmd = Command::new("bump").about(M::BUMP_ABOUT).args(car_args::<M>(true)).args(bump_args());
+    let cmd =
+        if M::ACTUATED { cmd.args(control_args()).arg(param_arg(&FORCE_LIMIT, crate::control::HEADING)) } else { cmd };
+    cmd.arg(json_arg()).arg(csv_arg()).after_help(M::BUMP_NOTE)
 }
 
 /// The control law asked for and its actuators' force limit, N (`--force-limit` only with a
 /// law that has a force to limit).
 pub(crate) fn law_and_limit(m: &ArgMatches) -> Result<(qcar_sim::control::Control, f64), UsageError> {
+    if m.try_contains_id("control").is_err() {
+        return Ok((Control::default(), FORCE_LIMIT.default));
+    }
     let control = control(m)?;
     let limit = value::<f64>(m, FORCE_LIMIT.key);
     if limit.is_some() && !control.is_active() {

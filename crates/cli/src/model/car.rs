@@ -16,6 +16,7 @@ pub(crate) fn car_args<M: CliModel>(nonlinear: bool) -> Vec<Arg> {
     args.extend(
         M::params().iter().filter(|s| nonlinear || !M::nonlinear_only(s.key)).map(|s| param_arg(s, M::heading(s.key))),
     );
+    args.extend(M::own_car_args());
     args
 }
 
@@ -26,9 +27,10 @@ fn preset_test<M: Model>(m: &ArgMatches) -> BumpTest<M> {
 
 /// The car: the preset's (or the model's default), then every car flag the command has, each
 /// set through the model's own setter.
-pub(crate) fn car<M: Model>(m: &ArgMatches) -> Result<M, UsageError> {
+pub(crate) fn car<M: CliModel>(m: &ArgMatches) -> Result<M, UsageError> {
     let mut car = preset_test::<M>(m).car;
     apply::<M>(m, &mut car)?;
+    M::read_own(m, &mut car)?;
     car.validate()?;
     Ok(car)
 }
@@ -44,9 +46,10 @@ fn apply<M: Model>(m: &ArgMatches, car: &mut M) -> Result<(), UsageError> {
 
 /// The bump test: the preset's (its car and its bump), then the car flags, the shape, the
 /// start and the bump test's own flags (each through [`BumpTest::set`]).
-pub(crate) fn bump_test<M: Model>(m: &ArgMatches) -> Result<BumpTest<M>, UsageError> {
+pub(crate) fn bump_test<M: CliModel>(m: &ArgMatches) -> Result<BumpTest<M>, UsageError> {
     let mut test = preset_test::<M>(m);
     apply::<M>(m, &mut test.car)?;
+    M::read_own(m, &mut test.car)?;
     if let Some(shape) = text(m, "shape") {
         test.road.shape = BumpShape::from_key(shape)?;
     }

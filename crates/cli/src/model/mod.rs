@@ -31,6 +31,14 @@ pub trait CliModel: Model {
     fn heading(key: &str) -> &'static str;
     /// Whether row `key` is read by the nonlinear runs only (the two-stage damper, the stops).
     fn nonlinear_only(key: &str) -> bool;
+    /// Its car's flags beside its table's rows (the seat's occupant), none by default.
+    fn own_car_args() -> Vec<clap::Arg> {
+        Vec::new()
+    }
+    /// Reads [`CliModel::own_car_args`] into the car (after the rows).
+    fn read_own(_m: &ArgMatches, _car: &mut Self) -> Result<(), UsageError> {
+        Ok(())
+    }
     /// `bump --help`'s one line.
     const BUMP_ABOUT: &'static str;
     /// One of its own analyses, parsed.
@@ -99,4 +107,30 @@ pub fn write_svg(figure: &Figure, (w, h): (u32, u32), path: &str) -> Result<Stri
     }
     std::fs::write(path, out).map_err(|e| Failure::Run(format!("svg: cannot write {path}: {e}")))?;
     Ok(format!("wrote {path}\n"))
+}
+
+/// The damped modes' table: each mode's (name, ωn, ωd, ζ) in a name column `width` wide, then
+/// the overdamped motion's real roots.
+pub fn damped_modes_table(modes: &[(&str, f64, f64, f64)], real_roots_per_s: &[f64], width: usize) -> String {
+    let mut s = format!("\nDamped modes\n  {:<width$} {:>11} {:>11} {:>9}\n", "mode", "ωn (rad/s)", "ωd (rad/s)", "ζ");
+    for (name, omega_n, omega_d, zeta) in modes {
+        s.push_str(&format!("  {name:<width$} {omega_n:>11.5} {omega_d:>11.5} {zeta:>9.5}\n"));
+    }
+    for r in real_roots_per_s {
+        s.push_str(&format!("  overdamped: real root {r:.6} 1/s\n"));
+    }
+    s
+}
+
+/// The bump test's road in one line (a bump table's first).
+pub fn road_line<M: Model>(test: &BumpTest<M>) -> String {
+    format!(
+        "Road: {} h = {} m, L = {} m, V = {} m/s ({} km/h), {} s from static equilibrium",
+        test.road.shape.label(),
+        test.road.height_m,
+        test.road.length_m,
+        test.speed_m_per_s,
+        qcar_plot::ticks::format_sig(test.speed_m_per_s * 3.6, 4),
+        test.duration_s
+    )
 }

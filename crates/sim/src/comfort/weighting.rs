@@ -16,14 +16,14 @@ use nalgebra::Complex;
 
 /// One second-order section, b0 + b1 z⁻¹ + b2 z⁻² over 1 + a1 z⁻¹ + a2 z⁻².
 #[derive(Debug, Clone, Copy)]
-struct Biquad {
+pub(crate) struct Biquad {
     b: [f64; 3],
     a: [f64; 2],
 }
 
 impl Biquad {
     /// From the analog (b2 s² + b1 s + b0)/(a2 s² + a1 s + a0) at sample interval `dt`.
-    fn bilinear(num: [f64; 3], den: [f64; 3], dt: f64) -> Self {
+    pub(crate) fn bilinear(num: [f64; 3], den: [f64; 3], dt: f64) -> Self {
         let k = 2.0 / dt;
         let k2 = k * k;
         let [b2, b1, b0] = num;
@@ -36,7 +36,7 @@ impl Biquad {
     }
 
     /// Filters `x` in place (direct form II transposed, from rest).
-    fn run(&self, x: &mut [f64]) {
+    pub(crate) fn run(&self, x: &mut [f64]) {
         let (mut s1, mut s2) = (0.0, 0.0);
         for v in x.iter_mut() {
             let input = *v;

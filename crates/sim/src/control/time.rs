@@ -150,6 +150,13 @@ pub fn simulate_law<M: Model>(
     settings: &SolverSettings,
 ) -> Result<LawRun<M>, SimError> {
     input.validate()?;
+    if !M::ACTUATED && control.is_active() {
+        return Err(SimError::Setting {
+            setting: "control",
+            value: control.law.key().to_string(),
+            reason: format!("the {} model carries no control law (passive only)", M::KEY),
+        });
+    }
     let actuators = actuators(&input.car, control, limit_n)?;
     let mut shown = *input;
     for (k, a) in actuators.iter().enumerate() {

@@ -163,6 +163,11 @@ pub struct EnergyBudget {
     pub damper_rebound_j: f64,
     /// ∫ Ct δ̇² dt while in contact: dissipated by the tire damping.
     pub tire_damping_j: f64,
+    /// Dissipated by the other dampers a model has (a seat's, its occupant's links), J; 0 for a
+    /// model without them (its JSON leaves the key out: [`crate::export::bump_json`]). Always
+    /// serialised: the worker's binary messages have no optional fields.
+    #[serde(default)]
+    pub other_damping_j: f64,
 }
 
 impl EnergyBudget {
@@ -174,6 +179,7 @@ impl EnergyBudget {
             - self.damper_compression_j
             - self.damper_rebound_j
             - self.tire_damping_j
+            - self.other_damping_j
     }
 }
 
@@ -228,6 +234,7 @@ pub fn corner_energy(t: &TrackResults, offset: usize) -> EnergyBudget {
         damper_compression_j: t.integral(offset + CornerTrack::DamperPowerCompression as usize),
         damper_rebound_j: t.integral(offset + CornerTrack::DamperPowerRebound as usize),
         tire_damping_j: t.integral(offset + CornerTrack::TireDampingPower as usize),
+        other_damping_j: 0.0,
     }
 }
 
@@ -240,6 +247,7 @@ impl std::ops::Add for EnergyBudget {
             damper_compression_j: self.damper_compression_j + o.damper_compression_j,
             damper_rebound_j: self.damper_rebound_j + o.damper_rebound_j,
             tire_damping_j: self.tire_damping_j + o.tire_damping_j,
+            other_damping_j: self.other_damping_j + o.other_damping_j,
         }
     }
 }

@@ -26,6 +26,7 @@
 mod base64url;
 pub mod check;
 pub mod predict;
+pub mod quarter_car;
 pub mod subject;
 pub mod variants;
 
@@ -277,10 +278,15 @@ impl<S: Subject> Exercise<S> {
             .iter()
             .map(|q| q.quantity)
             .filter(|q| match q.params() {
-                [] => self.panels.contains(&q.panel()),
+                [] => self.panel_showing(*q).is_some(),
                 keys => !keys.iter().all(|k| self.hidden.contains(k)),
             })
             .collect()
+    }
+
+    /// The first of the exercise's panels that prints a computed quantity's value, if any.
+    pub fn panel_showing(&self, q: S::Quantity) -> Option<&'static str> {
+        std::iter::once(q.panel()).chain(q.also_shown_in().iter().copied()).find(|p| self.panels.contains(p))
     }
 }
 

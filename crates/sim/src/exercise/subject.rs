@@ -1,8 +1,9 @@
 //! What an exercise needs of a model ([`Subject`]): the car and its roads it is about (its
 //! case), what can be asked of it ([`Quantity`]), what can be hidden, varied and changed (its
 //! parameters by key), which panels an exercise can show and what each prints as it is, and the
-//! case's link pairs. Each model states these in its own folder (`quarter_car::exercise`,
-//! `half_car::exercise`, `control::exercise`); the exercise itself is written once.
+//! case's link pairs. Each model states these in its own folder (`half_car::exercise`,
+//! `control::exercise`, `seat::exercise`; the quarter car's is `exercise::quarter_car`); the
+//! exercise itself is written once.
 
 use crate::params::ParamSpec;
 use crate::solve::SolverSettings;
@@ -77,6 +78,11 @@ pub trait Quantity<S: Subject>: Copy + Eq + std::fmt::Debug + 'static {
 
     /// The panel that shows it (`params`: its slider).
     fn panel(self) -> &'static str;
+
+    /// Other panels that print it too (a design map's legend).
+    fn also_shown_in(self) -> &'static [&'static str] {
+        &[]
+    }
 
     /// The working shown with the answer: where the page shows it and what gives it.
     fn working(self) -> &'static str;

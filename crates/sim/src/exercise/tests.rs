@@ -1,7 +1,7 @@
 use super::variants::{Vary, round3, variants};
 use super::*;
 use crate::SolverSettings;
-use crate::quarter_car::exercise::{Case, QcQuantity};
+use crate::exercise::quarter_car::{Case, QcQuantity};
 use crate::quarter_car::{BumpInput, CarParam, QuarterCar};
 
 /// The quarter car's panels an exercise can show.

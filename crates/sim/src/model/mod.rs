@@ -58,6 +58,9 @@ pub trait Model: Copy + PartialEq + core::fmt::Debug + Default + Serialize + Des
     const LABEL: &'static str;
     /// The JSON key naming an event's element (`axle` for the half car's front and rear).
     const PART_KEY: &'static str = "part";
+    /// Whether its corners carry a control law's actuator ([`crate::control::time`]); a model
+    /// that does not refuses a law by name instead of running the passive car.
+    const ACTUATED: bool = true;
 
     /// The nonlinear model on a road at a speed.
     type System<'a>: SwitchedSystem<State = Self::State, Seg = Self::Seg> + Channels + Clone;

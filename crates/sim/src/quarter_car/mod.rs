@@ -16,7 +16,6 @@
 pub mod bump;
 pub mod car;
 pub mod equations;
-pub mod exercise;
 pub mod export;
 pub mod linear;
 pub mod modal;

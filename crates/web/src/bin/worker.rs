@@ -2,5 +2,5 @@
 //! long runs, file reading, SVG drawing and downloads. The protocol is in `qcar_web::worker`.
 
 fn main() {
-    qcar_web::worker::serve::main();
+    qcar_web::worker::serve::main(qcar_web::models::data);
 }

@@ -299,7 +299,7 @@ pub fn chart_canvas(props: &ChartCanvasProps) -> Html {
     };
     let n_series = match &*props.figure {
         Figure::Xy(c) => c.series.len(),
-        Figure::Modes(..) | Figure::Car(_) => 0,
+        Figure::Modes(..) | Figure::Car(_) | Figure::SeatCar(_) => 0,
     };
     // The overlay is always in the DOM (hidden when idle): a stable structure means the canvas
     // element is never re-created by the diff.

@@ -28,6 +28,7 @@ pub fn picture_buttons(canvas_id: &str, figure: &Rc<Figure>, file: &str, caption
         Figure::Xy(c) => c.title.clone(),
         Figure::Modes(..) => "the mode shapes".to_string(),
         Figure::Car(_) => "the quarter-car schematic".to_string(),
+        Figure::SeatCar(_) => "the seat car's schematic".to_string(),
     };
     vec![
         (

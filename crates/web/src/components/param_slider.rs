@@ -56,7 +56,23 @@ pub struct ParamSliderProps {
 /// typical values. The number box, the URL and the CLI keep exact SI values.
 /// The half car's axle rows are the quarter car's with `-front`/`-rear` on the key, and its body
 /// mass and inertia span decades too.
-pub const LOG_KEYS: [&str; 12] = ["ms", "mu", "ks", "kt", "ct", "cc", "cr", "crh", "cch", "length", "mass", "iy"];
+pub const LOG_KEYS: [&str; 15] = [
+    "ms",
+    "mu",
+    "ks",
+    "kt",
+    "ct",
+    "cc",
+    "cr",
+    "crh",
+    "cch",
+    "length",
+    "mass",
+    "iy",
+    "seat-ks",
+    "seat-cs",
+    "seat-stop-rate",
+];
 
 /// Whether a key's slider is logarithmic (an axle's row as its quarter-car row).
 fn is_log_key(key: &str) -> bool {

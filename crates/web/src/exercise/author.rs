@@ -233,7 +233,9 @@ pub fn author<P: ExercisePage>(props: &AuthorProps<P>) -> Html {
                 .answers_on_screen()
                 .into_iter()
                 .map(|q| match q.params() {
-                    [] => format!("{}: the {} panel shows the answer", q.key(), q.panel()),
+                    [] => {
+                        format!("{}: the {} panel shows the answer", q.key(), ex.panel_showing(q).unwrap_or(q.panel()))
+                    }
                     _ => format!("{}: its slider shows the answer (hide it)", q.key()),
                 })
                 .collect();

@@ -122,6 +122,18 @@ pub fn query_pairs(query: &str) -> (Pairs, Vec<String>) {
     (pairs, notices)
 }
 
+/// A data set of `P`'s page for its worker to make (`crate::models::data`): `what`, of the state
+/// `state` as its link writes it.
+pub fn data_request<P: Page>(state: &P::State, what: &str) -> crate::worker::protocol::Export {
+    let mut pairs = Pairs::new();
+    P::write_link(state, &mut pairs);
+    crate::worker::protocol::Export::Data {
+        model: P::MODEL.unwrap_or("quarter-car").to_string(),
+        what: what.to_string(),
+        query: query(&pairs),
+    }
+}
+
 /// The page a query asks for, the panel it embeds, and a notice per bad value. Never fails.
 pub fn decode<P: Page>(query: &str) -> (PageState<P>, Option<Embed<P>>, Vec<String>) {
     let (all, mut notices) = query_pairs(query);

@@ -21,6 +21,7 @@ pub mod chrome;
 pub mod layer;
 pub mod link;
 pub mod print;
+pub mod runs;
 pub mod shell;
 pub mod slot;
 

@@ -19,10 +19,15 @@ use qcar_sim::random_road::{DESIGN_MAP_POINTS, TimeDomainRun, design_map, time_d
 
 use super::protocol::{Answer, Export, Format, HalfCarRandomJob, Job, RandomRoadJob, RideJob, Run};
 
-/// Runs `job`. `file_text` reads the file that came with a [`Job::ReadProfile`]; `progress`
-/// hears the fraction done of a long run.
+/// The models' data sets by (model, data set, the page's link) (`crate::models::data`, given by
+/// the worker's binary: the worker imports no model).
+pub type DataSets = fn(&str, &str, &str) -> Result<String, String>;
+
+/// Runs `job`. `data` makes a model's data set ([`Export::Data`]); `file_text` reads the file
+/// that came with a [`Job::ReadProfile`]; `progress` hears the fraction done of a long run.
 pub fn run(
     job: Job,
+    data: DataSets,
     file_text: impl FnOnce() -> Result<(String, String), String>,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Answer, String> {
@@ -39,7 +44,7 @@ pub fn run(
             read_profile(text.as_bytes(), &options).map(Answer::Profile).map_err(|e| format!("{name}: {e}"))
         }
         Job::Ride(j) => ride(&j, progress).map(|r| Answer::Ride(Box::new(r))),
-        Job::Export(e) => export_text(e).map(Answer::Text),
+        Job::Export(e) => export_text(e, data).map(Answer::Text),
     }
 }
 
@@ -101,8 +106,8 @@ fn iri_of(profile: &Profile, segment_m: f64) -> Result<qcar_sim::profile::iri::I
     iri(profile, &IriOptions { segment_m: Some(segment_m), running: false }).map_err(|e| e.to_string())
 }
 
-/// The text of an export.
-pub fn export_text(e: Export) -> Result<String, String> {
+/// The text of an export (`data`: the models' data sets).
+pub fn export_text(e: Export, data: DataSets) -> Result<String, String> {
     Ok(match e {
         Export::Frf(car, format) => {
             let frf = LinearModel::from_car(&car).frequency_response(&qcar_plot::frf::chart_grid());
@@ -173,6 +178,7 @@ pub fn export_text(e: Export) -> Result<String, String> {
             let rms = qcar_sim::half_car::random::spectral_rms(&car, class, v, seat);
             qcar_sim::half_car::export::random_json(&car, &rms, None).to_string()
         }
+        Export::Data { model, what, query } => data(&model, &what, &query)?,
         Export::ControlBump(car, control, speed_m_per_s, format) => {
             let input = BumpInput { car, speed_m_per_s, ..BumpInput::default() };
             let law = control_time::simulate_law(&input, &control, control_time::FORCE_LIMIT.default, &solver())
@@ -246,25 +252,30 @@ mod tests {
     fn exports_are_the_clis_formats_of_the_same_computation() {
         let car = QuarterCar::report_car();
         let input = BumpInput::default();
-        let csv = export_text(Export::Run(Run::Bump(input), Format::Csv)).expect("runs");
+        let csv = export_text(Export::Run(Run::Bump(input), Format::Csv), crate::models::data).expect("runs");
         let r = simulate_with(&input, &[], &qcar_sim::SolverSettings::default()).expect("runs");
         assert_eq!(csv, qc_export::bump_csv(&input, &r));
-        let json = export_text(Export::Frf(car, Format::Json)).expect("runs");
+        let json = export_text(Export::Frf(car, Format::Json), crate::models::data).expect("runs");
         let v: serde_json::Value = serde_json::from_str(&json).expect("JSON");
         assert_eq!(v["freq_hz"].as_array().map(Vec::len), Some(qcar_plot::frf::CHART_GRID_POINTS));
-        let map = export_text(Export::DesignMap(car, RoadClass::C, 10.0)).expect("runs");
+        let map = export_text(Export::DesignMap(car, RoadClass::C, 10.0), crate::models::data).expect("runs");
         assert_eq!(map.lines().count(), DESIGN_MAP_POINTS + 1);
         let p = iso8608_profile(RoadClass::C, 300.0, 0.25, 1).expect("valid");
-        let iri_csv = export_text(Export::Iri(p.clone(), 100.0, Format::Csv)).expect("runs");
+        let iri_csv = export_text(Export::Iri(p.clone(), 100.0, Format::Csv), crate::models::data).expect("runs");
         assert_eq!(iri_csv.lines().count(), 1 + 3, "a header and three 100 m segments");
-        assert_eq!(export_text(Export::Profile(p.clone())).expect("runs"), to_csv(&p));
+        assert_eq!(export_text(Export::Profile(p.clone()), crate::models::data).expect("runs"), to_csv(&p));
     }
 
     #[test]
     fn a_file_is_read_and_a_bad_one_named() {
         let read = |text: &str| {
             let text = text.to_string();
-            run(Job::ReadProfile { unit: LengthUnit::Mm }, move || Ok(("road.csv".into(), text)), &mut |_| {})
+            run(
+                Job::ReadProfile { unit: LengthUnit::Mm },
+                crate::models::data,
+                move || Ok(("road.csv".into(), text)),
+                &mut |_| {},
+            )
         };
         let p = iso8608_profile(RoadClass::B, 20.0, 0.25, 2).expect("valid");
         match read(&to_csv(&p)) {
@@ -273,7 +284,8 @@ mod tests {
         }
         let err = read("distance_m,z_mm\n0,1\nx,2\n").expect_err("a bad line");
         assert!(err.starts_with("road.csv: line 3"), "{err}");
-        let err = run(Job::ReadProfile { unit: LengthUnit::M }, no_file, &mut |_| {}).expect_err("no file");
+        let err = run(Job::ReadProfile { unit: LengthUnit::M }, crate::models::data, no_file, &mut |_| {})
+            .expect_err("no file");
         assert_eq!(err, "no file");
     }
 
@@ -314,7 +326,7 @@ mod tests {
             speed_m_per_s: 15.0,
             duration_s: 10.0,
         };
-        let answer = run(Job::HalfCarRandomRoad(j.clone()), no_file, &mut |_| {}).expect("runs");
+        let answer = run(Job::HalfCarRandomRoad(j.clone()), crate::models::data, no_file, &mut |_| {}).expect("runs");
         let direct =
             qcar_sim::half_car::random::time_domain_run(&j.car, j.class, 1, 15.0, 10.0, &mut |_| {}).expect("runs");
         assert_eq!(answer, Answer::HalfCarRandomRoad(Box::new(direct)));
@@ -340,16 +352,17 @@ mod tests {
         let lin = LinearModel::from_car(&car);
         let grid = qcar_plot::frf::chart_grid();
         let frf = ctl_export::controlled_frf(&lin, &sky, &grid).expect("a linear law");
-        let json = export_text(Export::ControlFrf(car, sky, Format::Json)).expect("made");
+        let json = export_text(Export::ControlFrf(car, sky, Format::Json), crate::models::data).expect("made");
         assert_eq!(json, ctl_export::controlled_frf_json(&car, &sky, &frf).expect("made").to_string());
         assert!(json.contains("\"closed_loop\"") && json.contains("\"invariant_values\""));
         // A semi-active law has no frequency response: the passive car's, with no control keys.
         let on_off = Control::with_law(Law::SkyhookOnOff);
-        let csv = export_text(Export::ControlFrf(car, on_off, Format::Csv)).expect("made");
+        let csv = export_text(Export::ControlFrf(car, on_off, Format::Csv), crate::models::data).expect("made");
         assert_eq!(csv, export::frf_csv(&lin.frequency_response(&grid)));
-        let bump = export_text(Export::ControlBump(car, on_off, 10.0, Format::Json)).expect("runs");
+        let bump =
+            export_text(Export::ControlBump(car, on_off, 10.0, Format::Json), crate::models::data).expect("runs");
         assert!(bump.contains("\"actuator\"") && bump.contains("\"control\""), "{}", &bump[..200]);
-        let ride = export_text(Export::ControlRide(car, sky, RoadClass::C, 20.0)).expect("made");
+        let ride = export_text(Export::ControlRide(car, sky, RoadClass::C, 20.0), crate::models::data).expect("made");
         let want = qcar_sim::control::linear::ride(&lin, &sky, RoadClass::C, 20.0).expect("stable");
         assert_eq!(
             ride,
@@ -357,7 +370,8 @@ mod tests {
                 .expect("made")
                 .to_string()
         );
-        let csv = export_text(Export::Tradeoff(car, sky, RoadClass::C, 20.0, Format::Csv)).expect("made");
+        let csv = export_text(Export::Tradeoff(car, sky, RoadClass::C, 20.0, Format::Csv), crate::models::data)
+            .expect("made");
         assert_eq!(csv.lines().count(), 1 + 5 * qcar_sim::control::tradeoff::TRADEOFF_POINTS);
     }
 
@@ -367,12 +381,15 @@ mod tests {
         let car = HalfCar::default();
         let grid = qcar_plot::frf::chart_grid();
         let frf = qcar_sim::half_car::frequency_response(&car, 15.0, 0.3, &grid);
-        assert_eq!(export_text(Export::HalfCarFrf(car, 15.0, 0.3, Format::Csv)).expect("made"), export::frf_csv(&frf));
+        assert_eq!(
+            export_text(Export::HalfCarFrf(car, 15.0, 0.3, Format::Csv), crate::models::data).expect("made"),
+            export::frf_csv(&frf)
+        );
         let input = HalfCarBumpInput::default();
         let r = qcar_sim::half_car::simulate(&input).expect("runs");
-        let json = export_text(Export::HalfCarBump(input, Format::Json)).expect("runs");
+        let json = export_text(Export::HalfCarBump(input, Format::Json), crate::models::data).expect("runs");
         assert_eq!(json, hc::bump_json(&input, &r, &r.traces(&input)).to_string());
-        let modal = export_text(Export::HalfCarModal(car)).expect("made");
+        let modal = export_text(Export::HalfCarModal(car), crate::models::data).expect("made");
         assert!(
             modal.contains("\"undamped\"") && modal.contains("\"flat_ride\"") || modal.contains("olley"),
             "{}",
@@ -380,7 +397,7 @@ mod tests {
         );
         let rms = qcar_sim::half_car::random::spectral_rms(&car, RoadClass::D, 20.0, 0.0);
         assert_eq!(
-            export_text(Export::HalfCarRandom(car, RoadClass::D, 20.0, 0.0)).expect("made"),
+            export_text(Export::HalfCarRandom(car, RoadClass::D, 20.0, 0.0), crate::models::data).expect("made"),
             hc::random_json(&car, &rms, None).to_string()
         );
     }

@@ -208,6 +208,16 @@ pub enum Export {
     HalfCarBump(HalfCarBumpInput, Format),
     /// The half car's ride on a class of road at a speed (m/s) and seat (m) (JSON): `qcar half-car random`'s.
     HalfCarRandom(HalfCar, RoadClass, f64, f64),
+    /// A data set of a model's page, made from the page's link (its state's pairs): the model's
+    /// key, which data set (`crate::models::data`, each model's own list), the link's query.
+    Data {
+        /// The model's key (`model=`).
+        model: String,
+        /// The data set's key, e.g. `bump-json`.
+        what: String,
+        /// The state's link.
+        query: String,
+    },
 }
 
 /// A reply from the worker, with the id of the request it answers (0: none).

@@ -30,7 +30,7 @@ fn file_text(file: Option<web_sys::File>) -> Result<(String, String), String> {
     Ok((name, text))
 }
 
-fn serve(scope: &web_sys::DedicatedWorkerGlobalScope, data: &wasm_bindgen::JsValue) {
+fn serve(scope: &web_sys::DedicatedWorkerGlobalScope, data: &wasm_bindgen::JsValue, data_sets: jobs::DataSets) {
     let Some(msg) = data.dyn_ref::<Array>() else { return };
     let bytes = Uint8Array::new(&msg.get(0)).to_vec();
     let request = match decode::<Request>(&bytes) {
@@ -44,7 +44,7 @@ fn serve(scope: &web_sys::DedicatedWorkerGlobalScope, data: &wasm_bindgen::JsVal
     let file = msg.get(1).dyn_into::<web_sys::File>().ok();
     let id = request.id;
     let mut last = -1.0;
-    let result = jobs::run(request.job, || file_text(file), &mut |fraction| {
+    let result = jobs::run(request.job, data_sets, || file_text(file), &mut |fraction| {
         if fraction - last >= PROGRESS_STEP {
             last = fraction;
             post(scope, &Reply { id, body: ReplyBody::Progress(fraction) });
@@ -53,12 +53,13 @@ fn serve(scope: &web_sys::DedicatedWorkerGlobalScope, data: &wasm_bindgen::JsVal
     post(scope, &Reply { id, body: ReplyBody::Done(result) });
 }
 
-/// Starts serving: installs the message handler, then says it is ready.
-pub fn main() {
+/// Starts serving: installs the message handler, then says it is ready. `data_sets` makes the
+/// models' data sets (`crate::models::data`: the binary names it, so the worker imports no model).
+pub fn main(data_sets: jobs::DataSets) {
     let scope: web_sys::DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
     let handler_scope = scope.clone();
     let onmessage = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
-        serve(&handler_scope, &e.data());
+        serve(&handler_scope, &e.data(), data_sets);
     });
     scope.set_onmessage(Some(onmessage.as_ref().unchecked_ref()));
     // The handler lives as long as the worker.

@@ -10,7 +10,7 @@ pub mod exercise;
 mod output;
 
 use clap::{ArgMatches, Command};
-use qcar_plot::{Figure, half_car_bump_chart, half_car_frf_chart};
+use qcar_plot::{Figure, curves_chart, half_car_bump_chart};
 use qcar_sim::control::Control;
 use qcar_sim::control::time::{FORCE_LIMIT, LawRun};
 use qcar_sim::half_car::export::{self, wheelbase_nulls_hz};
@@ -201,7 +201,7 @@ fn run(cmd: &HalfCarCommand) -> Result<String, Failure> {
                 speed_m_per_s,
                 car.wheelbase_m()
             );
-            write_svg(&Figure::Xy(half_car_frf_chart(&frf, &keys, &title, &marks)), size, &svg_path)?
+            write_svg(&Figure::Xy(curves_chart(&frf, &keys, &title, &marks)), size, &svg_path)?
         }
         HalfCarCommand::PlotBump { input, chart, svg_path, size } => {
             let r = half_car::simulate(&input).map_err(usage)?;

@@ -37,19 +37,9 @@ pub fn modal_table(car: &HalfCar, modes: &HalfCarModes, flat: &FlatRide) -> Stri
             shape.join(", ")
         ));
     }
-    s.push_str(&format!("\nDamped modes\n  {:<16} {:>11} {:>11} {:>9}\n", "mode", "ωn (rad/s)", "ωd (rad/s)", "ζ"));
-    for m in &modes.damped {
-        s.push_str(&format!(
-            "  {:<16} {:>11.5} {:>11.5} {:>9.5}\n",
-            m.mode.label(),
-            m.omega_n_rad_s,
-            m.omega_d_rad_s,
-            m.zeta
-        ));
-    }
-    for r in &modes.real_roots_per_s {
-        s.push_str(&format!("  overdamped: real root {r:.6} 1/s\n"));
-    }
+    let damped: Vec<_> =
+        modes.damped.iter().map(|m| (m.mode.label(), m.omega_n_rad_s, m.omega_d_rad_s, m.zeta)).collect();
+    s.push_str(&crate::model::damped_modes_table(&damped, &modes.real_roots_per_s, 16));
     s.push_str(&format!(
         "\nFlat ride (the body alone on each axle's ride rate KsKt/(Ks+Kt))\n  front ride {:.3} Hz, rear ride {:.3} Hz, dynamic index Iy/(M·a·b) = {:.3}\n  bounce {:.3} Hz (centre {}), pitch {:.3} Hz (centre {})\n",
         flat.front_ride_hz,

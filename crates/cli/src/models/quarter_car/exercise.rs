@@ -4,8 +4,8 @@
 
 use clap::{Arg, ArgMatches};
 use qcar_sim::control::exercise::{Case as ControlCase, Controlled};
+use qcar_sim::exercise::quarter_car::Case;
 use qcar_sim::iso8608::RoadClass;
-use qcar_sim::quarter_car::exercise::Case;
 use qcar_sim::quarter_car::{CarParam, QuarterCar};
 
 use crate::exercise::ExerciseCli;

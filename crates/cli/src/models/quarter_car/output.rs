@@ -119,14 +119,8 @@ pub(crate) fn suspension_note(s: &qcar_sim::Suspension) -> String {
 pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     let m = &r.metrics;
     let mut s = format!(
-        "Road: {} h = {} m, L = {} m, V = {} m/s ({} km/h), {} s from static equilibrium\n\
-         Damper: Cc = {} N·s/m (compression, v < 0), Cr = {} N·s/m (rebound, v > 0){}\n\n",
-        input.road.shape.label(),
-        input.road.height_m,
-        input.road.length_m,
-        input.speed_m_per_s,
-        sig(input.speed_m_per_s * 3.6, 4),
-        input.duration_s,
+        "{}\nDamper: Cc = {} N·s/m (compression, v < 0), Cr = {} N·s/m (rebound, v > 0){}\n\n",
+        crate::model::road_line(input),
         input.car.compression_damping_n_s_per_m,
         input.car.rebound_damping_n_s_per_m,
         suspension_note(&input.car.suspension),

@@ -203,11 +203,11 @@ impl<R: RealRoad> Page for QuarterCarPage<R> {
 impl<R: RealRoad> crate::exercise::ExercisePage for QuarterCarPage<R> {
     type S = QuarterCar;
 
-    fn case(s: &QcState) -> qcar_sim::quarter_car::exercise::Case {
-        qcar_sim::quarter_car::exercise::Case { input: s.input, class: s.random.class }
+    fn case(s: &QcState) -> qcar_sim::exercise::quarter_car::Case {
+        qcar_sim::exercise::quarter_car::Case { input: s.input, class: s.random.class }
     }
 
-    fn with_case(s: &QcState, c: &qcar_sim::quarter_car::exercise::Case) -> QcState {
+    fn with_case(s: &QcState, c: &qcar_sim::exercise::quarter_car::Case) -> QcState {
         let mut next = s.clone();
         next.input = c.input;
         next.random.class = c.class;

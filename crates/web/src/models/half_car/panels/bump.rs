@@ -18,7 +18,8 @@ use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons, teaching_note};
 use crate::components::player::{player_controls, seek, use_player};
 use crate::dom::select_value;
-use crate::hooks::use_throttled;
+use crate::page::cache::Shared;
+use crate::page::runs::{Runs, use_runs};
 use crate::worker::protocol::{Export, Format};
 
 /// A run and its channels, or the solver's message.
@@ -29,9 +30,6 @@ fn run(input: &HalfCarBumpInput) -> Run {
     let traces = r.traces(input);
     Ok(Rc::new((r, traces)))
 }
-
-/// How often, at most, the bump run follows a moving slider, ms.
-const BUMP_EVERY_MS: u32 = 100;
 
 /// Properties of [`HalfCarBumpPanel`].
 #[derive(Properties, PartialEq)]
@@ -67,22 +65,10 @@ fn n(x: f64, scale: f64, digits: i32) -> String {
 #[function_component(HalfCarBumpPanel)]
 pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
     crate::perf::count_render("hc-bump-panel");
-    // A run and its chart cost several frames' worth of a drag: while a slider moves they follow
-    // at most every BUMP_EVERY_MS (the last value always lands), the other panels every move.
-    let input = use_throttled(props.input, BUMP_EVERY_MS);
-    // The last good run stays on screen while a run fails (its message above it).
-    let last_good = use_mut_ref(|| None::<Rc<(HalfCarResponse, Traces)>>);
-    let result = use_memo(input, run);
-    // The pinned car over the same bump (only its traces are drawn; a failed run draws none).
-    let base_input = props.baseline.map(|car| HalfCarBumpInput { car, ..input });
-    let base = use_memo(base_input, |i| i.as_ref().and_then(|i| run(i).ok()));
-    let (shown, error) = match &*result {
-        Ok(r) => {
-            *last_good.borrow_mut() = Some(Rc::clone(r));
-            (Some(Rc::clone(r)), None)
-        }
-        Err(e) => (last_good.borrow().clone(), Some(e.clone())),
-    };
+    // A run and its chart cost several frames' worth of a drag: they follow a moving slider
+    // at most every page::runs::RUN_EVERY_MS, the other panels every move.
+    let Runs { input, shown, base, error } =
+        use_runs(props.input, props.baseline, |i, car| HalfCarBumpInput { car: *car, ..*i }, run);
     let on_chart = {
         let cb = props.on_chart.clone();
         Callback::from(move |e: Event| {
@@ -104,7 +90,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
     let error = error.map(|e| html! { <div class="notice" role="alert" id="hc-bump-error">{ e }</div> });
     let body = match shown {
         None => html! {},
-        Some(run) => html! { <BumpResult {input} {chart} {run} base={(*base).clone()} /> },
+        Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
     };
     html! {
         <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
@@ -122,30 +108,19 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
 }
 
 /// Properties of [`BumpResult`].
-#[derive(Properties)]
+#[derive(Properties, PartialEq)]
 struct BumpResultProps {
     input: HalfCarBumpInput,
     chart: HalfCarBumpChart,
-    run: Rc<(HalfCarResponse, Traces)>,
-    base: Option<Rc<(HalfCarResponse, Traces)>>,
-}
-
-impl PartialEq for BumpResultProps {
-    fn eq(&self, other: &Self) -> bool {
-        let same_base = match (&self.base, &other.base) {
-            (Some(a), Some(b)) => Rc::ptr_eq(a, b),
-            (None, None) => true,
-            _ => false,
-        };
-        self.input == other.input && self.chart == other.chart && Rc::ptr_eq(&self.run, &other.run) && same_base
-    }
+    run: Shared<(HalfCarResponse, Traces)>,
+    base: Option<Shared<(HalfCarResponse, Traces)>>,
 }
 
 #[function_component(BumpResult)]
 fn bump_result(props: &BumpResultProps) -> Html {
     let (input, chart) = (props.input, props.chart);
     let figure = {
-        let (run, base) = (Rc::clone(&props.run), props.base.clone());
+        let (run, base) = (Rc::clone(&props.run.0), props.base.as_ref().map(|b| Rc::clone(&b.0)));
         let base_key = base.as_ref().map(Rc::as_ptr);
         use_memo((chart, input, base_key), move |_| {
             let names = qcar_plot::DesignNames::default();
@@ -175,7 +150,7 @@ fn bump_result(props: &BumpResultProps) -> Html {
     }
     html! {
         <>
-            <HalfCarPlayback {input} run={Rc::clone(&props.run)} figure={Rc::clone(&figure)} label={chart_label(chart)} />
+            <HalfCarPlayback {input} run={Rc::clone(&props.run.0)} figure={Rc::clone(&figure)} label={chart_label(chart)} />
             { export_bar("hc-bump-export", buttons) }
             <table id="hc-bump-table">
                 <caption>{ format!(

@@ -7,7 +7,7 @@
 
 use std::rc::Rc;
 
-use qcar_plot::{Figure, half_car_frf_chart};
+use qcar_plot::{Figure, curves_chart};
 use qcar_sim::frf::Frf;
 use qcar_sim::half_car::export::wheelbase_nulls_hz;
 use qcar_sim::half_car::{HalfCar, HalfCarModes, HalfCarOutput, frf_system};
@@ -120,7 +120,7 @@ pub fn half_car_frf_panel(props: &HalfCarFrfProps) -> Html {
                 let null_name = if output == HalfCarOutput::Pitch { "pitch null" } else { "heave null" };
                 marks.extend(nulls.iter().map(|f| (null_name.to_string(), *f)));
                 let title = format!("{} at {} km/h (wheelbase {} m)", output.label(), kmh_text(v), car.wheelbase_m());
-                let mut chart = half_car_frf_chart(&frf, &[output.key()], &title, &marks);
+                let mut chart = curves_chart(&frf, &[output.key()], &title, &marks);
                 if let (Some(q), Some((a, q_out))) = (quarter.as_ref(), axle) {
                     let label = format!("{} quarter car alone (Ms = {} kg)", a.key(), sig(car.axle_body_mass_kg(a)));
                     chart.series.extend(dashed(q, q_out.key(), label, 5));

@@ -1,4 +1,7 @@
-//! Exercises on the quarter car (`crate::exercise::Subject`): its case (the car, the bump and
+//! Exercises on the quarter car (`crate::exercise::Subject`). Here rather than in the quarter
+//! car's folder: its questions ask for the random road's numbers (`crate::random_road`), which
+//! is built on the quarter car, so the quarter car's folder importing it would be a cycle.
+//! Its case (the car, the bump and
 //! the random road's class), its parameters (the car's, `cs` for both damper coefficients; the
 //! road's cannot be hidden: the panels name the bump and the speed in their words), its panels
 //! and what each prints, and what can be asked: each quantity computed by the same function as
