@@ -55,9 +55,15 @@ test('the seat: the CLI\'s numbers, an occupant model, sliders, downloads, a bad
       assert.equal(number(await cell(page, '#seat-modal-table', i, 1)), Number(m.freq_hz.toPrecision(4)), m.label);
     }
     assert.match(await page.locator('#seat-isolation').innerText(), /ISO 5982/);
+    const bumpBefore = await page.locator('#seat-bump-table').innerText();
     await page.locator('#shape').selectOption('pothole');
     await page.locator('#seat-bump-table').scrollIntoViewIfNeeded();
-    await page.waitForFunction(() => /2631-5/.test(document.getElementById('seat-bump-table')?.innerText ?? ''));
+    // The pothole's run in place of the bump's (the panel follows the input once it runs).
+    const seatPeak = String(Number(bump.metrics.seat.peak_accel_m_s2.toPrecision(3)));
+    await page.waitForFunction(([b, want]) => {
+      const t = document.getElementById('seat-bump-table')?.innerText ?? '';
+      return t !== b && t.includes(want);
+    }, [bumpBefore, seatPeak]);
     const rows = Object.fromEntries((await page.locator('#seat-bump-table tr').evaluateAll((trs) =>
       trs.map((tr) => [...tr.querySelectorAll('th, td')].map((c) => c.innerText.trim())))).map(([k, v]) => [k, v]));
     assert.equal(number(rows['Peak seat acceleration |z̈t| (m/s²)']), Number(bump.metrics.seat.peak_accel_m_s2.toPrecision(3)));

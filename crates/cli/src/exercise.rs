@@ -7,11 +7,14 @@
 
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use qcar_sim::SolverSettings;
+use qcar_sim::exercise::lms::{Bank, check_base_url};
 use qcar_sim::exercise::variants::{Vary, variants};
 use qcar_sim::exercise::{DEFAULT_TRIES, Exercise, Quantity, Question, Subject, Tolerance};
 use serde_json::json;
 
+use crate::Failure;
 use crate::flags::switch;
+use crate::lms::{LmsOutputs, write_moodle, write_qti, write_scorm};
 use crate::matches::{UsageError, flag, text, value};
 
 /// A model's exercise on the command line: its case's flags and how to read them.
@@ -32,8 +35,8 @@ pub struct ExerciseModel {
     pub key: &'static str,
     /// The command with the model's flags (given every model's key, `--model`'s values).
     pub command: fn(&[&'static str]) -> Command,
-    /// What it prints.
-    pub run: fn(&ArgMatches) -> Result<String, UsageError>,
+    /// What it prints (or the files it writes).
+    pub run: fn(&ArgMatches) -> Result<String, Failure>,
 }
 
 /// The registration of `E` (a line of `crate::models::EXERCISES`).
@@ -54,6 +57,8 @@ pub struct ExerciseCommand<S: Subject> {
     pub variants: Option<(usize, u64, Vec<Vary>)>,
     /// JSON instead of text (one link) or CSV (variants).
     pub json: bool,
+    /// The LMS files to write.
+    pub lms: LmsOutputs,
 }
 
 fn list(name: &'static str, value_name: &'static str, help: &'static str) -> Arg {
@@ -95,7 +100,7 @@ pub fn exercise_cmd<E: ExerciseCli>(models: &[&'static str]) -> Command {
         .arg(Arg::new("predict").long("predict").value_name("QUANTITY").help("Predict, then reveal: the quantity whose change the student predicts").requires("change").help_heading("Exercise"))
         .arg(Arg::new("change").long("change").value_name("CHANGE").help("The change applied once the prediction is committed: cr*2, cs*0.5, ms:300").requires("predict").help_heading("Exercise"))
         .arg(Arg::new("title").long("title").value_name("TEXT").help("The exercise's heading").help_heading("Exercise"))
-        .arg(Arg::new("url").long("url").value_name("URL").help("The page's address, put before the query (e.g. https://example.org/qcar/)").help_heading("Exercise"))
+        .arg(Arg::new("url").long("url").visible_alias("base-url").value_name("URL").help("The page's address, put before the query (e.g. https://example.org/qcar/); the question banks need it absolute").help_heading("Exercise"))
         .arg(
             Arg::new("variants")
                 .long("variants")
@@ -115,6 +120,10 @@ pub fn exercise_cmd<E: ExerciseCli>(models: &[&'static str]) -> Command {
         )
         .arg(list("vary", "KEY=LO..HI", "A parameter drawn per student, e.g. ms=200..320,ks=15000..25000").requires("variants").help_heading("Variants"))
         .arg(switch("json", "Print JSON: {query, answers} (with --variants: one per student)"))
+        .arg(Arg::new("moodle-xml").long("moodle-xml").value_name("FILE").help("Write the variants as a Moodle XML question bank (one category, one question per variant; needs --url)").help_heading("LMS"))
+        .arg(Arg::new("qti").long("qti").value_name("FILE.zip").help("Write the variants as a QTI 1.2 zip Canvas imports as question banks (needs --url)").help_heading("LMS"))
+        .arg(Arg::new("scorm").long("scorm").value_name("FILE.zip").help("Write a SCORM 1.2 package: the exercise as one SCO on the built site (needs --site; reports the score to the LMS)").requires("site").conflicts_with("variants").help_heading("LMS"))
+        .arg(Arg::new("site").long("site").value_name("DIST").help("The built site for --scorm (trunk build --release's dist/)").requires("scorm").help_heading("LMS"))
         .after_help(format!(
             "Quantities: {}.\nParameters (--hide, --vary, --change): {}.\nPanels: {}.\nHidden values travel in the link base64url-encoded: out of sight, not secret.",
             keys.join(", "),
@@ -130,7 +139,7 @@ fn items<'a>(m: &'a ArgMatches, name: &str) -> Vec<&'a str> {
 }
 
 /// Reads and runs `E`'s exercise from clap's matches.
-fn run_matches<E: ExerciseCli>(m: &ArgMatches) -> Result<String, UsageError> {
+fn run_matches<E: ExerciseCli>(m: &ArgMatches) -> Result<String, Failure> {
     run(&from_matches::<E>(m)?)
 }
 
@@ -191,7 +200,19 @@ pub fn from_matches<E: ExerciseCli>(m: &ArgMatches) -> Result<ExerciseCommand<E:
         vary.map(|v| (n as usize, value::<u64>(m, "seed").unwrap_or(1), v))
     });
     let variants = variants.transpose().map_err(UsageError)?;
-    Ok(ExerciseCommand { exercise, case, url: text(m, "url").map(str::to_string), variants, json: flag(m, "json") })
+    let path = |name: &str| text(m, name).map(std::path::PathBuf::from);
+    let lms = LmsOutputs { moodle_xml: path("moodle-xml"), qti: path("qti"), scorm: path("scorm").zip(path("site")) };
+    let url = text(m, "url").map(str::to_string);
+    if lms.moodle_xml.is_some() || lms.qti.is_some() {
+        let flag = if lms.moodle_xml.is_some() { "--moodle-xml" } else { "--qti" };
+        let url = url.as_deref().ok_or_else(|| {
+            UsageError(format!(
+                "{flag}: needs --url (--base-url), the page's absolute address: an LMS question links to it"
+            ))
+        })?;
+        check_base_url(url).map_err(|e| UsageError(format!("--url {e}")))?;
+    }
+    Ok(ExerciseCommand { exercise, case, url, variants, json: flag(m, "json"), lms })
 }
 
 /// The reader's message with the link's key it starts with (`q2`, `tol1`, `hide`, …) named
@@ -215,17 +236,68 @@ fn link(url: Option<&str>, pairs: &[(String, String)]) -> String {
     format!("{}?{query}", url.unwrap_or(""))
 }
 
-/// What `qcar exercise` prints; an answer the model cannot give is an error naming it.
-pub fn run<S: Subject>(cmd: &ExerciseCommand<S>) -> Result<String, UsageError> {
+/// What `qcar exercise` prints and the LMS files it writes; an answer the model cannot give is
+/// an error naming it.
+pub fn run<S: Subject>(cmd: &ExerciseCommand<S>) -> Result<String, Failure> {
+    let mut out = printed(cmd)?;
+    let lms = &cmd.lms;
+    if !lms.any() {
+        return Ok(out);
+    }
+    let mut wrote = String::new();
+    if lms.moodle_xml.is_some() || lms.qti.is_some() {
+        let bank = bank(cmd)?;
+        if let Some(p) = &lms.moodle_xml {
+            wrote += &write_moodle(p, &bank)?;
+        }
+        if let Some(p) = &lms.qti {
+            wrote += &write_qti(p, &bank)?;
+        }
+    }
+    if let Some((p, site)) = &lms.scorm {
+        let query = link(None, &cmd.exercise.to_pairs(&cmd.case));
+        wrote += &write_scorm(p, site, &title(&cmd.exercise), &query)?;
+    }
+    // --json's output stays the JSON alone.
+    if !cmd.json {
+        out += &wrote;
+    }
+    Ok(out)
+}
+
+/// The exercise's title, or what a bank is called without one.
+fn title<S: Subject>(ex: &Exercise<S>) -> String {
+    ex.title.clone().unwrap_or_else(|| "Quarter-Car Lab exercise".into())
+}
+
+/// The answers on `case`, in question order.
+fn answers_of<S: Subject>(ex: &Exercise<S>, case: &S::Case) -> Result<Vec<f64>, UsageError> {
+    ex.answers(case, &SolverSettings::default())
+        .into_iter()
+        .zip(&ex.questions)
+        .map(|(a, q)| a.map_err(|e| UsageError(format!("--ask {}: {e}", q.quantity.key()))))
+        .collect()
+}
+
+/// The bank of the command's variants (the car as given alone without --variants).
+fn bank<S: Subject>(cmd: &ExerciseCommand<S>) -> Result<Bank, UsageError> {
+    let ex = &cmd.exercise;
+    let cases = match &cmd.variants {
+        Some((n, seed, vary)) => variants::<S>(&cmd.case, vary, *n, *seed).map_err(UsageError)?,
+        None => vec![cmd.case.clone()],
+    };
+    let mut out = Vec::with_capacity(cases.len());
+    for (i, case) in cases.iter().enumerate() {
+        out.push(ex.variant(i + 1, link(cmd.url.as_deref(), &ex.to_pairs(case)), &answers_of(ex, case)?));
+    }
+    Ok(Bank { title: title(ex), variants: out })
+}
+
+/// What `qcar exercise` prints: the link and its answers, or the variants as CSV (JSON).
+fn printed<S: Subject>(cmd: &ExerciseCommand<S>) -> Result<String, UsageError> {
     let settings = SolverSettings::default();
     let ex = &cmd.exercise;
-    let answers = |case: &S::Case| -> Result<Vec<f64>, UsageError> {
-        ex.answers(case, &settings)
-            .into_iter()
-            .zip(&ex.questions)
-            .map(|(a, q)| a.map_err(|e| UsageError(format!("--ask {}: {e}", q.quantity.key()))))
-            .collect()
-    };
+    let answers = |case: &S::Case| answers_of(ex, case);
     let warnings: Vec<String> = ex
         .answers_on_screen()
         .into_iter()

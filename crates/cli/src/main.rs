@@ -10,6 +10,7 @@ mod cli;
 mod control;
 mod exercise;
 mod flags;
+mod lms;
 mod matches;
 mod model;
 mod models;
@@ -126,10 +127,7 @@ fn main() -> ExitCode {
         return match (model.command)(&models::exercise_keys()).try_get_matches_from(&args[1..]) {
             Ok(m) => match (model.run)(&m) {
                 Ok(text) => print(&text),
-                Err(e) => {
-                    eprintln!("qcar: error: {}", e.0);
-                    ExitCode::from(2)
-                }
+                Err(e) => fail(e),
             },
             Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
                 print(&e.render().to_string())
@@ -160,13 +158,16 @@ fn main() -> ExitCode {
     };
     match args::from_matches(&matches).map_err(Failure::from).and_then(run) {
         Ok(text) => print(&text),
-        Err(Failure::Usage(msg)) => {
-            eprintln!("qcar: error: {msg}");
-            ExitCode::from(2)
-        }
-        Err(Failure::Run(msg)) => {
-            eprintln!("qcar: error: {msg}");
-            ExitCode::from(1)
-        }
+        Err(e) => fail(e),
     }
+}
+
+/// A failure's message on stderr and its exit code: 2 for usage, 1 for a run.
+fn fail(e: Failure) -> ExitCode {
+    let (msg, code) = match e {
+        Failure::Usage(msg) => (msg, 2),
+        Failure::Run(msg) => (msg, 1),
+    };
+    eprintln!("qcar: error: {msg}");
+    ExitCode::from(code)
 }

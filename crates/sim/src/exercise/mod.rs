@@ -25,6 +25,7 @@
 
 mod base64url;
 pub mod check;
+pub mod lms;
 pub mod predict;
 pub mod quarter_car;
 pub mod subject;

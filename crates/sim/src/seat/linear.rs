@@ -167,3 +167,75 @@ pub fn assemble<const D: usize>(car: &SeatCar) -> LinearSystem<D, 1> {
         ],
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Complex, Matrix4, Vector4};
+
+    use super::*;
+    use crate::seat::OccupantKind;
+
+    /// A two-mass chain occupant (the head on the torso on the seat) as a table.
+    fn chain_car() -> SeatCar {
+        let mut car = SeatCar { occupant: OccupantKind::Table, ..SeatCar::default() };
+        let text = r#"{"masses_kg": [40, 6], "links": [[0, -1, 45000, 1000], [1, 0, 90000, 400]], "rigid_kg": 25}"#;
+        car.table = crate::seat::Lumped::from_json(text).expect("a table");
+        car
+    }
+
+    #[test]
+    fn the_form_is_the_equations_assembled_by_hand() {
+        // Giacomin's body: z = [zs, zu, zt, zo1]; M, C, K written out from the equations above,
+        // against the general assembly on its four places.
+        let car = SeatCar { occupant: OccupantKind::Giacomin, ..SeatCar::default() };
+        let q = &car.car;
+        let occ = car.lumped();
+        let (m1, k1, c1) = (occ.masses_kg[0], occ.links[0].k_n_per_m, occ.links[0].c_n_s_per_m);
+        let (ks, kt, ksb) = (q.spring_rate_n_per_m, q.tire_rate_n_per_m, car.seat.spring_n_per_m);
+        let (cs, ct, csb) = (q.equivalent_damping_n_s_per_m(), q.tire_damping_n_s_per_m, car.seat.damping_n_s_per_m);
+        let mt = car.seat.mass_kg + occ.rigid_kg;
+        let m = Matrix4::from_diagonal(&Vector4::new(q.sprung_mass_kg, q.unsprung_mass_kg, mt, m1));
+        let form = |a: f64, t: f64, s: f64, o: f64| {
+            Matrix4::new(a + s, -a, -s, 0.0, -a, a + t, 0.0, 0.0, -s, 0.0, s + o, -o, 0.0, 0.0, -o, o)
+        };
+        let k = form(ks, kt, ksb, k1);
+        let c = form(cs, ct, csb, c1);
+        let sys = assemble::<4>(&car);
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((sys.m[i][j] - m[(i, j)]).abs() < 1e-9, "M[{i}][{j}]");
+                assert!((sys.k[i][j] - k[(i, j)]).abs() < 1e-6, "K[{i}][{j}]");
+                assert!((sys.c[i][j] - c[(i, j)]).abs() < 1e-9, "C[{i}][{j}]");
+            }
+        }
+        // The response at 3 Hz by nalgebra's own solve of (K + iωC − ω²M) Z = (Kt + iωCt) e_zu.
+        let w = std::f64::consts::TAU * 3.0;
+        let a = k.map(|x| Complex::new(x, 0.0)) + c.map(|x| Complex::new(0.0, w * x))
+            - m.map(|x| Complex::new(w * w * x, 0.0));
+        let rhs = Vector4::new(
+            Complex::new(0.0, 0.0),
+            Complex::new(kt, w * ct),
+            Complex::new(0.0, 0.0),
+            Complex::new(0.0, 0.0),
+        );
+        let z = a.lu().solve(&rhs).expect("regular");
+        let got = crate::frf::dof_response(&sys, w);
+        for i in 0..4 {
+            assert!((got[i] - z[i]).norm() < 1e-9 * z[i].norm().max(1e-12), "dof {i}: {} vs {}", got[i], z[i]);
+        }
+    }
+
+    #[test]
+    fn a_chain_occupant_links_its_masses_as_its_table_says() {
+        // The head (zo2) hangs on the torso (zo1), the torso on the seat: K's coupling terms are
+        // the links' rates, and nothing joins the head to the seat.
+        let car = chain_car();
+        let sys = assemble::<5>(&car);
+        assert_eq!(sys.k[2][3], -45_000.0, "seat–torso");
+        assert_eq!(sys.k[3][4], -90_000.0, "torso–head");
+        assert_eq!(sys.k[2][4], 0.0, "no seat–head link");
+        assert_eq!(sys.k[4][4], 90_000.0);
+        assert_eq!(sys.c[3][3], 1000.0 + 400.0);
+        assert!((sys.m[2][2] - (car.seat.mass_kg + 25.0)).abs() < 1e-12, "the rigid part on the seat");
+    }
+}

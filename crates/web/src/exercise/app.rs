@@ -12,11 +12,13 @@ use super::ExercisePage;
 use super::author::Author;
 use super::predict::PredictCard;
 use super::questions::QuestionCard;
+use super::scorm::Lms;
 use crate::page::cache::Shared;
 use crate::page::layer::Mode;
 use crate::page::link::{decode, query, query_pairs};
 use crate::page::{PageAction, PageState, PanelKind};
 use crate::worker::protocol::solver_settings;
+use qcar_sim::exercise::lms::scorm::Outcome;
 
 /// What the link gives: the exercise (none when it is malformed: then the notice says why and
 /// the page is the car without it) and the page as handed out.
@@ -158,13 +160,39 @@ fn questions<P: ExercisePage>(props: &QuestionsProps<P>) -> Html {
             }
         })
     };
+    // Inside an LMS's SCORM player: the score as the student checks answers, finished on leaving.
+    let lms = use_memo((), |_| Lms::start().map(Rc::new));
+    let outcomes = use_mut_ref(|| vec![Outcome::Open; e.questions.len()]);
+    let on_outcome = {
+        let (lms, outcomes) = (lms.clone(), outcomes.clone());
+        Callback::from(move |(i, o): (usize, Outcome)| {
+            let mut all = outcomes.borrow_mut();
+            let Some(was) = all.get(i).copied() else { return };
+            all[i] = was.then(o);
+            if all[i] != was {
+                if let Some(l) = &*lms {
+                    l.report(&all);
+                }
+            }
+        })
+    };
+    {
+        let lms = lms.clone();
+        use_effect_with((), move |_| {
+            let listener = (*lms)
+                .clone()
+                .zip(web_sys::window())
+                .map(|(l, w)| gloo_events::EventListener::new(&w, "pagehide", move |_| l.finish()));
+            move || drop(listener)
+        });
+    }
     let title = e.title.clone().unwrap_or_else(|| "Exercise".into());
     html! {
         <section class="panel exercise" id="exercise-panel" aria-label="Questions">
             <h2>{ title }</h2>
             { for e.questions.iter().enumerate().map(|(i, q)| html! {
                 <QuestionCard<P::S> key={i} index={i + 1} question={q.clone()} answer={answers.0.get(i).cloned()}
-                    tries={e.tries} reveal={e.reveal} />
+                    tries={e.tries} reveal={e.reveal} on_outcome={on_outcome.clone()} />
             }) }
             if let Some(p) = prediction {
                 <PredictCard<P::S> prediction={p} outcome={(*outcome).clone()} {on_commit} />

@@ -17,6 +17,7 @@ pub mod app;
 pub mod author;
 pub mod predict;
 pub mod questions;
+pub mod scorm;
 
 use std::marker::PhantomData;
 use std::rc::Rc;

@@ -3,6 +3,7 @@
 //! hint, and after the set number of wrong tries or on "Reveal" the answer and its working.
 
 use qcar_plot::ticks::format_sig;
+use qcar_sim::exercise::lms::scorm::Outcome;
 use qcar_sim::exercise::{Quantity, Question, Subject, Tolerance, Verdict, check, parse_answer};
 use yew::prelude::*;
 
@@ -21,6 +22,9 @@ pub struct QuestionCardProps<S: Subject + PartialEq> {
     pub tries: u32,
     /// Whether the answer can be shown.
     pub reveal: bool,
+    /// Hears (index from 0, outcome) as the question is checked right or its answer shown.
+    #[prop_or_default]
+    pub on_outcome: Callback<(usize, Outcome)>,
 }
 
 /// A tolerance as the question states it.
@@ -68,6 +72,14 @@ pub fn question_card<S: Subject + PartialEq>(props: &QuestionCardProps<S>) -> Ht
     };
     let right = matches!(*verdict, Some(Ok(Verdict::Right)));
     let shown = props.reveal && (*revealed || (props.tries > 0 && *wrong >= props.tries));
+    {
+        let (cb, i) = (props.on_outcome.clone(), n - 1);
+        use_effect_with((right, shown), move |&(right, shown)| match (right, shown) {
+            (true, _) => cb.emit((i, Outcome::Right)),
+            (false, true) => cb.emit((i, Outcome::Failed)),
+            _ => {}
+        });
+    }
     let verdict_text = match &*verdict {
         None => String::new(),
         Some(Ok(v)) => v.text().to_string(),
