@@ -14,6 +14,7 @@ pub mod damper;
 pub mod design_map;
 pub mod designs;
 pub mod frf;
+pub mod full_car;
 pub mod half_car;
 pub mod half_car_frame;
 mod labels;

@@ -60,6 +60,33 @@ mod benches {
         bencher.bench(|| qcar_sim::model::simulate(divan::black_box(&input)));
     }
 
+    /// The full car's bump (the EoM.jl car, the default bump under both sides and under the
+    /// left alone, 2 s).
+    #[divan::bench(args = ["both", "left"])]
+    fn full_car_bump_default_2s(bencher: divan::Bencher, side: &str) {
+        let mut input = qcar_sim::full_car::FullCarBumpInput::default();
+        input.car.side = qcar_sim::full_car::Side::from_key(side).expect("a side");
+        bencher.bench(|| qcar_sim::model::simulate(divan::black_box(&input)));
+    }
+
+    /// The full car's frequency response: 1000 points × its twelve outputs at 20 m/s, in phase.
+    #[divan::bench]
+    fn full_car_frf_1000_points(bencher: divan::Bencher) {
+        let car = qcar_sim::full_car::FullCar::default();
+        let grid = FrequencyGrid::log_hz(0.1, 100.0, 1000).expect("valid grid");
+        let input = qcar_sim::full_car::Input::InPhase;
+        bencher
+            .bench(|| qcar_sim::full_car::frequency_response(divan::black_box(&car), 20.0, input, (0.0, 0.35), &grid));
+    }
+
+    /// The full car's ride on a two-track road (isotropic coherence): every output's RMS.
+    #[divan::bench]
+    fn full_car_spectral_rms(bencher: divan::Bencher) {
+        let car = qcar_sim::full_car::FullCar::default();
+        let (class, coherence) = (qcar_sim::iso8608::RoadClass::C, qcar_sim::full_car::Coherence::Isotropic);
+        bencher.bench(|| qcar_sim::full_car::spectral_rms(divan::black_box(&car), class, 20.0, coherence, (0.0, 0.35)));
+    }
+
     /// The half car's frequency response: 1000 points × its nine outputs at 20 m/s.
     #[divan::bench]
     fn half_car_frf_1000_points(bencher: divan::Bencher) {

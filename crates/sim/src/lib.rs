@@ -46,6 +46,7 @@ pub mod export;
 // Matrix code (frf, modal): the loops read as the formulas' indices (row i, column j).
 #[allow(clippy::needless_range_loop)]
 pub mod frf;
+pub mod full_car;
 pub mod half_car;
 pub mod iso8608;
 #[allow(clippy::needless_range_loop)]

@@ -16,7 +16,7 @@ pub(crate) fn car_args<M: CliModel>(nonlinear: bool) -> Vec<Arg> {
     args.extend(
         M::params().iter().filter(|s| nonlinear || !M::nonlinear_only(s.key)).map(|s| param_arg(s, M::heading(s.key))),
     );
-    args.extend(M::own_car_args());
+    args.extend(M::own_car_args(nonlinear));
     args
 }
 

@@ -31,8 +31,9 @@ pub trait CliModel: Model {
     fn heading(key: &str) -> &'static str;
     /// Whether row `key` is read by the nonlinear runs only (the two-stage damper, the stops).
     fn nonlinear_only(key: &str) -> bool;
-    /// Its car's flags beside its table's rows (the seat's occupant), none by default.
-    fn own_car_args() -> Vec<clap::Arg> {
+    /// Its car's flags beside its table's rows (the seat's occupant; the nonlinear runs' only
+    /// where `nonlinear`: the full car's bump side), none by default.
+    fn own_car_args(_nonlinear: bool) -> Vec<clap::Arg> {
         Vec::new()
     }
     /// Reads [`CliModel::own_car_args`] into the car (after the rows).
@@ -53,10 +54,30 @@ pub trait CliModel: Model {
     fn bump_json(test: &BumpTest<Self>, r: &Response<Self>, traces: &Traces) -> Value;
     /// Its bump response as a table.
     fn bump_table(test: &BumpTest<Self>, r: &Response<Self>) -> String;
-    /// A law's bump run as JSON: [`CliModel::bump_json`]'s keys, the law's and its actuators'.
-    fn law_bump_json(law: &LawRun<Self>, control: &Control) -> Result<Value, qcar_sim::SimError>;
+    /// A law's bump run as JSON: [`CliModel::bump_json`]'s keys, the law's and its actuators'
+    /// (a model that carries no law, `Model::ACTUATED` false, refuses it by name).
+    fn law_bump_json(_law: &LawRun<Self>, control: &Control) -> Result<Value, qcar_sim::SimError> {
+        Err(no_law::<Self>(control))
+    }
     /// What a law's actuators did, as a table (after [`CliModel::bump_table`]).
-    fn law_bump_table(law: &LawRun<Self>, control: &Control) -> Result<String, qcar_sim::SimError>;
+    fn law_bump_table(_law: &LawRun<Self>, control: &Control) -> Result<String, qcar_sim::SimError> {
+        Err(no_law::<Self>(control))
+    }
+}
+
+/// The error of a law on a model that carries none (its bump has no `--control`: never asked).
+fn no_law<M: Model>(control: &Control) -> qcar_sim::SimError {
+    qcar_sim::SimError::Setting {
+        setting: "control",
+        value: control.law.key().to_string(),
+        reason: format!("the {} carries no control law", M::LABEL.to_lowercase()),
+    }
+}
+
+/// A car's parameters in one line (a table's first): `Parameters: key=value, …`.
+pub fn parameters_line<M: Model>(car: &M) -> String {
+    let parts: Vec<String> = car.active_params().iter().map(|(k, v)| format!("{k}={v}")).collect();
+    format!("Parameters: {}\n", parts.join(", "))
 }
 
 /// `qcar <model>`: its analyses and the bump.

@@ -2,12 +2,14 @@
 //! command built by the seam ([`crate::model::model_cmd`]) from what the model adds
 //! ([`crate::model::CliModel`], its own folder here).
 
+pub mod full_car;
 pub mod half_car;
 pub mod quarter_car;
 pub mod seat;
 
 use clap::{ArgMatches, Command};
 use qcar_sim::Model;
+use qcar_sim::full_car::FullCar;
 use qcar_sim::half_car::HalfCar;
 use qcar_sim::quarter_car::QuarterCar;
 use qcar_sim::seat::SeatCar;
@@ -28,6 +30,7 @@ const MODELS: &[Registered] = &[
     Registered { key: QuarterCar::KEY, command: model_cmd::<QuarterCar>, run: run::<QuarterCar> },
     Registered { key: HalfCar::KEY, command: model_cmd::<HalfCar>, run: run::<HalfCar> },
     Registered { key: SeatCar::KEY, command: model_cmd::<SeatCar>, run: run::<SeatCar> },
+    Registered { key: FullCar::KEY, command: model_cmd::<FullCar>, run: run::<FullCar> },
 ];
 
 /// The models with exercises, one line each (the quarter car's first: the default).

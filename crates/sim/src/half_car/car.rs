@@ -182,35 +182,61 @@ pub enum HalfCarParam {
 /// parameter each row sets.
 pub fn half_car_params() -> &'static [(HalfCarParam, ParamSpec)] {
     static TABLE: LazyLock<Vec<(HalfCarParam, ParamSpec)>> = LazyLock::new(|| {
-        let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
         let mut rows: Vec<(HalfCarParam, ParamSpec)> =
             BodyParam::ALL.into_iter().map(|p| (HalfCarParam::Body(p), *p.spec())).collect();
         for axle in Axle::ALL {
-            let corner = jazar_corner(axle);
-            for p in CornerParam::all() {
-                let base = p.base();
-                let default = match p {
-                    CornerParam::Car(c) => {
-                        let mut corner = corner;
-                        slot(&mut corner, c).map_or(base.default, |v| *v)
-                    }
-                    CornerParam::Suspension(_) => base.default,
-                };
-                rows.push((
-                    HalfCarParam::Corner(axle, p),
-                    ParamSpec {
-                        key: leak(format!("{}-{}", base.key, axle.key())),
-                        label: leak(format!("{}, {}", base.label, axle.key())),
-                        symbol: leak(format!("{}{}", base.symbol, if axle == Axle::Front { "f" } else { "r" })),
-                        default,
-                        ..*base
-                    },
-                ));
-            }
+            rows.extend(
+                axle_rows(axle, &jazar_corner(axle), "").into_iter().map(|(p, s)| (HalfCarParam::Corner(axle, p), s)),
+            );
         }
         rows
     });
     &TABLE
+}
+
+/// An axle's corner rows (any model with corners by axle: the half car's, the full car's):
+/// each quarter-car row with `-front`/`-rear` on its key, ", front"/", rear" and `note` on its
+/// label, f or r on its symbol, its default `defaults`'.
+pub fn axle_rows(axle: Axle, defaults: &CornerParams, note: &str) -> Vec<(CornerParam, ParamSpec)> {
+    let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+    CornerParam::all()
+        .map(|p| {
+            let base = p.base();
+            let default = match p {
+                CornerParam::Car(c) => slot(&mut defaults.clone(), c).map_or(base.default, |v| *v),
+                CornerParam::Suspension(_) => base.default,
+            };
+            let spec = ParamSpec {
+                key: leak(format!("{}-{}", base.key, axle.key())),
+                label: leak(format!("{}, {}{note}", base.label, axle.key())),
+                symbol: leak(format!("{}{}", base.symbol, if axle == Axle::Front { "f" } else { "r" })),
+                default,
+                ..*base
+            };
+            (p, spec)
+        })
+        .collect()
+}
+
+/// The value of a corner row in `c` (`None`: an optional suspension value unset).
+pub fn corner_value(c: &CornerParams, p: CornerParam) -> Option<f64> {
+    match p {
+        CornerParam::Car(q) => slot(&mut c.clone(), q).map(|v| *v),
+        CornerParam::Suspension(s) => c.suspension.get(s),
+    }
+}
+
+/// Sets a corner row of `c` to `v` (already checked against its row).
+pub fn set_corner_value(c: &mut CornerParams, p: CornerParam, v: f64) -> Result<(), ParamError> {
+    match p {
+        CornerParam::Car(q) => {
+            if let Some(s) = slot(c, q) {
+                *s = v;
+            }
+            Ok(())
+        }
+        CornerParam::Suspension(s) => c.suspension.set(s, Some(v)),
+    }
 }
 
 /// The table row of a parameter.
@@ -319,11 +345,7 @@ impl HalfCar {
             HalfCarParam::Body(BodyParam::PitchInertia) => Some(self.pitch_inertia_kg_m2),
             HalfCarParam::Body(BodyParam::CgToFront) => Some(self.cg_to_front_m),
             HalfCarParam::Body(BodyParam::CgToRear) => Some(self.cg_to_rear_m),
-            HalfCarParam::Corner(axle, CornerParam::Car(c)) => {
-                let mut corner = *self.corner(axle);
-                slot(&mut corner, c).map(|v| *v)
-            }
-            HalfCarParam::Corner(axle, CornerParam::Suspension(s)) => self.corner(axle).suspension.get(s),
+            HalfCarParam::Corner(axle, p) => corner_value(self.corner(axle), p),
         }
     }
 
@@ -335,14 +357,7 @@ impl HalfCar {
             HalfCarParam::Body(BodyParam::PitchInertia) => self.pitch_inertia_kg_m2 = v,
             HalfCarParam::Body(BodyParam::CgToFront) => self.cg_to_front_m = v,
             HalfCarParam::Body(BodyParam::CgToRear) => self.cg_to_rear_m = v,
-            HalfCarParam::Corner(axle, CornerParam::Car(c)) => {
-                if let Some(s) = slot(self.corner_mut(axle), c) {
-                    *s = v;
-                }
-            }
-            HalfCarParam::Corner(axle, CornerParam::Suspension(s)) => {
-                self.corner_mut(axle).suspension.set(s, Some(v))?;
-            }
+            HalfCarParam::Corner(axle, p) => set_corner_value(self.corner_mut(axle), p, v)?,
         }
         Ok(())
     }

@@ -121,6 +121,28 @@ impl BandQuadrature {
         v
     }
 
+    /// The variances of the outputs `wanted` of a model on two tracks, each of this road's
+    /// spectrum and their cross-spectrum γ(f)·G (γ real: `gamma` at each frequency, Hz): `left`
+    /// and `right` the model driven by each track alone,
+    /// Var = ∫ (|H_L|² + |H_R|² + 2 γ Re(H_L·conj(H_R))) Gz df.
+    pub fn two_track_variances<const D: usize, const R: usize>(
+        &self,
+        (left, right): (&LinearSystem<D, R>, &LinearSystem<D, R>),
+        gamma: &dyn Fn(f64) -> f64,
+        wanted: &[(usize, bool)],
+    ) -> Vec<f64> {
+        let mut v = vec![0.0; wanted.len()];
+        for ((&omega, &weight), &wk_sq) in self.omega.iter().zip(&self.weight).zip(&self.wk_sq) {
+            let (hl, hr) = (transfers(left, omega), transfers(right, omega));
+            let g = gamma(omega / TAU);
+            for (acc, &(k, weighted)) in v.iter_mut().zip(wanted) {
+                let p = weight * (hl[k].norm_sqr() + hr[k].norm_sqr() + 2.0 * g * (hl[k] * hr[k].conj()).re);
+                *acc += if weighted { p * wk_sq } else { p };
+            }
+        }
+        v
+    }
+
     /// The covariance E[a·b] = ∫ Re(H_a·conj(H_b)) Gz df of outputs `a` and `b` of `sys`.
     pub fn covariance<const D: usize, const R: usize>(&self, sys: &LinearSystem<D, R>, a: usize, b: usize) -> f64 {
         self.omega

@@ -8,8 +8,7 @@ use qcar_sim::half_car::random::{HalfCarSpectralRms, HalfCarTimeDomain};
 use qcar_sim::half_car::{FlatRide, HalfCar, HalfCarBumpInput, HalfCarModes, HalfCarResponse};
 
 fn parameters(car: &HalfCar) -> String {
-    let parts: Vec<String> = car.active_params().iter().map(|(k, v)| format!("{k}={v}")).collect();
-    format!("Parameters: {}\n", parts.join(", "))
+    crate::model::parameters_line(car)
 }
 
 fn node(x: Option<f64>) -> String {

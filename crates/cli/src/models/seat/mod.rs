@@ -10,8 +10,6 @@ mod output;
 
 use clap::{Arg, ArgMatches, Command};
 use qcar_plot::Figure;
-use qcar_sim::control::Control;
-use qcar_sim::control::time::LawRun;
 use qcar_sim::quarter_car::CarParam;
 use qcar_sim::seat::export::{self, frequency_response_of, has_body};
 use qcar_sim::seat::shocks::seat_shocks;
@@ -60,7 +58,7 @@ impl CliModel for SeatCar {
             })
     }
 
-    fn own_car_args() -> Vec<Arg> {
+    fn own_car_args(_nonlinear: bool) -> Vec<Arg> {
         cli::occupant_args()
     }
 
@@ -86,23 +84,6 @@ impl CliModel for SeatCar {
 
     fn bump_table(test: &SeatBumpInput, r: &Response<SeatCar>) -> String {
         output::bump_table(test, &r.metrics, &seat_shocks(&r.traces(test)))
-    }
-
-    fn law_bump_json(_: &LawRun<SeatCar>, control: &Control) -> Result<Value, SimError> {
-        Err(passive(control))
-    }
-
-    fn law_bump_table(_: &LawRun<SeatCar>, control: &Control) -> Result<String, SimError> {
-        Err(passive(control))
-    }
-}
-
-/// The seat car takes no law (the seam never asks: its bump has no `--control`).
-fn passive(control: &Control) -> SimError {
-    SimError::Setting {
-        setting: "control",
-        value: control.law.key().to_string(),
-        reason: "the seat car carries no control law".into(),
     }
 }
 

@@ -1,7 +1,6 @@
 //! The seat car's results as readable tables.
 
 use qcar_plot::ticks::format_sig as sig;
-use qcar_sim::Model;
 use qcar_sim::frf::Frf;
 use qcar_sim::seat::export::{iso5982_target, shape_order};
 use qcar_sim::seat::random::SeatSpectralRms;
@@ -9,9 +8,8 @@ use qcar_sim::seat::shocks::SeatShocks;
 use qcar_sim::seat::{SeatBumpInput, SeatCar, SeatMetrics, SeatModes};
 
 fn parameters(car: &SeatCar) -> String {
-    let parts: Vec<String> = car.active_params().iter().map(|(k, v)| format!("{k}={v}")).collect();
     let l = car.lumped();
-    let mut s = format!("Parameters: {}\n", parts.join(", "));
+    let mut s = crate::model::parameters_line(car);
     s.push_str(&format!(
         "Occupant: {} ({} kg: {} kg moving with the seat{})\n",
         car.occupant.label(),

@@ -1,0 +1,113 @@
+//! The full car's own analyses as clap commands (`qcar full-car modal|frf|random|plot`): the
+//! car's flags the seam's (`crate::model::car`, from the full car's table: the body's rows, each
+//! axle's corner rows with `-front`/`-rear`), the bump's side ([`side_arg`]), the road input,
+//! the coherence, the seat and the figure's.
+
+use clap::{Arg, Command};
+use qcar_sim::BumpParam;
+use qcar_sim::full_car::linear::{SEAT_X, SEAT_Y};
+use qcar_sim::full_car::{Coherence, FullCar, FullCarOutput, Input, Side};
+
+use crate::flags::{bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch};
+use crate::model::car::car_args;
+
+pub(super) const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper use each axle's mean (cc + cr)/2.\n\
+     Conventions: up positive from static equilibrium; x forward, y left; pitch θ nose up, roll φ left side up;\n\
+     the body point at (x, y) moves z + xθ + yφ; corners FL (a, +tf/2), FR (a, −tf/2), RL (−b, +tr/2), RR (−b, −tr/2).";
+
+/// `--side`: which wheels meet the bump.
+pub(super) fn side_arg() -> Arg {
+    choice(
+        "side",
+        "SIDE",
+        "Which wheels meet the bump: left, right or both [default: both]",
+        Side::ALL.map(Side::key).to_vec(),
+    )
+    .help_heading("Road")
+}
+
+fn seat_args() -> Vec<Arg> {
+    vec![param_arg(&SEAT_X, "Seat"), param_arg(&SEAT_Y, "Seat")]
+}
+
+fn speed_arg() -> Arg {
+    param_arg(BumpParam::Speed.spec(), "Road")
+}
+
+fn input_arg() -> Arg {
+    choice(
+        "input",
+        "INPUT",
+        "The road input: both tracks in phase, in anti-phase, or the left alone [default: in-phase]",
+        Input::ALL.map(Input::key).to_vec(),
+    )
+    .help_heading("Road")
+}
+
+pub(super) fn modal_cmd() -> Command {
+    Command::new("modal")
+        .about("Seven undamped and damped modes named by shape (bounce, pitch, roll, each axle's hop and tramp) and the warp stiffness")
+        .args(car_args::<FullCar>(false))
+        .arg(switch("json", "Print JSON on stdout"))
+        .after_help(LINEAR_NOTE)
+}
+
+pub(super) fn frf_cmd() -> Command {
+    Command::new("frf")
+        .about("Frequency response at a speed for a road input: heave, pitch, roll, the seat's acceleration, each corner's travel and tire force")
+        .args(car_args::<FullCar>(false))
+        .arg(speed_arg())
+        .arg(input_arg())
+        .args(seat_args())
+        .args(grid_args())
+        .arg(json_arg())
+        .arg(csv_arg())
+        .after_help(LINEAR_NOTE)
+}
+
+pub(super) fn random_cmd() -> Command {
+    Command::new("random")
+        .about("Ride on a two-track ISO 8608 road: RMS heave, pitch, roll, comfort at the seat, each corner's travel and tire load")
+        .args(car_args::<FullCar>(false))
+        .arg(class_arg("Road"))
+        .arg(speed_arg())
+        .arg(
+            choice("coherence", "COHERENCE", "How the two tracks are related: an isotropic surface (γ = x·K₁(x), x = 2πnB), identical or independent tracks [default: isotropic]", Coherence::ALL.map(Coherence::key).to_vec())
+                .help_heading("Road"),
+        )
+        .args(seat_args())
+        .arg(switch("json", "Print JSON on stdout"))
+        .after_help(format!("{LINEAR_NOTE}\nThe tracks are B = (tf + tr)/2 apart; the analytic RMS over the ISO 8608 band 0.011–2.83 cycles/m."))
+}
+
+pub(super) fn plot_cmd() -> Command {
+    let frf = Command::new("frf")
+        .about("Frequency response of heave, pitch and roll (or --output) for a road input, the modes marked")
+        .args(car_args::<FullCar>(false))
+        .arg(speed_arg())
+        .arg(input_arg())
+        .args(seat_args())
+        .args(grid_args())
+        .arg(choice(
+            "output",
+            "OUTPUT",
+            "One transfer function [default: heave, pitch and roll]",
+            FullCarOutput::ALL.map(FullCarOutput::key).to_vec(),
+        ));
+    let bump = Command::new("bump")
+        .about(
+            "One chart of the bump response: the body's heave, pitch and roll, or each corner's travel or tire force",
+        )
+        .args(car_args::<FullCar>(true))
+        .args(bump_args())
+        .arg(choice(
+            "chart",
+            "CHART",
+            "Which chart [default: body]",
+            qcar_plot::full_car::BUMP_CHARTS.iter().map(|c| c.key).collect(),
+        ));
+    Command::new("plot")
+        .about("Draw the full car's charts as SVG files")
+        .subcommand_required(true)
+        .subcommands([plot_args(frf), plot_args(bump)])
+}

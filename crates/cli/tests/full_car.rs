@@ -1,0 +1,170 @@
+//! End-to-end tests of `qcar full-car`: the JSON keys other tools read (as the full car's issue
+//! lists them), the EoM.jl car's modes (an independent 7-DOF eigen-solution's), identical tracks
+//! giving the half car with half the body, a one-sided bump rolling the car, the plots, and bad
+//! input named with its range (exit 2).
+
+mod common;
+
+use common::{json, num, qcar};
+
+#[test]
+fn modal_names_seven_modes_and_reports_the_warp_stiffness() {
+    let v = json(&["full-car", "modal", "--json"]);
+    let u = v["undamped"].as_array().expect("array");
+    assert_eq!(u.len(), 7);
+    let names: Vec<&str> = u.iter().filter_map(|m| m["mode"].as_str()).collect();
+    assert_eq!(names, ["bounce", "pitch", "roll", "front_tramp", "front_hop", "rear_tramp", "rear_hop"]);
+    for (m, want) in u.iter().zip([0.8903, 1.1273, 1.1483, 11.9428, 11.9436, 12.9653, 12.9676]) {
+        assert!((num(&m["freq_hz"]) - want).abs() < 5e-5, "{m}");
+        assert_eq!(m["shape"].as_array().map(Vec::len), Some(7));
+    }
+    for key in ["mode", "omega_n_rad_s", "omega_d_rad_s", "zeta"] {
+        assert!(!v["damped"][0][key].is_null(), "damped.{key}");
+    }
+    assert!(num(&v["warp_stiffness_n_per_m"]) > 0.0);
+    // Bars stiffen roll and warp.
+    let b = json(&["full-car", "modal", "--json", "--arb-front", "30000", "--arb-rear", "10000"]);
+    let roll = |v: &serde_json::Value| {
+        v["undamped"].as_array().and_then(|u| u.iter().find(|m| m["mode"] == "roll")).map(|m| num(&m["freq_hz"]))
+    };
+    assert!(roll(&b) > roll(&v));
+    assert!(num(&b["warp_stiffness_n_per_m"]) > num(&v["warp_stiffness_n_per_m"]));
+}
+
+#[test]
+fn frf_has_every_output_and_in_phase_is_the_half_cars() {
+    let v = json(&["full-car", "frf", "--json", "--speed", "15", "--seat-x", "0.4", "--points", "60"]);
+    assert_eq!(v["input"], "in-phase");
+    assert_eq!(num(&v["speed_m_s"]), 15.0);
+    for key in ["heave", "pitch", "roll", "seat_accel", "travel_fl", "travel_rr", "tire_force_fl", "tire_force_rr"] {
+        assert!(v["outputs"][key]["mag"].is_array() && v["outputs"][key]["phase_deg"].is_array(), "outputs.{key}");
+    }
+    // The half car with half the body on the same corners, the same seat.
+    let h = json(&[
+        "half-car",
+        "frf",
+        "--json",
+        "--speed",
+        "15",
+        "--seat",
+        "0.4",
+        "--points",
+        "60",
+        "--mass",
+        "865.1885830784913",
+        "--iy",
+        "1633.5",
+        "--a",
+        "1.189",
+        "--b",
+        "1.696",
+        "--mu-front",
+        "35",
+        "--ks-front",
+        "17000",
+        "--kt-front",
+        "180000",
+        "--cc-front",
+        "1000",
+        "--cr-front",
+        "1000",
+        "--mu-rear",
+        "30",
+        "--ks-rear",
+        "19000",
+        "--kt-rear",
+        "180000",
+        "--cc-rear",
+        "1200",
+        "--cr-rear",
+        "1200",
+    ]);
+    let (a, b) =
+        (v["outputs"]["heave"]["mag"].as_array().expect("mag"), h["outputs"]["heave"]["mag"].as_array().expect("mag"));
+    for (x, y) in a.iter().zip(b) {
+        assert!((num(x) / num(y) - 1.0).abs() < 1e-9, "{x} vs {y}");
+    }
+    assert!(v["outputs"]["roll"]["mag"].as_array().expect("mag").iter().all(|m| num(m) < 1e-12));
+    let anti = json(&["full-car", "frf", "--json", "--input", "anti-phase", "--points", "40"]);
+    assert!(
+        anti["outputs"]["heave"]["mag"].as_array().expect("mag").iter().all(|m| num(m) < 1e-12),
+        "anti-phase: no heave"
+    );
+}
+
+#[test]
+fn random_has_each_corners_keys_and_the_coherence_matters() {
+    let v = json(&["full-car", "random", "--json", "--class", "C", "--speed", "20"]);
+    let r = &v["rms"];
+    for key in ["heave_m", "pitch_rad", "roll_rad", "seat_accel_m_s2", "weighted_seat_accel_m_s2"] {
+        assert!(r[key].is_f64(), "rms.{key}");
+    }
+    for c in ["fl", "fr", "rl", "rr"] {
+        assert!(r[c]["travel_m"].is_f64() && r[c]["dynamic_tire_load_n"].is_f64(), "rms.{c}");
+    }
+    assert_eq!(r["coherence"], "isotropic");
+    let same = json(&["full-car", "random", "--json", "--coherence", "identical", "--speed", "20"]);
+    let ind = json(&["full-car", "random", "--json", "--coherence", "independent", "--speed", "20"]);
+    let roll = |v: &serde_json::Value| num(&v["rms"]["roll_rad"]);
+    assert!(roll(&same) < 1e-6 * roll(&ind) && roll(&v) < roll(&ind), "{} {} {}", roll(&same), roll(&v), roll(&ind));
+}
+
+#[test]
+fn a_one_sided_bump_rolls_the_car() {
+    let v = json(&["full-car", "bump", "--json", "--side", "left"]);
+    let m = &v["metrics"];
+    for key in [
+        "peak_heave_accel_m_s2",
+        "peak_pitch_accel_rad_s2",
+        "peak_roll_accel_rad_s2",
+        "peak_pitch_rad",
+        "peak_roll_rad",
+    ] {
+        assert!(m[key].is_f64(), "metrics.{key}");
+    }
+    for c in ["fl", "fr", "rl", "rr"] {
+        assert!(m[c]["max_compression_m"].is_f64() && m[c]["min_tire_force_n"].is_f64(), "metrics.{c}");
+    }
+    assert!(num(&m["peak_roll_rad"]) > 1e-3);
+    assert_eq!(v["road"]["side"], "left");
+    assert!(v["series"]["roll_rad"].is_array() && v["series"]["travel_fl_m"].is_array());
+    let both = json(&["full-car", "bump", "--json"]);
+    assert!(num(&both["metrics"]["peak_roll_rad"]) < 1e-12);
+    let (code, _, err) = qcar(&["full-car", "bump", "--control", "skyhook-ideal"]);
+    assert_eq!(code, 2, "no law on the full car: {err}");
+}
+
+#[test]
+fn the_plots_are_written() {
+    let dir = std::env::temp_dir().join(format!("qcar-full-car-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a folder");
+    for (args, name) in [
+        (vec!["frf", "--input", "left"], "frf.svg"),
+        (vec!["bump", "--side", "right", "--chart", "travel"], "bump.svg"),
+    ] {
+        let path = dir.join(name);
+        let p = path.to_str().expect("utf-8");
+        let mut a = vec!["full-car", "plot"];
+        a.extend(args);
+        a.extend(["--svg", p]);
+        let (code, out, err) = qcar(&a);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("wrote"), "{out}");
+        assert!(std::fs::read_to_string(&path).expect("svg").contains("<svg"));
+    }
+}
+
+#[test]
+fn bad_input_is_named_with_its_range() {
+    for (args, needle) in [
+        (vec!["full-car", "bump", "--side", "up"], "side"),
+        (vec!["full-car", "frf", "--seat-y", "1.2"], "seat-y"),
+        (vec!["full-car", "modal", "--ix", "-5"], "ix"),
+        (vec!["full-car", "random", "--coherence", "some"], "coherence"),
+        (vec!["full-car", "modal", "--arb-front", "1e9"], "arb-front"),
+    ] {
+        let (code, out, err) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty() && err.contains(needle), "{args:?}: {err}");
+    }
+}

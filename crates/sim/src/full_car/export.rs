@@ -1,0 +1,77 @@
+//! The full car's own keys in its data sets (`qcar full-car … --json`), around the seam's
+//! ([`crate::export`]): the modes with the warp stiffness, the frequency response with its
+//! speed and road input, the random road's RMS by corner (`fl`, `fr`, `rl`, `rr`).
+
+use serde_json::{Value, json};
+
+use super::car::{FullCar, Wheel};
+use super::linear::Input;
+use super::modal::FullCarModes;
+use super::random::FullCarSpectralRms;
+use crate::export::{frf_json_of, parameters_json};
+use crate::frf::Frf;
+
+/// The modal analysis (`qcar full-car modal --json`).
+pub fn modal_json(car: &FullCar, modes: &FullCarModes) -> Value {
+    let undamped: Vec<Value> = modes
+        .undamped
+        .iter()
+        .map(|m| {
+            json!({"mode": m.mode, "label": m.mode.label(), "coupled_with": m.coupled_with, "omega_rad_s": m.omega_rad_s, "freq_hz": m.freq_hz, "shape": m.shape})
+        })
+        .collect();
+    let damped: Vec<Value> = modes
+        .damped
+        .iter()
+        .map(|m| {
+            json!({
+                "mode": m.mode,
+                "label": m.mode.label(),
+                "omega_n_rad_s": m.omega_n_rad_s,
+                "omega_d_rad_s": m.omega_d_rad_s,
+                "freq_hz": m.omega_d_rad_s / std::f64::consts::TAU,
+                "zeta": m.zeta,
+            })
+        })
+        .collect();
+    json!({
+        "parameters": parameters_json(car),
+        "shape_order": ["z", "theta", "phi", "zu_fl", "zu_fr", "zu_rl", "zu_rr"],
+        "undamped": undamped,
+        "damped": damped,
+        "real_roots_per_s": modes.real_roots_per_s,
+        "warp_stiffness_n_per_m": modes.warp_stiffness_n_per_m,
+        "damping_is_equivalent": car.is_asymmetric(),
+    })
+}
+
+/// The frequency response at a speed for a road input (`qcar full-car frf --json`).
+pub fn frf_json(car: &FullCar, frf: &Frf, speed_m_per_s: f64, input: Input, seat: (f64, f64)) -> Value {
+    let mut v = frf_json_of(parameters_json(car), frf);
+    v["speed_m_s"] = json!(speed_m_per_s);
+    v["input"] = json!(input.key());
+    v["seat_m"] = json!({"x": seat.0, "y": seat.1});
+    v["damping_is_equivalent"] = json!(car.is_asymmetric());
+    v
+}
+
+/// The RMS values with each corner's under its key (`rms` of `qcar full-car random --json`).
+pub fn rms_json(r: &FullCarSpectralRms) -> Value {
+    let mut v = json!({
+        "class": r.class,
+        "speed_m_per_s": r.speed_m_per_s,
+        "coherence": r.coherence.key(),
+        "track_distance_m": r.track_distance_m,
+        "seat_m": {"x": r.seat_m.0, "y": r.seat_m.1},
+        "heave_m": r.heave_m,
+        "pitch_rad": r.pitch_rad,
+        "roll_rad": r.roll_rad,
+        "seat_accel_m_s2": r.seat_accel_m_s2,
+        "weighted_seat_accel_m_s2": r.weighted_seat_accel_m_s2,
+        "comfort": r.comfort,
+    });
+    for w in Wheel::ALL {
+        v[w.key()] = json!(r.wheels[w.index()]);
+    }
+    v
+}
