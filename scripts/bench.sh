@@ -19,6 +19,7 @@ step "drag benchmark (tests/e2e/drag.mjs): trusted pointer input every 8 ms, thr
 node tests/e2e/drag.mjs
 MODEL=half-car node tests/e2e/drag.mjs
 MODEL=seat node tests/e2e/drag.mjs
+MODEL=full-car node tests/e2e/drag.mjs
 # An exercise (Ms hidden, the default panels) and the mystery car (the bump panel alone).
 cargo build -q --locked -p qcar-cli
 EXERCISE="$(target/debug/qcar exercise --ask ms --hide ms --json | node -e 'let s = ""; process.stdin.on("data", (d) => (s += d)).on("end", () => process.stdout.write(JSON.parse(s).query))')"
@@ -29,6 +30,7 @@ node tests/e2e/coldstart.mjs
 node tests/e2e/coldstart.mjs '?model=half-car'
 node tests/e2e/coldstart.mjs '?model=control'
 node tests/e2e/coldstart.mjs '?model=seat'
+node tests/e2e/coldstart.mjs '?model=full-car'
 node tests/e2e/coldstart.mjs "$MYSTERY"
 step "real-road benchmark (tests/e2e/iri-bench.mjs): 100 km of profile in the page"
 node tests/e2e/iri-bench.mjs

@@ -152,7 +152,7 @@ test('a panel folds to its heading, stays folded in its link, and the index show
   }
 });
 
-for (const [model, key, chart] of [['half-car', 'frf', '#hc-frf-chart'], ['control', 'tradeoff', '#tradeoff-panel canvas'], ['seat', 'design', '#seat-design-chart']]) {
+for (const [model, key, chart] of [['half-car', 'frf', '#hc-frf-chart'], ['control', 'tradeoff', '#tradeoff-panel canvas'], ['seat', 'design', '#seat-design-chart'], ['full-car', 'random', '#fc-coherence-chart']]) {
   test(`the ${model} page's panels fold too, in its link`, async () => {
     const { page, errors, close } = await launch({ width: 1440, height: 900 });
     try {

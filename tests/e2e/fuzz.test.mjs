@@ -170,6 +170,13 @@ const PAGES = {
     keys: ['ms', 'seat-mass', 'seat-ks', 'seat-cs', 'seat-stop-gap-compression', 'occupant', 'occupant-mass', 'occupant-table',
       'shape', 'frf', 'chart', 'class', 'speed', 'b.seat-ks', 'embed', 'zz'],
   },
+  'full-car': {
+    chart: '#fc-frf-chart',
+    selects: ['#preset', '#side', '#shape', '#fc-frf-input', '#fc-frf-view', '#fc-bump-chart', '#fc-random-class', '#fc-coherence'],
+    toggles: ['#bump-stops-front', '#two-stage-rear', '#copy-link', '#fold-params'],
+    keys: ['mass', 'ix', 'iy', 'a', 'b', 'track-front', 'arb-front', 'arb-rear', 'ks-front', 'cr-rear', 'side', 'seat-x', 'seat-y',
+      'input', 'coherence', 'frf', 'chart', 'class', 'speed', 'b.arb-front', 'embed', 'zz'],
+  },
   // An exercise (a mystery car: Ms and the damper hidden): its answer boxes too; a random link
   // is mostly a damaged exercise (the notice, the ordinary page), then back to the exercise.
   exercise: {

@@ -1,5 +1,5 @@
 // Every page has every tool (crates/web/src/page/: one shell, one chrome): on the quarter car's,
-// the half car's, the control page and the seat's: Pin as baseline and Clear it, Reset, Copy link saying it
+// the half car's, the control page, the seat's and the full car's: Pin as baseline and Clear it, Reset, Copy link saying it
 // copied (the link writes every value and opens the same page), Print with the values on the
 // handout, the embed code whose embed opens with "Open in Quarter-Car Lab", and the frequency
 // response's PNG, SVG, CSV and JSON.
@@ -16,6 +16,7 @@ const PAGES = [
   { query: 'model=half-car', frf: '#hc-frf-chart', bar: '#hc-frf-export', slider: 'ks-front', value: '23000', printed: /Spring rate, front Ksf = 23000 N\/m/ },
   { query: 'model=control', frf: '#control-frf-chart', bar: '#control-frf-export', slider: 'ks', value: '23000', printed: /Spring rate Ks = 23000 N\/m/ },
   { query: 'model=seat', frf: '#seat-frf-chart', bar: '#seat-frf-export', slider: 'seat-ks', value: '23000', printed: /Seat spring k_seat = 23000 N\/m/ },
+  { query: 'model=full-car', frf: '#fc-frf-chart', bar: '#fc-frf-export', slider: 'arb-front', value: '23000', printed: /Front anti-roll bar k_arb,f = 23000 N·m\/rad/ },
 ];
 
 for (const p of PAGES) {

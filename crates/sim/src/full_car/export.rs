@@ -75,3 +75,26 @@ pub fn rms_json(r: &FullCarSpectralRms) -> Value {
     }
     v
 }
+
+/// The bump response (`qcar full-car bump --json`): the seam's keys, the side under `road`.
+pub fn bump_json(
+    test: &super::FullCarBumpInput,
+    r: &crate::model::Response<FullCar>,
+    traces: &crate::system::channels::Traces,
+) -> Value {
+    let mut v = crate::export::bump_json(test, r, traces);
+    v["road"]["side"] = json!(test.car.side.key());
+    v
+}
+
+/// The ride on a two-track road (`qcar full-car random --json`): the seam's keys, the RMS by corner.
+pub fn random_json(
+    car: &FullCar,
+    class: crate::iso8608::RoadClass,
+    speed_m_per_s: f64,
+    r: &FullCarSpectralRms,
+) -> Value {
+    let mut v = crate::export::random_json(car, (class, speed_m_per_s), &(), None::<&()>);
+    v["rms"] = rms_json(r);
+    v
+}

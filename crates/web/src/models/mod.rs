@@ -5,6 +5,7 @@
 //! the page's link ([`data`]), its line there.
 
 pub mod control;
+pub mod full_car;
 pub mod half_car;
 pub mod quarter_car;
 pub mod seat;

@@ -65,9 +65,7 @@ impl CliModel for FullCar {
     }
 
     fn bump_json(test: &FullCarBumpInput, r: &Response<FullCar>, traces: &Traces) -> Value {
-        let mut v = qcar_sim::export::bump_json(test, r, traces);
-        v["road"]["side"] = serde_json::json!(test.car.side.key());
-        v
+        export::bump_json(test, r, traces)
     }
 
     fn bump_table(test: &FullCarBumpInput, r: &Response<FullCar>) -> String {
@@ -97,11 +95,7 @@ fn run(cmd: &FullCarCommand) -> Result<String, Failure> {
         FullCarCommand::Random { car, class, speed_m_per_s, coherence, seat, format } => {
             let r = spectral_rms(&car, class, speed_m_per_s, coherence, seat);
             match format {
-                Format::Json => {
-                    let mut v = qcar_sim::export::random_json(&car, (class, speed_m_per_s), &(), None::<&()>);
-                    v["rms"] = export::rms_json(&r);
-                    format!("{v:#}\n")
-                }
+                Format::Json => format!("{:#}\n", export::random_json(&car, class, speed_m_per_s, &r)),
                 Format::Table | Format::Csv => output::random_table(&car, &r),
             }
         }

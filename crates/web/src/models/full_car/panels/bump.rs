@@ -1,0 +1,178 @@
+//! The full car's bump: the nonlinear run from static equilibrium with the bump under the left
+//! wheels, the right or both (the side a control), a chart of the body's motions or each
+//! corner's, and the body's and each corner's numbers; a pinned car dashed and in its column.
+
+use std::rc::Rc;
+
+use qcar_plot::Figure;
+use qcar_sim::Traces;
+use qcar_sim::full_car::{FullCar, FullCarBumpInput, Wheel};
+use qcar_sim::model::Response;
+use yew::prelude::*;
+
+use super::super::state::FullCarState;
+use super::{car_caption, car_stem, data_of, n};
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{export_bar, picture_buttons, teaching};
+use crate::dom::select_value;
+use crate::page::cache::Shared;
+use crate::page::runs::{Runs, use_runs};
+
+/// A run and its traces.
+#[derive(Debug, PartialEq)]
+pub struct Run {
+    r: Response<FullCar>,
+    traces: Traces,
+}
+
+fn run(input: &FullCarBumpInput) -> Result<Rc<Run>, String> {
+    let r = qcar_sim::model::simulate(input).map_err(|e| e.to_string())?;
+    let traces = r.traces(input);
+    Ok(Rc::new(Run { r, traces }))
+}
+
+/// Properties of [`FullCarBumpPanel`].
+#[derive(Properties, PartialEq)]
+pub struct FullCarBumpProps {
+    /// The bump test (its car's side: which wheels meet it).
+    pub input: FullCarBumpInput,
+    /// The chart's key.
+    pub chart: &'static str,
+    /// A new chart chosen.
+    pub on_chart: Callback<&'static str>,
+    /// A pinned car over the same bump.
+    #[prop_or_default]
+    pub baseline: Option<FullCar>,
+}
+
+/// The bump panel.
+#[function_component(FullCarBumpPanel)]
+pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
+    crate::perf::count_render("fc-bump-panel");
+    let Runs { input, shown, base, error } = use_runs(
+        props.input,
+        props.baseline,
+        |i, car| FullCarBumpInput { car: FullCar { side: i.car.side, ..*car }, ..*i },
+        run,
+    );
+    let on_chart = {
+        let cb = props.on_chart.clone();
+        Callback::from(move |e: Event| {
+            if let Some(c) = qcar_plot::chart_of(&qcar_plot::full_car::BUMP_CHARTS, &select_value(&e)) {
+                cb.emit(c.key);
+            }
+        })
+    };
+    let chart = props.chart;
+    let error = error.map(|e| html! { <div class="notice" role="alert" id="fc-bump-error">{ e }</div> });
+    let body = match shown {
+        None => html! {},
+        Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
+    };
+    html! {
+        <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
+            <h2>{ "Bump response" }</h2>
+            <p class="note">{ format!(
+                "The nonlinear run from static equilibrium with the bump under {}: each corner's damper Cc and Cr, the tires leaving the road, the stops, the bars between the two sides of each axle.",
+                match props.input.car.side { qcar_sim::full_car::Side::Both => "both sides", qcar_sim::full_car::Side::Left => "the left wheels (the right track flat)", qcar_sim::full_car::Side::Right => "the right wheels (the left track flat)" }
+            ) }</p>
+            { for error }
+            <label class="row">{ "Chart " }
+                <select id="fc-bump-chart" onchange={on_chart}>
+                    { for qcar_plot::full_car::BUMP_CHARTS.iter().map(|c| html! {
+                        <option value={c.key} selected={c.key == chart}>{ c.title }</option>
+                    }) }
+                </select>
+            </label>
+            { body }
+            { teaching("What the anti-roll bars trade", html! {
+                <p>{ "A bar resists only the difference of an axle's two travels: it stiffens roll in a corner and on a one-sided bump it carries the struck wheel's push across to the other side and into the body. Stiffer bars: less roll angle in a turn, more roll acceleration (a harsher head toss) over one-sided bumps. Try the bump under the left wheels with the bars at 0 and at 40 000 N·m/rad." }</p>
+            }) }
+        </section>
+    }
+}
+
+#[derive(Properties, PartialEq)]
+struct BumpResultProps {
+    input: FullCarBumpInput,
+    chart: &'static str,
+    run: Shared<Run>,
+    base: Option<Shared<Run>>,
+}
+
+#[function_component(BumpResult)]
+fn bump_result(props: &BumpResultProps) -> Html {
+    let (input, chart) = (props.input, props.chart);
+    let figure = {
+        let (run, base) = (Rc::clone(&props.run.0), props.base.as_ref().map(|b| Rc::clone(&b.0)));
+        use_memo((chart, input, base.as_ref().map(Rc::as_ptr)), move |_| {
+            let names = qcar_plot::DesignNames::default();
+            let spec = qcar_plot::chart_of(&qcar_plot::full_car::BUMP_CHARTS, chart)
+                .unwrap_or(&qcar_plot::full_car::BUMP_CHARTS[0]);
+            Figure::Xy(qcar_plot::model_chart::<FullCar>(
+                spec,
+                &run.r.events,
+                &run.traces,
+                base.as_ref().map(|b| &b.traces),
+                &names,
+            ))
+        })
+    };
+    let run = &props.run;
+    let b = props.base.as_ref();
+    let row = |label: &'static str, q: &'static str, f: &dyn Fn(&Run) -> String| {
+        html! {
+            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(run) }</td>
+                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
+            </tr>
+        }
+    };
+    let car = input.car;
+    let stem = format!("{}-bump-{}", car_stem(&car), car.side.key());
+    let mut buttons = picture_buttons(
+        "fc-bump-chart-canvas",
+        &figure,
+        &format!("{stem}-{chart}"),
+        car_caption(&car, input.speed_m_per_s),
+    );
+    let state = FullCarState { input, ..FullCarState::default() };
+    buttons.push(data_of("CSV", format!("{stem}.csv"), state.clone(), "bump-csv"));
+    buttons.push(data_of("JSON", format!("{stem}.json"), state, "bump-json"));
+    let corners = Wheel::ALL.map(|w| {
+        let c = run.r.metrics.wheel(w);
+        html! {
+            <tr data-corner={w.key()}>
+                <th scope="row">{ w.label() }</th>
+                <td class="num">{ n(c.max_compression_m, 1000.0, 1) }</td>
+                <td class="num">{ n(c.max_extension_m, 1000.0, 1) }</td>
+                <td class="num">{ n(c.min_tire_force_n, 1.0, 0) }</td>
+                <td class="num">{ n(c.airborne_time_s, 1000.0, 0) }</td>
+            </tr>
+        }
+    });
+    html! {
+        <>
+            <ChartCanvas id="fc-bump-chart-canvas" figure={Rc::clone(&figure)} aria_label={AttrValue::from("The bump response over time")} />
+            { export_bar("fc-bump-export", buttons) }
+            <table id="fc-bump-table">
+                <caption>{ "The body over the bump" }</caption>
+                if b.is_some() {
+                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
+                }
+                <tbody>
+                    { row("Peak heave acceleration |z̈| (m/s²)", "peak-heave", &|r| n(r.r.metrics.peak_heave_accel_m_s2, 1.0, 2)) }
+                    { row("Peak pitch acceleration |θ̈| (rad/s²)", "peak-pitch-accel", &|r| n(r.r.metrics.peak_pitch_accel_rad_s2, 1.0, 2)) }
+                    { row("Peak roll acceleration |φ̈| (rad/s²)", "peak-roll-accel", &|r| n(r.r.metrics.peak_roll_accel_rad_s2, 1.0, 2)) }
+                    { row("Peak pitch |θ| (mrad)", "peak-pitch", &|r| n(r.r.metrics.peak_pitch_rad, 1000.0, 2)) }
+                    { row("Peak roll |φ| (mrad)", "peak-roll", &|r| n(r.r.metrics.peak_roll_rad, 1000.0, 2)) }
+                </tbody>
+            </table>
+            <div class="modal-table" tabindex="0" role="region" aria-label="Each corner over the bump"><table id="fc-corner-table">
+                <caption>{ "Each corner (this car)" }</caption>
+                <thead><tr><th scope="col">{ "Corner" }</th><th scope="col">{ "Compression (mm)" }</th><th scope="col">{ "Extension (mm)" }</th>
+                    <th scope="col">{ "Least tire force (N)" }</th><th scope="col">{ "Airborne (ms)" }</th></tr></thead>
+                <tbody>{ for corners }</tbody>
+            </table></div>
+        </>
+    }
+}

@@ -1,0 +1,105 @@
+// The full car on the page: its own bundle (model=full-car), the CLI's numbers (the seven
+// modes, the warp stiffness, the random road's roll with the coherence), the road input and the
+// bump's side moving the charts, the bars stiffening roll, the link, the downloads' keys, a bad
+// link value named; axe finds nothing at either width.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { serveDist, launch, waitForDraws, screenshot, axe, ROOT } from './harness.mjs';
+
+let server;
+let qcar;
+before(async () => {
+  server = await serveDist();
+  execFileSync('cargo', ['build', '-q', '--locked', '-p', 'qcar-cli'], { cwd: ROOT, stdio: 'inherit' });
+  qcar = (...args) => JSON.parse(execFileSync(join(ROOT, 'target', 'debug', 'qcar'), args, { cwd: ROOT, encoding: 'utf8' }));
+});
+after(async () => { await server?.close(); });
+
+const grab = async (page, sel) => {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.locator(sel).click()]);
+  return { name: d.suggestedFilename(), text: await readFile(await d.path(), 'utf8') };
+};
+const number = (s) => Number(s.replace(/[^0-9.eE+-].*$/, ''));
+const cells = (page, table) => page.locator(`${table} tbody tr`).evaluateAll((trs) =>
+  trs.map((tr) => [...tr.querySelectorAll('th, td')].map((c) => c.innerText.trim())));
+
+test('the full car: the CLI\'s modes, road inputs, a one-sided bump, the coherence, the link', async () => {
+  const modal = qcar('full-car', 'modal', '--json');
+  const random = qcar('full-car', 'random', '--json', '--coherence', 'independent', '--speed', '10');
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=full-car`);
+    await waitForDraws(page, '#fc-frf-chart');
+    assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Full car');
+    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)), ['modes', 'frf', 'bump', 'random']);
+    // Seven modes, the CLI's frequencies to the shown digits, the warp stiffness.
+    const rows = await cells(page, '#fc-modal-table');
+    assert.equal(rows.length, 7);
+    for (const [i, m] of modal.undamped.entries()) {
+      assert.ok(rows[i][0].startsWith(m.label), `${rows[i][0]} vs ${m.label}`);
+      assert.equal(number(rows[i][1]), Number(m.freq_hz.toPrecision(4)), m.label);
+    }
+    assert.match(await page.locator('#fc-warp').innerText(), new RegExp(`Warp stiffness ${Number(modal.warp_stiffness_n_per_m.toPrecision(4))}`));
+    // Anti-phase: roll, and the note says so; the link carries it.
+    await page.locator('#fc-frf-input').selectOption('anti-phase');
+    await page.waitForFunction(() => /roll the car/.test(document.getElementById('fc-frf-note')?.innerText ?? ''));
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('input') === 'anti-phase');
+    // A bar stiffens roll: the roll mode's frequency rises.
+    const rollHz = async () => number((await cells(page, '#fc-modal-table')).find((r) => r[0].startsWith('roll'))[1]);
+    const before = await rollHz();
+    await page.locator('.param-number[data-key="arb-front"]').fill('30000');
+    await page.locator('.param-number[data-key="arb-front"]').press('Enter');
+    await page.waitForFunction((b) => {
+      const r = [...document.querySelectorAll('#fc-modal-table tbody tr')].find((tr) => tr.querySelector('th').innerText.startsWith('roll'));
+      return r && Number(r.querySelectorAll('td')[0].innerText) > b;
+    }, before);
+    // A bump under the left wheels rolls the car; both sides do not.
+    await page.locator('#side').selectOption('left');
+    await page.locator('#fc-bump-table').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => Number(document.querySelector('#fc-bump-table [data-q="peak-roll"]')?.innerText) > 1);
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('side') === 'left');
+    // The random road: independent tracks, the CLI's roll at the default car.
+    await page.locator('.param-number[data-key="arb-front"]').fill('0');
+    await page.locator('.param-number[data-key="arb-front"]').press('Enter');
+    await page.locator('#fc-coherence').selectOption('independent');
+    await page.locator('#fc-random-table').scrollIntoViewIfNeeded();
+    const want = (random.rms.roll_rad * 1000).toFixed(2);
+    await page.waitForFunction((w) => document.querySelector('#fc-random-table [data-q="roll"]')?.innerText === w, String(Number(want)));
+    await waitForDraws(page, '#fc-coherence-chart');
+    // The downloads: the CLI's keys, made by the worker.
+    const rj = JSON.parse((await grab(page, '#random-panel .export button[data-export="JSON"]')).text);
+    assert.equal(rj.rms.coherence, 'independent');
+    assert.ok(['fl', 'fr', 'rl', 'rr'].every((c) => typeof rj.rms[c].travel_m === 'number'));
+    const bj = JSON.parse((await grab(page, '#bump-panel .export button[data-export="JSON"]')).text);
+    assert.equal(bj.road.side, 'left');
+    assert.ok(bj.metrics.peak_roll_rad > 1e-3 && 'fl' in bj.metrics, Object.keys(bj.metrics).join());
+    await screenshot(page, 'fullcar-1440');
+    assert.deepEqual(await axe(page), [], 'axe at 1440 px');
+    // A bad link value is named; the rest applies.
+    await page.goto(`${server.url}?model=full-car&ix=-5&side=up&arb-rear=12000`);
+    await page.locator('#notice').waitFor();
+    const notice = await page.locator('#notice').innerText();
+    assert.match(notice, /ix=-5/);
+    assert.match(notice, /side=up: allowed both, left, right/);
+    assert.equal(await page.locator('.param-number[data-key="arb-rear"]').inputValue(), '12000');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('the full car at a phone\'s width', async () => {
+  const { page, errors, close } = await launch({ width: 360, height: 800 });
+  try {
+    await page.goto(`${server.url}?model=full-car`);
+    await waitForDraws(page, '#fc-frf-chart');
+    await screenshot(page, 'fullcar-360');
+    assert.deepEqual(await axe(page), [], 'axe at 360 px');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
