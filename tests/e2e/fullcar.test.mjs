@@ -103,3 +103,32 @@ test('the full car at a phone\'s width', async () => {
     await close();
   }
 });
+
+test('an exercise on the full car: its quantities, a hidden value out of sight, its answer checked', async () => {
+  const ex = qcar('exercise', '--model', 'full-car', '--ask', 'roll-hz,peak-roll', '--side', 'left', '--hide', 'ix', '--show', 'frf,bump', '--json');
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}${ex.query}`);
+    await page.locator('#exercise-panel').waitFor();
+    assert.equal(await page.locator('.export button').count(), 0, 'no downloads in an exercise');
+    assert.equal(await page.locator('.param-number[data-key="ix"]').count(), 0, 'Ix hidden');
+    assert.deepEqual(await page.locator('.panel-slot').evaluateAll((s) => s.map((e) => e.dataset.panel)), ['frf', 'bump']);
+    await page.locator('#q1-answer').fill(ex.answers['roll-hz'].toFixed(4));
+    await page.locator('#q1-check').click();
+    await page.waitForFunction(() => document.getElementById('q1-verdict').innerText.startsWith('✔'));
+    await page.locator('#q2-answer').fill(String((ex.answers['peak-roll'] * 1.3).toFixed(2)));
+    await page.locator('#q2-check').click();
+    await page.waitForFunction(() => /too high/i.test(document.getElementById('q2-verdict').innerText));
+    // Make an exercise from the full car's own page: its quantities.
+    await page.goto(`${server.url}?model=full-car`);
+    const href = await page.locator('#make-exercise').getAttribute('href');
+    assert.match(href, /model=full-car&exercise=1&/);
+    await page.goto(href);
+    await page.locator('#author-panel').waitFor();
+    const asks = await page.locator('#author-q1 option').evaluateAll((os) => os.map((o) => o.value));
+    assert.ok(asks.includes('roll-hz') && asks.includes('warp-stiffness'), asks.join());
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});

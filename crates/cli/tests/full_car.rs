@@ -168,3 +168,15 @@ fn bad_input_is_named_with_its_range() {
         assert!(out.is_empty() && err.contains(needle), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn an_exercise_on_the_full_car_answers_with_its_analyses() {
+    let ex =
+        json(&["exercise", "--model", "full-car", "--ask", "warp-stiffness,roll-hz", "--arb-front", "20000", "--json"]);
+    let modal = json(&["full-car", "modal", "--json", "--arb-front", "20000"]);
+    assert_eq!(num(&ex["answers"]["warp-stiffness"]), num(&modal["warp_stiffness_n_per_m"]));
+    let roll =
+        modal["undamped"].as_array().and_then(|u| u.iter().find(|m| m["mode"] == "roll")).map(|m| num(&m["freq_hz"]));
+    assert_eq!(Some(num(&ex["answers"]["roll-hz"])), roll);
+    assert!(ex["query"].as_str().is_some_and(|q| q.starts_with("?model=full-car&exercise=1&")), "{}", ex["query"]);
+}

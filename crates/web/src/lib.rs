@@ -17,6 +17,7 @@ pub mod panic;
 pub mod perf;
 pub mod playback;
 pub mod publish;
+pub mod text;
 pub mod viewport;
 pub mod worker;
 

@@ -39,6 +39,7 @@ pub const EXERCISES: &[ExerciseModel] = &[
     registered::<half_car::HcExercise>(),
     registered::<quarter_car::ControlExercise>(),
     registered::<seat::SeatExercise>(),
+    registered::<full_car::FullCarExercise>(),
 ];
 
 /// Every exercise model's key, the default first.

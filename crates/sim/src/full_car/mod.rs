@@ -15,6 +15,7 @@
 
 pub mod car;
 pub mod coherence;
+pub mod exercise;
 pub mod export;
 pub mod linear;
 pub mod modal;

@@ -5,6 +5,7 @@
 
 pub mod args;
 pub mod cli;
+pub mod exercise;
 mod output;
 
 use clap::{Arg, ArgMatches, Command};
@@ -18,6 +19,7 @@ use crate::Failure;
 use crate::matches::{Format, UsageError};
 use crate::model::{CliModel, write_svg};
 use args::FullCarCommand;
+pub use exercise::FullCarExercise;
 
 impl CliModel for FullCar {
     const ABOUT: &'static str = "The full car: heave, pitch and roll on four corners, anti-roll bars, a two-track road: modal, frf, bump, random, plot";

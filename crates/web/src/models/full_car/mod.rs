@@ -82,7 +82,7 @@ impl Page for FullCarPage {
     const RENDER_NAME: &'static str = "full-car-app";
     const CONTROLS_EXAMPLE: &'static str = "e.g. arb-front, arb-rear, speed";
     const BASELINE_NOTE: &'static str = "Baseline pinned: the pinned car drawn dashed on the frequency response and over the bump (the same road, speed and side), a second column in the modes, bump and random-road tables.";
-    const EXERCISE_LINK: &'static [(&'static str, &'static str)] = &[];
+    const EXERCISE_LINK: &'static [(&'static str, &'static str)] = <FullCar as qcar_sim::exercise::Subject>::LINK;
 
     type Panel = FullCarPanel;
     type State = FullCarState;
@@ -187,7 +187,24 @@ impl Page for FullCarPage {
     }
 }
 
-/// Starts the full car's page.
+impl crate::exercise::ExercisePage for FullCarPage {
+    type S = FullCar;
+
+    fn case(s: &FullCarState) -> qcar_sim::full_car::exercise::Case {
+        qcar_sim::full_car::exercise::Case { input: s.input, class: s.class, coherence: s.coherence, seat: s.seat }
+    }
+
+    fn with_case(s: &FullCarState, c: &qcar_sim::full_car::exercise::Case) -> FullCarState {
+        FullCarState { input: c.input, class: c.class, coherence: c.coherence, seat: c.seat, ..s.clone() }
+    }
+}
+
+/// Starts the full car's page (its exercises are their own bundle).
 pub fn start() {
     crate::page::start::<FullCarPage>();
+}
+
+/// Starts the full car's page in its exercise mode.
+pub fn start_exercise() {
+    crate::exercise::start::<FullCarPage>();
 }

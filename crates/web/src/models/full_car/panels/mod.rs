@@ -10,6 +10,7 @@ pub mod random;
 use qcar_sim::full_car::FullCar;
 
 use crate::export::kmh_text;
+pub use crate::text::{fixed as n, num, sig3 as sig};
 
 /// A panel of the full car's page.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,10 +57,6 @@ impl crate::page::PanelKind for FullCarPanel {
     }
 }
 
-fn num(x: f64) -> String {
-    qcar_plot::ticks::format_number(x)
-}
-
 /// A download's file stem for `car`.
 pub fn car_stem(car: &FullCar) -> String {
     format!(
@@ -88,17 +85,6 @@ pub fn car_caption(car: &FullCar, speed_m_per_s: f64) -> String {
         num(car.rear.spring_rate_n_per_m),
         kmh_text(speed_m_per_s)
     )
-}
-
-/// `x · scale` to `digits` decimals.
-pub fn n(x: f64, scale: f64, digits: i32) -> String {
-    let f = 10f64.powi(digits);
-    qcar_plot::ticks::format_number((x * scale * f).round() / f)
-}
-
-/// Three significant digits.
-pub fn sig(x: f64) -> String {
-    qcar_plot::ticks::format_sig(x, 3)
 }
 
 /// A download of the data set `what` of `state`, made on the page when clicked (`super::data`).

@@ -12,6 +12,7 @@ pub mod random;
 use qcar_sim::seat::SeatCar;
 
 use crate::export::kmh_text;
+pub use crate::text::{fixed as n, num, sig3 as sig};
 
 /// A seat-car panel (the ids `<key>-panel` the page's index links to).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,10 +64,6 @@ impl crate::page::PanelKind for SeatPanel {
     }
 }
 
-fn num(x: f64) -> String {
-    qcar_plot::ticks::format_number(x)
-}
-
 /// What a download's name says of the car: `seat-k20000-c800-rigid75`.
 pub fn car_stem(car: &SeatCar) -> String {
     format!(
@@ -98,17 +95,6 @@ pub fn car_caption(car: &SeatCar, speed_m_per_s: f64) -> String {
         num((car.occupant_kg() * 10.0).round() / 10.0),
         kmh_text(speed_m_per_s)
     )
-}
-
-/// A number to `digits` decimals.
-pub fn n(x: f64, scale: f64, digits: i32) -> String {
-    let f = 10f64.powi(digits);
-    qcar_plot::ticks::format_number((x * scale * f).round() / f)
-}
-
-/// A number to 3 significant digits.
-pub fn sig(x: f64) -> String {
-    qcar_plot::ticks::format_sig(x, 3)
 }
 
 /// The download of data set `what` of `state` (made by the worker from its link).
