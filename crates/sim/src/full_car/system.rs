@@ -12,7 +12,6 @@
 //! ```
 
 use super::car::{FullCar, Wheel};
-use super::modal::full_car_modes;
 use crate::corner::metrics::{CORNER_TRACKS, CornerMotion, corner_track_kinds, corner_track_value};
 use crate::corner::{CORNER_SWITCH_GROUP, CORNER_SWITCHES, Corner, CornerForces};
 use crate::half_car::Axle;
@@ -171,7 +170,10 @@ pub struct System<'a> {
 impl<'a> System<'a> {
     /// The full car with `road` under the side its `side` names (the other flat), at speed V.
     pub fn new(car: &FullCar, road: &'a dyn Road, speed_m_per_s: f64) -> Self {
-        let omegas: Vec<f64> = full_car_modes(car).undamped.iter().map(|m| m.omega_rad_s).collect();
+        // The undamped modes only (the periods bound the step): not the damped roots, the names or
+        // the warp stiffness, which a run does not need.
+        let linear = super::linear::frf_system(car, 10.0, super::linear::Input::InPhase, (0.0, 0.0));
+        let omegas: Vec<f64> = crate::modal::undamped(&linear).iter().map(|m| m.omega_rad_s).collect();
         let (lo, hi) = omegas.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), w| (lo.min(*w), hi.max(*w)));
         let tau = std::f64::consts::TAU;
         let mut layout = Layout::new();
