@@ -99,3 +99,26 @@ pub fn running_note(id: &str, what: &str, fraction: f64, on_cancel: Callback<Mou
         </p>
     }
 }
+
+/// The "Chart" menu of a model's bump charts (a table of descriptions, `qcar_plot::traces`),
+/// `chart` chosen; `on_chart` hears the key of the one chosen.
+pub fn trace_chart_select(
+    id: &'static str,
+    charts: &'static [qcar_plot::TraceChart],
+    chart: &'static str,
+    on_chart: &Callback<&'static str>,
+) -> Html {
+    let cb = on_chart.clone();
+    let onchange = Callback::from(move |e: Event| {
+        if let Some(c) = qcar_plot::chart_of(charts, &crate::dom::select_value(&e)) {
+            cb.emit(c.key);
+        }
+    });
+    html! {
+        <label class="row">{ "Chart " }
+            <select {id} {onchange}>
+                { for charts.iter().map(|c| html! { <option value={c.key} selected={c.key == chart}>{ c.title }</option> }) }
+            </select>
+        </label>
+    }
+}

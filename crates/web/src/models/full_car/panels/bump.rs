@@ -14,7 +14,7 @@ use super::super::state::FullCarState;
 use super::{car_caption, car_stem, data_of, n};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
-use crate::dom::select_value;
+use crate::components::form::trace_chart_select;
 use crate::page::cache::Shared;
 use crate::page::runs::{Runs, use_runs};
 
@@ -55,14 +55,6 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
         |i, car| FullCarBumpInput { car: FullCar { side: i.car.side, ..*car }, ..*i },
         run,
     );
-    let on_chart = {
-        let cb = props.on_chart.clone();
-        Callback::from(move |e: Event| {
-            if let Some(c) = qcar_plot::chart_of(&qcar_plot::full_car::BUMP_CHARTS, &select_value(&e)) {
-                cb.emit(c.key);
-            }
-        })
-    };
     let chart = props.chart;
     let error = error.map(|e| html! { <div class="notice" role="alert" id="fc-bump-error">{ e }</div> });
     let body = match shown {
@@ -77,13 +69,7 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
                 match props.input.car.side { qcar_sim::full_car::Side::Both => "both sides", qcar_sim::full_car::Side::Left => "the left wheels (the right track flat)", qcar_sim::full_car::Side::Right => "the right wheels (the left track flat)" }
             ) }</p>
             { for error }
-            <label class="row">{ "Chart " }
-                <select id="fc-bump-chart" onchange={on_chart}>
-                    { for qcar_plot::full_car::BUMP_CHARTS.iter().map(|c| html! {
-                        <option value={c.key} selected={c.key == chart}>{ c.title }</option>
-                    }) }
-                </select>
-            </label>
+            { trace_chart_select("fc-bump-chart", &qcar_plot::full_car::BUMP_CHARTS, chart, &props.on_chart) }
             { body }
             { teaching("What the anti-roll bars trade", html! {
                 <p>{ "A bar resists only the difference of an axle's two travels: it stiffens roll in a corner and on a one-sided bump it carries the struck wheel's push across to the other side and into the body. Stiffer bars: less roll angle in a turn, more roll acceleration (a harsher head toss) over one-sided bumps. Try the bump under the left wheels with the bars at 0 and at 40 000 N·m/rad." }</p>

@@ -17,8 +17,8 @@ use super::super::state::SeatState;
 use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
+use crate::components::form::trace_chart_select;
 use crate::components::player::{player_controls, seek, use_player};
-use crate::dom::select_value;
 use crate::page::cache::Shared;
 use crate::page::runs::{Runs, use_runs};
 
@@ -67,24 +67,8 @@ pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
     crate::perf::count_render("seat-bump-panel");
     let Runs { input, shown, base, error } =
         use_runs(props.input, props.baseline, |i, car| SeatBumpInput { car: *car, ..*i }, run);
-    let on_chart = {
-        let cb = props.on_chart.clone();
-        Callback::from(move |e: Event| {
-            if let Some(c) = qcar_plot::chart_of(&qcar_plot::seat::BUMP_CHARTS, &select_value(&e)) {
-                cb.emit(c.key);
-            }
-        })
-    };
     let chart = props.chart;
-    let select = html! {
-        <label class="row">{ "Chart " }
-            <select id="seat-bump-chart" onchange={on_chart}>
-                { for qcar_plot::seat::BUMP_CHARTS.iter().map(|c| html! {
-                    <option value={c.key} selected={c.key == chart}>{ c.title }</option>
-                }) }
-            </select>
-        </label>
-    };
+    let select = trace_chart_select("seat-bump-chart", &qcar_plot::seat::BUMP_CHARTS, chart, &props.on_chart);
     let error = error.map(|e| html! { <div class="notice" role="alert" id="seat-bump-error">{ e }</div> });
     let body = match shown {
         None => html! {},
