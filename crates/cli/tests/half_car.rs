@@ -90,6 +90,25 @@ fn frf_shows_the_wheelbase_filtering_nulls() {
 }
 
 #[test]
+fn frf_lists_resonances_not_the_lobes_between_the_nulls() {
+    // At 10 m/s the heave curve has a lobe every V/L = 4 Hz up to 100 Hz; the peaks listed are
+    // the car's resonances (docs/model.md, "Resonances, not lobes"): body and wheel, each near
+    // a natural frequency of `qcar half-car modal`.
+    let v = json(&["half-car", "frf", "--json", "--speed", "10"]);
+    let modes = json(&["half-car", "modal", "--json"]);
+    let freqs: Vec<f64> = modes["undamped"].as_array().expect("modes").iter().map(|m| num(&m["freq_hz"])).collect();
+    let peaks = v["peaks"].as_array().expect("peaks");
+    let heave: Vec<f64> = peaks.iter().filter(|p| p["output"] == "heave").map(|p| num(&p["freq_hz"])).collect();
+    assert!(!heave.is_empty() && heave.len() <= 4, "heave peaks {heave:?}");
+    for p in peaks {
+        let f = num(&p["freq_hz"]);
+        assert!(freqs.iter().any(|m| (f / m - 1.0).abs() < 0.3), "{p} near none of {freqs:?}");
+    }
+    let (_, text, _) = qcar(&["half-car", "frf", "--speed", "10"]);
+    assert!(text.contains("Resonances: the maxima of each output's envelope"), "{text}");
+}
+
+#[test]
 fn random_gives_both_axles_and_the_seat() {
     let v = json(&["half-car", "random", "--json", "--class", "D", "--seat", "-0.5"]);
     assert_eq!(v["road_class"], "D");

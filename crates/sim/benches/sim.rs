@@ -95,6 +95,15 @@ mod benches {
         bencher.bench(|| qcar_sim::half_car::frequency_response(divan::black_box(&car), 20.0, 0.0, &grid));
     }
 
+    /// What the half car's page draws on a slider move: the curves without the resonances.
+    #[divan::bench]
+    fn half_car_frf_curves_1000_points(bencher: divan::Bencher) {
+        let car = qcar_sim::half_car::HalfCar::default();
+        let grid = FrequencyGrid::log_hz(0.1, 100.0, 1000).expect("valid grid");
+        bencher
+            .bench(|| qcar_sim::frf::curves(&qcar_sim::half_car::frf_system(divan::black_box(&car), 20.0, 0.0), &grid));
+    }
+
     /// The half car's four modes, named, and the flat-ride card.
     #[divan::bench]
     fn half_car_modal_and_flat_ride(bencher: divan::Bencher) {

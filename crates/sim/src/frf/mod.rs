@@ -38,6 +38,8 @@ pub fn solve<const D: usize>(mut a: [[Complex<f64>; D]; D], mut b: [Complex<f64>
         z[1] = (a[0][0] * b[1] - a[1][0] * b[0]) * inv;
         return z;
     }
+    // The pivots' reciprocals, kept for the back-substitution (a product, not a quotient).
+    let mut inverse = [Complex::new(0.0, 0.0); D];
     for col in 0..D {
         let mut pivot = col;
         for row in col + 1..D {
@@ -48,6 +50,7 @@ pub fn solve<const D: usize>(mut a: [[Complex<f64>; D]; D], mut b: [Complex<f64>
         a.swap(col, pivot);
         b.swap(col, pivot);
         let inv = a[col][col].inv();
+        inverse[col] = inv;
         for row in col + 1..D {
             let f = a[row][col] * inv;
             if f.re == 0.0 && f.im == 0.0 {
@@ -67,9 +70,106 @@ pub fn solve<const D: usize>(mut a: [[Complex<f64>; D]; D], mut b: [Complex<f64>
         for k in row + 1..D {
             sum -= a[row][k] * z[k];
         }
-        z[row] = sum / a[row][row];
+        z[row] = sum * inverse[row];
     }
     z
+}
+
+/// A dynamic stiffness factored once for several right-hand sides (the inputs of each delay
+/// group, a response and its slope): the operations of [`solve`] in its order, so each
+/// solution is the one [`solve`] gives, to the bit.
+struct Factored<const D: usize> {
+    /// The eliminated matrix: U on and above the diagonal, the multipliers below.
+    lu: [[Complex<f64>; D]; D],
+    /// The row swapped into each column's place.
+    pivot: [usize; D],
+    /// The pivots' reciprocals.
+    inverse: [Complex<f64>; D],
+    /// The matrix itself (a 2 × 2 system is solved by Cramer's rule, as [`solve`] does).
+    a: [[Complex<f64>; D]; D],
+}
+
+impl<const D: usize> Factored<D> {
+    fn new(a: [[Complex<f64>; D]; D]) -> Self {
+        let mut lu = a;
+        let mut pivot = [0; D];
+        let mut inverse = [Complex::new(0.0, 0.0); D];
+        if D != 2 {
+            for col in 0..D {
+                let mut p = col;
+                for row in col + 1..D {
+                    if lu[row][col].norm_sqr() > lu[p][col].norm_sqr() {
+                        p = row;
+                    }
+                }
+                // The rows' unreduced parts only: the multipliers of earlier columns stay
+                // where they were made, as `solve` applies them in its order.
+                for k in col..D {
+                    let v = lu[col][k];
+                    lu[col][k] = lu[p][k];
+                    lu[p][k] = v;
+                }
+                pivot[col] = p;
+                let inv = lu[col][col].inv();
+                inverse[col] = inv;
+                for row in col + 1..D {
+                    let f = lu[row][col] * inv;
+                    lu[row][col] = f;
+                    if f.re == 0.0 && f.im == 0.0 {
+                        continue;
+                    }
+                    for k in col + 1..D {
+                        let v = lu[col][k];
+                        lu[row][k] -= f * v;
+                    }
+                }
+            }
+        }
+        Factored { lu, pivot, inverse, a }
+    }
+
+    fn solve(&self, mut b: [Complex<f64>; D]) -> [Complex<f64>; D] {
+        if D == 2 {
+            return solve(self.a, b);
+        }
+        for col in 0..D {
+            b.swap(col, self.pivot[col]);
+            for row in col + 1..D {
+                let f = self.lu[row][col];
+                if f.re == 0.0 && f.im == 0.0 {
+                    continue;
+                }
+                let v = b[col];
+                b[row] -= f * v;
+            }
+        }
+        let mut z = [Complex::new(0.0, 0.0); D];
+        for row in (0..D).rev() {
+            let mut sum = b[row];
+            for k in row + 1..D {
+                sum -= self.lu[row][k] * z[k];
+            }
+            z[row] = sum * self.inverse[row];
+        }
+        z
+    }
+}
+
+/// A complex D × D matrix.
+type Matrix<const D: usize> = [[Complex<f64>; D]; D];
+
+/// The dynamic stiffness A = K − ω²M + iωC of `sys` and its derivative A′ = −2ωM + iC.
+fn stiffness<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omega: f64) -> (Matrix<D>, Matrix<D>) {
+    let w2 = omega * omega;
+    let mut a = [[Complex::new(0.0, 0.0); D]; D];
+    let mut da = a;
+    for i in 0..D {
+        for j in 0..D {
+            a[i][j] = Complex::new(sys.k[i][j] - w2 * sys.m[i][j], omega * sys.c[i][j]);
+            da[i][j] = Complex::new(-2.0 * omega * sys.m[i][j], sys.c[i][j]);
+        }
+    }
+    (a, da)
 }
 
 /// The response of every degree of freedom at ω (rad/s) to a unit road displacement.
@@ -90,13 +190,22 @@ fn dof_response_to<const D: usize, const R: usize>(
             *v = Complex::new(sys.k[i][j] - w2 * sys.m[i][j], omega * sys.c[i][j]);
         }
     }
+    solve(a, forcing(sys, omega, u))
+}
+
+/// The road's force on each degree of freedom at ω for the inputs `u`: (B_d + iωB_v) u.
+fn forcing<const D: usize, const R: usize>(
+    sys: &LinearSystem<D, R>,
+    omega: f64,
+    u: &[Complex<f64>; R],
+) -> [Complex<f64>; D] {
     let mut b = [Complex::new(0.0, 0.0); D];
     for (i, bi) in b.iter_mut().enumerate() {
         for (j, uj) in u.iter().enumerate() {
             *bi += Complex::new(sys.b_disp[i][j], omega * sys.b_vel[i][j]) * uj;
         }
     }
-    solve(a, b)
+    b
 }
 
 /// Each road input at ω: e^(−iωτ_j).
@@ -112,22 +221,85 @@ pub fn transfers<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omega
 }
 
 fn transfers_into<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omega: f64, out: &mut [Complex<f64>]) {
+    transfers_with(sys, &Rows::of(sys), omega, out);
+}
+
+/// The outputs' nonzero coefficients, gathered once for a sweep: an output reads one to three
+/// of the degrees of freedom, and skipping the rest is a third of a frequency's work.
+struct Rows {
+    /// Per output: (degree of freedom, disp, vel, acc) where any is nonzero.
+    dof: Vec<Vec<(usize, f64, f64, f64)>>,
+    /// Per output: (road input, road, road_vel) where either is nonzero.
+    road: Vec<Vec<(usize, f64, f64)>>,
+}
+
+impl Rows {
+    fn of<const D: usize, const R: usize>(sys: &LinearSystem<D, R>) -> Self {
+        let dof = sys
+            .outputs
+            .iter()
+            .map(|o| {
+                (0..D)
+                    .filter(|&i| o.disp[i] != 0.0 || o.vel[i] != 0.0 || o.acc[i] != 0.0)
+                    .map(|i| (i, o.disp[i], o.vel[i], o.acc[i]))
+                    .collect()
+            })
+            .collect();
+        let road = sys
+            .outputs
+            .iter()
+            .map(|o| {
+                (0..R)
+                    .filter(|&j| o.road[j] != 0.0 || o.road_vel[j] != 0.0)
+                    .map(|j| (j, o.road[j], o.road_vel[j]))
+                    .collect()
+            })
+            .collect();
+        Rows { dof, road }
+    }
+}
+
+/// Every output's transfer function at ω into `out`, with `rows` gathered from `sys`.
+fn transfers_with<const D: usize, const R: usize>(
+    sys: &LinearSystem<D, R>,
+    rows: &Rows,
+    omega: f64,
+    out: &mut [Complex<f64>],
+) {
     let u = road_inputs(sys, omega);
     let z = dof_response_to(sys, omega, &u);
+    outputs_from(rows, omega, &z, &u, out);
+}
+
+/// [`transfers_with`] with the dynamic stiffness at ω factored (`f`).
+fn transfers_factored<const D: usize, const R: usize>(
+    sys: &LinearSystem<D, R>,
+    rows: &Rows,
+    omega: f64,
+    f: &Factored<D>,
+    out: &mut [Complex<f64>],
+) {
+    let u = road_inputs(sys, omega);
+    let z = f.solve(forcing(sys, omega, &u));
+    outputs_from(rows, omega, &z, &u, out);
+}
+
+/// Every output from the degrees of freedom `z` and the road inputs `u` at ω.
+fn outputs_from<const D: usize, const R: usize>(
+    rows: &Rows,
+    omega: f64,
+    z: &[Complex<f64>; D],
+    u: &[Complex<f64>; R],
+    out: &mut [Complex<f64>],
+) {
     let w2 = omega * omega;
-    for (h, o) in out.iter_mut().zip(&sys.outputs) {
+    for ((h, dof), road) in out.iter_mut().zip(&rows.dof).zip(&rows.road) {
         let mut sum = Complex::new(0.0, 0.0);
-        for i in 0..D {
-            let c = Complex::new(o.disp[i] - w2 * o.acc[i], omega * o.vel[i]);
-            if c.re != 0.0 || c.im != 0.0 {
-                sum += c * z[i];
-            }
+        for &(i, d, v, a) in dof {
+            sum += Complex::new(d - w2 * a, omega * v) * z[i];
         }
-        for j in 0..R {
-            let c = Complex::new(o.road[j], omega * o.road_vel[j]);
-            if c.re != 0.0 || c.im != 0.0 {
-                sum += c * u[j];
-            }
+        for &(j, r, rv) in road {
+            sum += Complex::new(r, omega * rv) * u[j];
         }
         *h = sum;
     }
@@ -135,7 +307,24 @@ fn transfers_into<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omeg
 
 /// One output's transfer function at ω (rad/s).
 pub fn transfer<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, output: usize, omega: f64) -> Complex<f64> {
-    transfers(sys, omega)[output]
+    let u = road_inputs(sys, omega);
+    let z = dof_response_to(sys, omega, &u);
+    let o = &sys.outputs[output];
+    let w2 = omega * omega;
+    let mut sum = Complex::new(0.0, 0.0);
+    for i in 0..D {
+        let c = Complex::new(o.disp[i] - w2 * o.acc[i], omega * o.vel[i]);
+        if c.re != 0.0 || c.im != 0.0 {
+            sum += c * z[i];
+        }
+    }
+    for j in 0..R {
+        let c = Complex::new(o.road[j], omega * o.road_vel[j]);
+        if c.re != 0.0 || c.im != 0.0 {
+            sum += c * u[j];
+        }
+    }
+    sum
 }
 
 /// One output's response over the grid.
@@ -246,17 +435,22 @@ pub fn transfer_and_slope<const D: usize, const R: usize>(
     k: usize,
     omega: f64,
 ) -> (Complex<f64>, Complex<f64>) {
+    let (a, da) = stiffness(sys, omega);
+    transfer_and_slope_with(sys, k, omega, &Factored::new(a), &da)
+}
+
+/// [`transfer_and_slope`] with the dynamic stiffness at ω factored (`f`) and its derivative
+/// `da`: the inputs of `sys` may be one delay group of a system with that stiffness.
+fn transfer_and_slope_with<const D: usize, const R: usize>(
+    sys: &LinearSystem<D, R>,
+    k: usize,
+    omega: f64,
+    f: &Factored<D>,
+    da: &[[Complex<f64>; D]; D],
+) -> (Complex<f64>, Complex<f64>) {
     let zero = Complex::new(0.0, 0.0);
     let i1 = Complex::new(0.0, 1.0);
     let w2 = omega * omega;
-    let mut a = [[zero; D]; D];
-    let mut da = [[zero; D]; D];
-    for i in 0..D {
-        for j in 0..D {
-            a[i][j] = Complex::new(sys.k[i][j] - w2 * sys.m[i][j], omega * sys.c[i][j]);
-            da[i][j] = Complex::new(-2.0 * omega * sys.m[i][j], sys.c[i][j]);
-        }
-    }
     let u = road_inputs(sys, omega);
     let du: [Complex<f64>; R] = core::array::from_fn(|j| -i1 * sys.delays_s[j] * u[j]);
     let mut b = [zero; D];
@@ -268,14 +462,14 @@ pub fn transfer_and_slope<const D: usize, const R: usize>(
             db[i] += i1 * sys.b_vel[i][j] * u[j] + bj * du[j];
         }
     }
-    let z = solve(a, b);
+    let z = f.solve(b);
     let mut rhs = db;
     for i in 0..D {
         for j in 0..D {
             rhs[i] -= da[i][j] * z[j];
         }
     }
-    let dz = solve(a, rhs);
+    let dz = f.solve(rhs);
     let o = &sys.outputs[k];
     let (mut h, mut dh) = (zero, zero);
     for i in 0..D {
@@ -316,17 +510,225 @@ fn refine_peak<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, k: usiz
     Peak { output: sys.outputs[k].key.to_string(), freq_hz: omega / std::f64::consts::TAU, omega_rad_s: omega, mag }
 }
 
-/// Evaluates every output of `sys` over the grid and locates their peaks.
+/// Evaluates every output of `sys` over the grid and locates its resonances.
+///
+/// With every road input at one delay (the quarter car, the seat, a control law) a resonance is
+/// an interior local maximum of the magnitude, refined ([`refine_peak`]). With inputs at
+/// several delays (a wheelbase, the rear wheels behind the front ones) most local maxima of a
+/// curve are lobes of the inputs' interference, as many as the delay fits periods into the
+/// grid, not resonances: there the resonances are the maxima of the envelope
+/// E(ω) = Σ_g |H_g(ω)|, H_g the output's response to the inputs of delay group g alone (what the
+/// output reaches where the delays bring the groups into phase, the curve's upper bound),
+/// refined, with `mag` the envelope's value ([`refine_envelope_peak`]).
 pub fn frequency_response<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, grid: &FrequencyGrid) -> Frf {
     let mut frf = curves(sys, grid);
-    for (k, curve) in frf.curves.iter().enumerate() {
-        for (i, m) in curve.mag.windows(3).enumerate() {
+    frf.peaks = resonances(sys, &frf, None);
+    frf
+}
+
+/// The resonances of `frf` (the curves of `sys`, from [`curves`]), as [`frequency_response`]
+/// finds them: of every output, or of the output `only` alone (a page's one number).
+pub fn resonances<const D: usize, const R: usize>(
+    sys: &LinearSystem<D, R>,
+    frf: &Frf,
+    only: Option<&str>,
+) -> Vec<Peak> {
+    let freqs = &frf.freq_hz;
+    let wanted = |k: usize| only.is_none_or(|key| sys.outputs[k].key == key);
+    let mut peaks = Vec::new();
+    let groups = delay_groups(sys);
+    if groups.len() <= 1 {
+        for (k, curve) in frf.curves.iter().enumerate().filter(|(k, _)| wanted(*k)) {
+            for (i, m) in curve.mag.windows(3).enumerate() {
+                if m[1] > m[0] && m[1] >= m[2] {
+                    peaks.push(refine_peak(sys, k, freqs[i], freqs[i + 2]));
+                }
+            }
+        }
+        return peaks;
+    }
+    // The envelope has no lobes: its maxima are found on every `stride`-th point of the grid,
+    // at least 60 a decade (a resonance's half-power band is wider than that step, 3.9 %, for
+    // any damping ratio above 2 %), each then refined between its neighbours.
+    let stride = envelope_stride(freqs);
+    let coarse: Vec<f64> = freqs.iter().copied().step_by(stride).collect();
+    let envelope = Envelope::of(&groups, &coarse);
+    let null = null_outputs(sys, freqs);
+    for (k, e) in envelope.values.iter().enumerate() {
+        if null[k] || !wanted(k) {
+            continue;
+        }
+        for (i, m) in e.windows(3).enumerate() {
             if m[1] > m[0] && m[1] >= m[2] {
-                frf.peaks.push(refine_peak(sys, k, grid.freq_hz()[i], grid.freq_hz()[i + 2]));
+                peaks.push(refine_envelope_peak(&groups, k, coarse[i], coarse[i + 2]));
             }
         }
     }
-    frf
+    peaks
+}
+
+/// Every how many points of `freqs` the envelope is sampled: as many as leave 60 a decade.
+fn envelope_stride(freqs: &[f64]) -> usize {
+    let (Some(&lo), Some(&hi)) = (freqs.first(), freqs.last()) else { return 1 };
+    let decades = (hi / lo).log10();
+    if decades.is_nan() || decades <= 0.0 || freqs.len() < 3 {
+        return 1;
+    }
+    let per_decade = (freqs.len() - 1) as f64 / decades;
+    ((per_decade / 60.0).floor() as usize).max(1)
+}
+
+/// The inputs of `sys` grouped by their delay: one system per distinct delay, carrying that
+/// group's inputs alone with their delay removed (a common phase e^(−iωτ) leaves every
+/// magnitude as it is).
+fn delay_groups<const D: usize, const R: usize>(sys: &LinearSystem<D, R>) -> Vec<LinearSystem<D, R>> {
+    let mut delays: Vec<f64> = Vec::with_capacity(R);
+    for &tau in &sys.delays_s {
+        if !delays.contains(&tau) {
+            delays.push(tau);
+        }
+    }
+    if delays.len() <= 1 {
+        return Vec::new();
+    }
+    delays
+        .iter()
+        .map(|&tau| {
+            let mut g = sys.clone();
+            for j in 0..R {
+                if sys.delays_s[j] != tau {
+                    for i in 0..D {
+                        g.b_disp[i][j] = 0.0;
+                        g.b_vel[i][j] = 0.0;
+                    }
+                    for o in &mut g.outputs {
+                        o.road[j] = 0.0;
+                        o.road_vel[j] = 0.0;
+                    }
+                }
+                g.delays_s[j] = 0.0;
+            }
+            g
+        })
+        .collect()
+}
+
+/// Which outputs the inputs cancel in exactly (the roll of a car whose tracks are in phase):
+/// those whose envelope is at rounding level, below 1e-9 of the sum of every single input's
+/// |H_j|, at each of about twenty frequencies of the grid. Such a curve is rounding noise, and
+/// its maxima are no resonances.
+fn null_outputs<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, freqs: &[f64]) -> Vec<bool> {
+    let singles: Vec<LinearSystem<D, R>> = (0..R)
+        .map(|j| {
+            let mut g = sys.clone();
+            g.delays_s = [0.0; R];
+            for l in (0..R).filter(|&l| l != j) {
+                for i in 0..D {
+                    g.b_disp[i][l] = 0.0;
+                    g.b_vel[i][l] = 0.0;
+                }
+                for o in &mut g.outputs {
+                    o.road[l] = 0.0;
+                    o.road_vel[l] = 0.0;
+                }
+            }
+            g
+        })
+        .collect();
+    let n_out = sys.outputs.len();
+    let mut null = vec![true; n_out];
+    let (mut h, mut gross) = (vec![Complex::new(0.0, 0.0); n_out], vec![0.0; n_out]);
+    let (rows, single_rows): (Rows, Vec<Rows>) = (Rows::of(sys), singles.iter().map(Rows::of).collect());
+    for &f in freqs.iter().step_by(freqs.len().div_ceil(20).max(1)) {
+        let omega = f * std::f64::consts::TAU;
+        envelope_into(&singles, &single_rows, omega, &mut h, &mut gross);
+        transfers_with(sys, &rows, omega, &mut h);
+        for ((n, v), g) in null.iter_mut().zip(&h).zip(&gross) {
+            *n &= v.norm() <= 1e-9 * g;
+        }
+    }
+    null
+}
+
+/// Every output's envelope Σ_g |H_g| over a grid (one row per output).
+struct Envelope {
+    values: Vec<Vec<f64>>,
+}
+
+impl Envelope {
+    fn of<const D: usize, const R: usize>(groups: &[LinearSystem<D, R>], freqs: &[f64]) -> Self {
+        let n_out = groups.first().map_or(0, |g| g.outputs.len());
+        let mut values = vec![Vec::with_capacity(freqs.len()); n_out];
+        let mut h = vec![Complex::new(0.0, 0.0); n_out];
+        let mut sum = vec![0.0; n_out];
+        let rows: Vec<Rows> = groups.iter().map(Rows::of).collect();
+        for &f in freqs {
+            envelope_into(groups, &rows, f * std::f64::consts::TAU, &mut h, &mut sum);
+            for (row, &v) in values.iter_mut().zip(&sum) {
+                row.push(v);
+            }
+        }
+        Envelope { values }
+    }
+}
+
+/// Every output's envelope at ω into `sum` (`h`: scratch).
+fn envelope_into<const D: usize, const R: usize>(
+    groups: &[LinearSystem<D, R>],
+    rows: &[Rows],
+    omega: f64,
+    h: &mut [Complex<f64>],
+    sum: &mut [f64],
+) {
+    sum.fill(0.0);
+    let Some(first) = groups.first() else { return };
+    let f = Factored::new(stiffness(first, omega).0);
+    for (g, rows) in groups.iter().zip(rows) {
+        transfers_factored(g, rows, omega, &f, h);
+        for (s, v) in sum.iter_mut().zip(h.iter()) {
+            *s += v.norm_sqr().sqrt();
+        }
+    }
+}
+
+/// The maximum of output `k`'s envelope E = Σ_g |H_g| between the grid points `lo_hz` and
+/// `hi_hz`: the zero of its slope dE/dω = Σ_g Re(H̄_g H′_g)/|H_g| ([`transfer_and_slope`] of
+/// each group), positive below the peak and negative above, by the Illinois method to 1e-13 of
+/// the frequency as [`refine_peak`] does; where the slope does not change sign across the
+/// bracket, Brent's search in log ω.
+fn refine_envelope_peak<const D: usize, const R: usize>(
+    groups: &[LinearSystem<D, R>],
+    k: usize,
+    lo_hz: f64,
+    hi_hz: f64,
+) -> Peak {
+    // The groups share the dynamic stiffness: one factorisation per frequency for all.
+    let slope = |w: f64| {
+        let (a, da) = stiffness(&groups[0], w);
+        let f = Factored::new(a);
+        groups
+            .iter()
+            .map(|g| {
+                let (h, dh) = transfer_and_slope_with(g, k, w, &f, &da);
+                let n = h.norm();
+                if n > 0.0 { (h.conj() * dh).re / n } else { 0.0 }
+            })
+            .sum::<f64>()
+    };
+    let envelope = |w: f64| groups.iter().map(|g| transfer(g, k, w).norm()).sum::<f64>();
+    let (lo, hi) = (lo_hz * std::f64::consts::TAU, hi_hz * std::f64::consts::TAU);
+    let (g_lo, g_hi) = (slope(lo), slope(hi));
+    let omega = if g_lo > 0.0 && g_hi < 0.0 {
+        crate::numeric::illinois_to(slope, lo, hi, g_lo, g_hi, 1e-13 * hi)
+    } else {
+        brent_max(|lw: f64| envelope(lw.exp()), lo.ln(), hi.ln(), 1e-9).0.exp()
+    };
+    Peak {
+        output: groups[0].outputs[k].key.to_string(),
+        freq_hz: omega / std::f64::consts::TAU,
+        omega_rad_s: omega,
+        mag: envelope(omega),
+    }
 }
 
 /// Every output of `sys` over the grid, without the peak search (`peaks` empty): for a chart,
@@ -344,8 +746,9 @@ pub fn curves<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, grid: &F
         })
         .collect();
     let mut h = vec![Complex::new(0.0, 0.0); sys.outputs.len()];
+    let rows = Rows::of(sys);
     for &f in grid.freq_hz() {
-        transfers_into(sys, f * std::f64::consts::TAU, &mut h);
+        transfers_with(sys, &rows, f * std::f64::consts::TAU, &mut h);
         for (curve, v) in curves.iter_mut().zip(&h) {
             curve.h.push((v.re, v.im));
             // √(re² + im²): no overflow or underflow is possible at these magnitudes (1e-12
@@ -380,6 +783,26 @@ mod tests {
     }
 
     #[test]
+    fn a_factored_stiffness_solves_as_the_elimination_does() {
+        // Pivoting at every column (the zero on the diagonal, rows swapped later): the
+        // factored solve of several right-hand sides is `solve`'s, to the bit.
+        let a = [
+            [Complex::new(0.0, 0.0), Complex::new(2.0, 1.0), Complex::new(-1.0, 0.5), Complex::new(0.3, 0.0)],
+            [Complex::new(1.0, -1.0), Complex::new(1.0, 0.0), Complex::new(0.0, 2.0), Complex::new(-2.0, 0.0)],
+            [Complex::new(1.0, 1.0), Complex::new(-3.0, 0.0), Complex::new(0.1, 0.0), Complex::new(0.0, -1.0)],
+            [Complex::new(4.5, 0.0), Complex::new(0.0, 7.0), Complex::new(1.0, -2.0), Complex::new(3.0, 3.0)],
+        ];
+        let f = Factored::new(a);
+        for b in [
+            [Complex::new(1.0, 0.0), Complex::new(0.0, 1.0), Complex::new(-2.0, 0.0), Complex::new(0.5, 0.5)],
+            [Complex::new(0.0, 0.0), Complex::new(3.0, -1.0), Complex::new(0.0, 0.0), Complex::new(-1.0, 0.0)],
+        ] {
+            assert_eq!(f.solve(b), solve(a, b));
+        }
+        assert!(f.pivot.iter().enumerate().filter(|(i, p)| *i != **p).count() >= 2, "{:?}", f.pivot);
+    }
+
+    #[test]
     fn the_slope_is_the_derivative_and_peaks_are_where_it_vanishes() {
         // dH/dω against a central difference (error ~ δ²H‴, far below 1e-7 here) for every
         // output of the quarter car, with a delay on its input to exercise u′.
@@ -401,6 +824,55 @@ mod tests {
             let (h, dh) = transfer_and_slope(&sys, k, p.omega_rad_s);
             // At the peak the slope of |H|² vanishes to rounding: relative to |H|²/ω.
             assert!((h.conj() * dh).re.abs() <= 1e-9 * h.norm_sqr() / p.omega_rad_s, "{}: {p:?}", p.output);
+        }
+    }
+
+    #[test]
+    fn with_a_wheelbase_the_peaks_are_the_resonances_not_the_lobes() {
+        // The default half car at 20 m/s: the heave curve has a lobe per period of the delay
+        // L/V in the grid, the resonances are few, and each lies near one of the car's
+        // undamped natural frequencies.
+        let car = crate::half_car::HalfCar::default();
+        let sys = crate::half_car::frf_system(&car, 20.0, 0.0);
+        let grid = FrequencyGrid::default_hz();
+        let frf = frequency_response(&sys, &grid);
+        let heave = frf.curve("heave").expect("heave");
+        let maxima = heave.mag.windows(3).filter(|m| m[1] > m[0] && m[1] >= m[2]).count();
+        let resonances: Vec<&Peak> = frf.peaks_of("heave").collect();
+        assert!(maxima >= 10, "{maxima} lobes");
+        assert!(!resonances.is_empty() && resonances.len() <= 4, "{resonances:?}");
+        let modes = crate::half_car::half_car_modes(&car);
+        for p in &resonances {
+            let near = modes.undamped.iter().any(|m| (p.freq_hz / m.freq_hz - 1.0).abs() < 0.25);
+            assert!(near, "{p:?} is near no natural frequency");
+        }
+        // The envelope bounds the curve (to rounding) wherever it is sampled.
+        let groups = delay_groups(&sys);
+        let env = Envelope::of(&groups, grid.freq_hz());
+        let k = sys.outputs.iter().position(|o| o.key == "heave").expect("heave");
+        assert!(env.values[k].iter().zip(&heave.mag).all(|(e, m)| *m <= e * (1.0 + 1e-12)));
+    }
+
+    #[test]
+    fn a_symmetric_half_cars_heave_resonances_are_its_in_phase_peaks() {
+        // A car symmetric front to rear: the heave responses to the front and to the rear
+        // input are equal, so the envelope 2|H_front| is the response with no delay, whose
+        // peaks the one-group path refines on the slope's zero (an independent route).
+        let mut car = crate::half_car::HalfCar::default();
+        car.rear = car.front;
+        car.cg_to_rear_m = car.cg_to_front_m;
+        let grid = FrequencyGrid::default_hz();
+        let delayed = frequency_response(&crate::half_car::frf_system(&car, 15.0, 0.0), &grid);
+        let mut in_phase = crate::half_car::frf_system(&car, 15.0, 0.0);
+        in_phase.delays_s = [0.0, 0.0];
+        let in_phase = frequency_response(&in_phase, &grid);
+        let (a, b): (Vec<&Peak>, Vec<&Peak>) =
+            (delayed.peaks_of("heave").collect(), in_phase.peaks_of("heave").collect());
+        assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
+        for (p, q) in a.iter().zip(&b) {
+            // Both on their slope's zero to 1e-13; the slopes' rounding differs.
+            assert!((p.freq_hz / q.freq_hz - 1.0).abs() < 1e-9, "{p:?} vs {q:?}");
+            assert!((p.mag / q.mag - 1.0).abs() < 1e-10, "{p:?} vs {q:?}");
         }
     }
 

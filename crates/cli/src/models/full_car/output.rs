@@ -30,10 +30,10 @@ pub fn modal_table(car: &FullCar, modes: &FullCarModes) -> String {
     s
 }
 
-/// `qcar full-car frf` as a table: each output's peaks.
+/// `qcar full-car frf` as a table: each output's resonances.
 pub fn frf_table(car: &FullCar, frf: &Frf, speed_m_per_s: f64, input: &str) -> String {
     let mut s = crate::model::parameters_line(car);
-    s.push_str(&format!("Road input: {input} at {speed_m_per_s} m/s\n\nPeaks of the frequency response\n"));
+    s.push_str(&format!("Road input: {input} at {speed_m_per_s} m/s\n\nResonances of the frequency response: the maxima of each output's envelope |H_front| + |H_rear| (what it reaches where the delay brings the axles' inputs into phase), not the lobes between the wheelbase's nulls\n"));
     for c in &frf.curves {
         let peaks: Vec<String> =
             frf.peaks_of(&c.key).map(|p| format!("{} at {} Hz", sig(p.mag, 4), sig(p.freq_hz, 4))).collect();

@@ -62,14 +62,14 @@ pub fn modal_table(car: &HalfCar, modes: &HalfCarModes, flat: &FlatRide) -> Stri
     s
 }
 
-/// `qcar half-car frf`: peaks and nulls, then up to 25 rows of the grid.
+/// `qcar half-car frf`: resonances and nulls, then up to 25 rows of the grid.
 pub fn frf_table(car: &HalfCar, speed_m_per_s: f64, frf: &Frf) -> String {
     let mut s = parameters(car);
     let f_max = frf.freq_hz.last().copied().unwrap_or(0.0);
     let (heave, pitch) = wheelbase_nulls_hz(car, speed_m_per_s, f_max);
     let list = |v: &[f64]| v.iter().take(6).map(|f| format!("{f:.3}")).collect::<Vec<_>>().join(", ");
     s.push_str(&format!(
-        "Speed {speed_m_per_s} m/s, wheelbase {} m: the rear input {:.4} s after the front\nWheelbase filtering of a delay pair: heave nulls at {} Hz; pitch nulls at {} Hz\n\nPeaks\n",
+        "Speed {speed_m_per_s} m/s, wheelbase {} m: the rear input {:.4} s after the front\nWheelbase filtering of a delay pair: heave nulls at {} Hz; pitch nulls at {} Hz\n\nResonances: the maxima of each output's envelope |H_front| + |H_rear| (what it reaches where the delay brings the wheels' inputs into phase); the lobes of wheelbase filtering between the nulls are not resonances\n",
         car.wheelbase_m(),
         car.wheelbase_m() / speed_m_per_s,
         list(&heave),

@@ -6,7 +6,7 @@ use std::rc::Rc;
 
 use qcar_plot::{Figure, Series, curves_chart};
 use qcar_sim::frf::Frf;
-use qcar_sim::full_car::{FullCar, FullCarModes, Input, frequency_response};
+use qcar_sim::full_car::{FullCar, FullCarModes, Input, frf_system};
 use yew::prelude::*;
 
 use super::super::state::{FrfView, FullCarState};
@@ -58,10 +58,20 @@ fn shown(frf: &Frf, view: FrfView) -> Vec<&'static str> {
 pub fn full_car_frf_panel(props: &FullCarFrfProps) -> Html {
     crate::perf::count_render("fc-frf-panel");
     let (car, input, view, v, seat) = (props.car, props.input, props.view, props.speed_m_per_s, props.seat);
-    let key = (car, input, v.to_bits(), seat.0.to_bits(), seat.1.to_bits());
-    let of = move |c: &FullCar| Rc::new(frequency_response(c, v, input, seat, &qcar_plot::frf::chart_grid()));
-    let frf = use_memo(key, move |_| of(&car));
-    let base = use_memo((props.baseline, key), move |(b, _)| b.map(|b| of(&b)));
+    let road = (input, v.to_bits(), seat.0.to_bits(), seat.1.to_bits());
+    // The curves the chart draws, and the one resonance the words name (the roll's, in
+    // anti-phase): not every output's peak search on every slider move.
+    let of = move |c: &FullCar| {
+        let sys = frf_system(c, v, input, seat);
+        let mut frf = qcar_sim::frf::curves(&sys, &qcar_plot::frf::chart_grid());
+        if input == Input::AntiPhase {
+            frf.peaks = qcar_sim::frf::resonances(&sys, &frf, Some("roll"));
+        }
+        Rc::new(frf)
+    };
+    let frf = use_memo((car, road), move |_| of(&car));
+    // The pinned car's, on its own inputs: a slider moving the current car leaves it.
+    let base = use_memo((props.baseline, road), move |(b, _)| b.map(|b| of(&b)));
     let figure = {
         let (frf, base, modes) = (Rc::clone(&frf), (*base).clone(), Rc::clone(&props.modes));
         use_memo((Rc::clone(&frf), base.as_ref().map(Rc::as_ptr), view), move |_| {
