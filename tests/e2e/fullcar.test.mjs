@@ -34,7 +34,7 @@ test('the full car: the CLI\'s modes, road inputs, a one-sided bump, the coheren
     await page.goto(`${server.url}?model=full-car`);
     await waitForDraws(page, '#fc-frf-chart');
     assert.equal(await page.locator('#model-switch a[aria-current]').innerText(), 'Full car');
-    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)), ['modes', 'frf', 'bump', 'random']);
+    assert.deepEqual(await page.locator('#panel-index a').evaluateAll((as) => as.map((a) => a.dataset.panel)), ['modes', 'frf', 'bump', 'random', 'bars']);
     // Seven modes, the CLI's frequencies to the shown digits, the warp stiffness.
     const rows = await cells(page, '#fc-modal-table');
     assert.equal(rows.length, 7);
@@ -85,6 +85,34 @@ test('the full car: the CLI\'s modes, road inputs, a one-sided bump, the coheren
     assert.match(notice, /ix=-5/);
     assert.match(notice, /side=up: allowed both, left, right/);
     assert.equal(await page.locator('.param-number[data-key="arb-rear"]').inputValue(), '12000');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('the anti-roll bars\' trade: nine cars run once the sliders rest, a point per bar, this car marked, its CSV', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=full-car&arb-front=12000&fold=modes,frf,bump,random`);
+    // The panel is computed once seen (its placeholder is replaced: scroll to whichever is there).
+    await page.waitForFunction(() => {
+      document.getElementById('bars-panel')?.scrollIntoView();
+      return document.getElementById('fc-bars-status')?.dataset.done === 'true';
+    }, null, { timeout: 60000, polling: 200 });
+    const rows = await cells(page, '#fc-bars-table');
+    assert.equal(rows.length, 8);
+    assert.deepEqual(rows.map((r) => r[0]), ['0', '0.25', '0.5', '0.75', '1', '1.5', '2', '3']);
+    for (const r of rows) for (const c of r.slice(1)) assert.ok(Number.isFinite(number(c)), `${r}`);
+    // Stiffer bars: a stiffer roll and a harsher ride at the driver's seat.
+    const ride = rows.map((r) => number(r[6]));
+    assert.ok(ride.every((v, i) => i === 0 || v >= ride[i - 1]), `${ride}`);
+    assert.match(await page.locator('#fc-bars-words').innerText(), /This car: bars 12[ ,.]?000 \/ 0 N·m\/rad/);
+    await waitForDraws(page, '#fc-bars-chart');
+    const csv = await grab(page, '#fc-bars-export button:has-text("CSV")');
+    assert.match(csv.name, /full-car-.*-bars\.csv$/);
+    assert.equal(csv.text.trim().split('\n').length, 9);
+    assert.match(csv.text, /^r,arb_front_n_m_per_rad,/);
     assert.deepEqual(errors, []);
   } finally {
     await close();

@@ -162,6 +162,8 @@ fn bad_input_is_named_with_its_range() {
         (vec!["full-car", "modal", "--ix", "-5"], "ix"),
         (vec!["full-car", "random", "--coherence", "some"], "coherence"),
         (vec!["full-car", "modal", "--arb-front", "1e9"], "arb-front"),
+        (vec!["full-car", "bars", "--coherence", "some"], "coherence"),
+        (vec!["full-car", "bars", "--seat-x", "9"], "seat-x"),
     ] {
         let (code, out, err) = qcar(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
@@ -179,4 +181,36 @@ fn an_exercise_on_the_full_car_answers_with_its_analyses() {
         modal["undamped"].as_array().and_then(|u| u.iter().find(|m| m["mode"] == "roll")).map(|m| num(&m["freq_hz"]));
     assert_eq!(Some(num(&ex["answers"]["roll-hz"])), roll);
     assert!(ex["query"].as_str().is_some_and(|q| q.starts_with("?model=full-car&exercise=1&")), "{}", ex["query"]);
+}
+
+#[test]
+fn bars_trade_ride_for_roll_stiffness_and_name_this_car() {
+    // docs/model.md, "The anti-roll bars' trade": a row per ratio, the car's own bars apart;
+    // the bars' roll stiffness is the ratio's; the seat's ride worsens with every step; a seat
+    // on the centre line feels none of it.
+    let v = json(&["full-car", "bars", "--json", "--arb-front", "20000"]);
+    let sweep = v["sweep"].as_array().expect("sweep");
+    let ratios: Vec<f64> = v["ratios"].as_array().expect("ratios").iter().map(num).collect();
+    assert_eq!(ratios, [0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0]);
+    assert_eq!(sweep.len(), ratios.len());
+    assert_eq!(num(&v["this_car"]["arb_front_n_m_per_rad"]), 20000.0);
+    // EoM's car: springs 17 kN/m on a 1.595 m track, Ks·t²/2 = 21 624.2 N·m/rad at the front.
+    let spring_f = 17000.0 * 1.595f64.powi(2) / 2.0;
+    for (p, r) in sweep.iter().zip(&ratios) {
+        assert!((num(&p["arb_front_n_m_per_rad"]) - r * spring_f).abs() < 1e-6, "{p}");
+    }
+    let ride: Vec<f64> = sweep.iter().map(|p| num(&p["weighted_seat_accel_m_s2"])).collect();
+    assert!(ride.windows(2).all(|w| w[1] > w[0]), "{ride:?}");
+    let centre = json(&["full-car", "bars", "--json", "--seat-y", "0"]);
+    let on_axis: Vec<f64> =
+        centre["sweep"].as_array().expect("sweep").iter().map(|p| num(&p["weighted_seat_accel_m_s2"])).collect();
+    assert!(on_axis.iter().all(|a| (a / on_axis[0] - 1.0).abs() < 1e-9), "{on_axis:?}");
+    let (code, text, _) = qcar(&["full-car", "bars"]);
+    assert_eq!(code, 0);
+    assert!(
+        text.contains("this car") && text.lines().filter(|l| l.trim_start().starts_with("0.25")).count() == 1,
+        "{text}"
+    );
+    let (_, csv, _) = qcar(&["full-car", "bars", "--csv"]);
+    assert_eq!(csv.lines().count(), 9);
 }

@@ -13,6 +13,7 @@
 //!   what the full car is to the layers above the solver.
 //! - [`presets`], [`export`]: named cars; the JSON data sets.
 
+pub mod bars;
 pub mod car;
 pub mod coherence;
 pub mod exercise;

@@ -3,6 +3,7 @@
 //! coherence, the seat and the bump's side read here.
 
 use clap::ArgMatches;
+use qcar_sim::full_car::bars::TradeRoad;
 use qcar_sim::full_car::linear::{SEAT_X, SEAT_Y, check_seat};
 use qcar_sim::full_car::{Coherence, FullCar, FullCarBumpInput, FullCarOutput, Input, Side};
 use qcar_sim::iso8608::RoadClass;
@@ -27,6 +28,8 @@ pub enum FullCarCommand {
         seat: (f64, f64),
         format: Format,
     },
+    /// `bars`.
+    Bars { input: FullCarBumpInput, road: TradeRoad, format: Format },
     /// `plot frf`.
     PlotFrf {
         car: FullCar,
@@ -88,6 +91,18 @@ pub fn parse(sub: &str, sm: &ArgMatches) -> Result<FullCarCommand, UsageError> {
                 class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
                 speed_m_per_s: speed(sm),
                 coherence: text(sm, "coherence").and_then(Coherence::from_key).unwrap_or_default(),
+                format: format(sm),
+            }
+        }
+        "bars" => {
+            let input = bump_test::<FullCar>(sm)?;
+            FullCarCommand::Bars {
+                road: TradeRoad {
+                    class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
+                    coherence: text(sm, "coherence").and_then(Coherence::from_key).unwrap_or_default(),
+                    seat: seat(sm, &input.car)?,
+                },
+                input,
                 format: format(sm),
             }
         }

@@ -1,4 +1,4 @@
-//! The full car's own analyses as clap commands (`qcar full-car modal|frf|random|plot`): the
+//! The full car's own analyses as clap commands (`qcar full-car modal|frf|random|bars|plot`): the
 //! car's flags the seam's (`crate::model::car`, from the full car's table: the body's rows, each
 //! axle's corner rows with `-front`/`-rear`), the bump's side ([`side_arg`]), the road input,
 //! the coherence, the seat and the figure's.
@@ -71,13 +71,30 @@ pub(super) fn random_cmd() -> Command {
         .args(car_args::<FullCar>(false))
         .arg(class_arg("Road"))
         .arg(speed_arg())
-        .arg(
-            choice("coherence", "COHERENCE", "How the two tracks are related: an isotropic surface (γ = x·K₁(x), x = 2πnB), identical or independent tracks [default: isotropic]", Coherence::ALL.map(Coherence::key).to_vec())
-                .help_heading("Road"),
-        )
+        .arg(coherence_arg())
         .args(seat_args())
         .arg(switch("json", "Print JSON on stdout"))
         .after_help(format!("{LINEAR_NOTE}\nThe tracks are B = (tf + tr)/2 apart; the analytic RMS over the ISO 8608 band 0.011–2.83 cycles/m."))
+}
+
+fn coherence_arg() -> Arg {
+    choice("coherence", "COHERENCE", "How the two tracks are related: an isotropic surface (γ = x·K₁(x), x = 2πnB), identical or independent tracks [default: isotropic]", Coherence::ALL.map(Coherence::key).to_vec())
+        .help_heading("Road")
+}
+
+pub(super) fn bars_cmd() -> Command {
+    Command::new("bars")
+        .about("The anti-roll bars' trade: for bars from none to 3 × the springs' roll stiffness Ks·t²/2 at each axle, the peak roll over the bump under the left wheels and the seat's Wk-weighted RMS on the random road")
+        .args(car_args::<FullCar>(true))
+        .args(bump_args())
+        .arg(class_arg("Road"))
+        .arg(coherence_arg())
+        .args(seat_args())
+        .arg(json_arg())
+        .arg(csv_arg())
+        .after_help("Each row is the car with bars k_arb = r·Ks·t²/2 at both axles (its own bars replaced), r = 0, 0.25, 0.5, 0.75, 1, 1.5, 2, 3;
+             the bump is the bump test's, run under the left wheels whatever --side says; the road is the linear model's analytic RMS.
+             The car's own bars are the line 'this car'.")
 }
 
 pub(super) fn plot_cmd() -> Command {

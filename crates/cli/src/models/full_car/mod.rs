@@ -1,4 +1,4 @@
-//! The full car on the command line (`qcar full-car modal|frf|bump|random|plot`): what it adds to
+//! The full car on the command line (`qcar full-car modal|frf|bump|random|bars|plot`): what it adds to
 //! the seam's command ([`crate::model::CliModel`]): its rows' headings, the bump's side
 //! (`--side`), its own analyses ([`cli`], parsed in [`args`]) and tables ([`output`]); its bump
 //! is the seam's (passive: no control law on its corners yet).
@@ -10,8 +10,8 @@ mod output;
 
 use clap::{Arg, ArgMatches, Command};
 use qcar_plot::Figure;
-use qcar_sim::full_car::export;
 use qcar_sim::full_car::{FullCar, FullCarBumpInput, FullCarOutput, frequency_response, full_car_modes, spectral_rms};
+use qcar_sim::full_car::{bars, export};
 use qcar_sim::{Response, SuspensionParam, Traces};
 use serde_json::Value;
 
@@ -22,7 +22,7 @@ use args::FullCarCommand;
 pub use exercise::FullCarExercise;
 
 impl CliModel for FullCar {
-    const ABOUT: &'static str = "The full car: heave, pitch and roll on four corners, anti-roll bars, a two-track road: modal, frf, bump, random, plot";
+    const ABOUT: &'static str = "The full car: heave, pitch and roll on four corners, anti-roll bars, a two-track road: modal, frf, bump, random, bars, plot";
     const PRESET_HELP: &'static str = "Start from a named full car; the other flags then change it [default: eom]";
     const BUMP_ABOUT: &'static str = "Nonlinear response to a road bump under the left wheels, the right or both: the body's heave, pitch and roll, each corner's";
     const BUMP_NOTE: &'static str = "Starts from static equilibrium at rest; t = 0 is when the front wheels reach the bump.\n\
@@ -55,7 +55,7 @@ impl CliModel for FullCar {
     }
 
     fn analyses() -> Vec<Command> {
-        vec![cli::modal_cmd(), cli::frf_cmd(), cli::random_cmd(), cli::plot_cmd()]
+        vec![cli::modal_cmd(), cli::frf_cmd(), cli::random_cmd(), cli::bars_cmd(), cli::plot_cmd()]
     }
 
     fn parse(name: &str, m: &ArgMatches) -> Result<FullCarCommand, UsageError> {
@@ -99,6 +99,18 @@ fn run(cmd: &FullCarCommand) -> Result<String, Failure> {
             match format {
                 Format::Json => format!("{:#}\n", export::random_json(&car, class, speed_m_per_s, &r)),
                 Format::Table | Format::Csv => output::random_table(&car, &r),
+            }
+        }
+        FullCarCommand::Bars { input, road, format } => {
+            let this = bars::bar_point(&input, &road).map_err(usage)?;
+            let sweep = bars::bar_trade(&input, &road).map_err(usage)?;
+            match format {
+                Format::Json => format!(
+                    "{:#}\n",
+                    serde_json::json!({ "this_car": this, "ratios": bars::BAR_RATIOS, "sweep": sweep })
+                ),
+                Format::Csv => bars::trade_csv(&sweep),
+                Format::Table => output::bars_table(&input, &road, &this, &sweep),
             }
         }
         FullCarCommand::PlotFrf { car, speed_m_per_s, input, seat, grid, output, svg_path, size } => {

@@ -115,3 +115,48 @@ pub fn bump_table(input: &FullCarBumpInput, m: &FullCarMetrics) -> String {
     }
     s
 }
+
+/// `qcar full-car bars` as a table: this car, then a row per bar ratio.
+pub fn bars_table(
+    input: &qcar_sim::full_car::FullCarBumpInput,
+    road: &qcar_sim::full_car::bars::TradeRoad,
+    this: &qcar_sim::full_car::bars::BarPoint,
+    sweep: &[qcar_sim::full_car::bars::BarPoint],
+) -> String {
+    let mut s = crate::model::parameters_line(&input.car);
+    s.push_str(&format!(
+        "The bump test under the left wheels at {} m/s; ISO 8608 class {} two-track road, {}, the seat at ({}, {}) m\n\n",
+        input.speed_m_per_s,
+        road.class.key(),
+        road.coherence.label(),
+        road.seat.0,
+        road.seat.1
+    ));
+    s.push_str(&format!(
+        "  {:<9} {:>12} {:>12} {:>12} {:>14} {:>16} {:>14} {:>12}\n",
+        "r", "front bar", "rear bar", "K_φ", "peak roll", "peak roll acc.", "seat a_w", "RMS roll"
+    ));
+    s.push_str(&format!(
+        "  {:<9} {:>12} {:>12} {:>12} {:>14} {:>16} {:>14} {:>12}\n",
+        "", "(N·m/rad)", "(N·m/rad)", "(N·m/rad)", "bump (mrad)", "bump (rad/s²)", "road (m/s²)", "road (mrad)"
+    ));
+    let row = |label: String, p: &qcar_sim::full_car::bars::BarPoint| {
+        format!(
+            "  {:<9} {:>12} {:>12} {:>12} {:>14.3} {:>16.3} {:>14.4} {:>12.3}\n",
+            label,
+            sig(p.arb_front_n_m_per_rad, 5),
+            sig(p.arb_rear_n_m_per_rad, 5),
+            sig(p.roll_stiffness_n_m_per_rad, 5),
+            p.peak_roll_rad * 1e3,
+            p.peak_roll_accel_rad_s2,
+            p.weighted_seat_accel_m_s2,
+            p.roll_rms_rad * 1e3
+        )
+    };
+    s.push_str(&row("this car".into(), this));
+    for (p, r) in sweep.iter().zip(qcar_sim::full_car::bars::BAR_RATIOS) {
+        s.push_str(&row(format!("{r}"), p));
+    }
+    s.push_str("\nk_arb = r·Ks·t²/2 at each axle: a bar twists only when its axle's wheels move differently; it stiffens roll (less roll in a turn)\nand, as the rows show, passes more of a one-sided input into the body's roll.\n");
+    s
+}

@@ -7,7 +7,7 @@ use qcar_sim::full_car::{export, frequency_response, full_car_modes, spectral_rm
 use super::state::FullCarState;
 
 /// The data sets.
-pub const DATA: [&str; 6] = ["frf-csv", "frf-json", "modes-json", "bump-csv", "bump-json", "random-json"];
+pub const DATA: [&str; 7] = ["frf-csv", "frf-json", "modes-json", "bump-csv", "bump-json", "random-json", "bars-csv"];
 
 /// The data set `what` of the state `s`.
 pub fn make(what: &str, s: &FullCarState) -> Result<String, String> {
@@ -32,6 +32,12 @@ pub fn make(what: &str, s: &FullCarState) -> Result<String, String> {
             "{:#}\n",
             export::random_json(&car, s.class, v, &spectral_rms(&car, s.class, v, s.coherence, s.seat))
         ),
+        "bars-csv" => {
+            let road = qcar_sim::full_car::bars::TradeRoad { class: s.class, coherence: s.coherence, seat: s.seat };
+            qcar_sim::full_car::bars::trade_csv(
+                &qcar_sim::full_car::bars::bar_trade(&s.input, &road).map_err(|e| e.to_string())?,
+            )
+        }
         other => {
             return Err(format!(
                 "no full-car data set '{}': allowed {}",

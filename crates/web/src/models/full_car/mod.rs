@@ -8,7 +8,8 @@
 //! - [`controls`]: its sliders; [`summary`]: its printed values; [`data`]: its downloads, made
 //!   by the worker from the page's link.
 //! - [`panels`]: the modes with the warp stiffness, the frequency response for a road input,
-//!   the bump under one side or both, the two-track random road with its coherence.
+//!   the bump under one side or both, the two-track random road with its coherence, the
+//!   anti-roll bars' trade.
 
 pub mod controls;
 pub mod data;
@@ -29,6 +30,7 @@ use yew::prelude::*;
 use crate::page::cache::Recent;
 use crate::page::{Page, PageState, Pairs, Preset, Shows};
 use panels::FullCarPanel;
+use panels::bars::FullCarBarsPanel;
 use panels::bump::FullCarBumpPanel;
 use panels::frf::FullCarFrfPanel;
 use panels::modes::FullCarModesPanel;
@@ -152,6 +154,14 @@ impl Page for FullCarPage {
             FullCarPanel::Random => {
                 FullCarState { input: car_and_speed, class: s.class, coherence: s.coherence, seat: s.seat, ..d }
             }
+            // The bump is run under the left wheels whatever the side.
+            FullCarPanel::Bars => FullCarState {
+                input: FullCarBumpInput { car: car_only.car, ..s.input },
+                class: s.class,
+                coherence: s.coherence,
+                seat: s.seat,
+                ..d
+            },
         };
         Reads { s, baseline: page.baseline }
     }
@@ -174,6 +184,10 @@ impl Page for FullCarPage {
                 <FullCarRandomPanel {car} rms={rms_of(car, s)} baseline={baseline.map(|b| rms_of(b, s))}
                     on_class={act.reform(FullCarAction::SetClass)} on_coherence={act.reform(FullCarAction::SetCoherence)} />
             },
+            FullCarPanel::Bars => {
+                let road = qcar_sim::full_car::bars::TradeRoad { class: s.class, coherence: s.coherence, seat: s.seat };
+                html! { <FullCarBarsPanel input={s.input} {road} {baseline} /> }
+            }
         }
     }
 
@@ -183,6 +197,7 @@ impl Page for FullCarPage {
             FullCarPanel::Frf => 900,
             FullCarPanel::Bump => 1200,
             FullCarPanel::Random => 1200,
+            FullCarPanel::Bars => 1000,
         }
     }
 }

@@ -1,7 +1,8 @@
 //! The full car's panels, one component each: the modes with the warp stiffness, the frequency
 //! response for a road input, the bump under one side or both, the two-track random road with
-//! its coherence.
+//! its coherence, the anti-roll bars' trade.
 
+pub mod bars;
 pub mod bump;
 pub mod frf;
 pub mod modes;
@@ -23,11 +24,13 @@ pub enum FullCarPanel {
     Bump,
     /// The random road.
     Random,
+    /// The anti-roll bars' trade.
+    Bars,
 }
 
 impl crate::page::PanelKind for FullCarPanel {
     const ALL: &'static [FullCarPanel] =
-        &[FullCarPanel::Modes, FullCarPanel::Frf, FullCarPanel::Bump, FullCarPanel::Random];
+        &[FullCarPanel::Modes, FullCarPanel::Frf, FullCarPanel::Bump, FullCarPanel::Random, FullCarPanel::Bars];
 
     fn title(self) -> &'static str {
         match self {
@@ -35,6 +38,7 @@ impl crate::page::PanelKind for FullCarPanel {
             FullCarPanel::Frf => "Frequency response",
             FullCarPanel::Bump => "Bump response",
             FullCarPanel::Random => "Two-track random road",
+            FullCarPanel::Bars => "Anti-roll bars: what roll stiffness costs",
         }
     }
 
@@ -44,6 +48,7 @@ impl crate::page::PanelKind for FullCarPanel {
             FullCarPanel::Frf => "Frequency response",
             FullCarPanel::Bump => "Bump",
             FullCarPanel::Random => "Random road",
+            FullCarPanel::Bars => "Anti-roll bars",
         }
     }
 
@@ -53,6 +58,7 @@ impl crate::page::PanelKind for FullCarPanel {
             FullCarPanel::Frf => "frf",
             FullCarPanel::Bump => "bump",
             FullCarPanel::Random => "random",
+            FullCarPanel::Bars => "bars",
         }
     }
 }
