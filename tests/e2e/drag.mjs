@@ -70,12 +70,21 @@ try {
     new PerformanceObserver((l) => { if (rec.on) for (const e of l.getEntries()) rec.long.push(e.duration); })
       .observe({ type: 'longtask', buffered: false });
   });
-  const sliders = await page.locator('.params input[type=range]').evaluateAll((els) => els.map((e) => e.id));
+  // SLIDERS=id,id…: only those (a slider's own investigation).
+  const only = process.env.SLIDERS?.split(',');
+  const sliders = (await page.locator('.params input[type=range]').evaluateAll((els) => els.map((e) => e.id)))
+    .filter((id) => !only || only.includes(id));
   report.rounds = [];
   for (let round = 0; round < RUNS; round++) {
   const results = {};
   for (const id of sliders) {
     const el = page.locator(`#${id}`);
+    if (process.env.VERBOSE) console.error(`round ${round + 1}: ${id}`);
+    // A slider an earlier drag hid (a value that turns a control off) is skipped, and said.
+    if ((await el.count()) === 0) {
+      results[id] = { absent: true };
+      continue;
+    }
     await el.scrollIntoViewIfNeeded();
     await sleep(300);
     const box = await el.boundingBox();
@@ -119,7 +128,9 @@ try {
   }
   // Each slider's worst round.
   for (const id of sliders) {
-    const rs = report.rounds.map((r) => r[id]).filter(Boolean);
+    const rs = report.rounds.map((r) => r[id]).filter((r) => r && !r.absent);
+    const hidden = report.rounds.filter((r) => r[id]?.absent).length;
+    if (hidden) (report.absent ??= {})[id] = hidden;
     if (rs.length === 0) continue;
     const worst = (k) => Math.max(...rs.map((r) => r[k]));
     report.sliders[id] = {
@@ -160,6 +171,7 @@ try {
   for (const [id, s] of Object.entries(report.sliders)) {
     console.log(`${id.padEnd(28)}${String(s.frames).padStart(5)} ${String(s.frame_p50_ms).padStart(5)} ${String(s.frame_p95_ms).padStart(5)} ${String(s.frame_max_ms).padStart(5)} ${String(s.frames_over_17_ms).padStart(5)} ${String(s.frames_over_100_ms).padStart(5)}  ${s.event_p95_ms}/${s.event_max_ms}  ${s.longest_task_ms}`);
   }
+  for (const [id, n] of Object.entries(report.absent ?? {})) console.log(`${id}: hidden by an earlier drag in ${n} of ${RUNS} rounds (not measured there)`);
   if (!HALF) console.log(`random-road run: longest task ${report.random_run_longest_task_ms} ms`);
   console.log(`(JSON: target/bench/${file})`);
 } finally {

@@ -91,15 +91,19 @@ test('the full car: the CLI\'s modes, road inputs, a one-sided bump, the coheren
   }
 });
 
-test('the anti-roll bars\' trade: nine cars run once the sliders rest, a point per bar, this car marked, its CSV', async () => {
+test('the anti-roll bars\' trade: nine cars run when asked, a point per bar, this car marked, its CSV, a changed car said', async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {
     await page.goto(`${server.url}?model=full-car&arb-front=12000&fold=modes,frf,bump,random`);
-    // The panel is computed once seen (its placeholder is replaced: scroll to whichever is there).
+    // The panel is made once seen (its placeholder is replaced: scroll to whichever is there);
+    // nothing runs until asked.
     await page.waitForFunction(() => {
       document.getElementById('bars-panel')?.scrollIntoView();
-      return document.getElementById('fc-bars-status')?.dataset.done === 'true';
+      return document.getElementById('fc-bars-run') !== null;
     }, null, { timeout: 60000, polling: 200 });
+    assert.match(await page.locator('#fc-bars-status').innerText(), /Not run yet: 9 cars/);
+    await page.locator('#fc-bars-run').click();
+    await page.waitForFunction(() => document.getElementById('fc-bars-status')?.dataset.done === 'true', null, { timeout: 60000 });
     const rows = await cells(page, '#fc-bars-table');
     assert.equal(rows.length, 8);
     assert.deepEqual(rows.map((r) => r[0]), ['0', '0.25', '0.5', '0.75', '1', '1.5', '2', '3']);
@@ -113,6 +117,14 @@ test('the anti-roll bars\' trade: nine cars run once the sliders rest, a point p
     assert.match(csv.name, /full-car-.*-bars\.csv$/);
     assert.equal(csv.text.trim().split('\n').length, 9);
     assert.match(csv.text, /^r,arb_front_n_m_per_rad,/);
+    // Another car: the sweep stays, said to be of the car as it was, and runs again when asked.
+    await page.locator('.param-number[data-key="arb-front"]').fill('5000');
+    await page.locator('.param-number[data-key="arb-front"]').press('Enter');
+    await page.waitForFunction(() => document.getElementById('fc-bars-status')?.dataset.stale === 'true');
+    assert.match(await page.locator('#fc-bars-status').innerText(), /of the car as it was/);
+    await page.locator('#fc-bars-run').click();
+    await page.waitForFunction(() => document.getElementById('fc-bars-status')?.dataset.stale === 'false' && document.getElementById('fc-bars-status')?.dataset.done === 'true', null, { timeout: 60000 });
+    assert.match(await page.locator('#fc-bars-words').innerText(), /This car: bars 5[ ,.]?000 \/ 0 N·m\/rad/);
     assert.deepEqual(errors, []);
   } finally {
     await close();

@@ -1,8 +1,9 @@
 //! The anti-roll bars' trade: for bars from none to three times the springs' roll stiffness,
 //! the peak roll over the bump under the left wheels against the seat's ride on the two-track
 //! random road (`qcar_sim::full_car::bars`), this car and the pinned one marked. Nine bump
-//! runs and nine spectral RMS: computed once the sliders rest, one car per task (a few ms each,
-//! so a frame is never held), the chart filling in as they land.
+//! runs and nine spectral RMS: run when asked (a button: a stiff car's bump run can take a
+//! large fraction of a second, and nine of them on every rest would hold the page), one car per
+//! task, the chart filling in as they land; a sweep of an earlier car stays, said to be so.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -17,10 +18,6 @@ use super::super::state::FullCarState;
 use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
-use crate::hooks::use_debounced;
-
-/// How long the sliders rest before the sweep starts, ms.
-const REST_MS: u32 = 250;
 
 /// Properties of [`FullCarBarsPanel`].
 #[derive(Properties, PartialEq)]
@@ -104,11 +101,14 @@ fn chart(found: &Found) -> Chart {
 #[function_component(FullCarBarsPanel)]
 pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
     crate::perf::count_render("fc-bars-panel");
-    let settled = use_debounced((props.input, props.road, props.baseline), REST_MS);
+    let now = (props.input, props.road, props.baseline);
+    // What the sweep is for: the cars as they were when the button was pressed.
+    let asked = use_state(|| None::<(FullCarBumpInput, TradeRoad, Option<qcar_sim::full_car::FullCar>)>);
     let found = use_state(Found::default);
     {
         let found = found.clone();
-        use_effect_with(settled, move |(input, road, pinned)| {
+        use_effect_with(*asked, move |asked| {
+            let Some((input, road, pinned)) = asked else { return Box::new(|| ()) as Box<dyn FnOnce()> };
             // One car per task; dropping the pending timeout (a newer car, or the panel gone)
             // stops the sweep.
             let pending: Rc<RefCell<Option<Timeout>>> = Rc::new(RefCell::new(None));
@@ -144,9 +144,15 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             let road = *road;
             let first = pending.clone();
             *pending.borrow_mut() = Some(Timeout::new(0, move || step(0, todo, road, acc, found, first)));
-            move || drop(pending.borrow_mut().take())
+            Box::new(move || drop(pending.borrow_mut().take()))
         });
     }
+    let on_run = {
+        let asked = asked.clone();
+        Callback::from(move |_: MouseEvent| asked.set(Some(now)))
+    };
+    let stale = asked.is_some_and(|a| a != now);
+    let running = asked.is_some() && !found.done && found.error.is_none();
     let figure = use_memo((*found).clone(), |f| Figure::Xy(chart(f)));
     let input = props.input;
     let stem = format!("{}-bars", car_stem(&input.car));
@@ -171,13 +177,20 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             </tr>
         }
     });
-    let status = match (&f.error, f.done) {
-        (Some(e), _) => format!("A run failed: {e}"),
-        (None, true) => String::new(),
-        (None, false) => format!(
+    let status = match (&f.error, f.done, asked.is_some()) {
+        (Some(e), _, _) => format!("A run failed: {e}"),
+        (None, _, false) => {
+            format!("Not run yet: {} cars, each over the bump and on the road.", cars(&input, props.baseline).len())
+        }
+        (None, true, true) if stale => {
+            "This sweep is of the car as it was: the car, the road or the pin has changed since. Run it again to follow."
+                .to_string()
+        }
+        (None, true, true) => String::new(),
+        (None, false, true) => format!(
             "Computing: {} of {} cars…",
             f.sweep.len() + usize::from(f.current.is_some()) + usize::from(f.pinned.is_some()),
-            cars(&input, props.baseline).len()
+            asked.map_or(0, |(i, _, b)| cars(&i, b).len())
         ),
     };
     let words = f.current.as_ref().map(|p| {
@@ -196,8 +209,10 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             <p class="note">{ format!(
                 "Bars from none to three times the springs' own roll stiffness Ks·t²/2 at each axle; for each, the bump test under the left wheels at {} km/h, and the class {} road ({}) at the seat ({} m, {} m).",
                 n(input.speed_m_per_s, 3.6, 0), props.road.class.key(), props.road.coherence.label(), n(props.road.seat.0, 1.0, 2), n(props.road.seat.1, 1.0, 2)) }</p>
+            <button type="button" id="fc-bars-run" onclick={on_run} disabled={running || (asked.is_some() && !stale && f.error.is_none())}>
+                { if asked.is_some() && stale { "Run the sweep again" } else { "Run the sweep" } }</button>
             <ChartCanvas id="fc-bars-chart" figure={Rc::clone(&figure)} aria_label={AttrValue::from("Peak roll over a one-sided bump against the seat's ride, for bars of each stiffness")} />
-            <p class="note" id="fc-bars-status" aria-live="polite" data-done={f.done.to_string()}>{ status }</p>
+            <p class="note" id="fc-bars-status" aria-live="polite" data-done={f.done.to_string()} data-stale={stale.to_string()}>{ status }</p>
             if let Some(w) = words { <p id="fc-bars-words">{ w }</p> }
             <div class="modal-table" tabindex="0" role="region" aria-label="The bars' sweep"><table id="fc-bars-table">
                 <caption>{ "The sweep: k_arb = r·Ks·t²/2 at each axle" }</caption>
