@@ -536,8 +536,10 @@ pub fn resonances<const D: usize, const R: usize>(
     let freqs = &frf.freq_hz;
     let wanted = |k: usize| only.is_none_or(|key| sys.outputs[k].key == key);
     let mut peaks = Vec::new();
-    let groups = delay_groups(sys);
-    if groups.len() <= 1 {
+    // One input (a constant: the compiler drops the envelope's code from a one-input model's
+    // program) or every input at one delay: the curve's own maxima.
+    let groups = if R == 1 { Vec::new() } else { delay_groups(sys) };
+    if R == 1 || groups.len() <= 1 {
         for (k, curve) in frf.curves.iter().enumerate().filter(|(k, _)| wanted(*k)) {
             for (i, m) in curve.mag.windows(3).enumerate() {
                 if m[1] > m[0] && m[1] >= m[2] {
