@@ -24,9 +24,9 @@ use super::random::spectral_rms;
 use crate::error::SimError;
 use crate::iso8608::RoadClass;
 
-/// The sweep's bar ratios r: no bar, then up to three times the springs' roll stiffness
-/// (production cars' bars give between a third and three quarters of their roll stiffness,
-/// r ≈ 0.5–3).
+/// The sweep's bar ratios r: no bar, then up to three times the springs' roll stiffness (this
+/// app's range: from a bar that adds a quarter to one that gives three quarters of the roll
+/// stiffness).
 pub const BAR_RATIOS: [f64; 8] = [0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0];
 
 /// The springs' own roll stiffness of each axle, N·m/rad: Ks·t²/2 (front, rear).
