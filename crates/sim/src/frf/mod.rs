@@ -28,56 +28,25 @@ use crate::system::linear::LinearSystem;
 /// Solves A z = b for a small complex system by Gaussian elimination with partial pivoting
 /// (A is the dynamic stiffness: never singular at a damped model's real frequencies; an exactly
 /// singular pivot, an undamped resonance hit exactly, gives non-finite values).
-pub fn solve<const D: usize>(mut a: [[Complex<f64>; D]; D], mut b: [Complex<f64>; D]) -> [Complex<f64>; D] {
-    if D == 2 {
-        // Cramer's rule, one reciprocal of the determinant (the quarter car's every frequency).
-        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        let inv = det.conj() * (1.0 / det.norm_sqr());
-        let mut z = [Complex::new(0.0, 0.0); D];
-        z[0] = (b[0] * a[1][1] - b[1] * a[0][1]) * inv;
-        z[1] = (a[0][0] * b[1] - a[1][0] * b[0]) * inv;
-        return z;
-    }
-    // The pivots' reciprocals, kept for the back-substitution (a product, not a quotient).
-    let mut inverse = [Complex::new(0.0, 0.0); D];
-    for col in 0..D {
-        let mut pivot = col;
-        for row in col + 1..D {
-            if a[row][col].norm_sqr() > a[pivot][col].norm_sqr() {
-                pivot = row;
-            }
-        }
-        a.swap(col, pivot);
-        b.swap(col, pivot);
-        let inv = a[col][col].inv();
-        inverse[col] = inv;
-        for row in col + 1..D {
-            let f = a[row][col] * inv;
-            if f.re == 0.0 && f.im == 0.0 {
-                continue;
-            }
-            for k in col..D {
-                let v = a[col][k];
-                a[row][k] -= f * v;
-            }
-            let v = b[col];
-            b[row] -= f * v;
-        }
-    }
+pub fn solve<const D: usize>(a: [[Complex<f64>; D]; D], b: [Complex<f64>; D]) -> [Complex<f64>; D] {
+    Factored::new(a).solve(b)
+}
+
+/// Cramer's rule for a 2 × 2 system, one reciprocal of the determinant (the quarter car's every
+/// frequency).
+fn cramer<const D: usize>(a: &[[Complex<f64>; D]; D], b: &[Complex<f64>; D]) -> [Complex<f64>; D] {
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    let inv = det.conj() * (1.0 / det.norm_sqr());
     let mut z = [Complex::new(0.0, 0.0); D];
-    for row in (0..D).rev() {
-        let mut sum = b[row];
-        for k in row + 1..D {
-            sum -= a[row][k] * z[k];
-        }
-        z[row] = sum * inverse[row];
-    }
+    z[0] = (b[0] * a[1][1] - b[1] * a[0][1]) * inv;
+    z[1] = (a[0][0] * b[1] - a[1][0] * b[0]) * inv;
     z
 }
 
 /// A dynamic stiffness factored once for several right-hand sides (the inputs of each delay
-/// group, a response and its slope): the operations of [`solve`] in its order, so each
-/// solution is the one [`solve`] gives, to the bit.
+/// group, a response and its slope): Gaussian elimination with partial pivoting, the
+/// multipliers kept and applied to each right-hand side in their order; the back-substitution
+/// multiplies by the pivots' reciprocals.
 struct Factored<const D: usize> {
     /// The eliminated matrix: U on and above the diagonal, the multipliers below.
     lu: [[Complex<f64>; D]; D],
@@ -103,7 +72,7 @@ impl<const D: usize> Factored<D> {
                     }
                 }
                 // The rows' unreduced parts only: the multipliers of earlier columns stay
-                // where they were made, as `solve` applies them in its order.
+                // where they were made, as `Factored::solve` applies them in their order.
                 for k in col..D {
                     let v = lu[col][k];
                     lu[col][k] = lu[p][k];
@@ -130,7 +99,7 @@ impl<const D: usize> Factored<D> {
 
     fn solve(&self, mut b: [Complex<f64>; D]) -> [Complex<f64>; D] {
         if D == 2 {
-            return solve(self.a, b);
+            return cramer(&self.a, &b);
         }
         for col in 0..D {
             b.swap(col, self.pivot[col]);
@@ -158,18 +127,17 @@ impl<const D: usize> Factored<D> {
 /// A complex D × D matrix.
 type Matrix<const D: usize> = [[Complex<f64>; D]; D];
 
-/// The dynamic stiffness A = K − ω²M + iωC of `sys` and its derivative A′ = −2ωM + iC.
-fn stiffness<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omega: f64) -> (Matrix<D>, Matrix<D>) {
+/// The dynamic stiffness A = K − ω²M + iωC of `sys`.
+fn stiffness<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omega: f64) -> Matrix<D> {
     let w2 = omega * omega;
-    let mut a = [[Complex::new(0.0, 0.0); D]; D];
-    let mut da = a;
-    for i in 0..D {
-        for j in 0..D {
-            a[i][j] = Complex::new(sys.k[i][j] - w2 * sys.m[i][j], omega * sys.c[i][j]);
-            da[i][j] = Complex::new(-2.0 * omega * sys.m[i][j], sys.c[i][j]);
-        }
-    }
-    (a, da)
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| Complex::new(sys.k[i][j] - w2 * sys.m[i][j], omega * sys.c[i][j]))
+    })
+}
+
+/// Its derivative A′ = −2ωM + iC.
+fn stiffness_slope<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, omega: f64) -> Matrix<D> {
+    core::array::from_fn(|i| core::array::from_fn(|j| Complex::new(-2.0 * omega * sys.m[i][j], sys.c[i][j])))
 }
 
 /// The response of every degree of freedom at ω (rad/s) to a unit road displacement.
@@ -183,14 +151,7 @@ fn dof_response_to<const D: usize, const R: usize>(
     omega: f64,
     u: &[Complex<f64>; R],
 ) -> [Complex<f64>; D] {
-    let w2 = omega * omega;
-    let mut a = [[Complex::new(0.0, 0.0); D]; D];
-    for (i, row) in a.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = Complex::new(sys.k[i][j] - w2 * sys.m[i][j], omega * sys.c[i][j]);
-        }
-    }
-    solve(a, forcing(sys, omega, u))
+    solve(stiffness(sys, omega), forcing(sys, omega, u))
 }
 
 /// The road's force on each degree of freedom at ω for the inputs `u`: (B_d + iωB_v) u.
@@ -435,8 +396,7 @@ pub fn transfer_and_slope<const D: usize, const R: usize>(
     k: usize,
     omega: f64,
 ) -> (Complex<f64>, Complex<f64>) {
-    let (a, da) = stiffness(sys, omega);
-    transfer_and_slope_with(sys, k, omega, &Factored::new(a), &da)
+    transfer_and_slope_with(sys, k, omega, &Factored::new(stiffness(sys, omega)), &stiffness_slope(sys, omega))
 }
 
 /// [`transfer_and_slope`] with the dynamic stiffness at ω factored (`f`) and its derivative
@@ -555,7 +515,7 @@ pub fn resonances<const D: usize, const R: usize>(
     let stride = envelope_stride(freqs);
     let coarse: Vec<f64> = freqs.iter().copied().step_by(stride).collect();
     let envelope = Envelope::of(&groups, &coarse);
-    let null = null_outputs(sys, freqs);
+    let null = null_outputs(sys, frf);
     for (k, e) in envelope.values.iter().enumerate() {
         if null[k] || !wanted(k) {
             continue;
@@ -580,6 +540,26 @@ fn envelope_stride(freqs: &[f64]) -> usize {
     ((per_decade / 60.0).floor() as usize).max(1)
 }
 
+/// `sys` with only the road inputs `keep` says, each without its delay.
+fn with_inputs<const D: usize, const R: usize>(
+    sys: &LinearSystem<D, R>,
+    keep: impl Fn(usize) -> bool,
+) -> LinearSystem<D, R> {
+    let mut g = sys.clone();
+    g.delays_s = [0.0; R];
+    for j in (0..R).filter(|&j| !keep(j)) {
+        for i in 0..D {
+            g.b_disp[i][j] = 0.0;
+            g.b_vel[i][j] = 0.0;
+        }
+        for o in &mut g.outputs {
+            o.road[j] = 0.0;
+            o.road_vel[j] = 0.0;
+        }
+    }
+    g
+}
+
 /// The inputs of `sys` grouped by their delay: one system per distinct delay, carrying that
 /// group's inputs alone with their delay removed (a common phase e^(−iωτ) leaves every
 /// magnitude as it is).
@@ -593,60 +573,24 @@ fn delay_groups<const D: usize, const R: usize>(sys: &LinearSystem<D, R>) -> Vec
     if delays.len() <= 1 {
         return Vec::new();
     }
-    delays
-        .iter()
-        .map(|&tau| {
-            let mut g = sys.clone();
-            for j in 0..R {
-                if sys.delays_s[j] != tau {
-                    for i in 0..D {
-                        g.b_disp[i][j] = 0.0;
-                        g.b_vel[i][j] = 0.0;
-                    }
-                    for o in &mut g.outputs {
-                        o.road[j] = 0.0;
-                        o.road_vel[j] = 0.0;
-                    }
-                }
-                g.delays_s[j] = 0.0;
-            }
-            g
-        })
-        .collect()
+    delays.iter().map(|&tau| with_inputs(sys, |j| sys.delays_s[j] == tau)).collect()
 }
 
 /// Which outputs the inputs cancel in exactly (the roll of a car whose tracks are in phase):
 /// those whose envelope is at rounding level, below 1e-9 of the sum of every single input's
-/// |H_j|, at each of about twenty frequencies of the grid. Such a curve is rounding noise, and
-/// its maxima are no resonances.
-fn null_outputs<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, freqs: &[f64]) -> Vec<bool> {
-    let singles: Vec<LinearSystem<D, R>> = (0..R)
-        .map(|j| {
-            let mut g = sys.clone();
-            g.delays_s = [0.0; R];
-            for l in (0..R).filter(|&l| l != j) {
-                for i in 0..D {
-                    g.b_disp[i][l] = 0.0;
-                    g.b_vel[i][l] = 0.0;
-                }
-                for o in &mut g.outputs {
-                    o.road[l] = 0.0;
-                    o.road_vel[l] = 0.0;
-                }
-            }
-            g
-        })
-        .collect();
+/// |H_j|, at each of about twenty frequencies of the grid (the curves' own values there). Such
+/// a curve is rounding noise, and its maxima are no resonances.
+fn null_outputs<const D: usize, const R: usize>(sys: &LinearSystem<D, R>, frf: &Frf) -> Vec<bool> {
+    let singles: Vec<LinearSystem<D, R>> = (0..R).map(|j| with_inputs(sys, |l| l == j)).collect();
+    let single_rows: Vec<Rows> = singles.iter().map(Rows::of).collect();
     let n_out = sys.outputs.len();
     let mut null = vec![true; n_out];
     let (mut h, mut gross) = (vec![Complex::new(0.0, 0.0); n_out], vec![0.0; n_out]);
-    let (rows, single_rows): (Rows, Vec<Rows>) = (Rows::of(sys), singles.iter().map(Rows::of).collect());
-    for &f in freqs.iter().step_by(freqs.len().div_ceil(20).max(1)) {
-        let omega = f * std::f64::consts::TAU;
-        envelope_into(&singles, &single_rows, omega, &mut h, &mut gross);
-        transfers_with(sys, &rows, omega, &mut h);
-        for ((n, v), g) in null.iter_mut().zip(&h).zip(&gross) {
-            *n &= v.norm() <= 1e-9 * g;
+    let freqs = &frf.freq_hz;
+    for i in (0..freqs.len()).step_by(freqs.len().div_ceil(20).max(1)) {
+        envelope_into(&singles, &single_rows, freqs[i] * std::f64::consts::TAU, &mut h, &mut gross);
+        for ((n, curve), g) in null.iter_mut().zip(&frf.curves).zip(&gross) {
+            *n &= curve.mag[i] <= 1e-9 * g;
         }
     }
     null
@@ -684,7 +628,7 @@ fn envelope_into<const D: usize, const R: usize>(
 ) {
     sum.fill(0.0);
     let Some(first) = groups.first() else { return };
-    let f = Factored::new(stiffness(first, omega).0);
+    let f = Factored::new(stiffness(first, omega));
     for (g, rows) in groups.iter().zip(rows) {
         transfers_factored(g, rows, omega, &f, h);
         for (s, v) in sum.iter_mut().zip(h.iter()) {
@@ -706,8 +650,7 @@ fn refine_envelope_peak<const D: usize, const R: usize>(
 ) -> Peak {
     // The groups share the dynamic stiffness: one factorisation per frequency for all.
     let slope = |w: f64| {
-        let (a, da) = stiffness(&groups[0], w);
-        let f = Factored::new(a);
+        let (f, da) = (Factored::new(stiffness(&groups[0], w)), stiffness_slope(&groups[0], w));
         groups
             .iter()
             .map(|g| {
@@ -786,8 +729,9 @@ mod tests {
 
     #[test]
     fn a_factored_stiffness_solves_as_the_elimination_does() {
-        // Pivoting at every column (the zero on the diagonal, rows swapped later): the
-        // factored solve of several right-hand sides is `solve`'s, to the bit.
+        // Pivoting at every column (the zero on the diagonal, rows swapped later): each
+        // right-hand side of one factorisation against nalgebra's LU (a first version that
+        // swapped the stored multipliers with the rows failed this).
         let a = [
             [Complex::new(0.0, 0.0), Complex::new(2.0, 1.0), Complex::new(-1.0, 0.5), Complex::new(0.3, 0.0)],
             [Complex::new(1.0, -1.0), Complex::new(1.0, 0.0), Complex::new(0.0, 2.0), Complex::new(-2.0, 0.0)],
@@ -799,7 +743,11 @@ mod tests {
             [Complex::new(1.0, 0.0), Complex::new(0.0, 1.0), Complex::new(-2.0, 0.0), Complex::new(0.5, 0.5)],
             [Complex::new(0.0, 0.0), Complex::new(3.0, -1.0), Complex::new(0.0, 0.0), Complex::new(-1.0, 0.0)],
         ] {
-            assert_eq!(f.solve(b), solve(a, b));
+            let (z, m) = (f.solve(b), nalgebra::Matrix4::from_fn(|i, j| a[i][j]));
+            let want = m.lu().solve(&nalgebra::Vector4::from_column_slice(&b)).expect("regular");
+            for i in 0..4 {
+                assert!((z[i] - want[i]).norm() < 1e-13 * want.norm(), "{i}: {} vs {}", z[i], want[i]);
+            }
         }
         assert!(f.pivot.iter().enumerate().filter(|(i, p)| *i != **p).count() >= 2, "{:?}", f.pivot);
     }

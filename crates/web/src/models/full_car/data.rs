@@ -32,12 +32,9 @@ pub fn make(what: &str, s: &FullCarState) -> Result<String, String> {
             "{:#}\n",
             export::random_json(&car, s.class, v, &spectral_rms(&car, s.class, v, s.coherence, s.seat))
         ),
-        "bars-csv" => {
-            let road = qcar_sim::full_car::bars::TradeRoad { class: s.class, coherence: s.coherence, seat: s.seat };
-            qcar_sim::full_car::bars::trade_csv(
-                &qcar_sim::full_car::bars::bar_trade(&s.input, &road).map_err(|e| e.to_string())?,
-            )
-        }
+        "bars-csv" => qcar_sim::full_car::bars::trade_csv(
+            &qcar_sim::full_car::bars::bar_trade(&s.input, &s.trade_road()).map_err(|e| e.to_string())?,
+        ),
         other => {
             return Err(format!(
                 "no full-car data set '{}': allowed {}",

@@ -185,8 +185,7 @@ impl Page for FullCarPage {
                     on_class={act.reform(FullCarAction::SetClass)} on_coherence={act.reform(FullCarAction::SetCoherence)} />
             },
             FullCarPanel::Bars => {
-                let road = qcar_sim::full_car::bars::TradeRoad { class: s.class, coherence: s.coherence, seat: s.seat };
-                html! { <FullCarBarsPanel input={s.input} {road} {baseline} /> }
+                html! { <FullCarBarsPanel input={s.input} road={s.trade_road()} {baseline} /> }
             }
         }
     }

@@ -93,6 +93,13 @@ impl Default for FullCarState {
     }
 }
 
+impl FullCarState {
+    /// The road and seat the bars' trade is judged on.
+    pub fn trade_road(&self) -> qcar_sim::full_car::bars::TradeRoad {
+        qcar_sim::full_car::bars::TradeRoad { class: self.class, coherence: self.coherence, seat: self.seat }
+    }
+}
+
 /// What the user can do.
 #[derive(Debug, Clone, PartialEq)]
 pub enum FullCarAction {
