@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { serveDist, launch, waitForDraws, screenshot, axe, ROOT } from './harness.mjs';
+import { serveDist, launch, waitForDraws, screenshot, axe, longTasks, pageNow, ROOT } from './harness.mjs';
 
 let server;
 let qcar;
@@ -167,6 +167,46 @@ test('an exercise on the full car: its quantities, a hidden value out of sight, 
     await page.locator('#author-panel').waitFor();
     const asks = await page.locator('#author-q1 option').evaluateAll((os) => os.map((o) => o.value));
     assert.ok(asks.includes('roll-hz') && asks.includes('warp-stiffness'), asks.join());
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
+test('a stiff car runs on its worker: the page answers, says so, and the next value takes over', async () => {
+  // A car whose rear damper chatters on a 5 kg wheel (Cc 0, Cr 20 000 N·s/m): its bump run takes
+  // seconds natively, far longer in a browser. On the page's thread it would freeze the page.
+  const stiff = 'mass=209.50404860265576&ix=50000.0&iy=10.0&a=0.2&b=0.2&track-front=1.479031298813298&track-rear=2.4349819530915067&arb-front=151195.94240681484&arb-rear=227287.649700138&mu-front=341.8951538301526&ks-front=476741.6809758914&kt-front=2000000.0&ct-front=5000.0&cc-front=0.0&cr-front=12351.867107200233&knee-front=0.01&crh-front=18857.618612385366&cch-front=19819.812200760956&stop-gap-compression-front=0.5&stop-gap-rebound-front=0.001&stop-rate-front=1000.0&stop-cubic-front=0.0&knee-rear=0.01&crh-rear=125.58759122010431&cch-rear=12963.81697600489&stop-gap-compression-rear=0.14298467143624136&stop-gap-rebound-rear=0.5&stop-rate-rear=1098597.4374440021&stop-cubic-rear=0.0&mu-rear=5.0&ks-rear=1000.0&kt-rear=10000.0&ct-rear=0.0&cc-rear=0.0&cr-rear=20000.0';
+  const flags = stiff.split('&').flatMap((kv) => {
+    const [k, v] = kv.split('=');
+    return [`--${k}`, k === 'mu-rear' ? '35' : v];
+  });
+  const saner = JSON.parse(execFileSync(join(ROOT, 'target', 'debug', 'qcar'), ['full-car', 'bump', '--json', ...flags],
+    { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 26 }));
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=full-car&${stiff}#bump-panel`);
+    await page.locator('#fc-bump-busy').waitFor({ timeout: 60000 });
+    const t0 = await pageNow(page);
+    // The page keeps drawing frames while the worker runs.
+    const frames = await page.evaluate(() => new Promise((done) => {
+      let n = 0;
+      const end = performance.now() + 1000;
+      const tick = () => { n += 1; if (performance.now() < end) requestAnimationFrame(tick); else done(n); };
+      requestAnimationFrame(tick);
+    }));
+    assert.ok(frames >= 30, `${frames} frames in a second while the stiff car ran`);
+    assert.match(await page.locator('#fc-bump-busy').innerText(), /Running this car: \d+ %/);
+    // A heavier rear wheel: the run under way is dropped (past its patience), the new car's lands,
+    // with the CLI's numbers.
+    await page.locator('.param-number[data-key="mu-rear"]').fill('35');
+    await page.locator('.param-number[data-key="mu-rear"]').press('Enter');
+    await page.locator('#fc-bump-table').waitFor({ timeout: 30000 });
+    await page.locator('#fc-bump-busy').waitFor({ state: 'detached' });
+    const peak = number(await page.locator('#fc-bump-table [data-q="peak-heave"]').innerText());
+    assert.equal(peak, Number(saner.metrics.peak_heave_accel_m_s2.toFixed(2)));
+    const long = await longTasks(page, t0);
+    assert.ok(long.every((t) => t.ms < 200), `no task over 200 ms: ${JSON.stringify(long.slice(0, 3))}`);
     assert.deepEqual(errors, []);
   } finally {
     await close();

@@ -68,6 +68,9 @@ async fn mount_with(query: &str) -> Element {
     doc.body().expect("body").append_child(&root).expect("append");
     yew::Renderer::<App>::with_root(root.clone()).render();
     settle().await;
+    // The bump run comes from the runs worker: here (no worker) from its fallback, once the
+    // worker has failed to start.
+    until(|| root.query_selector("#bump-metrics").ok().flatten().is_some()).await;
     root
 }
 

@@ -99,7 +99,8 @@ pub fn simulate_bump_semi_active(
 /// A law's bump run as the page and the CLI show it: the run, the actuator that acted at each
 /// corner and the input it ran on (a corner whose damper a semi-active damper replaced without
 /// its damper).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
 pub struct LawRun<M: Model> {
     /// The run.
     pub run: ControlledBump<M>,

@@ -49,7 +49,7 @@ pub fn with_bar_ratio(car: &FullCar, r: f64) -> FullCar {
 }
 
 /// The road a point of the trade is judged on.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TradeRoad {
     /// The random road's class.
     pub class: RoadClass,

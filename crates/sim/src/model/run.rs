@@ -143,10 +143,21 @@ pub fn simulate_with<M: Model>(
     actuators: &[Option<Actuator>],
     settings: &SolverSettings,
 ) -> Result<Response<M>, SimError> {
+    simulate_watched(test, actuators, settings, &mut |_| {})
+}
+
+/// [`simulate_with`], `progress` hearing the fraction of the run done every few hundred steps
+/// (a long run's progress bar: a stiff car's run can take seconds).
+pub fn simulate_watched<M: Model>(
+    test: &BumpTest<M>,
+    actuators: &[Option<Actuator>],
+    settings: &SolverSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Response<M>, SimError> {
     test.validate()?;
     let sys = test.system(actuators);
     let y0 = M::start_state(&sys, test.start);
-    let out = crate::solve::run(&sys, test.duration_s, settings, y0, &mut |_| {})?;
+    let out = crate::solve::run(&sys, test.duration_s, settings, y0, progress)?;
     Ok(Response::of_run(&sys, test.duration_s, y0, out))
 }
 

@@ -42,13 +42,68 @@ pub struct SeatRunMetrics {
 }
 
 /// The seat car's metrics: the floor's and the corner's (the quarter car's keys), the seat's.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// JSON writes the floor's keys beside `seat` (flattened); a binary format (the page's worker
+/// replies, postcard, which cannot flatten) writes the two in turn.
+#[derive(Debug, Clone, PartialEq)]
 pub struct SeatMetrics {
     /// The floor's and the corner's, as the quarter car's (`peak_sprung_accel_m_s2` is the floor's).
-    #[serde(flatten)]
     pub floor: Metrics,
     /// The seat's.
     pub seat: SeatRunMetrics,
+}
+
+/// [`SeatMetrics`] in each format's form.
+mod metrics_serde {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use super::{Metrics, SeatMetrics, SeatRunMetrics};
+
+    #[derive(Serialize)]
+    struct FlatRef<'a> {
+        #[serde(flatten)]
+        floor: &'a Metrics,
+        seat: &'a SeatRunMetrics,
+    }
+
+    #[derive(Serialize)]
+    struct PlainRef<'a> {
+        floor: &'a Metrics,
+        seat: &'a SeatRunMetrics,
+    }
+
+    #[derive(Deserialize)]
+    struct Flat {
+        #[serde(flatten)]
+        floor: Metrics,
+        seat: SeatRunMetrics,
+    }
+
+    #[derive(Deserialize)]
+    struct Plain {
+        floor: Metrics,
+        seat: SeatRunMetrics,
+    }
+
+    impl Serialize for SeatMetrics {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let (floor, seat) = (&self.floor, &self.seat);
+            if s.is_human_readable() {
+                FlatRef { floor, seat }.serialize(s)
+            } else {
+                PlainRef { floor, seat }.serialize(s)
+            }
+        }
+    }
+
+    impl<'de> Deserialize<'de> for SeatMetrics {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            if d.is_human_readable() {
+                Flat::deserialize(d).map(|m| SeatMetrics { floor: m.floor, seat: m.seat })
+            } else {
+                Plain::deserialize(d).map(|m| SeatMetrics { floor: m.floor, seat: m.seat })
+            }
+        }
+    }
 }
 
 /// The seat car's bump test.

@@ -9,7 +9,7 @@ use crate::export;
 use crate::worker::protocol::Export;
 
 /// The type of a data file by its extension.
-fn mime_of(file: &str) -> &'static str {
+pub fn mime_of(file: &str) -> &'static str {
     if file.ends_with(".json") { "application/json" } else { "text/csv" }
 }
 

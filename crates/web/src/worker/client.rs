@@ -1,26 +1,39 @@
-//! The page's side of the protocol: one worker, started at the first request and kept, every
-//! job sent through [`submit`] with its completion callback, progress and cancellation.
+//! The page's side of the protocol: two lanes, each one worker started at its first request and
+//! kept, every job sent with its completion callback, progress and cancellation.
 //!
-//! Requests wait in a queue until the worker says it is ready (one posted before is lost).
-//! Where no worker starts (a page opened without the worker's files), a job answers that it
-//! needs the worker; the component tests, which have none, build with the `inline-jobs`
-//! feature: the random road's run and a ride then run on the page.
+//! - The **general lane** ([`submit`]): the page's worker (`qcar-worker`): long runs, files,
+//!   SVG drawings, downloads ([`Job`], answered by [`Answer`]).
+//! - The **runs lane** ([`submit_run`]): the model's runs worker (`qcar-<model>-runs`, the
+//!   model's own bundle): the nonlinear runs that follow the sliders ([`RunJob`], answered by
+//!   the run's own postcard bytes). A run replaced while it runs ends that worker only: a long
+//!   job of the general lane goes on.
+//!
+//! Requests wait in a queue until the lane's worker says it is ready (one posted before is
+//! lost). Where no worker starts (a page opened without the worker's files), a job answers that
+//! it needs the worker; the component tests, which have none, build with the `inline-jobs`
+//! feature: the random road's run and a ride, and every run of the runs lane, then run on the
+//! page.
 
 use std::cell::RefCell;
+use std::thread::LocalKey;
 
 use js_sys::{Array, Uint8Array};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 
-use super::protocol::{Answer, Job, Reply, ReplyBody, Request, decode, encode};
+use super::protocol::{Answer, Job, Reply, ReplyBody, Request, RunJob, decode, encode};
 
-/// The worker's loader (Trunk's shim), relative to the page.
+/// The general worker's loader (Trunk's shim), relative to the page.
 pub const WORKER_URL: &str = "./qcar-worker_loader.js";
 
-/// Hears a job's answer, or why it failed.
-pub type OnDone = Box<dyn FnOnce(Result<Answer, String>)>;
+/// Hears a job's answer (its postcard bytes: each lane's submit decodes its own type), or why it
+/// failed.
+type OnDone = Box<dyn FnOnce(Result<Vec<u8>, String>)>;
 /// Hears the fraction of a job done.
 pub type OnProgress = Box<dyn Fn(f64)>;
+/// What a job does where no worker starts (with `inline-jobs`: the component tests): its
+/// answer's bytes.
+pub type Fallback = Box<dyn FnOnce() -> Result<Vec<u8>, String>>;
 
 /// The worker's message and error handlers, kept as long as the worker.
 type Handlers = (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(web_sys::Event)>);
@@ -29,76 +42,104 @@ type Handlers = (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(we
 struct Pending {
     id: u32,
     message: JsValue,
-    /// The job, kept for the fallback only where there is one (`inline-jobs`): the page never
-    /// decodes a request, so the requests' deserialisers stay out of its WebAssembly.
-    #[cfg(feature = "inline-jobs")]
-    job: Job,
+    /// What runs where no worker starts (kept only with `inline-jobs`: the page never decodes
+    /// a request, so the requests' deserialisers stay out of its WebAssembly).
+    fallback: Option<Fallback>,
     on_done: OnDone,
     on_progress: Option<OnProgress>,
 }
 
-/// The worker and the jobs under way.
-struct Client {
+/// A lane's worker and the jobs under way.
+pub struct Client {
+    url: &'static str,
     worker: Option<web_sys::Worker>,
     ready: bool,
+    /// The worker could not start here: jobs take the fallback.
+    broken: bool,
     pending: Vec<Pending>,
-    next_id: u32,
     _handlers: Option<Handlers>,
 }
 
+impl Client {
+    const fn new(url: &'static str) -> Self {
+        Self { url, worker: None, ready: false, broken: false, pending: Vec::new(), _handlers: None }
+    }
+}
+
+/// A lane: where its client lives.
+type Lane = &'static LocalKey<RefCell<Client>>;
+
 thread_local! {
-    static CLIENT: RefCell<Client> =
-        const { RefCell::new(Client { worker: None, ready: false, pending: Vec::new(), next_id: 0, _handlers: None }) };
-    /// The worker could not start here: jobs take the fallback.
-    static BROKEN: RefCell<bool> = const { RefCell::new(false) };
+    static GENERAL: RefCell<Client> = const { RefCell::new(Client::new(WORKER_URL)) };
+    static RUNS: RefCell<Client> = const { RefCell::new(Client::new("")) };
+    static NEXT_ID: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
+/// Which lane a job went to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum LaneId {
+    General,
+    Runs,
 }
 
 /// A submitted job: cancel it to drop its answer (and stop the worker's work on it).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Ticket(pub u32);
+pub struct Ticket {
+    lane: LaneId,
+    id: u32,
+}
 
 impl Ticket {
     /// Cancels the job: its callbacks are never called. A job the worker may be running is
-    /// stopped by ending the worker; a fresh one takes the other jobs, sent again.
+    /// stopped by ending the worker (its lane's only); a fresh one takes the other jobs, sent
+    /// again.
     pub fn cancel(self) {
-        let restart = CLIENT.with(|c| {
-            let mut c = c.borrow_mut();
-            let Some(at) = c.pending.iter().position(|p| p.id == self.0) else { return false };
-            c.pending.remove(at);
-            // The worker takes requests in order: the first sent is the one it may be running.
-            let running = at == 0 && c.ready;
-            if running && let Some(w) = c.worker.take() {
-                w.terminate();
-                c.ready = false;
-                c._handlers = None;
-            }
-            running
-        });
-        // The fresh worker is sent every job still pending once it is ready (`on_reply`).
-        if restart && start().is_err() {
-            give_up();
+        match self.lane {
+            LaneId::General => cancel(&GENERAL, self.id),
+            LaneId::Runs => cancel(&RUNS, self.id),
         }
     }
 }
 
-/// Starts the worker and installs its handlers (nothing is sent until it is ready).
-fn start() -> Result<(), String> {
-    let worker = web_sys::Worker::new(WORKER_URL).map_err(|_| "the page's worker cannot start here".to_string())?;
+fn cancel(lane: Lane, id: u32) {
+    let restart = lane.with(|c| {
+        let mut c = c.borrow_mut();
+        let Some(at) = c.pending.iter().position(|p| p.id == id) else { return false };
+        c.pending.remove(at);
+        // The worker takes requests in order: the first sent is the one it may be running.
+        let running = at == 0 && c.ready;
+        if running && let Some(w) = c.worker.take() {
+            w.terminate();
+            c.ready = false;
+            c._handlers = None;
+        }
+        running && !c.pending.is_empty()
+    });
+    // The fresh worker is sent every job still pending once it is ready (`on_reply`).
+    if restart && start(lane).is_err() {
+        give_up(lane);
+    }
+}
+
+/// Starts the lane's worker and installs its handlers (nothing is sent until it is ready).
+fn start(lane: Lane) -> Result<(), String> {
+    let url = lane.with(|c| c.borrow().url);
+    let worker = web_sys::Worker::new(url).map_err(|_| "the page's worker cannot start here".to_string())?;
     let onmessage = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
         let bytes = Uint8Array::new(&e.data()).to_vec();
-        match decode::<Reply>(&bytes) {
-            Ok(reply) => on_reply(reply),
+        match decode::<Reply<Vec<u8>>>(&bytes) {
+            Ok(reply) => on_reply(lane, reply),
             Err(e) => web_sys::console::warn_1(&format!("worker: {e}").into()),
         }
     });
     let onerror = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
         // The worker's script did not load or start: run what can run here.
         e.prevent_default();
-        give_up();
+        give_up(lane);
     });
     worker.set_onmessage(Some(onmessage.as_ref().unchecked_ref()));
     worker.set_onerror(Some(onerror.as_ref().unchecked_ref()));
-    CLIENT.with(|c| {
+    lane.with(|c| {
         let mut c = c.borrow_mut();
         c.worker = Some(worker);
         c.ready = false;
@@ -108,10 +149,10 @@ fn start() -> Result<(), String> {
 }
 
 /// No worker after all: every pending job takes the fallback.
-fn give_up() {
-    BROKEN.with(|b| *b.borrow_mut() = true);
-    let pending = CLIENT.with(|c| {
+fn give_up(lane: Lane) {
+    let pending = lane.with(|c| {
         let mut c = c.borrow_mut();
+        c.broken = true;
         if let Some(w) = c.worker.take() {
             w.terminate();
         }
@@ -119,25 +160,28 @@ fn give_up() {
         std::mem::take(&mut c.pending)
     });
     for p in pending {
-        #[cfg(feature = "inline-jobs")]
-        (p.on_done)(run_here(p.job));
-        #[cfg(not(feature = "inline-jobs"))]
-        (p.on_done)(Err(NO_WORKER.into()));
+        (p.on_done)(run_here(p.fallback));
     }
 }
 
 /// Why a job cannot run where the worker does not start.
-const NO_WORKER: &str = "this is done by the page's worker (qcar-worker), which cannot start here";
+const NO_WORKER: &str = "this is done by the page's worker, which cannot start here";
 
-fn on_reply(reply: Reply) {
+fn run_here(fallback: Option<Fallback>) -> Result<Vec<u8>, String> {
+    match fallback {
+        Some(f) => f(),
+        None => Err(NO_WORKER.into()),
+    }
+}
+
+fn on_reply(lane: Lane, reply: Reply<Vec<u8>>) {
     match reply.body {
         ReplyBody::Ready => {
-            let messages: Vec<JsValue> = CLIENT.with(|c| {
+            let (worker, messages) = lane.with(|c| {
                 let mut c = c.borrow_mut();
                 c.ready = true;
-                c.pending.iter().map(|p| p.message.clone()).collect()
+                (c.worker.clone(), c.pending.iter().map(|p| p.message.clone()).collect::<Vec<_>>())
             });
-            let worker = CLIENT.with(|c| c.borrow().worker.clone());
             if let Some(w) = worker {
                 for m in messages {
                     w.post_message(&m).ok();
@@ -146,14 +190,14 @@ fn on_reply(reply: Reply) {
         }
         ReplyBody::Progress(fraction) => {
             // Called without the client borrowed: a callback may submit another job.
-            let progress = CLIENT.with(|c| {
+            let progress = lane.with(|c| {
                 let mut c = c.borrow_mut();
                 let p = c.pending.iter_mut().find(|p| p.id == reply.id)?;
                 p.on_progress.take()
             });
             if let Some(f) = progress {
                 f(fraction);
-                CLIENT.with(|c| {
+                lane.with(|c| {
                     if let Some(p) = c.borrow_mut().pending.iter_mut().find(|p| p.id == reply.id) {
                         p.on_progress = Some(f);
                     }
@@ -162,7 +206,7 @@ fn on_reply(reply: Reply) {
         }
         ReplyBody::Done(result) => {
             crate::perf::count_worker_answer();
-            let done = CLIENT.with(|c| {
+            let done = lane.with(|c| {
                 let mut c = c.borrow_mut();
                 let at = c.pending.iter().position(|p| p.id == reply.id)?;
                 Some(c.pending.remove(at))
@@ -177,48 +221,95 @@ fn on_reply(reply: Reply) {
 /// The jobs the page does itself when no worker starts: with the `inline-jobs` feature (the
 /// component tests, which have no worker), the random-road runs and a ride; otherwise none
 /// (their code stays out of the page: a published site always has its worker).
-fn run_here(job: Job) -> Result<Answer, String> {
-    #[cfg(feature = "inline-jobs")]
-    match job {
-        Job::RandomRoad(j) => return super::jobs::random_road(&j, &mut |_| {}).map(Answer::RandomRoad),
+#[cfg(feature = "inline-jobs")]
+fn general_fallback(job: Job) -> Option<Fallback> {
+    let run: fn(Job) -> Result<Answer, String> = |job| match job {
+        Job::RandomRoad(j) => super::jobs::random_road(&j, &mut |_| {}).map(Answer::RandomRoad),
         Job::ControlRandomRoad(j, c) => {
-            return super::jobs::control_random_road(&j, &c, &mut |_| {})
-                .map(|r| Answer::ControlRandomRoad(Box::new(r)));
+            super::jobs::control_random_road(&j, &c, &mut |_| {}).map(|r| Answer::ControlRandomRoad(Box::new(r)))
         }
         Job::HalfCarRandomRoad(j) => {
-            return super::jobs::half_car_random_road(&j, &mut |_| {}).map(|r| Answer::HalfCarRandomRoad(Box::new(r)));
+            super::jobs::half_car_random_road(&j, &mut |_| {}).map(|r| Answer::HalfCarRandomRoad(Box::new(r)))
         }
-        Job::Ride(j) => return super::jobs::ride(&j, &mut |_| {}).map(|r| Answer::Ride(Box::new(r))),
-        Job::Svg { .. } | Job::ReadProfile { .. } | Job::Export(_) => {}
-    }
-    #[cfg(not(feature = "inline-jobs"))]
-    let _ = job;
-    Err(NO_WORKER.into())
+        Job::Ride(j) => super::jobs::ride(&j, &mut |_| {}).map(|r| Answer::Ride(Box::new(r))),
+        Job::Svg { .. } | Job::ReadProfile { .. } | Job::Export(_) => Err(NO_WORKER.into()),
+    };
+    Some(Box::new(move || run(job).and_then(|a| super::protocol::encode(&a))))
 }
 
-/// Sends `job` (with `file`, for [`Job::ReadProfile`]) to the worker; `on_done` hears its
-/// answer, `on_progress` its progress. Without a worker the job runs here, at once.
+#[cfg(not(feature = "inline-jobs"))]
+fn general_fallback(_job: Job) -> Option<Fallback> {
+    None
+}
+
+fn next_id() -> u32 {
+    NEXT_ID.with(|n| {
+        let id = n.get().wrapping_add(1).max(1);
+        n.set(id);
+        id
+    })
+}
+
+/// Sends `job` (with `file`, for [`Job::ReadProfile`]) to the page's worker; `on_done` hears
+/// its answer, `on_progress` its progress. Without a worker the job runs here, at once.
 pub fn submit(
     job: Job,
     file: Option<web_sys::File>,
     on_progress: Option<OnProgress>,
     on_done: impl FnOnce(Result<Answer, String>) + 'static,
 ) -> Ticket {
-    let on_done: OnDone = Box::new(on_done);
-    let id = CLIENT.with(|c| {
+    let id = next_id();
+    let message = encode(&Request { id, job: &job });
+    let fallback = general_fallback(job);
+    let on_done = move |bytes: Result<Vec<u8>, String>| on_done(bytes.and_then(|b| decode::<Answer>(&b)));
+    send(&GENERAL, id, message, file, fallback, on_progress, Box::new(on_done));
+    Ticket { lane: LaneId::General, id }
+}
+
+/// Sends a run to the model's runs worker at `url` (`qcar-<model>-runs_loader.js`); `on_done`
+/// hears the run's bytes. `fallback` runs it here where no worker starts (the component tests
+/// give one; the published page none, so the model's runs stay out of its WebAssembly).
+pub fn submit_run(
+    url: &'static str,
+    job: RunJob,
+    fallback: Option<Fallback>,
+    on_progress: Option<OnProgress>,
+    on_done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+) -> Ticket {
+    let id = next_id();
+    RUNS.with(|c| {
         let mut c = c.borrow_mut();
-        c.next_id = c.next_id.wrapping_add(1).max(1);
-        c.next_id
+        if c.url != url {
+            // A page uses one model's runs worker: a second URL replaces the first.
+            if let Some(w) = c.worker.take() {
+                w.terminate();
+            }
+            *c = Client::new(url);
+        }
     });
-    if BROKEN.with(|b| *b.borrow()) {
-        on_done(run_here(job));
-        return Ticket(id);
+    let message = encode(&Request { id, job: &job });
+    send(&RUNS, id, message, None, fallback, on_progress, Box::new(on_done));
+    Ticket { lane: LaneId::Runs, id }
+}
+
+fn send(
+    lane: Lane,
+    id: u32,
+    bytes: Result<Vec<u8>, String>,
+    file: Option<web_sys::File>,
+    fallback: Option<Fallback>,
+    on_progress: Option<OnProgress>,
+    on_done: OnDone,
+) {
+    if lane.with(|c| c.borrow().broken) {
+        on_done(run_here(fallback));
+        return;
     }
-    let bytes = match encode(&Request { id, job: job.clone() }) {
+    let bytes = match bytes {
         Ok(b) => b,
         Err(e) => {
             on_done(Err(e));
-            return Ticket(id);
+            return;
         }
     };
     let message = Array::new();
@@ -227,26 +318,18 @@ pub fn submit(
         message.push(&f);
     }
     let message: JsValue = message.into();
-    let needs_start = CLIENT.with(|c| c.borrow().worker.is_none());
-    if needs_start && start().is_err() {
-        BROKEN.with(|b| *b.borrow_mut() = true);
-        on_done(run_here(job));
-        return Ticket(id);
+    let needs_start = lane.with(|c| c.borrow().worker.is_none());
+    if needs_start && start(lane).is_err() {
+        lane.with(|c| c.borrow_mut().broken = true);
+        on_done(run_here(fallback));
+        return;
     }
-    let send = CLIENT.with(|c| {
+    let send = lane.with(|c| {
         let mut c = c.borrow_mut();
-        c.pending.push(Pending {
-            id,
-            message: message.clone(),
-            #[cfg(feature = "inline-jobs")]
-            job,
-            on_done,
-            on_progress,
-        });
+        c.pending.push(Pending { id, message: message.clone(), fallback, on_done, on_progress });
         if c.ready { c.worker.clone() } else { None }
     });
     if let Some(w) = send {
         w.post_message(&message).ok();
     }
-    Ticket(id)
 }

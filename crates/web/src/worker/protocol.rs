@@ -4,7 +4,9 @@
 //!
 //! ```text
 //! page → worker   [Uint8Array(postcard Request), File?]    the File only with Job::ReadProfile
-//! worker → page   Uint8Array(postcard Reply)
+//! worker → page   Uint8Array(postcard Reply<Vec<u8>>)         Done's bytes: postcard Answer
+//! page → a model's runs worker   [Uint8Array(postcard Request<RunJob>)]
+//! runs worker → page             Uint8Array(postcard Reply<Vec<u8>>)
 //! ```
 //!
 //! The worker posts `Reply { id: 0, body: Ready }` once its wasm has started (a message posted
@@ -22,13 +24,25 @@ use qcar_sim::quarter_car::{BumpInput, BumpResponse, QuarterCar};
 use qcar_sim::random_road::TimeDomainRun;
 use serde::{Deserialize, Serialize};
 
-/// A job for the worker, with the id its replies carry.
+/// A job for a worker, with the id its replies carry (`J`: the page's worker's [`Job`], or a
+/// model's runs worker's [`RunJob`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Request {
+pub struct Request<J = Job> {
     /// Chosen by the client, unique among the jobs under way.
     pub id: u32,
     /// What to do.
-    pub job: Job,
+    pub job: J,
+}
+
+/// A run for a model's runs worker (`crate::page::runs`): what to run, its input as postcard
+/// bytes of the model's own type; the answer is the run's result, postcard bytes too. The
+/// worker of each model is its own bundle, so this protocol names no model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunJob {
+    /// The run's kind, as the model's runs worker lists them (`bump`, …).
+    pub what: String,
+    /// Its input.
+    pub input: Vec<u8>,
 }
 
 /// What the worker does.
@@ -220,24 +234,29 @@ pub enum Export {
     },
 }
 
-/// A reply from the worker, with the id of the request it answers (0: none).
+/// What a model's runs worker does (`crate::page::runs`): the run's kind, its input's bytes and
+/// a progress callback, to the result's bytes (postcard both ways), or why it failed.
+pub type Serve = fn(&str, &[u8], &mut dyn FnMut(f64)) -> Result<Vec<u8>, String>;
+
+/// A reply from a worker, with the id of the request it answers (0: none); `A`: the page's
+/// worker's [`Answer`], or a runs worker's bytes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Reply {
+pub struct Reply<A = Answer> {
     /// The request's id.
     pub id: u32,
     /// What happened.
-    pub body: ReplyBody,
+    pub body: ReplyBody<A>,
 }
 
 /// What a reply says.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub enum ReplyBody {
+pub enum ReplyBody<A = Answer> {
     /// The worker's wasm has started: it takes requests from now on.
     Ready,
     /// A fraction (0 to 1) of the job is done.
     Progress(f64),
     /// The job is finished: its answer, or why it failed (a sentence for a person).
-    Done(Result<Answer, String>),
+    Done(Result<A, String>),
 }
 
 /// The answer to a job, one variant per [`Job`].

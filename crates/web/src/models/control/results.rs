@@ -84,7 +84,6 @@ pub type Road = (RoadClass, u64);
 thread_local! {
     static ANALYSES: Recent<(QuarterCar, Control), Analysis, 3> = const { Recent::new() };
     static RIDES: Recent<(QuarterCar, Control, Road), Rides, 3> = const { Recent::new() };
-    static BUMPS: Recent<(QuarterCar, Control, u64), ControlBump, 3> = const { Recent::new() };
 }
 
 /// The analysis of `d` (shared by the law, frequency response and ride panels).
@@ -132,23 +131,43 @@ pub fn rides(d: &Design, road: Road) -> Rc<Rides> {
     })
 }
 
-/// The default bump at the speed whose bits are `v`, the car of `d` with its law and without.
-pub fn bump(d: &Design, v: u64) -> Rc<ControlBump> {
-    BUMPS.with(|c| {
-        c.get(&(d.car, d.control, v), |(car, control, v)| {
-            let input = BumpInput { car: *car, speed_m_per_s: f64::from_bits(*v), ..BumpInput::default() };
-            let settings = SolverSettings::default();
-            let passive = simulate(&input).map(|r| {
+/// The runs of [`ControlBump`] as the control page's runs worker sends them: the passive car's
+/// response, the law's run.
+pub type LawBumpRuns = (Result<BumpResponse, String>, Result<LawRun<QuarterCar>, String>);
+
+/// What the bump panel asks the worker: the car, its law, the bits of the speed.
+pub type LawBumpInput = (QuarterCar, Control, u64);
+
+/// The default bump test of the car at the speed whose bits are `v`.
+fn bump_input(car: &QuarterCar, v: u64) -> BumpInput {
+    BumpInput { car: *car, speed_m_per_s: f64::from_bits(v), ..BumpInput::default() }
+}
+
+/// The default bump at the speed whose bits are `v`, the car with its law and without (on the
+/// control page's runs worker: `super::RUNS_SERVE`).
+pub fn law_bump_runs((car, control, v): &LawBumpInput) -> LawBumpRuns {
+    let input = bump_input(car, *v);
+    let settings = SolverSettings::default();
+    let passive = simulate(&input).map_err(|e| e.to_string());
+    let law = simulate_law(&input, control, FORCE_LIMIT.default, &settings).map_err(|e| e.to_string());
+    (passive, law)
+}
+
+impl ControlBump {
+    /// Both runs of `asked` with their channels.
+    pub fn of(asked: &LawBumpInput, (passive, law): LawBumpRuns) -> Self {
+        let input = bump_input(&asked.0, asked.2);
+        ControlBump {
+            passive: passive.map(|r| {
                 let t = r.traces(&input);
                 (r, t)
-            });
-            let law = simulate_law(&input, control, FORCE_LIMIT.default, &settings).map(|l| {
+            }),
+            law: law.map(|l| {
                 let t = l.traces();
                 (l, t)
-            });
-            ControlBump { passive: passive.map_err(|e| e.to_string()), law: law.map_err(|e| e.to_string()) }
-        })
-    })
+            }),
+        }
+    }
 }
 
 /// The trade-off of `d` on the road (each front 15 designs), the pinned design marked.

@@ -1,5 +1,6 @@
-//! The full car's data sets, made on the page (its bundle has the analyses: the worker then
-//! carries none of the full car's code) with the CLI's (`qcar full-car … --json`, `--csv`) keys.
+//! The full car's data sets, made by its runs worker (`super::runs`: the page's bundle carries
+//! no exporter, the page's worker none of the full car's code) with the CLI's
+//! (`qcar full-car … --json`, `--csv`) keys.
 
 use qcar_sim::FrequencyGrid;
 use qcar_sim::full_car::{export, frequency_response, full_car_modes, spectral_rms};

@@ -15,6 +15,7 @@ pub mod controls;
 pub mod data;
 pub mod link;
 pub mod panels;
+pub mod runs;
 pub mod state;
 pub mod summary;
 
@@ -212,6 +213,17 @@ impl crate::exercise::ExercisePage for FullCarPage {
         FullCarState { input: c.input, class: c.class, coherence: c.coherence, seat: c.seat, ..s.clone() }
     }
 }
+
+/// The model's runs worker (`qcar-full-car-runs`, its own bundle): the bump runs, the bars'
+/// sweep and the data sets, off the page.
+pub const RUNS: crate::page::runs::RunsWorker = crate::page::runs::RunsWorker {
+    url: "./qcar-full-car-runs_loader.js",
+    #[cfg(feature = "inline-jobs")]
+    serve: RUNS_SERVE,
+};
+
+/// What the runs worker serves.
+pub const RUNS_SERVE: crate::page::runs::Serve = runs::serve;
 
 /// Starts the full car's page (its exercises are their own bundle).
 pub fn start() {

@@ -165,7 +165,7 @@ impl<R: RealRoad> Page for QuarterCarPage<R> {
 
     fn view(panel: QcPanel, r: &Reads, act: &Callback<QcAction>) -> Html {
         let car = r.input.car;
-        let base = r.baseline.map(|b| baseline_of(&b, false));
+        let base = r.baseline.map(|b| baseline_of(&b, None));
         let base_car = r.baseline.map(|b| b.car);
         match panel {
             QcPanel::Equations => {
@@ -217,6 +217,16 @@ impl<R: RealRoad> crate::exercise::ExercisePage for QuarterCarPage<R> {
         next
     }
 }
+
+/// The model's runs worker (`qcar-quarter-car-runs`, its own bundle): the bump runs, off the page.
+pub const RUNS: crate::page::runs::RunsWorker = crate::page::runs::RunsWorker {
+    url: "./qcar-quarter-car-runs_loader.js",
+    #[cfg(feature = "inline-jobs")]
+    serve: RUNS_SERVE,
+};
+
+/// What the runs worker serves.
+pub const RUNS_SERVE: crate::page::runs::Serve = crate::page::runs::serve_model::<qcar_sim::quarter_car::QuarterCar>;
 
 /// Starts the quarter car's page (its exercises are their own bundle: `qcar-exercise`).
 pub fn start() {

@@ -1,21 +1,21 @@
 //! The quarter car's results, each computed once for its inputs and shared by the panels that
 //! show them (`page::cache::Recent`): the linear analyses on the car (the equations, the modes
 //! and the frequency response each ask; the first computes), the bump response on the car and
-//! the bump (a hook that keeps the last good one while a newer input fails), the pinned design's
-//! on its own. Large results are handed on as [`Shared`] (compared by identity), so a panel
+//! the bump and the pinned design's (hooks on the quarter car's runs worker, `page::runs`: the
+//! page runs no nonlinear solver; the last good one kept while a newer input fails or runs). Large results are handed on as [`Shared`] (compared by identity), so a panel
 //! whose results did not change does not re-render.
 
 use std::rc::Rc;
 
 use qcar_sim::comfort::shocks::{ShockMeasures, weighted_shocks};
 
-use qcar_sim::quarter_car::{BumpInput, BumpResponse, LinearModel, ModalAnalysis, QuarterCar, analyse, simulate_with};
+use qcar_sim::quarter_car::{BumpInput, BumpResponse, LinearModel, ModalAnalysis, QuarterCar, analyse};
 use qcar_sim::{Frf, Traces};
 use yew::prelude::*;
 
 use crate::page::cache::{Recent, Shared};
 
-use crate::worker::protocol::{Run, solver_settings};
+use crate::worker::protocol::Run;
 
 /// The linear results of one car.
 #[derive(Debug, PartialEq)]
@@ -36,8 +36,6 @@ thread_local! {
     /// The linear results of the last cars: the current one, the one before it while a panel
     /// off screen still shows it, and the pinned one.
     static LINEAR: Recent<QuarterCar, Linear, 4> = const { Recent::new() };
-    /// The pinned design's bump run.
-    static PINNED_BUMP: Recent<BumpInput, Option<ShownRun>, 1> = const { Recent::new() };
 }
 
 /// The linear results of `car`, computed once for every panel that shows them.
@@ -81,38 +79,30 @@ impl ShownRun {
 /// The bump response shown and the last failure, if the latest input failed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BumpResult {
-    /// The latest good response (kept while a newer input fails).
+    /// The latest good response (kept while a newer input fails or runs) and its input.
     pub shown: Option<ShownRun>,
+    /// The input `shown` was run for.
+    pub input: Option<BumpInput>,
     /// Why the latest input failed.
     pub error: Option<AttrValue>,
+    /// The fraction done of a long run under way.
+    pub busy: Option<f64>,
 }
 
-/// The bump response of `input` (none for `None`), recomputed only when it changes; a failure
-/// keeps the last good one.
+/// The bump response of `input` (none for `None`), run on the quarter car's runs worker
+/// (`crate::page::runs`) when it changes; a failure keeps the last good one.
 #[hook]
 pub fn use_bump(input: Option<BumpInput>) -> BumpResult {
-    let run = use_memo(input, |i| {
-        i.map(|i| {
-            crate::perf::count_render("compute-bump");
-            simulate_with(&i, &[], &solver_settings())
-                .map(|r| ShownRun::of(&Run::Bump(i), r))
-                .map_err(|e| e.to_string())
-        })
+    let run = crate::page::runs::use_worker_run(input, super::RUNS, "bump", |i: &BumpInput, r: BumpResponse| {
+        crate::perf::count_render("compute-bump");
+        ShownRun::of(&Run::Bump(*i), r)
     });
-    let last_good = use_mut_ref(|| None::<ShownRun>);
-    let error = match run.as_ref() {
-        None => None,
-        Some(Ok(r)) => {
-            let fresh = last_good.borrow().as_ref().is_none_or(|g| g != r);
-            if fresh {
-                *last_good.borrow_mut() = Some(r.clone());
-            }
-            None
-        }
-        Some(Err(e)) => Some(AttrValue::from(e.clone())),
+    let error = run.error.filter(|(i, _)| Some(*i) == input).map(|(_, e)| AttrValue::from(e));
+    let (input, shown) = match run.shown {
+        Some((i, r)) => (Some(i), Some((*r).clone())),
+        None => (None, None),
     };
-    let shown = last_good.borrow().clone();
-    BumpResult { shown, error }
+    BumpResult { shown, input, error, busy: run.progress }
 }
 
 /// The pinned design's results.
@@ -126,12 +116,18 @@ pub struct Baseline {
     pub bump: Option<ShownRun>,
 }
 
-/// The results of the pinned design `input` (its bump run only where `bump`), computed once.
-pub fn baseline_of(input: &BumpInput, bump: bool) -> Shared<Baseline> {
-    let run = bump.then(|| {
-        PINNED_BUMP.with(|c| {
-            c.get(input, |i| simulate_with(i, &[], &solver_settings()).ok().map(|r| ShownRun::of(&Run::Bump(*i), r)))
-        })
+/// The linear results of the pinned design `input`, computed once, with its bump run `bump`
+/// (the bump panel's, from the runs worker: [`use_pinned_bump`]).
+pub fn baseline_of(input: &BumpInput, bump: Option<ShownRun>) -> Shared<Baseline> {
+    Shared(Rc::new(Baseline { input: *input, linear: linear_for(&input.car), bump }))
+}
+
+/// The pinned design's bump run (none while it runs, or if it failed), on the quarter car's
+/// runs worker.
+#[hook]
+pub fn use_pinned_bump(input: Option<BumpInput>) -> Option<ShownRun> {
+    let run = crate::page::runs::use_worker_run(input, super::RUNS, "bump", |i: &BumpInput, r: BumpResponse| {
+        ShownRun::of(&Run::Bump(*i), r)
     });
-    Shared(Rc::new(Baseline { input: *input, linear: linear_for(&input.car), bump: run.and_then(|r| (*r).clone()) }))
+    run.shown.filter(|(i, _)| Some(*i) == input).map(|(_, r)| (*r).clone())
 }

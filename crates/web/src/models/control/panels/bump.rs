@@ -17,8 +17,9 @@ use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons};
 use crate::dom::select_value;
 use crate::hooks::use_throttled;
-use crate::models::control::results::{ControlBump, bump};
+use crate::models::control::results::{ControlBump, LawBumpInput, LawBumpRuns};
 use crate::models::control::state::Design;
+use crate::page::runs::{busy_note, use_worker_run};
 use crate::worker::protocol::{Export, Format};
 
 /// How often, at most, the bump's runs follow a moving slider, ms (two runs and a chart cost
@@ -41,13 +42,32 @@ pub struct ControlBumpViewProps {
     pub baseline: Option<Design>,
 }
 
-/// The bump panel with its runs, following a moving slider at most every [`BUMP_EVERY_MS`].
+/// The bump panel with its runs (on the control page's runs worker), following a moving
+/// slider at most every [`BUMP_EVERY_MS`].
 #[function_component(ControlBumpView)]
 pub fn control_bump_view(props: &ControlBumpViewProps) -> Html {
     let (design, speed) = use_throttled((props.design, props.speed), BUMP_EVERY_MS);
-    let runs = bump(&design, speed);
-    let baseline = props.baseline.map(|b| (b, bump(&b, speed)));
-    html! { <ControlBumpPanel {design} {speed} bump={runs} chart={props.chart} on_chart={props.on_chart.clone()} {baseline} /> }
+    let asked = |d: &Design| (d.car, d.control, speed);
+    let make = |i: &LawBumpInput, runs: LawBumpRuns| ControlBump::of(i, runs);
+    let runs = use_worker_run(Some(asked(&design)), super::super::RUNS, "law-bump", make);
+    let pinned = use_worker_run(props.baseline.as_ref().map(asked), super::super::RUNS, "law-bump", make);
+    let baseline = props.baseline.zip(pinned.shown.map(|(_, r)| r));
+    match runs.shown {
+        // The run shown is for the design it was run for.
+        Some(((car, control, speed), bump)) => html! {
+            <>
+                { busy_note("control-bump-busy", runs.progress) }
+                <ControlBumpPanel design={Design { car, control }} {speed} {bump} chart={props.chart} on_chart={props.on_chart.clone()} {baseline} />
+            </>
+        },
+        None => html! {
+            <section class="panel bump-panel" id="bump-panel" aria-label="Bump test">
+                <h2>{ "Over a bump: the law against the passive car" }</h2>
+                { busy_note("control-bump-busy", runs.progress) }
+                { for runs.error.map(|(_, e)| html! { <div class="notice" role="alert" id="control-bump-error">{ e }</div> }) }
+            </section>
+        },
+    }
 }
 
 /// Properties of [`ControlBumpPanel`].

@@ -1,23 +1,23 @@
 //! The anti-roll bars' trade: for bars from none to three times the springs' roll stiffness,
 //! the peak roll over the bump under the left wheels against the seat's ride on the two-track
 //! random road (`qcar_sim::full_car::bars`), this car and the pinned one marked. Nine bump
-//! runs and nine spectral RMS: run when asked (a button: a stiff car's bump run can take a
-//! large fraction of a second, and nine of them on every rest would hold the page), one car per
-//! task, the chart filling in as they land; a sweep of an earlier car stays, said to be so.
+//! runs and nine spectral RMS: run when asked (a button: a stiff car's bump run can take
+//! seconds, and nine of them on every rest would keep the worker busy), on the full car's runs
+//! worker, its progress said; a sweep of an earlier car stays, said to be so.
 
-use std::cell::RefCell;
 use std::rc::Rc;
 
-use gloo_timers::callback::Timeout;
 use qcar_plot::{Axis, Chart, Dot, Figure, Series};
 use qcar_sim::full_car::FullCarBumpInput;
 use qcar_sim::full_car::bars::{BAR_RATIOS, BarPoint, TradeRoad, bar_point, with_bar_ratio};
+use serde::{Deserialize, Serialize};
 use yew::prelude::*;
 
 use super::super::state::FullCarState;
 use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
+use crate::page::runs::use_worker_run;
 
 /// Properties of [`FullCarBarsPanel`].
 #[derive(Properties, PartialEq)]
@@ -31,19 +31,42 @@ pub struct FullCarBarsProps {
     pub baseline: Option<qcar_sim::full_car::FullCar>,
 }
 
-/// What the sweep has found so far for one car, road and pin.
-#[derive(Debug, Clone, PartialEq, Default)]
-struct Found {
-    /// The sweep's points, in [`BAR_RATIOS`]' order (as many as are done).
+/// What a sweep found for one car, road and pin.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Found {
+    /// The sweep's points, in [`BAR_RATIOS`]' order.
     sweep: Vec<BarPoint>,
     /// This car's point (its own bars).
     current: Option<BarPoint>,
     /// The pinned car's.
     pinned: Option<BarPoint>,
-    /// A run that failed, in words.
-    error: Option<String>,
-    /// Whether every car is done.
-    done: bool,
+}
+
+impl Found {
+    /// The sweep's points, this car's and the pinned one's.
+    pub fn of(sweep: Vec<BarPoint>, current: Option<BarPoint>, pinned: Option<BarPoint>) -> Self {
+        Self { sweep, current, pinned }
+    }
+}
+
+/// A sweep asked for: the car and its bump, the road, the pinned car.
+pub type Asked = (FullCarBumpInput, TradeRoad, Option<qcar_sim::full_car::FullCar>);
+
+/// The sweep (on the full car's runs worker, `super::super::runs`): every car of [`cars`] in
+/// turn, `progress` hearing the fraction done.
+pub fn sweep((input, road, pinned): &Asked, progress: &mut dyn FnMut(f64)) -> Result<Found, String> {
+    let todo = cars(input, *pinned);
+    let mut found = Found::default();
+    for (k, (slot, car)) in todo.iter().enumerate() {
+        progress(k as f64 / todo.len() as f64);
+        let p = bar_point(car, road).map_err(|e| e.to_string())?;
+        match slot {
+            Slot::Current => found.current = Some(p),
+            Slot::Pinned => found.pinned = Some(p),
+            Slot::Sweep => found.sweep.push(p),
+        }
+    }
+    Ok(found)
 }
 
 /// The cars of a sweep in the order they are run: this car, the pinned one, then the ratios.
@@ -103,57 +126,22 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
     crate::perf::count_render("fc-bars-panel");
     let now = (props.input, props.road, props.baseline);
     // What the sweep is for: the cars as they were when the button was pressed.
-    let asked = use_state(|| None::<(FullCarBumpInput, TradeRoad, Option<qcar_sim::full_car::FullCar>)>);
-    let found = use_state(Found::default);
-    {
-        let found = found.clone();
-        use_effect_with(*asked, move |asked| {
-            let Some((input, road, pinned)) = asked else { return Box::new(|| ()) as Box<dyn FnOnce()> };
-            // One car per task; dropping the pending timeout (a newer car, or the panel gone)
-            // stops the sweep.
-            let pending: Rc<RefCell<Option<Timeout>>> = Rc::new(RefCell::new(None));
-            let todo = Rc::new(cars(input, *pinned));
-            let acc = Rc::new(RefCell::new(Found::default()));
-            fn step(
-                i: usize,
-                todo: Rc<Vec<(Slot, FullCarBumpInput)>>,
-                road: TradeRoad,
-                acc: Rc<RefCell<Found>>,
-                found: UseStateHandle<Found>,
-                pending: Rc<RefCell<Option<Timeout>>>,
-            ) {
-                let Some((slot, car)) = todo.get(i).copied() else { return };
-                {
-                    let mut a = acc.borrow_mut();
-                    match bar_point(&car, &road) {
-                        Ok(p) => match slot {
-                            Slot::Current => a.current = Some(p),
-                            Slot::Pinned => a.pinned = Some(p),
-                            Slot::Sweep => a.sweep.push(p),
-                        },
-                        Err(e) => a.error = Some(e.to_string()),
-                    }
-                    a.done = i + 1 == todo.len();
-                    found.set(a.clone());
-                }
-                if i + 1 < todo.len() {
-                    let next = pending.clone();
-                    *pending.borrow_mut() = Some(Timeout::new(0, move || step(i + 1, todo, road, acc, found, next)));
-                }
-            }
-            let road = *road;
-            let first = pending.clone();
-            *pending.borrow_mut() = Some(Timeout::new(0, move || step(0, todo, road, acc, found, first)));
-            Box::new(move || drop(pending.borrow_mut().take()))
-        });
-    }
+    let asked = use_state(|| None::<Asked>);
+    let job = use_worker_run(*asked, super::super::RUNS, "bars", |_, f: Found| f);
     let on_run = {
         let asked = asked.clone();
         Callback::from(move |_: MouseEvent| asked.set(Some(now)))
     };
-    let stale = asked.is_some_and(|a| a != now);
-    let running = asked.is_some() && !found.done && found.error.is_none();
-    let figure = use_memo((*found).clone(), |f| Figure::Xy(chart(f)));
+    // The sweep shown (the last one done) and its cars; a failed one's message while it is the last asked.
+    let (swept, found) = match &job.shown {
+        Some((a, f)) => (Some(*a), (**f).clone()),
+        None => (None, Found::default()),
+    };
+    let error = job.error.as_ref().filter(|(a, _)| Some(*a) == *asked).map(|(_, e)| e.clone());
+    let done = swept.is_some() && swept == *asked;
+    let stale = swept.is_some_and(|a| a != now);
+    let running = asked.is_some() && !done && error.is_none();
+    let figure = use_memo(found.clone(), |f| Figure::Xy(chart(f)));
     let input = props.input;
     let stem = format!("{}-bars", car_stem(&input.car));
     let mut buttons = picture_buttons("fc-bars-chart", &figure, &stem, car_caption(&input.car, input.speed_m_per_s));
@@ -165,7 +153,7 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
     };
     state.input = input;
     buttons.push(data_of("CSV", format!("{stem}.csv"), state, "bars-csv"));
-    let f = &*found;
+    let f = &found;
     let rows = f.sweep.iter().zip(BAR_RATIOS).map(|(p, r)| {
         html! {
             <tr data-ratio={n(r, 1.0, 2)}>
@@ -177,7 +165,7 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             </tr>
         }
     });
-    let status = match (&f.error, f.done, asked.is_some()) {
+    let status = match (&error, done || stale, asked.is_some()) {
         (Some(e), _, _) => format!("A run failed: {e}"),
         (None, _, false) => {
             format!("Not run yet: {} cars, each over the bump and on the road.", cars(&input, props.baseline).len())
@@ -188,9 +176,9 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
         }
         (None, true, true) => String::new(),
         (None, false, true) => format!(
-            "Computing: {} of {} cars…",
-            f.sweep.len() + usize::from(f.current.is_some()) + usize::from(f.pinned.is_some()),
-            asked.map_or(0, |(i, _, b)| cars(&i, b).len())
+            "Computing {} cars: {} %…",
+            asked.map_or(0, |(i, _, b)| cars(&i, b).len()),
+            (100.0 * job.progress.unwrap_or(0.0)).round()
         ),
     };
     let words = f.current.as_ref().map(|p| {
@@ -209,10 +197,10 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             <p class="note">{ format!(
                 "Bars from none to three times the springs' own roll stiffness Ks·t²/2 at each axle; for each, the bump test under the left wheels at {} km/h, and the class {} road ({}) at the seat ({} m, {} m).",
                 n(input.speed_m_per_s, 3.6, 0), props.road.class.key(), props.road.coherence.label(), n(props.road.seat.0, 1.0, 2), n(props.road.seat.1, 1.0, 2)) }</p>
-            <button type="button" id="fc-bars-run" onclick={on_run} disabled={running || (asked.is_some() && !stale && f.error.is_none())}>
-                { if asked.is_some() && stale { "Run the sweep again" } else { "Run the sweep" } }</button>
+            <button type="button" id="fc-bars-run" onclick={on_run} disabled={running || (done && !stale)}>
+                { if stale { "Run the sweep again" } else { "Run the sweep" } }</button>
             <ChartCanvas id="fc-bars-chart" figure={Rc::clone(&figure)} aria_label={AttrValue::from("Peak roll over a one-sided bump against the seat's ride, for bars of each stiffness")} />
-            <p class="note" id="fc-bars-status" aria-live="polite" data-done={f.done.to_string()} data-stale={stale.to_string()}>{ status }</p>
+            <p class="note" id="fc-bars-status" aria-live="polite" data-done={(done || stale).to_string()} data-stale={stale.to_string()}>{ status }</p>
             if let Some(w) = words { <p id="fc-bars-words">{ w }</p> }
             <div class="modal-table" tabindex="0" role="region" aria-label="The bars' sweep"><table id="fc-bars-table">
                 <caption>{ "The sweep: k_arb = r·Ks·t²/2 at each axle" }</caption>

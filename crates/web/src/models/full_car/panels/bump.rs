@@ -16,7 +16,7 @@ use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, use_runs};
+use crate::page::runs::{Runs, busy_note, use_runs};
 
 /// A run and its traces.
 #[derive(Debug, PartialEq)]
@@ -25,10 +25,9 @@ pub struct Run {
     traces: Traces,
 }
 
-fn run(input: &FullCarBumpInput) -> Result<Rc<Run>, String> {
-    let r = qcar_sim::model::simulate(input).map_err(|e| e.to_string())?;
+fn made(input: &FullCarBumpInput, r: Response<FullCar>) -> Run {
     let traces = r.traces(input);
-    Ok(Rc::new(Run { r, traces }))
+    Run { r, traces }
 }
 
 /// Properties of [`FullCarBumpPanel`].
@@ -49,11 +48,12 @@ pub struct FullCarBumpProps {
 #[function_component(FullCarBumpPanel)]
 pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
     crate::perf::count_render("fc-bump-panel");
-    let Runs { input, shown, base, error } = use_runs(
+    let Runs { input, shown, base, error, busy } = use_runs(
         props.input,
         props.baseline,
         |i, car| FullCarBumpInput { car: FullCar { side: i.car.side, ..*car }, ..*i },
-        run,
+        super::super::RUNS,
+        made,
     );
     let chart = props.chart;
     let error = error.map(|e| html! { <div class="notice" role="alert" id="fc-bump-error">{ e }</div> });
@@ -69,6 +69,7 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
                 match props.input.car.side { qcar_sim::full_car::Side::Both => "both sides", qcar_sim::full_car::Side::Left => "the left wheels (the right track flat)", qcar_sim::full_car::Side::Right => "the right wheels (the left track flat)" }
             ) }</p>
             { for error }
+            { busy_note("fc-bump-busy", busy) }
             { trace_chart_select("fc-bump-chart", &qcar_plot::full_car::BUMP_CHARTS, chart, &props.on_chart) }
             { body }
             { teaching("What the anti-roll bars trade", html! {

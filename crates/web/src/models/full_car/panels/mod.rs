@@ -93,13 +93,13 @@ pub fn car_caption(car: &FullCar, speed_m_per_s: f64) -> String {
     )
 }
 
-/// A download of the data set `what` of `state`, made on the page when clicked (`super::data`).
+/// A download of the data set `what` of `state`, made by the full car's runs worker when
+/// clicked (`super::data`).
 pub fn data_of(
     label: &'static str,
     file: String,
     state: super::state::FullCarState,
     what: &'static str,
 ) -> crate::components::export_bar::Button {
-    let make = move || super::data::make(what, &state).unwrap_or_else(|e| e);
-    crate::components::export_bar::text_button(label, file, std::rc::Rc::new(make))
+    crate::page::runs::data_button::<super::FullCarPage>(super::RUNS, label, file, state, what)
 }

@@ -9,7 +9,7 @@ use std::rc::Rc;
 use qcar_plot::{Figure, HalfCarBumpChart, half_car_bump_chart_with};
 use qcar_sim::Traces;
 use qcar_sim::half_car::Axle;
-use qcar_sim::half_car::{self, HalfCarBumpInput, HalfCarResponse};
+use qcar_sim::half_car::{HalfCarBumpInput, HalfCarResponse};
 use yew::prelude::*;
 
 use super::animation::{HalfCarCanvas, exaggeration, frame_at, largest_motion_m};
@@ -19,16 +19,13 @@ use crate::components::export_bar::{data_button, export_bar, picture_buttons, te
 use crate::components::player::{player_controls, seek, use_player};
 use crate::dom::select_value;
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, use_runs};
+use crate::page::runs::{Runs, busy_note, use_runs};
 use crate::worker::protocol::{Export, Format};
 
-/// A run and its channels, or the solver's message.
-type Run = Result<Rc<(HalfCarResponse, Traces)>, String>;
-
-fn run(input: &HalfCarBumpInput) -> Run {
-    let r = half_car::simulate(input).map_err(|e| e.to_string())?;
+/// A run and its channels.
+fn made(input: &HalfCarBumpInput, r: HalfCarResponse) -> (HalfCarResponse, Traces) {
     let traces = r.traces(input);
-    Ok(Rc::new((r, traces)))
+    (r, traces)
 }
 
 /// Properties of [`HalfCarBumpPanel`].
@@ -67,8 +64,8 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
     crate::perf::count_render("hc-bump-panel");
     // A run and its chart cost several frames' worth of a drag: they follow a moving slider
     // at most every page::runs::RUN_EVERY_MS, the other panels every move.
-    let Runs { input, shown, base, error } =
-        use_runs(props.input, props.baseline, |i, car| HalfCarBumpInput { car: *car, ..*i }, run);
+    let Runs { input, shown, base, error, busy } =
+        use_runs(props.input, props.baseline, |i, car| HalfCarBumpInput { car: *car, ..*i }, super::super::RUNS, made);
     let on_chart = {
         let cb = props.on_chart.clone();
         Callback::from(move |e: Event| {
@@ -100,6 +97,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
                 n(input.car.wheelbase_m() / input.speed_m_per_s, 1.0, 3)
             ) }</p>
             { for error }
+            { busy_note("hc-bump-busy", busy) }
             { select }
             { teaching_note("What happens over the bump?", "hc-bump") }
             { body }

@@ -30,7 +30,8 @@ pub struct BumpPanelProps {
 #[function_component(BumpPanel)]
 pub fn bump_panel(props: &BumpPanelProps) -> Html {
     crate::perf::count_render("bump-panel");
-    let input = props.input;
+    // The input of the run shown (the current one once its run lands).
+    let input = props.bump.input.unwrap_or(props.input);
     let car = input.car;
     let base_bump = props.baseline.as_ref().and_then(|b| b.bump.clone());
     let base_car = props.baseline.as_ref().map(|b| b.input.car);
@@ -75,6 +76,7 @@ pub fn bump_panel(props: &BumpPanelProps) -> Html {
         <section class="panel bump-panel" id="bump-panel" aria-label="Bump response">
             <h2>{ "Bump response (nonlinear)" }</h2>
             { for error }
+            { crate::page::runs::busy_note("bump-busy", props.bump.busy) }
             { for body }
             { teaching_note("What am I looking at?", "bump") }
             { teaching_note("The damper as engineers read it: force against velocity", "damper") }
@@ -97,6 +99,7 @@ pub struct BumpViewProps {
 #[function_component(BumpView)]
 pub fn bump_view(props: &BumpViewProps) -> Html {
     let bump = crate::models::quarter_car::results::use_bump(Some(props.input));
-    let baseline = props.baseline.map(|b| crate::models::quarter_car::results::baseline_of(&b, true));
+    let pinned = crate::models::quarter_car::results::use_pinned_bump(props.baseline);
+    let baseline = props.baseline.map(|b| crate::models::quarter_car::results::baseline_of(&b, pinned));
     html! { <BumpPanel input={props.input} {bump} {baseline} /> }
 }

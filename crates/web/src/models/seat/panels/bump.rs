@@ -20,7 +20,7 @@ use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::components::player::{player_controls, seek, use_player};
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, use_runs};
+use crate::page::runs::{Runs, busy_note, use_runs};
 
 /// A run: its response, its channels and its shock measures.
 pub struct Run {
@@ -39,12 +39,11 @@ impl PartialEq for Run {
     }
 }
 
-/// A run, or the solver's message.
-fn run(input: &SeatBumpInput) -> Result<Rc<Run>, String> {
-    let r = qcar_sim::model::simulate(input).map_err(|e| e.to_string())?;
+/// A run made of its response.
+fn made(input: &SeatBumpInput, r: Response<SeatCar>) -> Run {
     let traces = r.traces(input);
     let shocks = seat_shocks(&traces);
-    Ok(Rc::new(Run { r, traces, shocks }))
+    Run { r, traces, shocks }
 }
 
 /// Properties of [`SeatBumpPanel`].
@@ -65,8 +64,8 @@ pub struct SeatBumpProps {
 #[function_component(SeatBumpPanel)]
 pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
     crate::perf::count_render("seat-bump-panel");
-    let Runs { input, shown, base, error } =
-        use_runs(props.input, props.baseline, |i, car| SeatBumpInput { car: *car, ..*i }, run);
+    let Runs { input, shown, base, error, busy } =
+        use_runs(props.input, props.baseline, |i, car| SeatBumpInput { car: *car, ..*i }, super::super::RUNS, made);
     let chart = props.chart;
     let select = trace_chart_select("seat-bump-chart", &qcar_plot::seat::BUMP_CHARTS, chart, &props.on_chart);
     let error = error.map(|e| html! { <div class="notice" role="alert" id="seat-bump-error">{ e }</div> });
@@ -79,6 +78,7 @@ pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
             <h2>{ "Bump response" }</h2>
             <p class="note">{ "The nonlinear run from static equilibrium: the corner's damper Cc and Cr, the tire leaving the road, the stops; the seat on its spring and damper, its end stops beyond their gaps from mid-travel (shaded while on a stop)." }</p>
             { for error }
+            { busy_note("seat-bump-busy", busy) }
             { select }
             { body }
             { teaching("What does ISO 2631-5's spinal dose say?", html! {

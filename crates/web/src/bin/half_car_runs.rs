@@ -1,0 +1,6 @@
+//! The half car's runs worker (its own bundle, started by its pages: `crate::page::runs`): the
+//! nonlinear runs that follow the sliders, off the page's thread.
+
+fn main() {
+    qcar_web::worker::serve::runs(qcar_web::models::half_car::RUNS_SERVE);
+}

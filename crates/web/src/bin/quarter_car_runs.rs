@@ -1,0 +1,6 @@
+//! The quarter car's runs worker (its own bundle, started by its pages: `crate::page::runs`):
+//! the nonlinear runs that follow the sliders, off the page's thread.
+
+fn main() {
+    qcar_web::worker::serve::runs(qcar_web::models::quarter_car::RUNS_SERVE);
+}
