@@ -72,6 +72,14 @@ test('the full car: the CLI\'s modes, road inputs, a one-sided bump, the coheren
     // The downloads: the CLI's keys, made by the worker.
     const rj = JSON.parse((await grab(page, '#random-panel .export button[data-export="JSON"]')).text);
     assert.equal(rj.rms.coherence, 'independent');
+    // The coherence chart downloads as a picture and as its curve.
+    assert.deepEqual(await page.locator('#fc-coherence-export button').evaluateAll((bs) => bs.map((b) => b.dataset.export)), ['PNG', 'SVG', 'CSV']);
+    const cc = await grab(page, '#fc-coherence-export button[data-export="CSV"]');
+    assert.match(cc.name, /coherence-independent\.csv$/);
+    const curve = cc.text.trim().split('\n');
+    assert.equal(curve[0], 'wavelength_m,wavenumber_cycles_per_m,coherence');
+    assert.equal(curve.length, 122);
+    assert.ok(curve.slice(1).every((l) => Number(l.split(',')[2]) === 0), 'independent tracks: γ = 0 at every wavelength');
     assert.ok(['fl', 'fr', 'rl', 'rr'].every((c) => typeof rj.rms[c].travel_m === 'number'));
     const bj = JSON.parse((await grab(page, '#bump-panel .export button[data-export="JSON"]')).text);
     assert.equal(bj.road.side, 'left');

@@ -8,7 +8,8 @@ use qcar_sim::full_car::{export, frequency_response, full_car_modes, spectral_rm
 use super::state::FullCarState;
 
 /// The data sets.
-pub const DATA: [&str; 7] = ["frf-csv", "frf-json", "modes-json", "bump-csv", "bump-json", "random-json", "bars-csv"];
+pub const DATA: [&str; 8] =
+    ["frf-csv", "frf-json", "modes-json", "bump-csv", "bump-json", "random-json", "coherence-csv", "bars-csv"];
 
 /// The data set `what` of the state `s`.
 pub fn make(what: &str, s: &FullCarState) -> Result<String, String> {
@@ -33,6 +34,7 @@ pub fn make(what: &str, s: &FullCarState) -> Result<String, String> {
             "{:#}\n",
             export::random_json(&car, s.class, v, &spectral_rms(&car, s.class, v, s.coherence, s.seat))
         ),
+        "coherence-csv" => super::panels::random::coherence_csv(s.coherence, car.mean_track_m()),
         "bars-csv" => qcar_sim::full_car::bars::trade_csv(
             &qcar_sim::full_car::bars::bar_trade(&s.input, &s.trade_road()).map_err(|e| e.to_string())?,
         ),

@@ -13,7 +13,7 @@ use yew::prelude::*;
 use super::super::state::FullCarState;
 use super::{car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
-use crate::components::export_bar::{export_bar, teaching};
+use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::dom::select_value;
 
 /// Properties of [`FullCarRandomPanel`].
@@ -33,15 +33,23 @@ pub struct FullCarRandomProps {
 }
 
 /// The coherence against wavelength over the ISO 8608 band for tracks `b_m` apart.
+/// The coherence chart's wavelengths, m: 121 points from 0.35 m to 90 m, evenly on a log scale
+/// (the chart's and its CSV's).
+pub fn wavelengths() -> impl Iterator<Item = f64> {
+    (0..=120).map(|i| 0.35 * (90.0f64 / 0.35).powf(f64::from(i) / 120.0))
+}
+
+/// The chart's curve as CSV: each wavelength, its wavenumber and γ for tracks `b_m` apart.
+pub fn coherence_csv(coherence: Coherence, b_m: f64) -> String {
+    let mut out = String::from("wavelength_m,wavenumber_cycles_per_m,coherence\n");
+    for lambda in wavelengths() {
+        out.push_str(&format!("{lambda},{},{}\n", 1.0 / lambda, coherence.gamma(1.0 / lambda, b_m)));
+    }
+    out
+}
+
 fn coherence_chart(coherence: Coherence, b_m: f64) -> Chart {
-    let points = |c: Coherence| -> Vec<(f64, f64)> {
-        (0..=120)
-            .map(|i| {
-                let lambda = 0.35 * (90.0f64 / 0.35).powf(f64::from(i) / 120.0);
-                (lambda, c.gamma(1.0 / lambda, b_m))
-            })
-            .collect()
-    };
+    let points = |c: Coherence| -> Vec<(f64, f64)> { wavelengths().map(|l| (l, c.gamma(1.0 / l, b_m))).collect() };
     let half = 1.257_151_390_677_570_5 / (std::f64::consts::TAU * b_m);
     Chart {
         title: format!("Coherence of the tracks, {} m apart", qcar_plot::ticks::format_sig(b_m, 3)),
@@ -100,9 +108,22 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
     let json = data_of(
         "JSON",
         format!("{}-random-{}-{}.json", car_stem(&car), r.class.key(), r.coherence.key()),
-        state,
+        state.clone(),
         "random-json",
     );
+    let stem = format!("{}-coherence-{}", car_stem(&car), r.coherence.key());
+    let mut coherence_buttons = picture_buttons(
+        "fc-coherence-chart",
+        &figure,
+        &stem,
+        format!(
+            "{}, tracks {} m apart{}Quarter-Car Lab",
+            r.coherence.label(),
+            sig(r.track_distance_m),
+            qcar_plot::caption::SEPARATOR
+        ),
+    );
+    coherence_buttons.push(data_of("CSV", format!("{stem}.csv"), state, "coherence-csv"));
     html! {
         <section class="panel random-panel" id="random-panel" aria-label="Random road">
             <h2>{ "Two-track random road" }</h2>
@@ -117,6 +138,7 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
                 </select>
             </label>
             <ChartCanvas id="fc-coherence-chart" figure={Rc::clone(&figure)} aria_label={AttrValue::from("The tracks' coherence against wavelength")} />
+            { export_bar("fc-coherence-export", coherence_buttons) }
             <table id="fc-random-table">
                 <caption>{ format!("Class {} at {} km/h, the linear model, analytic RMS over 0.011–2.83 cycles/m", r.class.key(), n(r.speed_m_per_s, 3.6, 0)) }</caption>
                 if b.is_some() {
@@ -140,5 +162,31 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
                 <p>{ "Waves much longer than the track width lift both wheels of an axle together: the car heaves and pitches. Short waves are unrelated under the two wheels: the car rolls. An isotropic surface (the same in every direction) has the coherence γ = x·K₁(x), x = 2π·B/λ: one half at λ ≈ 5·B. Identical tracks make the car its half car (no roll); independent ones roll it most." }</p>
             }) }
         </section>
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_coherence_csv_is_the_charts_curve() {
+        let b = 1.6;
+        let csv = coherence_csv(Coherence::Isotropic, b);
+        let mut lines = csv.lines();
+        assert_eq!(lines.next(), Some("wavelength_m,wavenumber_cycles_per_m,coherence"));
+        let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().expect("a number")).collect()).collect();
+        assert_eq!(rows.len(), 121);
+        let chart = coherence_chart(Coherence::Isotropic, b);
+        for (row, (l, g)) in rows.iter().zip(&chart.series[0].points) {
+            assert_eq!((row[0], row[2]), (*l, *g));
+            assert_eq!(row[1], 1.0 / row[0]);
+        }
+        // γ falls through one half where x = 2πnB = 1.2572 (the isotropic surface's γ = x·K₁(x)).
+        let half_n = 1.257_151_390_677_570_5 / (std::f64::consts::TAU * b);
+        assert!((Coherence::Isotropic.gamma(half_n, b) - 0.5).abs() < 1e-9);
+        // From short waves (unrelated) to long ones (in phase): γ crosses one half at that wavenumber.
+        let first_above = rows.iter().position(|r| r[2] >= 0.5).expect("long waves lift both wheels");
+        assert!(first_above > 0 && rows[first_above][1] < half_n && rows[first_above - 1][1] > half_n);
     }
 }
