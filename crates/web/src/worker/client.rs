@@ -3,7 +3,7 @@
 //!
 //! - The **general lane** ([`submit`]): the page's worker (`qcar-worker`): long runs, files,
 //!   SVG drawings, downloads ([`Job`], answered by [`Answer`]).
-//! - The **runs lane** ([`submit_run`]): the model's runs worker (`qcar-<model>-runs`, the
+//! - The **runs lane** ([`RunsWorker::submit`]): the model's runs worker (`qcar-<model>-runs`, the
 //!   model's own bundle): the nonlinear runs that follow the sliders ([`RunJob`], answered by
 //!   the run's own postcard bytes). A run replaced while it runs ends that worker only: a long
 //!   job of the general lane goes on.
@@ -33,7 +33,7 @@ type OnDone = Box<dyn FnOnce(Result<Vec<u8>, String>)>;
 pub type OnProgress = Box<dyn Fn(f64)>;
 /// What a job does where no worker starts (with `inline-jobs`: the component tests): its
 /// answer's bytes.
-pub type Fallback = Box<dyn FnOnce() -> Result<Vec<u8>, String>>;
+type Fallback = Box<dyn FnOnce() -> Result<Vec<u8>, String>>;
 
 /// The worker's message and error handlers, kept as long as the worker.
 type Handlers = (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(web_sys::Event)>);
@@ -50,7 +50,7 @@ struct Pending {
 }
 
 /// A lane's worker and the jobs under way.
-pub struct Client {
+struct Client {
     url: &'static str,
     worker: Option<web_sys::Worker>,
     ready: bool,
@@ -75,17 +75,10 @@ thread_local! {
     static NEXT_ID: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
 }
 
-/// Which lane a job went to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum LaneId {
-    General,
-    Runs,
-}
-
 /// A submitted job: cancel it to drop its answer (and stop the worker's work on it).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Clone, Copy)]
 pub struct Ticket {
-    lane: LaneId,
+    lane: Lane,
     id: u32,
 }
 
@@ -94,30 +87,24 @@ impl Ticket {
     /// stopped by ending the worker (its lane's only); a fresh one takes the other jobs, sent
     /// again.
     pub fn cancel(self) {
-        match self.lane {
-            LaneId::General => cancel(&GENERAL, self.id),
-            LaneId::Runs => cancel(&RUNS, self.id),
+        let (lane, id) = (self.lane, self.id);
+        let restart = lane.with(|c| {
+            let mut c = c.borrow_mut();
+            let Some(at) = c.pending.iter().position(|p| p.id == id) else { return false };
+            c.pending.remove(at);
+            // The worker takes requests in order: the first sent is the one it may be running.
+            let running = at == 0 && c.ready;
+            if running && let Some(w) = c.worker.take() {
+                w.terminate();
+                c.ready = false;
+                c._handlers = None;
+            }
+            running && !c.pending.is_empty()
+        });
+        // The fresh worker is sent every job still pending once it is ready (`on_reply`).
+        if restart && start(lane).is_err() {
+            give_up(lane);
         }
-    }
-}
-
-fn cancel(lane: Lane, id: u32) {
-    let restart = lane.with(|c| {
-        let mut c = c.borrow_mut();
-        let Some(at) = c.pending.iter().position(|p| p.id == id) else { return false };
-        c.pending.remove(at);
-        // The worker takes requests in order: the first sent is the one it may be running.
-        let running = at == 0 && c.ready;
-        if running && let Some(w) = c.worker.take() {
-            w.terminate();
-            c.ready = false;
-            c._handlers = None;
-        }
-        running && !c.pending.is_empty()
-    });
-    // The fresh worker is sent every job still pending once it is ready (`on_reply`).
-    if restart && start(lane).is_err() {
-        give_up(lane);
     }
 }
 
@@ -263,33 +250,55 @@ pub fn submit(
     let fallback = general_fallback(job);
     let on_done = move |bytes: Result<Vec<u8>, String>| on_done(bytes.and_then(|b| decode::<Answer>(&b)));
     send(&GENERAL, id, message, file, fallback, on_progress, Box::new(on_done));
-    Ticket { lane: LaneId::General, id }
+    Ticket { lane: &GENERAL, id }
 }
 
-/// Sends a run to the model's runs worker at `url` (`qcar-<model>-runs_loader.js`); `on_done`
-/// hears the run's bytes. `fallback` runs it here where no worker starts (the component tests
-/// give one; the published page none, so the model's runs stay out of its WebAssembly).
-pub fn submit_run(
-    url: &'static str,
-    job: RunJob,
-    fallback: Option<Fallback>,
-    on_progress: Option<OnProgress>,
-    on_done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
-) -> Ticket {
-    let id = next_id();
-    RUNS.with(|c| {
-        let mut c = c.borrow_mut();
-        if c.url != url {
-            // A page uses one model's runs worker: a second URL replaces the first.
-            if let Some(w) = c.worker.take() {
-                w.terminate();
+/// A model's runs worker: its loader, and (for the component tests, which have no worker,
+/// `inline-jobs`) what it does, run on the page instead.
+#[derive(Clone, Copy)]
+pub struct RunsWorker {
+    /// The loader's URL, relative to the page (`./qcar-<model>-runs_loader.js`).
+    pub url: &'static str,
+    /// The worker's `serve`.
+    #[cfg(feature = "inline-jobs")]
+    pub serve: super::protocol::Serve,
+}
+
+impl RunsWorker {
+    /// Sends a run to this worker; `on_done` hears the run's bytes, `on_progress` its progress.
+    /// Where no worker starts, the run is done here with `inline-jobs` (the component tests);
+    /// the published page has none of the model's runs in its WebAssembly.
+    pub fn submit(
+        self,
+        job: RunJob,
+        on_progress: Option<OnProgress>,
+        on_done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+    ) -> Ticket {
+        let id = next_id();
+        RUNS.with(|c| {
+            let mut c = c.borrow_mut();
+            if c.url != self.url {
+                // A page uses one model's runs worker: a second URL replaces the first.
+                if let Some(w) = c.worker.take() {
+                    w.terminate();
+                }
+                *c = Client::new(self.url);
             }
-            *c = Client::new(url);
-        }
-    });
-    let message = encode(&Request { id, job: &job });
-    send(&RUNS, id, message, None, fallback, on_progress, Box::new(on_done));
-    Ticket { lane: LaneId::Runs, id }
+        });
+        let message = encode(&Request { id, job: &job });
+        send(&RUNS, id, message, None, self.fallback(job), on_progress, Box::new(on_done));
+        Ticket { lane: &RUNS, id }
+    }
+
+    #[cfg(feature = "inline-jobs")]
+    fn fallback(self, job: RunJob) -> Option<Fallback> {
+        Some(Box::new(move || (self.serve)(&job.what, &job.input, &mut |_| {})))
+    }
+
+    #[cfg(not(feature = "inline-jobs"))]
+    fn fallback(self, _job: RunJob) -> Option<Fallback> {
+        None
+    }
 }
 
 fn send(

@@ -13,7 +13,7 @@ use super::protocol::{Reply, ReplyBody, Request, RunJob, decode, encode};
 /// Fractions of a long job between two progress replies.
 const PROGRESS_STEP: f64 = 0.02;
 
-fn post<A: serde::Serialize>(scope: &web_sys::DedicatedWorkerGlobalScope, reply: &Reply<A>) {
+fn post(scope: &web_sys::DedicatedWorkerGlobalScope, reply: &Reply<Vec<u8>>) {
     match encode(reply) {
         Ok(bytes) => {
             scope.post_message(&Uint8Array::from(bytes.as_slice())).ok();
@@ -32,23 +32,25 @@ fn file_text(file: Option<web_sys::File>) -> Result<(String, String), String> {
     Ok((name, text))
 }
 
-/// What serves a request: the job, the file that came beside it, a progress callback.
-type Handler<J, A> = dyn Fn(J, Option<web_sys::File>, &mut dyn FnMut(f64)) -> Result<A, String>;
+/// What serves a request: the job, the file that came beside it, a progress callback; the
+/// answer's postcard bytes (both workers answer in bytes: the page's client is one for both,
+/// and each submitter decodes its own type).
+type Handler<J> = dyn Fn(J, Option<web_sys::File>, &mut dyn FnMut(f64)) -> Result<Vec<u8>, String>;
 
 /// Decodes one request, runs it by `handle` (with the file that came beside it, and a
 /// progress callback posting every [`PROGRESS_STEP`]) and posts the reply.
-fn serve<J, A>(scope: &web_sys::DedicatedWorkerGlobalScope, data: &wasm_bindgen::JsValue, handle: &Handler<J, A>)
-where
-    J: serde::de::DeserializeOwned,
-    A: serde::Serialize,
-{
+fn serve<J: serde::de::DeserializeOwned>(
+    scope: &web_sys::DedicatedWorkerGlobalScope,
+    data: &wasm_bindgen::JsValue,
+    handle: &Handler<J>,
+) {
     let Some(msg) = data.dyn_ref::<Array>() else { return };
     let bytes = Uint8Array::new(&msg.get(0)).to_vec();
     let request = match decode::<Request<J>>(&bytes) {
         Ok(r) => r,
         Err(e) => {
             // A page of another build (a stale cache): say so rather than guess.
-            post::<A>(scope, &Reply { id: 0, body: ReplyBody::Done(Err(e)) });
+            post(scope, &Reply { id: 0, body: ReplyBody::Done(Err(e)) });
             return;
         }
     };
@@ -58,7 +60,7 @@ where
     let result = handle(request.job, file, &mut |fraction| {
         if fraction - last >= PROGRESS_STEP {
             last = fraction;
-            post::<A>(scope, &Reply { id, body: ReplyBody::Progress(fraction) });
+            post(scope, &Reply { id, body: ReplyBody::Progress(fraction) });
         }
     });
     post(scope, &Reply { id, body: ReplyBody::Done(result) });
@@ -66,11 +68,9 @@ where
 
 /// Serves requests of type `J` by `handle`: installs the message handler, then says it is
 /// ready.
-fn serve_with<J, A>(handle: impl Fn(J, Option<web_sys::File>, &mut dyn FnMut(f64)) -> Result<A, String> + 'static)
-where
-    J: serde::de::DeserializeOwned,
-    A: serde::Serialize,
-{
+fn serve_with<J: serde::de::DeserializeOwned>(
+    handle: impl Fn(J, Option<web_sys::File>, &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> + 'static,
+) {
     let scope: web_sys::DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
     let handler_scope = scope.clone();
     let onmessage = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
@@ -79,13 +79,12 @@ where
     scope.set_onmessage(Some(onmessage.as_ref().unchecked_ref()));
     // The handler lives as long as the worker.
     onmessage.forget();
-    post::<A>(&scope, &Reply { id: 0, body: ReplyBody::Ready });
+    post(&scope, &Reply { id: 0, body: ReplyBody::Ready });
 }
 
 /// The page's worker: serves every [`super::protocol::Job`]. `data_sets` makes the models'
 /// data sets (`crate::models::data`: the binary names it, so the worker imports no model).
 pub fn main(data_sets: jobs::DataSets) {
-    // The answer as bytes: the page's client is one for both workers (`client::submit` decodes it).
     serve_with(move |job, file, progress| {
         jobs::run(job, data_sets, || file_text(file), progress).and_then(|a| super::protocol::encode(&a))
     });

@@ -216,14 +216,14 @@ impl crate::exercise::ExercisePage for ControlPage {
 
 /// The control page's runs worker (`qcar-control-runs`, its own bundle): the bump runs with
 /// the law and without, off the page.
-pub const RUNS: crate::page::runs::RunsWorker = crate::page::runs::RunsWorker {
+pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsWorker {
     url: "./qcar-control-runs_loader.js",
     #[cfg(feature = "inline-jobs")]
     serve: RUNS_SERVE,
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::page::runs::Serve = serve_runs;
+pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
 
 /// `law-bump` ([`results::law_bump_runs`]), and every model's runs of the quarter car.
 fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {

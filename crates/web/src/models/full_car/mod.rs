@@ -216,14 +216,14 @@ impl crate::exercise::ExercisePage for FullCarPage {
 
 /// The model's runs worker (`qcar-full-car-runs`, its own bundle): the bump runs, the bars'
 /// sweep and the data sets, off the page.
-pub const RUNS: crate::page::runs::RunsWorker = crate::page::runs::RunsWorker {
+pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsWorker {
     url: "./qcar-full-car-runs_loader.js",
     #[cfg(feature = "inline-jobs")]
     serve: RUNS_SERVE,
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::page::runs::Serve = runs::serve;
+pub const RUNS_SERVE: crate::worker::protocol::Serve = runs::serve;
 
 /// Starts the full car's page (its exercises are their own bundle).
 pub fn start() {

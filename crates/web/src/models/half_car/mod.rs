@@ -193,14 +193,14 @@ impl crate::exercise::ExercisePage for HalfCarPage {
 }
 
 /// The model's runs worker (`qcar-half-car-runs`, its own bundle): the bump runs, off the page.
-pub const RUNS: crate::page::runs::RunsWorker = crate::page::runs::RunsWorker {
+pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsWorker {
     url: "./qcar-half-car-runs_loader.js",
     #[cfg(feature = "inline-jobs")]
     serve: RUNS_SERVE,
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::page::runs::Serve = crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>;
+pub const RUNS_SERVE: crate::worker::protocol::Serve = crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>;
 
 /// Starts the half car's page (its exercises are their own bundle).
 pub fn start() {

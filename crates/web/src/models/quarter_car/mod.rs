@@ -219,14 +219,15 @@ impl<R: RealRoad> crate::exercise::ExercisePage for QuarterCarPage<R> {
 }
 
 /// The model's runs worker (`qcar-quarter-car-runs`, its own bundle): the bump runs, off the page.
-pub const RUNS: crate::page::runs::RunsWorker = crate::page::runs::RunsWorker {
+pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsWorker {
     url: "./qcar-quarter-car-runs_loader.js",
     #[cfg(feature = "inline-jobs")]
     serve: RUNS_SERVE,
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::page::runs::Serve = crate::page::runs::serve_model::<qcar_sim::quarter_car::QuarterCar>;
+pub const RUNS_SERVE: crate::worker::protocol::Serve =
+    crate::page::runs::serve_model::<qcar_sim::quarter_car::QuarterCar>;
 
 /// Starts the quarter car's page (its exercises are their own bundle: `qcar-exercise`).
 pub fn start() {

@@ -1,9 +1,10 @@
 //! The quarter car's results, each computed once for its inputs and shared by the panels that
 //! show them (`page::cache::Recent`): the linear analyses on the car (the equations, the modes
 //! and the frequency response each ask; the first computes), the bump response on the car and
-//! the bump and the pinned design's (hooks on the quarter car's runs worker, `page::runs`: the
-//! page runs no nonlinear solver; the last good one kept while a newer input fails or runs). Large results are handed on as [`Shared`] (compared by identity), so a panel
-//! whose results did not change does not re-render.
+//! the bump and the pinned design's (hooks on the quarter car's runs worker,
+//! `hooks::use_worker_run`: the page runs no nonlinear solver; the last good one kept while a
+//! newer input fails or runs). Large results are handed on as [`Shared`] (compared by
+//! identity), so a panel whose results did not change does not re-render.
 
 use std::rc::Rc;
 
@@ -70,6 +71,11 @@ impl ShownRun {
         Self { response: Shared(Rc::new(response)), traces: Shared(Rc::new(traces)), shocks }
     }
 
+    /// The response of the bump test `input` with its traces.
+    pub fn of_bump(input: &BumpInput, response: BumpResponse) -> Self {
+        Self::of(&Run::Bump(*input), response)
+    }
+
     /// The pair as a chart reads it.
     pub fn chart(&self) -> qcar_plot::bump::Shown<'_> {
         qcar_plot::bump::Shown { response: &self.response, traces: &self.traces }
@@ -93,9 +99,9 @@ pub struct BumpResult {
 /// (`crate::page::runs`) when it changes; a failure keeps the last good one.
 #[hook]
 pub fn use_bump(input: Option<BumpInput>) -> BumpResult {
-    let run = crate::page::runs::use_worker_run(input, super::RUNS, "bump", |i: &BumpInput, r: BumpResponse| {
+    let run = crate::hooks::use_worker_run(input, super::RUNS, "bump", |i: &BumpInput, r: BumpResponse| {
         crate::perf::count_render("compute-bump");
-        ShownRun::of(&Run::Bump(*i), r)
+        ShownRun::of_bump(i, r)
     });
     let error = run.error.filter(|(i, _)| Some(*i) == input).map(|(_, e)| AttrValue::from(e));
     let (input, shown) = match run.shown {
@@ -126,8 +132,6 @@ pub fn baseline_of(input: &BumpInput, bump: Option<ShownRun>) -> Shared<Baseline
 /// runs worker.
 #[hook]
 pub fn use_pinned_bump(input: Option<BumpInput>) -> Option<ShownRun> {
-    let run = crate::page::runs::use_worker_run(input, super::RUNS, "bump", |i: &BumpInput, r: BumpResponse| {
-        ShownRun::of(&Run::Bump(*i), r)
-    });
+    let run = crate::hooks::use_worker_run(input, super::RUNS, "bump", ShownRun::of_bump);
     run.shown.filter(|(i, _)| Some(*i) == input).map(|(_, r)| (*r).clone())
 }

@@ -17,14 +17,18 @@ use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons};
 use crate::dom::select_value;
 use crate::hooks::use_throttled;
+use crate::hooks::use_worker_run;
 use crate::models::control::results::{ControlBump, LawBumpInput, LawBumpRuns};
 use crate::models::control::state::Design;
-use crate::page::runs::{busy_note, use_worker_run};
+use crate::page::runs::busy_note;
 use crate::worker::protocol::{Export, Format};
 
 /// How often, at most, the bump's runs follow a moving slider, ms (two runs and a chart cost
 /// several frames' worth of a drag; the last value always lands).
 const BUMP_EVERY_MS: u32 = 100;
+
+/// The panel's heading (before its first run lands, and after).
+const HEADING: &str = "Over a bump: the law against the passive car";
 
 /// Properties of [`ControlBumpView`].
 #[derive(Properties, PartialEq)]
@@ -62,7 +66,7 @@ pub fn control_bump_view(props: &ControlBumpViewProps) -> Html {
         },
         None => html! {
             <section class="panel bump-panel" id="bump-panel" aria-label="Bump test">
-                <h2>{ "Over a bump: the law against the passive car" }</h2>
+                <h2>{ HEADING }</h2>
                 { busy_note("control-bump-busy", runs.progress) }
                 { for runs.error.map(|(_, e)| html! { <div class="notice" role="alert" id="control-bump-error">{ e }</div> }) }
             </section>
@@ -162,7 +166,7 @@ pub fn control_bump_panel(props: &ControlBumpProps) -> Html {
     let rows = metrics_rows(b, pinned.map(|p| p.1));
     html! {
         <section class="panel bump-panel" id="bump-panel" aria-label="Bump test">
-            <h2>{ "Over a bump: the law against the passive car" }</h2>
+            <h2>{ HEADING }</h2>
             <label class="row">{ "Chart " }
                 <select id="control-bump-chart-choice" onchange={on_chart}>
                     { for ControlBumpChart::ALL.into_iter().filter(|c| c.for_law(semi) == *c).map(|c| html! {

@@ -17,7 +17,7 @@ use super::super::state::FullCarState;
 use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
-use crate::page::runs::use_worker_run;
+use crate::hooks::use_worker_run;
 
 /// Properties of [`FullCarBarsPanel`].
 #[derive(Properties, PartialEq)]

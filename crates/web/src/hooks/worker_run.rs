@@ -1,0 +1,213 @@
+//! A run followed on a model's runs worker (`crate::worker::client::RunsWorker`): one run at
+//! a time per follower; an input that comes while a run is under way waits for it (the run on
+//! screen is then one the input passed through, exact for its own input); a run under way for
+//! longer than [`PATIENCE_MS`] is dropped for the newest input (its worker ended: a fresh one
+//! takes the next run); the run of the last input always lands. A failure is kept beside the
+//! last good run.
+
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+
+use gloo_timers::callback::Timeout;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use yew::prelude::*;
+
+use crate::worker::client::{RunsWorker, Ticket};
+use crate::worker::protocol::{RunJob, decode, encode};
+
+/// How long a run under way is kept when a newer input waits, ms: past it, the run is dropped
+/// (a stiff car's run would otherwise hold the panel for seconds after the slider moved on).
+pub const PATIENCE_MS: f64 = 600.0;
+
+/// A run followed on a worker: see [`use_worker_run`].
+pub struct Followed<I, R> {
+    /// The latest run done and its input.
+    pub shown: Option<(I, Rc<R>)>,
+    /// The latest run that failed: its input and why.
+    pub error: Option<(I, String)>,
+    /// The fraction done of the run under way, once the worker reports it.
+    pub progress: Option<f64>,
+}
+
+/// The state a followed run keeps between renders.
+struct Follower<I, R> {
+    /// The input asked for.
+    target: Option<I>,
+    /// The run under way: its input, its ticket, when it was sent (ms).
+    flight: Option<(I, Ticket, f64)>,
+    shown: Option<(I, Rc<R>)>,
+    error: Option<(I, String)>,
+    progress: Option<f64>,
+    /// The patience's end, when an input waits.
+    timer: Option<Timeout>,
+}
+
+/// What a follower runs and how it redraws.
+struct Ctx<I, T, R> {
+    worker: RunsWorker,
+    what: &'static str,
+    make: fn(&I, T) -> R,
+    redraw: UseForceUpdateHandle,
+}
+
+impl<I, T, R> Clone for Ctx<I, T, R> {
+    fn clone(&self) -> Self {
+        Self { worker: self.worker, what: self.what, make: self.make, redraw: self.redraw.clone() }
+    }
+}
+
+type Cellf<I, R> = Rc<RefCell<Follower<I, R>>>;
+
+/// Follows `target` (none: nothing to run) with the `what` runs of `worker`, each answer (a `T`
+/// in postcard) made into what the panel shows by `make`. Dropped with the panel: its run under
+/// way is cancelled.
+#[hook]
+pub fn use_worker_run<I, T, R>(
+    target: Option<I>,
+    worker: RunsWorker,
+    what: &'static str,
+    make: fn(&I, T) -> R,
+) -> Followed<I, R>
+where
+    I: Serialize + PartialEq + Clone + 'static,
+    T: DeserializeOwned + 'static,
+    R: 'static,
+{
+    let redraw = use_force_update();
+    let cell: Cellf<I, R> =
+        use_mut_ref(|| Follower { target: None, flight: None, shown: None, error: None, progress: None, timer: None });
+    {
+        let cell = cell.clone();
+        use_effect_with((), move |_| {
+            move || {
+                let flight = {
+                    let mut s = cell.borrow_mut();
+                    s.timer = None;
+                    s.flight.take()
+                };
+                if let Some((_, t, _)) = flight {
+                    t.cancel();
+                }
+            }
+        });
+    }
+    {
+        let ctx = Ctx::<I, T, R> { worker, what, make, redraw };
+        let cell = cell.clone();
+        use_effect_with(target, move |target| {
+            cell.borrow_mut().target = target.clone();
+            follow(&cell, &ctx);
+        });
+    }
+    let s = cell.borrow();
+    Followed { shown: s.shown.clone(), error: s.error.clone(), progress: s.flight.as_ref().and(s.progress) }
+}
+
+fn now_ms() -> f64 {
+    js_sys::Date::now()
+}
+
+/// Brings the follower towards its target: starts its run, waits for the one under way, or
+/// drops that one for it. (No borrow is held across the client's calls: a job without a worker
+/// answers at once.)
+fn follow<I, T, R>(cell: &Cellf<I, R>, ctx: &Ctx<I, T, R>)
+where
+    I: Serialize + PartialEq + Clone + 'static,
+    T: DeserializeOwned + 'static,
+    R: 'static,
+{
+    let mut s = cell.borrow_mut();
+    let Some(target) = s.target.clone() else {
+        let flight = s.flight.take();
+        let (shown, error) = (s.shown.take(), s.error.take());
+        let had = shown.is_some() || error.is_some();
+        drop(s);
+        if let Some((_, t, _)) = flight {
+            t.cancel();
+        }
+        if had {
+            ctx.redraw.force_update();
+        }
+        return;
+    };
+    let settled =
+        s.shown.as_ref().is_some_and(|(i, _)| *i == target) || s.error.as_ref().is_some_and(|(i, _)| *i == target);
+    let (under_way, age) = match &s.flight {
+        Some((i, _, since)) => (Some(*i == target), now_ms() - since),
+        None => (None, 0.0),
+    };
+    match under_way {
+        Some(true) => {}
+        Some(false) if !settled && age < PATIENCE_MS => {
+            // Wait for the run under way; look again when the patience ends.
+            let (cell2, ctx2) = (cell.clone(), ctx.clone());
+            s.timer = Some(Timeout::new((PATIENCE_MS - age).ceil() as u32, move || follow(&cell2, &ctx2)));
+        }
+        Some(false) => {
+            let flight = s.flight.take();
+            s.progress = None;
+            drop(s);
+            if let Some((_, t, _)) = flight {
+                t.cancel();
+            }
+            if !settled {
+                submit(cell, ctx, target);
+            }
+        }
+        None if !settled => {
+            drop(s);
+            submit(cell, ctx, target);
+        }
+        None => {}
+    }
+}
+
+fn submit<I, T, R>(cell: &Cellf<I, R>, ctx: &Ctx<I, T, R>, target: I)
+where
+    I: Serialize + PartialEq + Clone + 'static,
+    T: DeserializeOwned + 'static,
+    R: 'static,
+{
+    let bytes = match encode(&target) {
+        Ok(b) => b,
+        Err(e) => {
+            cell.borrow_mut().error = Some((target, e));
+            ctx.redraw.force_update();
+            return;
+        }
+    };
+    let on_progress = {
+        let (cell, redraw) = (cell.clone(), ctx.redraw.clone());
+        Box::new(move |f: f64| {
+            cell.borrow_mut().progress = Some(f);
+            redraw.force_update();
+        })
+    };
+    let answered = Rc::new(Cell::new(false));
+    let on_done = {
+        let (cell, ctx, input, answered) = (cell.clone(), ctx.clone(), target.clone(), answered.clone());
+        move |reply: Result<Vec<u8>, String>| {
+            answered.set(true);
+            {
+                let mut s = cell.borrow_mut();
+                s.flight = None;
+                s.progress = None;
+                match reply.and_then(|b| decode::<T>(&b)) {
+                    Ok(t) => {
+                        s.shown = Some((input.clone(), Rc::new((ctx.make)(&input, t))));
+                        s.error = None;
+                    }
+                    Err(e) => s.error = Some((input, e)),
+                }
+            }
+            ctx.redraw.force_update();
+            follow(&cell, &ctx);
+        }
+    };
+    let job = RunJob { what: ctx.what.to_string(), input: bytes };
+    let ticket = ctx.worker.submit(job, Some(on_progress), on_done);
+    if !answered.get() {
+        cell.borrow_mut().flight = Some((target, ticket, now_ms()));
+    }
+}
