@@ -204,7 +204,11 @@ test('a stiff car runs on its worker: the page answers, says so, and the next va
       requestAnimationFrame(tick);
     }));
     assert.ok(frames >= 30, `${frames} frames in a second while the stiff car ran`);
-    assert.match(await page.locator('#fc-bump-busy').innerText(), /Running this car: \d+ %/);
+    // The first car still running: no figures yet, and the note claims none.
+    const note = await page.locator('#fc-bump-busy').innerText();
+    assert.match(note, /Running this car: \d+ %/);
+    assert.equal(await page.locator('#fc-bump-table').count(), 0);
+    assert.doesNotMatch(note, /last run/);
     // A heavier rear wheel: the run under way is dropped (past its patience), the new car's lands,
     // with the CLI's numbers.
     await page.locator('.param-number[data-key="mu-rear"]').fill('35');

@@ -140,13 +140,14 @@ where
 }
 
 /// A long run's progress, where a panel shows it (`None`: nothing, so a quick run costs no
-/// node).
-pub fn busy_note(id: &'static str, busy: Option<f64>) -> Html {
+/// node); `shown`: whether the panel shows an earlier run meanwhile.
+pub fn busy_note(id: &'static str, busy: Option<f64>, shown: bool) -> Html {
     match busy {
         None => html! {},
         Some(f) => html! {
             <p class="note" role="status" {id} data-busy="true">
-                { format!("Running this car: {} % (a stiff car takes a while; the figures below are the last run's)", (100.0 * f).round()) }
+                { format!("Running this car: {} % (a stiff car takes a while{})", (100.0 * f).round(),
+                    if shown { "; the figures below are the last run's" } else { "" }) }
             </p>
         },
     }

@@ -60,14 +60,14 @@ pub fn control_bump_view(props: &ControlBumpViewProps) -> Html {
         // The run shown is for the design it was run for.
         Some(((car, control, speed), bump)) => html! {
             <>
-                { busy_note("control-bump-busy", runs.progress) }
+                { busy_note("control-bump-busy", runs.progress, true) }
                 <ControlBumpPanel design={Design { car, control }} {speed} {bump} chart={props.chart} on_chart={props.on_chart.clone()} {baseline} />
             </>
         },
         None => html! {
             <section class="panel bump-panel" id="bump-panel" aria-label="Bump test">
                 <h2>{ HEADING }</h2>
-                { busy_note("control-bump-busy", runs.progress) }
+                { busy_note("control-bump-busy", runs.progress, false) }
                 { for runs.error.map(|(_, e)| html! { <div class="notice" role="alert" id="control-bump-error">{ e }</div> }) }
             </section>
         },

@@ -57,6 +57,7 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
     );
     let chart = props.chart;
     let error = error.map(|e| html! { <div class="notice" role="alert" id="fc-bump-error">{ e }</div> });
+    let has_run = shown.is_some();
     let body = match shown {
         None => html! {},
         Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
@@ -69,7 +70,7 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
                 match props.input.car.side { qcar_sim::full_car::Side::Both => "both sides", qcar_sim::full_car::Side::Left => "the left wheels (the right track flat)", qcar_sim::full_car::Side::Right => "the right wheels (the left track flat)" }
             ) }</p>
             { for error }
-            { busy_note("fc-bump-busy", busy) }
+            { busy_note("fc-bump-busy", busy, has_run) }
             { trace_chart_select("fc-bump-chart", &qcar_plot::full_car::BUMP_CHARTS, chart, &props.on_chart) }
             { body }
             { teaching("What the anti-roll bars trade", html! {

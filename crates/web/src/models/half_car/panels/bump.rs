@@ -85,6 +85,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
         </label>
     };
     let error = error.map(|e| html! { <div class="notice" role="alert" id="hc-bump-error">{ e }</div> });
+    let has_run = shown.is_some();
     let body = match shown {
         None => html! {},
         Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
@@ -97,7 +98,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
                 n(input.car.wheelbase_m() / input.speed_m_per_s, 1.0, 3)
             ) }</p>
             { for error }
-            { busy_note("hc-bump-busy", busy) }
+            { busy_note("hc-bump-busy", busy, has_run) }
             { select }
             { teaching_note("What happens over the bump?", "hc-bump") }
             { body }

@@ -76,7 +76,7 @@ pub fn bump_panel(props: &BumpPanelProps) -> Html {
         <section class="panel bump-panel" id="bump-panel" aria-label="Bump response">
             <h2>{ "Bump response (nonlinear)" }</h2>
             { for error }
-            { crate::page::runs::busy_note("bump-busy", props.bump.busy) }
+            { crate::page::runs::busy_note("bump-busy", props.bump.busy, props.bump.shown.is_some()) }
             { for body }
             { teaching_note("What am I looking at?", "bump") }
             { teaching_note("The damper as engineers read it: force against velocity", "damper") }

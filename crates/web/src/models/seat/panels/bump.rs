@@ -69,6 +69,7 @@ pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
     let chart = props.chart;
     let select = trace_chart_select("seat-bump-chart", &qcar_plot::seat::BUMP_CHARTS, chart, &props.on_chart);
     let error = error.map(|e| html! { <div class="notice" role="alert" id="seat-bump-error">{ e }</div> });
+    let has_run = shown.is_some();
     let body = match shown {
         None => html! {},
         Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
@@ -78,7 +79,7 @@ pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
             <h2>{ "Bump response" }</h2>
             <p class="note">{ "The nonlinear run from static equilibrium: the corner's damper Cc and Cr, the tire leaving the road, the stops; the seat on its spring and damper, its end stops beyond their gaps from mid-travel (shaded while on a stop)." }</p>
             { for error }
-            { busy_note("seat-bump-busy", busy) }
+            { busy_note("seat-bump-busy", busy, has_run) }
             { select }
             { body }
             { teaching("What does ISO 2631-5's spinal dose say?", html! {
