@@ -181,6 +181,35 @@ test('an exercise on the full car: its quantities, a hidden value out of sight, 
   }
 });
 
+test('the two-track run: on its worker when asked, the CLI\'s numbers, stale once the car moves', async () => {
+  const cli = qcar('full-car', 'random', '--json', '--class', 'B', '--coherence', 'independent', '--time-domain');
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=full-car&class=B&coherence=independent#random-panel`);
+    const button = page.locator('#fc-two-track-run');
+    await button.scrollIntoViewIfNeeded();
+    await button.click();
+    await page.locator('#fc-two-track-table').waitFor({ timeout: 60000 });
+    const shown = async (q) => (await page.locator(`#fc-two-track-table [data-q="${q}"]`).innerText()).split(' (');
+    const sig3 = (x) => String(Number(x.toPrecision(3)));
+    const td = cli.time_domain;
+    assert.deepEqual(await shown('roll'), [sig3(td.roll_rad * 1e3), `${sig3(td.linear_expectation.roll_rad * 1e3)})`]);
+    assert.deepEqual(await shown('heave'), [sig3(td.heave_m * 1e3), `${sig3(td.linear_expectation.heave_m * 1e3)})`]);
+    assert.equal((await shown('seat-comfort'))[0], sig3(td.seat_shocks.weighted_rms_m_s2));
+    assert.equal(await page.locator('#fc-two-track-corners tbody tr').count(), 4);
+    assert.ok(await button.isDisabled(), 'the run shown is of this car');
+    // The car moves on: the run stays, said to be of the car as it was; the button asks again.
+    await page.locator('.param-number[data-key="arb-rear"]').fill('20000');
+    await page.locator('.param-number[data-key="arb-rear"]').press('Enter');
+    await page.locator('#fc-two-track-stale').waitFor();
+    assert.ok(!(await button.isDisabled()));
+    await screenshot(page, 'fullcar-two-track-1440');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('a stiff car runs on its worker: the page answers, says so, and the next value takes over', async () => {
   // A car whose rear damper chatters on a 5 kg wheel (Cc 0, Cr 20 000 N·s/m): its bump run takes
   // seconds natively, far longer in a browser. On the page's thread it would freeze the page.

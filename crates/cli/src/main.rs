@@ -86,10 +86,8 @@ fn run(cmd: Command) -> Result<String, Failure> {
         }
         Command::Ride { file, car, window, speed_m_per_s, format } => {
             let profile = read_profile(&file)?;
-            let mut bar = progress::Progress::on_stderr("ride");
-            let run = ride(&car, &profile, &window, speed_m_per_s, &mut |f| bar.show(f));
-            bar.finish();
-            let (r, summary, road) = run.map_err(usage)?;
+            let (r, summary, road) =
+                progress::shown("ride", |p| ride(&car, &profile, &window, speed_m_per_s, p)).map_err(usage)?;
             let traces =
                 qcar_sim::Traces::all(&qcar_sim::quarter_car::System::new(&car, &road, speed_m_per_s), &r.record);
             match format {

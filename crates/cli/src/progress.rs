@@ -10,6 +10,14 @@ pub struct Progress {
     last_percent: Option<u32>,
 }
 
+/// Runs `run` with a progress line for `label` (see [`Progress`]), cleared when it ends.
+pub fn shown<T>(label: &'static str, run: impl FnOnce(&mut dyn FnMut(f64)) -> T) -> T {
+    let mut bar = Progress::on_stderr(label);
+    let out = run(&mut |f| bar.show(f));
+    bar.finish();
+    out
+}
+
 impl Progress {
     /// Progress for `label`, on stderr if it is a terminal, silent otherwise.
     pub fn on_stderr(label: &'static str) -> Self {

@@ -110,6 +110,42 @@ fn random_has_each_corners_keys_and_the_coherence_matters() {
 }
 
 #[test]
+fn a_two_track_run_measures_beside_the_linear_model_on_its_road() {
+    // The EoM car (symmetric dampers) on a class A road: no lift-off, so the nonlinear car is
+    // linear and measures what the linear model gives on the same road, within the 20 s record's
+    // cross terms (a few per cent; the simulation crate's test says why).
+    let v = json(&["full-car", "random", "--json", "--class", "A", "--speed", "20", "--time-domain", "--seed", "3"]);
+    let td = &v["time_domain"];
+    assert_eq!((td["seed"].as_u64(), td["coherence"].as_str()), (Some(3), Some("isotropic")));
+    let e = &td["linear_expectation"];
+    for (got, want) in [("heave_m", "heave_m"), ("roll_rad", "roll_rad"), ("seat_accel_m_s2", "seat_accel_m_s2")] {
+        let (g, w) = (num(&td[got]), num(&e[want]));
+        assert!((g / w - 1.0).abs() < 0.1, "{got}: {g} against {w}");
+    }
+    for c in ["fl", "fr", "rl", "rr"] {
+        let w = &td[c];
+        assert!(num(&w["travel_m"]) > 0.0 && num(&w["airborne_fraction"]) == 0.0, "{c}: {w}");
+        assert!((num(&w["travel_m"]) / num(&w["linear_expectation"][0]) - 1.0).abs() < 0.1, "{c}: {w}");
+    }
+    assert!(num(&td["seat_shocks"]["weighted_rms_m_s2"]) > 0.0);
+    // Identical tracks do not roll the car; the run's record and seed are the flags'.
+    let same = json(&["full-car", "random", "--json", "--coherence", "identical", "--time-domain", "--duration", "10"]);
+    assert!(num(&same["time_domain"]["roll_rad"]) < 1e-12, "{}", same["time_domain"]["roll_rad"]);
+    assert_eq!((num(&same["time_domain"]["record_s"]), same["time_domain"]["seed"].as_u64()), (5.0, Some(1)));
+    let (code, out, _) = qcar(&["full-car", "random", "--time-domain", "--duration", "10"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Time domain") && out.contains("rear right"), "{out}");
+    for (args, needle) in [
+        (vec!["full-car", "random", "--seed", "4"], "time-domain"),
+        (vec!["full-car", "random", "--time-domain", "--duration", "2"], "duration"),
+    ] {
+        let (code, out, err) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty() && err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn a_one_sided_bump_rolls_the_car() {
     let v = json(&["full-car", "bump", "--json", "--side", "left"]);
     let m = &v["metrics"];

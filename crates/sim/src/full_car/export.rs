@@ -8,6 +8,7 @@ use super::car::{FullCar, Wheel};
 use super::linear::Input;
 use super::modal::FullCarModes;
 use super::random::FullCarSpectralRms;
+use super::two_track::FullCarTimeDomain;
 use crate::export::{frf_json_of, parameters_json};
 use crate::frf::Frf;
 
@@ -93,8 +94,26 @@ pub fn random_json(
     class: crate::iso8608::RoadClass,
     speed_m_per_s: f64,
     r: &FullCarSpectralRms,
+    time_domain: Option<&FullCarTimeDomain>,
 ) -> Value {
     let mut v = crate::export::random_json(car, (class, speed_m_per_s), &(), None::<&()>);
     v["rms"] = rms_json(r);
+    if let Some(td) = time_domain {
+        v["time_domain"] = time_domain_json(td);
+    }
+    v
+}
+
+/// A run over a synthesised two-track road with each wheel's values under its key, as `rms` has
+/// them (`time_domain` of `qcar full-car random --time-domain --json`).
+pub fn time_domain_json(td: &FullCarTimeDomain) -> Value {
+    let mut v = json!(td);
+    if let Some(o) = v.as_object_mut() {
+        o.remove("wheels");
+    }
+    v["coherence"] = json!(td.coherence.key());
+    for w in Wheel::ALL {
+        v[w.key()] = json!(td.wheels[w.index()]);
+    }
     v
 }

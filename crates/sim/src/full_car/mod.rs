@@ -8,7 +8,8 @@
 //!   the left track), the outputs (a seat anywhere on the body), the warp stiffness.
 //! - [`modal`]: the seven modes named by shape (bounce, pitch, roll; each axle's hop and tramp).
 //! - [`coherence`]: the two tracks' coherence (isotropic: x K₁(x); identical; independent).
-//! - [`random`]: the ride on a two-track ISO 8608 road, analytic.
+//! - [`random`]: the ride on a two-track ISO 8608 road, analytic; [`two_track`]: the nonlinear
+//!   run over a synthesised two-track road with the tracks' coherence.
 //! - [`system`], [`model`]: the nonlinear model (a bump under the left, right or both sides) and
 //!   what the full car is to the layers above the solver.
 //! - [`presets`], [`export`]: named cars; the JSON data sets.
@@ -24,6 +25,7 @@ pub mod model;
 pub mod presets;
 pub mod random;
 pub mod system;
+pub mod two_track;
 
 #[cfg(test)]
 mod tests;

@@ -11,7 +11,7 @@
 //! M z̈ = Σ F_k,   Iy θ̈ = Σ x_k F_k,   Ix φ̈ = Σ y_k F_k,   Mu_k z̈u_k = −F_k + Ft_k − Fst_k
 //! ```
 
-use super::car::{FullCar, Wheel};
+use super::car::{FullCar, Side, Wheel};
 use crate::corner::metrics::{CORNER_TRACKS, CornerMotion, corner_track_kinds, corner_track_value};
 use crate::corner::{CORNER_SWITCH_GROUP, CORNER_SWITCHES, Corner, CornerForces};
 use crate::half_car::Axle;
@@ -160,6 +160,8 @@ pub struct System<'a> {
     bar: [f64; 2],
     /// The road under each wheel.
     roads: [&'a dyn Road; 4],
+    /// Where the road is, in words (a failed run's message): `bump under left`, `two tracks`.
+    under: &'static str,
     speed: f64,
     /// (longest, shortest) undamped natural period, s.
     periods: (f64, f64),
@@ -170,6 +172,24 @@ pub struct System<'a> {
 impl<'a> System<'a> {
     /// The full car with `road` under the side its `side` names (the other flat), at speed V.
     pub fn new(car: &FullCar, road: &'a dyn Road, speed_m_per_s: f64) -> Self {
+        let flat: &'a dyn Road = &FLAT;
+        let roads = Wheel::ALL.map(|w| if car.side.meets(w.is_left()) { road } else { flat });
+        let under = match car.side {
+            Side::Both => "bump under both",
+            Side::Left => "bump under left",
+            Side::Right => "bump under right",
+        };
+        Self::with_roads(car, (roads, under), speed_m_per_s)
+    }
+
+    /// The full car on two tracks, `left` under its left wheels and `right` under its right ones
+    /// (its `side` not read), at speed V.
+    pub fn on_tracks(car: &FullCar, (left, right): (&'a dyn Road, &'a dyn Road), speed_m_per_s: f64) -> Self {
+        Self::with_roads(car, (Wheel::ALL.map(|w| if w.is_left() { left } else { right }), "two tracks"), speed_m_per_s)
+    }
+
+    /// The full car with `roads[k]` under wheel k (FL, FR, RL, RR), at speed V.
+    fn with_roads(car: &FullCar, (roads, under): ([&'a dyn Road; 4], &'static str), speed_m_per_s: f64) -> Self {
         // The undamped modes only (the periods bound the step): not the damped roots, the names or
         // the warp stiffness, which a run does not need.
         let linear = super::linear::frf_system(car, 10.0, super::linear::Input::InPhase, (0.0, 0.0));
@@ -182,7 +202,6 @@ impl<'a> System<'a> {
             let kinds = corner_track_kinds(car.wheel(w).suspension.has_stops());
             layout.add(Some(&CORNER_SWITCH_GROUP), Some(w.index() as u8), &kinds)
         });
-        let flat: &'a dyn Road = &FLAT;
         Self {
             car: *car,
             corners: Wheel::ALL.map(|w| Corner::new(*car.wheel(w), car.static_tire_load_n(w.axle()))),
@@ -197,7 +216,8 @@ impl<'a> System<'a> {
                 1.0 / car.rear.unsprung_mass_kg,
             ],
             bar: [car.arb_link_n_per_m(Axle::Front), car.arb_link_n_per_m(Axle::Rear)],
-            roads: Wheel::ALL.map(|w| if car.side.meets(w.is_left()) { road } else { flat }),
+            roads,
+            under,
             speed: speed_m_per_s,
             periods: (tau / lo.max(1e-9), tau / hi.max(1e-9)),
             layout,
@@ -434,6 +454,6 @@ impl SwitchedSystem for System<'_> {
 
     fn describe(&self) -> String {
         let params: Vec<String> = self.car.active_params().iter().map(|(k, v)| format!("{k} {v}")).collect();
-        format!("full car: {}, bump under {}, V {} m/s", params.join(", "), self.car.side.key(), self.speed)
+        format!("full car: {}, {}, V {} m/s", params.join(", "), self.under, self.speed)
     }
 }

@@ -31,7 +31,7 @@ use crate::solve::{PartIndex, RunOutput};
 use crate::system::SwitchedSystem;
 use crate::system::channels::Channels;
 
-pub use run::{BumpTest, Response, simulate, simulate_on, simulate_watched, simulate_with};
+pub use run::{BumpTest, Response, simulate, simulate_from_rest, simulate_on, simulate_watched, simulate_with};
 
 /// A named starting point of a model (its car, and the bump test it starts with), with where
 /// its numbers come from.

@@ -177,8 +177,19 @@ pub fn simulate_on<M: Model>(
     car.validate()?;
     BumpParam::Speed.spec().check(speed_m_per_s)?;
     duration_spec.check(duration_s)?;
-    let sys = car.system(road, speed_m_per_s, actuators);
+    simulate_from_rest::<M>(&car.system(road, speed_m_per_s, actuators), duration_s, settings, progress)
+}
+
+/// Runs a system already built (on roads a model's own constructor puts under its wheels: the
+/// full car's two tracks) from static equilibrium at rest for `duration_s` seconds, its values
+/// checked by the caller. `progress` as [`simulate_on`]'s.
+pub fn simulate_from_rest<M: Model>(
+    sys: &M::System<'_>,
+    duration_s: f64,
+    settings: &SolverSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Response<M>, SimError> {
     let y0 = <M::State as crate::system::StateVec>::zeros();
-    let out = crate::solve::run(&sys, duration_s, settings, y0, progress)?;
-    Ok(Response::of_run(&sys, duration_s, y0, out))
+    let out = crate::solve::run(sys, duration_s, settings, y0, progress)?;
+    Ok(Response::of_run(sys, duration_s, y0, out))
 }

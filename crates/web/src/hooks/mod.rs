@@ -15,4 +15,4 @@ pub use frame_loop::{MAX_FRAME_DT_S, MODE_SLOWDOWN, use_animation_clock, use_fra
 pub use throttle::use_throttled;
 pub use visibility::{SETTLE_MS, set_deferring, use_deferred, use_on_screen};
 pub use worker_job::{WorkerJob, use_worker_job};
-pub use worker_run::use_worker_run;
+pub use worker_run::{Asked, use_asked_run, use_worker_run};

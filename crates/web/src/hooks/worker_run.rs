@@ -211,3 +211,47 @@ where
         cell.borrow_mut().flight = Some((target, ticket, now_ms()));
     }
 }
+
+/// A run made when asked (a button: a sweep, a long run over a road) and followed on a runs
+/// worker: see [`use_asked_run`].
+pub struct Asked<I, R> {
+    /// The input the last press asked for.
+    pub asked: Option<I>,
+    /// Asks for the run of the input now (the button's click).
+    pub on_run: Callback<MouseEvent>,
+    /// The latest run done and its input.
+    pub shown: Option<(I, Rc<R>)>,
+    /// Why the run asked for failed, while it is the one asked for.
+    pub error: Option<String>,
+    /// The fraction done of the run under way.
+    pub progress: Option<f64>,
+    /// The run shown is the one last asked for.
+    pub done: bool,
+    /// A run is shown but of an earlier input (the sliders have moved since).
+    pub stale: bool,
+    /// The run asked for is under way.
+    pub running: bool,
+}
+
+/// Runs `now` on `worker`'s `what` when its button is pressed ([`Asked::on_run`]), not on
+/// every change: the last run shown stays, said to be stale once `now` moves on.
+#[hook]
+pub fn use_asked_run<I, T, R>(now: I, worker: RunsWorker, what: &'static str, make: fn(&I, T) -> R) -> Asked<I, R>
+where
+    I: Serialize + PartialEq + Clone + 'static,
+    T: DeserializeOwned + 'static,
+    R: 'static,
+{
+    let asked = use_state(|| None::<I>);
+    let job = use_worker_run((*asked).clone(), worker, what, make);
+    let on_run = {
+        let (asked, now) = (asked.clone(), now.clone());
+        Callback::from(move |_: MouseEvent| asked.set(Some(now.clone())))
+    };
+    let error = job.error.filter(|(a, _)| Some(a) == asked.as_ref()).map(|(_, e)| e);
+    let swept = job.shown.as_ref().map(|(a, _)| a);
+    let done = swept.is_some() && swept == asked.as_ref();
+    let stale = swept.is_some_and(|a| *a != now);
+    let running = asked.is_some() && !done && error.is_none();
+    Asked { asked: (*asked).clone(), on_run, shown: job.shown, error, progress: job.progress, done, stale, running }
+}

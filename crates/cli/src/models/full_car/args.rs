@@ -9,7 +9,7 @@ use qcar_sim::full_car::{Coherence, FullCar, FullCarBumpInput, FullCarOutput, In
 use qcar_sim::iso8608::RoadClass;
 use qcar_sim::{BumpParam, FrequencyGrid};
 
-use crate::matches::{Format, UsageError, format, grid, size, text, value};
+use crate::matches::{Format, UsageError, format, grid, size, text, time_domain, value};
 use crate::model::car::{bump_test, car};
 
 /// A parsed `qcar full-car` command.
@@ -26,6 +26,8 @@ pub enum FullCarCommand {
         speed_m_per_s: f64,
         coherence: Coherence,
         seat: (f64, f64),
+        /// `--time-domain`: the run's seed and record length, s.
+        time_domain: Option<(u64, f64)>,
         format: Format,
     },
     /// `bars`.
@@ -91,6 +93,7 @@ pub fn parse(sub: &str, sm: &ArgMatches) -> Result<FullCarCommand, UsageError> {
                 class: text(sm, "class").and_then(RoadClass::from_key).unwrap_or_default(),
                 speed_m_per_s: speed(sm),
                 coherence: text(sm, "coherence").and_then(Coherence::from_key).unwrap_or_default(),
+                time_domain: time_domain(sm, false),
                 format: format(sm),
             }
         }

@@ -8,7 +8,9 @@ use qcar_sim::BumpParam;
 use qcar_sim::full_car::linear::{SEAT_X, SEAT_Y};
 use qcar_sim::full_car::{Coherence, FullCar, FullCarOutput, Input, Side};
 
-use crate::flags::{bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch};
+use crate::flags::{
+    bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
+};
 use crate::model::car::car_args;
 
 pub(super) const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper use each axle's mean (cc + cr)/2.\n\
@@ -73,8 +75,11 @@ pub(super) fn random_cmd() -> Command {
         .arg(speed_arg())
         .arg(coherence_arg())
         .args(seat_args())
+        .args(time_domain_args())
         .arg(switch("json", "Print JSON on stdout"))
-        .after_help(format!("{LINEAR_NOTE}\nThe tracks are B = (tf + tr)/2 apart; the analytic RMS over the ISO 8608 band 0.011–2.83 cycles/m."))
+        .after_help(format!("{LINEAR_NOTE}\nThe tracks are B = (tf + tr)/2 apart; the analytic RMS over the ISO 8608 band 0.011–2.83 cycles/m.\n\
+             --time-domain: the nonlinear car over a synthesised two-track road (each track the other models' road, the right\n\
+             track's phases lagged so that the tracks have the coherence chosen), beside the linear model on the same road."))
 }
 
 fn coherence_arg() -> Arg {

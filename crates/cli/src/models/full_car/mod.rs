@@ -11,7 +11,7 @@ mod output;
 use clap::{Arg, ArgMatches, Command};
 use qcar_plot::Figure;
 use qcar_sim::full_car::{FullCar, FullCarBumpInput, FullCarOutput, frequency_response, full_car_modes, spectral_rms};
-use qcar_sim::full_car::{bars, export};
+use qcar_sim::full_car::{bars, export, two_track};
 use qcar_sim::{Response, SuspensionParam, Traces};
 use serde_json::Value;
 
@@ -94,11 +94,26 @@ fn run(cmd: &FullCarCommand) -> Result<String, Failure> {
                 Format::Table => output::frf_table(&car, &frf, speed_m_per_s, input.label()),
             }
         }
-        FullCarCommand::Random { car, class, speed_m_per_s, coherence, seat, format } => {
+        FullCarCommand::Random { car, class, speed_m_per_s, coherence, seat, time_domain, format } => {
             let r = spectral_rms(&car, class, speed_m_per_s, coherence, seat);
+            let td = match time_domain {
+                Some((seed, duration)) => Some(
+                    crate::progress::shown("two-track road", |p| {
+                        two_track::time_domain_run(&car, class, coherence, seed, speed_m_per_s, duration, seat, p)
+                    })
+                    .map_err(usage)?,
+                ),
+                None => None,
+            };
             match format {
-                Format::Json => format!("{:#}\n", export::random_json(&car, class, speed_m_per_s, &r)),
-                Format::Table | Format::Csv => output::random_table(&car, &r),
+                Format::Json => format!("{:#}\n", export::random_json(&car, class, speed_m_per_s, &r, td.as_ref())),
+                Format::Table | Format::Csv => {
+                    let mut s = output::random_table(&car, &r);
+                    if let Some(td) = &td {
+                        s.push_str(&output::time_domain_table(td));
+                    }
+                    s
+                }
             }
         }
         FullCarCommand::Bars { input, road, format } => {

@@ -82,6 +82,50 @@ pub fn random_table(car: &FullCar, r: &FullCarSpectralRms) -> String {
     s
 }
 
+/// `qcar full-car random --time-domain`'s run, after [`random_table`]: each value measured on
+/// the nonlinear car, the linear model's on the same road in brackets.
+pub fn time_domain_table(td: &qcar_sim::full_car::two_track::FullCarTimeDomain) -> String {
+    let e = &td.linear_expectation;
+    let pair = |v: f64, l: f64, scale: f64| format!("{} ({})", sig(v * scale, 4), sig(l * scale, 4));
+    let mut s = format!(
+        "\nTime domain: the nonlinear car on a synthesised two-track road ({}; seed {}, {} s after settling);\n\
+         in brackets, the linear model on the same road\n",
+        td.coherence.label(),
+        td.seed,
+        td.record_s
+    );
+    let rows = [
+        ("RMS heave (mm)", pair(td.heave_m, e.heave_m, 1e3)),
+        ("RMS pitch (mrad)", pair(td.pitch_rad, e.pitch_rad, 1e3)),
+        ("RMS roll (mrad)", pair(td.roll_rad, e.roll_rad, 1e3)),
+        ("RMS seat acceleration (m/s²)", pair(td.seat_accel_m_s2, e.seat_accel_m_s2, 1.0)),
+        ("RMS seat Wk-weighted (m/s²)", pair(td.seat_shocks.weighted_rms_m_s2, e.weighted_seat_accel_m_s2, 1.0)),
+        (
+            "seat crest factor, VDV (m/s^1.75)",
+            format!("{}, {}", sig(td.seat_shocks.crest_factor, 3), sig(td.seat_shocks.vdv_m_s1_75, 4)),
+        ),
+    ];
+    for (k, v) in rows {
+        s.push_str(&format!("  {k:<34} {v}\n"));
+    }
+    s.push_str(&format!(
+        "\n  {:<12} {:>22} {:>12} {:>22} {:>10}\n",
+        "corner", "travel (mm)", "mean (mm)", "tire load (N)", "airborne"
+    ));
+    for w in Wheel::ALL {
+        let x = &td.wheels[w.index()];
+        s.push_str(&format!(
+            "  {:<12} {:>22} {:>12} {:>22} {:>9.2}%\n",
+            w.label(),
+            pair(x.travel_m, x.linear_expectation[0], 1e3),
+            sig(x.mean_travel_m * 1e3, 3),
+            pair(x.dynamic_tire_load_n, x.linear_expectation[1], 1.0),
+            x.airborne_fraction * 100.0
+        ));
+    }
+    s
+}
+
 /// `qcar full-car bump` as a table.
 pub fn bump_table(input: &FullCarBumpInput, m: &FullCarMetrics) -> String {
     let mut s = format!("{}, under the {} side(s)\n", crate::model::road_line(input), input.car.side.key());

@@ -142,20 +142,20 @@ fn run(cmd: &HalfCarCommand) -> Result<String, Failure> {
                 Vec::new()
             };
             let td = match time_domain {
-                Some((seed, duration)) => {
-                    let mut bar = crate::progress::Progress::on_stderr("random road");
-                    let run = half_car::random::time_domain_run_with(
-                        &car,
-                        &actuators,
-                        class,
-                        seed,
-                        speed_m_per_s,
-                        duration,
-                        &mut |f| bar.show(f),
-                    );
-                    bar.finish();
-                    Some(run.map_err(usage)?)
-                }
+                Some((seed, duration)) => Some(
+                    crate::progress::shown("random road", |p| {
+                        half_car::random::time_domain_run_with(
+                            &car,
+                            &actuators,
+                            class,
+                            seed,
+                            speed_m_per_s,
+                            duration,
+                            p,
+                        )
+                    })
+                    .map_err(usage)?,
+                ),
                 None => None,
             };
             match format {

@@ -114,21 +114,17 @@ fn run(analysis: &QcCommand) -> Result<String, Failure> {
             });
             let td = match time_domain {
                 Some((seed, duration)) => {
-                    let mut bar = progress::Progress::on_stderr("random road");
-                    let run = if control.is_active() {
-                        let actuator = qcar_sim::control::time::actuator(&car, &control, limit).map_err(usage)?;
-                        qcar_sim::control::time::random_road_run(
-                            &car,
-                            &actuator,
-                            (class, seed, speed_m_per_s, duration),
-                            &mut |f| bar.show(f),
-                        )
+                    let actuator = if control.is_active() {
+                        Some(qcar_sim::control::time::actuator(&car, &control, limit).map_err(usage)?)
                     } else {
-                        qcar_sim::random_road::time_domain_run(&car, class, seed, speed_m_per_s, duration, &mut |f| {
-                            bar.show(f)
-                        })
+                        None
                     };
-                    bar.finish();
+                    let run = progress::shown("random road", |p| match &actuator {
+                        Some(a) => {
+                            qcar_sim::control::time::random_road_run(&car, a, (class, seed, speed_m_per_s, duration), p)
+                        }
+                        None => qcar_sim::random_road::time_domain_run(&car, class, seed, speed_m_per_s, duration, p),
+                    });
                     Some(run.map_err(usage)?)
                 }
                 None => None,

@@ -32,7 +32,7 @@ pub fn make(what: &str, s: &FullCarState) -> Result<String, String> {
         }
         "random-json" => format!(
             "{:#}\n",
-            export::random_json(&car, s.class, v, &spectral_rms(&car, s.class, v, s.coherence, s.seat))
+            export::random_json(&car, s.class, v, &spectral_rms(&car, s.class, v, s.coherence, s.seat), None)
         ),
         "coherence-csv" => super::panels::random::coherence_csv(s.coherence, car.mean_track_m()),
         "bars-csv" => qcar_sim::full_car::bars::trade_csv(

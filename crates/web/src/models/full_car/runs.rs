@@ -1,15 +1,16 @@
 //! What the full car's runs worker (`qcar-full-car-runs`) serves: the bump test (every
-//! model's, `crate::page::runs`), the anti-roll bars' sweep and the page's data sets, so that
-//! the page runs no nonlinear solver and carries no exporter.
+//! model's, `crate::page::runs`), the anti-roll bars' sweep, the run over two synthesised tracks
+//! and the page's data sets, so that the page runs no nonlinear solver and carries no exporter.
 
 use qcar_sim::full_car::FullCar;
 
 use crate::page::runs::{encode_with, serve_data, serve_model};
 
-/// Serves `what` (`bars`, `data`, or every model's runs).
+/// Serves `what` (`bars`, `two-track`, `data`, or every model's runs).
 pub fn serve(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
     match what {
         "bars" => encode_with(input, |asked| super::panels::bars::sweep(&asked, progress)),
+        "two-track" => encode_with(input, |asked| super::panels::two_track::run(&asked, progress)),
         "data" => serve_data::<super::FullCarPage>(input, super::data::make),
         other => serve_model::<FullCar>(other, input, progress),
     }
@@ -39,6 +40,21 @@ mod tests {
         let pin = qcar_sim::full_car::bars::bar_point(&FullCarBumpInput { car: pinned, ..input }, &road).expect("runs");
         assert_eq!(found, super::super::panels::bars::Found::of(direct, Some(current), Some(pin)));
         assert_eq!(seen.len(), 2 + qcar_sim::full_car::bars::BAR_RATIOS.len(), "one step per car");
+    }
+
+    #[test]
+    fn the_two_track_run_is_the_panels() {
+        use super::super::panels::two_track::{TwoTrackAsked, run};
+        let asked = TwoTrackAsked {
+            car: qcar_sim::full_car::FullCar::default(),
+            class: qcar_sim::iso8608::RoadClass::C,
+            coherence: qcar_sim::full_car::Coherence::Isotropic,
+            speed_m_per_s: 20.0,
+            seat: (0.3, 0.35),
+        };
+        let bytes = serve("two-track", &encode(&asked).expect("encodes"), &mut |_| {}).expect("runs");
+        let answer: qcar_sim::full_car::two_track::FullCarTimeDomain = decode(&bytes).expect("decodes");
+        assert_eq!(answer, run(&asked, &mut |_| {}).expect("runs"));
     }
 
     #[test]

@@ -17,7 +17,7 @@ use super::super::state::FullCarState;
 use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
-use crate::hooks::use_worker_run;
+use crate::hooks::use_asked_run;
 
 /// Properties of [`FullCarBarsPanel`].
 #[derive(Properties, PartialEq)]
@@ -125,22 +125,9 @@ fn chart(found: &Found) -> Chart {
 pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
     crate::perf::count_render("fc-bars-panel");
     let now = (props.input, props.road, props.baseline);
-    // What the sweep is for: the cars as they were when the button was pressed.
-    let asked = use_state(|| None::<Asked>);
-    let job = use_worker_run(*asked, super::super::RUNS, "bars", |_, f: Found| f);
-    let on_run = {
-        let asked = asked.clone();
-        Callback::from(move |_: MouseEvent| asked.set(Some(now)))
-    };
-    // The sweep shown (the last one done) and its cars; a failed one's message while it is the last asked.
-    let (swept, found) = match &job.shown {
-        Some((a, f)) => (Some(*a), (**f).clone()),
-        None => (None, Found::default()),
-    };
-    let error = job.error.as_ref().filter(|(a, _)| Some(*a) == *asked).map(|(_, e)| e.clone());
-    let done = swept.is_some() && swept == *asked;
-    let stale = swept.is_some_and(|a| a != now);
-    let running = asked.is_some() && !done && error.is_none();
+    let job = use_asked_run(now, super::super::RUNS, "bars", |_, f: Found| f);
+    let found = job.shown.as_ref().map_or_else(Found::default, |(_, f)| (**f).clone());
+    let (error, done, stale, running, asked) = (job.error.clone(), job.done, job.stale, job.running, job.asked);
     let figure = use_memo(found.clone(), |f| Figure::Xy(chart(f)));
     let input = props.input;
     let stem = format!("{}-bars", car_stem(&input.car));
@@ -197,7 +184,7 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             <p class="note">{ format!(
                 "Bars from none to three times the springs' own roll stiffness Ks·t²/2 at each axle; for each, the bump test under the left wheels at {} km/h, and the class {} road ({}) at the seat ({} m, {} m).",
                 n(input.speed_m_per_s, 3.6, 0), props.road.class.key(), props.road.coherence.label(), n(props.road.seat.0, 1.0, 2), n(props.road.seat.1, 1.0, 2)) }</p>
-            <button type="button" id="fc-bars-run" onclick={on_run} disabled={running || (done && !stale)}>
+            <button type="button" id="fc-bars-run" onclick={job.on_run.clone()} disabled={running || (done && !stale)}>
                 { if stale { "Run the sweep again" } else { "Run the sweep" } }</button>
             <ChartCanvas id="fc-bars-chart" figure={Rc::clone(&figure)} aria_label={AttrValue::from("Peak roll over a one-sided bump against the seat's ride, for bars of each stiffness")} />
             <p class="note" id="fc-bars-status" aria-live="polite" data-done={(done || stale).to_string()} data-stale={stale.to_string()}>{ status }</p>

@@ -7,6 +7,7 @@ pub mod bump;
 pub mod frf;
 pub mod modes;
 pub mod random;
+pub mod two_track;
 
 use qcar_sim::full_car::FullCar;
 

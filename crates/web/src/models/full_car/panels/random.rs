@@ -11,6 +11,7 @@ use qcar_sim::iso8608::RoadClass;
 use yew::prelude::*;
 
 use super::super::state::FullCarState;
+use super::two_track::{TwoTrackAsked, TwoTrackRun};
 use super::{car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
@@ -158,6 +159,7 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
                 <tbody>{ for corners }</tbody>
             </table></div>
             { export_bar("fc-random-export", vec![json]) }
+            <TwoTrackRun now={TwoTrackAsked { car, class: r.class, coherence: r.coherence, speed_m_per_s: r.speed_m_per_s, seat: r.seat_m }} />
             { teaching("Why do the two tracks matter?", html! {
                 <p>{ "Waves much longer than the track width lift both wheels of an axle together: the car heaves and pitches. Short waves are unrelated under the two wheels: the car rolls. An isotropic surface (the same in every direction) has the coherence γ = x·K₁(x), x = 2π·B/λ: one half at λ ≈ 5·B. Identical tracks make the car its half car (no roll); independent ones roll it most." }</p>
             }) }
