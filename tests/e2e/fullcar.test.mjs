@@ -181,6 +181,44 @@ test('an exercise on the full car: its quantities, a hidden value out of sight, 
   }
 });
 
+test('the car drawn from its left side and from behind over a one-sided bump, as the run says', async () => {
+  const left = JSON.parse(execFileSync(join(ROOT, 'target', 'debug', 'qcar'), ['full-car', 'bump', '--json', '--side', 'left'],
+    { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 26 }));
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=full-car&side=left#bump-panel`);
+    await waitForDraws(page, '#fc-car-side');
+    await waitForDraws(page, '#fc-car-behind');
+    // At each time the scrubber sets, the picture from behind shows the run's roll (its angle is
+    // −φ: the picture's right side is the car's right) and the side picture the run's time.
+    const rolls = [];
+    const series = left.series;
+    for (const t of [0, 0.1, 0.2, 0.3, 0.45, 0.6]) {
+      await page.locator('#fc-time-scrubber').fill(String(t));
+      await page.waitForFunction((x) => Math.abs(Number(document.querySelector('#fc-car-behind')?.dataset.t) - x) < 0.01, t);
+      const at = Number(await page.locator('#fc-car-behind').getAttribute('data-t'));
+      assert.equal(await page.locator('#fc-car-side').getAttribute('data-t'), at.toFixed(4));
+      const k = series.t_s.findIndex((x) => x >= at - 1e-9);
+      const shown = Number(await page.locator('#fc-car-behind').getAttribute('data-pitch-mrad'));
+      assert.ok(Math.abs(shown + series.roll_rad[k] * 1000) < 1e-3, `t ${at}: ${shown} against −${series.roll_rad[k] * 1000}`);
+      rolls.push(-shown);
+    }
+    assert.ok(rolls.some((r) => r > 5), `the bump under the left wheels rolls the car left side up: ${rolls.join(', ')} mrad`);
+    const drawn = Number(await page.locator('#fc-car-behind').getAttribute('data-draws'));
+    await page.locator('#fc-play').click();
+    await waitForDraws(page, '#fc-car-behind', drawn + 5);
+    await page.locator('#fc-play').click();
+    await screenshot(page, 'fullcar-animation-1440');
+    await page.setViewportSize({ width: 360, height: 800 });
+    await page.locator('#fc-car-behind').scrollIntoViewIfNeeded();
+    await screenshot(page, 'fullcar-animation-360');
+    assert.deepEqual(await axe(page), [], 'axe at 360 px');
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('the two-track run: on its worker when asked, the CLI\'s numbers, stale once the car moves', async () => {
   const cli = qcar('full-car', 'random', '--json', '--class', 'B', '--coherence', 'independent', '--time-domain');
   const { page, errors, close } = await launch({ width: 1440, height: 900 });

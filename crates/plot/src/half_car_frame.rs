@@ -1,8 +1,10 @@
-//! The half car's animated schematic: the road under both wheels, each tire and suspension
-//! spring, the two wheels, and the body as a beam that heaves and pitches, at one instant of a
-//! bump time history. The car drives to the right (+x, the front axle at x = a ahead of the
-//! CG, the rear at −b). Vertical motions, pitch included, are drawn `exaggeration` times their
-//! size (stated on the picture); lengths are to scale otherwise (metres).
+//! A body on two corners drawn as a beam: the road under both wheels, each tire and suspension
+//! spring, the two wheels, and the body that heaves and turns, at one instant of a bump time
+//! history. Seen from the side ([`FrameView::SIDE`], the half car and a full car's left side)
+//! the car drives to the right (+x, the front axle at x = a ahead of the CG, the rear at −b);
+//! from behind ([`FrameView::BEHIND`], a full car's rear axle) the left wheel is on the left.
+//! Vertical motions, the angle included, are drawn `exaggeration` times their size (stated on
+//! the picture); lengths are to scale otherwise (metres).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -12,22 +14,55 @@ use crate::chart::PALETTE;
 use crate::quarter_car::{draw_road, zigzag};
 use crate::ticks::format_sig;
 
-/// One instant of the half car, all SI, coordinates from static equilibrium.
+/// What a picture of the beam is a view of: its words for the body's motions and the wheels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameView {
+    /// The beam's vertical motion at its centre ("heave").
+    pub heave: &'static str,
+    /// Its angle ("pitch", "roll").
+    pub angle: &'static str,
+    /// Which way the angle is positive, in words ("nose up +").
+    pub sense: &'static str,
+    /// The angle in the picture is this times the body's (−1: the picture's right side up is
+    /// the body's negative roll).
+    pub angle_sign: f64,
+    /// The wheels at +x and at −x of the picture.
+    pub wheels: [&'static str; 2],
+}
+
+impl FrameView {
+    /// From the left side: the front wheel at +x.
+    pub const SIDE: FrameView =
+        FrameView { heave: "heave", angle: "pitch", sense: "nose up +", angle_sign: 1.0, wheels: ["front", "rear"] };
+    /// From behind: the right wheel at +x, roll left side up positive.
+    pub const BEHIND: FrameView = FrameView {
+        heave: "heave at the rear axle",
+        angle: "roll",
+        sense: "left side up +",
+        angle_sign: -1.0,
+        wheels: ["right", "left"],
+    };
+}
+
+/// One instant of the beam, all SI, coordinates from static equilibrium.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HalfCarFrame {
+    /// What it is a view of.
+    pub view: FrameView,
     /// Time, s.
     pub t_s: f64,
     /// Heave z at the CG, m (up).
     pub heave_m: f64,
-    /// Pitch θ, rad (nose up).
+    /// The picture's angle, rad: the beam rises by it per metre of +x (pitch θ nose up seen from
+    /// the side; −φ from behind).
     pub pitch_rad: f64,
-    /// The wheels' displacements [front, rear], m.
+    /// The wheels' displacements [+x, −x] ([front, rear] from the side), m.
     pub wheel_m: [f64; 2],
-    /// Whether each tire [front, rear] touches the road.
+    /// Whether each tire [+x, −x] touches the road.
     pub in_contact: [bool; 2],
-    /// Each tire's static deflection [front, rear], m (the free length of a tire off the road).
+    /// Each tire's static deflection [+x, −x], m (the free length of a tire off the road).
     pub static_tire_deflection_m: [f64; 2],
-    /// CG to the front axle a and to the rear axle b, m.
+    /// The centre to the wheel at +x and to the wheel at −x, m (a and b from the side).
     pub levers_m: (f64, f64),
     /// Road heights (m) at the offsets `road_x_m` from the CG.
     pub road_z_m: Vec<f64>,
@@ -129,20 +164,17 @@ pub fn draw_half_car<DB: DrawingBackend>(
     let style = (FontFamily::SansSerif, size).into_font().color(&BLACK).pos(left);
     let mut lines = vec![
         f.title.clone().unwrap_or_else(|| format!("t = {} s", format_sig(f.t_s, 3))),
-        format!("vertical motion and pitch ×{}", format_sig(ex, 2)),
-        format!(
-            "heave {} mm, pitch {} mrad (nose up +)",
-            format_sig(f.heave_m * 1000.0, 3),
-            format_sig(f.pitch_rad * 1000.0, 3)
-        ),
+        format!("vertical motion and {} ×{}", f.view.angle, format_sig(ex, 2)),
+        format!("{} {} mm", f.view.heave, format_sig(f.heave_m * 1000.0, 3)),
+        format!("{} {} mrad ({})", f.view.angle, format_sig(f.view.angle_sign * f.pitch_rad * 1000.0, 3), f.view.sense),
     ];
     if let Some(x) = node {
         let side = if x >= 0.0 { "ahead of" } else { "behind" };
         lines.push(format!("▲ centre of oscillation {} m {side} the CG", format_sig(x.abs(), 3)));
     }
-    for (i, axle) in ["front", "rear"].into_iter().enumerate() {
+    for (i, wheel) in f.view.wheels.into_iter().enumerate() {
         if !f.in_contact[i] {
-            lines.push(format!("{axle} wheel airborne: tire force 0"));
+            lines.push(format!("{wheel} wheel airborne: tire force 0"));
         }
     }
     for (i, text) in lines.iter().enumerate() {
@@ -161,6 +193,7 @@ mod tests {
 
     fn frame(pitch_rad: f64) -> HalfCarFrame {
         HalfCarFrame {
+            view: FrameView::SIDE,
             t_s: 0.1,
             heave_m: 0.01,
             pitch_rad,
@@ -190,6 +223,20 @@ mod tests {
             &svg[..200.min(svg.len())]
         );
         assert!(svg.contains("pitch 20"), "{}", svg.split("heave").nth(1).unwrap_or(""));
+    }
+
+    #[test]
+    fn from_behind_the_words_are_rolls_and_the_wheels_left_and_right() {
+        let mut svg = String::new();
+        let f = HalfCarFrame { view: FrameView::BEHIND, levers_m: (0.8, 0.8), ..frame(0.02) };
+        {
+            let root = SVGBackend::with_string(&mut svg, (600, 300)).into_drawing_area();
+            draw_half_car(&root, &f, 1.0).expect("draws");
+            root.present().expect("presents");
+        }
+        // The picture's right side up is the body's left side down: roll −20 mrad.
+        assert!(svg.contains("roll -20.0 mrad (left side up +)"), "{svg}");
+        assert!(svg.contains("right wheel airborne") && svg.contains("heave at the rear axle"));
     }
 
     #[test]

@@ -42,6 +42,12 @@ pub struct CarFrame {
     pub stop_force_n: f64,
 }
 
+/// The vertical exaggeration of a car's picture over a run whose largest vertical motion is
+/// `largest_m`: that motion drawn some 0.12 m tall, 1× to 10× (whole numbers).
+pub fn exaggeration(largest_m: f64) -> f64 {
+    if largest_m > 0.0 { (0.12 / largest_m).clamp(1.0, 10.0).round() } else { 1.0 }
+}
+
 /// A spring drawn as a zigzag of `coils` coils from (x, y0) to (x, y1), with straight leads.
 pub(crate) fn zigzag(x: f64, y0: f64, y1: f64, coils: usize, half_width: f64) -> Vec<(f64, f64)> {
     let mut pts = vec![(x, y0)];

@@ -1,5 +1,6 @@
 //! The page's components, one file per role.
 
+pub mod beam_canvas;
 pub mod chart_canvas;
 pub mod embed_code;
 pub mod export_bar;

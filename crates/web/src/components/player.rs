@@ -10,6 +10,7 @@ use qcar_sim::number::parse_number;
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
 
+use crate::components::chart_canvas::ChartCanvas;
 use crate::dom::select_value;
 use crate::hooks::use_frame_loop;
 use crate::playback::{PlayAction, Playback, SPEEDS};
@@ -33,6 +34,28 @@ pub fn use_player(duration_s: f64) -> UseReducerHandle<Playback> {
 pub fn seek(playback: &UseReducerHandle<Playback>) -> Callback<f64> {
     let dispatch = playback.dispatcher();
     Callback::from(move |t: f64| dispatch.dispatch(PlayAction::Seek(t)))
+}
+
+/// A run's chart with the player's cursor on it (a press on it seeks) and the controls under it,
+/// the time said beside them: ids `{prefix}…` as [`player_controls`]'s, the chart's `chart_id`.
+pub fn played_chart(
+    (prefix, chart_id): (&str, &'static str),
+    figure: &std::rc::Rc<qcar_plot::Figure>,
+    playback: &UseReducerHandle<Playback>,
+    aria_label: &str,
+) -> Html {
+    let t = playback.t_s;
+    html! {
+        <>
+            <ChartCanvas id={chart_id} figure={std::rc::Rc::clone(figure)} cursor={Some(t)} on_pick={seek(playback)}
+                aria_label={AttrValue::from(aria_label.to_string())} />
+            <div class="animation">
+                { player_controls(prefix, playback, html! {
+                    <span class="note num">{ format!("t = {} s", format_sig(t, 3)) }</span>
+                }) }
+            </div>
+        </>
+    }
 }
 
 /// The player's controls (`extra`, a model's own, between the speed and the scrubber).

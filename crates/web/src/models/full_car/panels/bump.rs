@@ -1,6 +1,8 @@
 //! The full car's bump: the nonlinear run from static equilibrium with the bump under the left
 //! wheels, the right or both (the side a control), a chart of the body's motions or each
-//! corner's, and the body's and each corner's numbers; a pinned car dashed and in its column.
+//! corner's with the car animated beside it from its left side and from behind
+//! ([`super::animation`]), and the body's and each corner's numbers; a pinned car dashed and in
+//! its column.
 
 use std::rc::Rc;
 
@@ -11,8 +13,8 @@ use qcar_sim::model::Response;
 use yew::prelude::*;
 
 use super::super::state::FullCarState;
+use super::animation::FullCarPlayback;
 use super::{car_caption, car_stem, data_of, n};
-use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::page::cache::Shared;
@@ -21,8 +23,8 @@ use crate::page::runs::{Runs, busy_note, use_runs};
 /// A run and its traces.
 #[derive(Debug, PartialEq)]
 pub struct Run {
-    r: Response<FullCar>,
-    traces: Traces,
+    pub(super) r: Response<FullCar>,
+    pub(super) traces: Traces,
 }
 
 fn made(input: &FullCarBumpInput, r: Response<FullCar>) -> Run {
@@ -140,7 +142,7 @@ fn bump_result(props: &BumpResultProps) -> Html {
     });
     html! {
         <>
-            <ChartCanvas id="fc-bump-chart-canvas" figure={Rc::clone(&figure)} aria_label={AttrValue::from("The bump response over time")} />
+            <FullCarPlayback {input} run={Rc::clone(&props.run.0)} figure={Rc::clone(&figure)} />
             { export_bar("fc-bump-export", buttons) }
             <table id="fc-bump-table">
                 <caption>{ "The body over the bump" }</caption>

@@ -2,6 +2,7 @@
 //! response for a road input, the bump under one side or both, the two-track random road with
 //! its coherence, the anti-roll bars' trade.
 
+pub mod animation;
 pub mod bars;
 pub mod bump;
 pub mod frf;

@@ -12,11 +12,13 @@ use qcar_sim::half_car::Axle;
 use qcar_sim::half_car::{HalfCarBumpInput, HalfCarResponse};
 use yew::prelude::*;
 
-use super::animation::{HalfCarCanvas, exaggeration, frame_at, largest_motion_m};
+use qcar_plot::exaggeration;
+
+use super::animation::{frame_at, largest_motion_m};
 use super::{car_caption, car_stem};
-use crate::components::chart_canvas::ChartCanvas;
+use crate::components::beam_canvas::BeamCanvas;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons, teaching_note};
-use crate::components::player::{player_controls, seek, use_player};
+use crate::components::player::{played_chart, use_player};
 use crate::dom::select_value;
 use crate::page::cache::Shared;
 use crate::page::runs::{Runs, busy_note, use_runs};
@@ -201,14 +203,8 @@ fn half_car_playback(props: &PlaybackProps) -> Html {
     };
     html! {
         <>
-            <ChartCanvas id="hc-bump-chart-canvas" figure={Rc::clone(&props.figure)} cursor={Some(t)} on_pick={seek(&playback)}
-                aria_label={AttrValue::from(format!("Bump response: {} against time", props.label))} />
-            <div class="animation">
-                { player_controls("hc-", &playback, html! {
-                    <span class="note num">{ format!("t = {} s", qcar_plot::ticks::format_sig(t, 3)) }</span>
-                }) }
-            </div>
-            <HalfCarCanvas frame={(*frame).clone()} />
+            { played_chart(("hc-", "hc-bump-chart-canvas"), &props.figure, &playback, &format!("Bump response: {} against time", props.label)) }
+            <BeamCanvas frame={(*frame).clone()} id="hc-car-chart" aria_label="The half car over the bump: the body heaving and pitching on its two corners" />
         </>
     }
 }

@@ -10,7 +10,7 @@ use qcar_sim::half_car::Axle;
 use qcar_sim::half_car::{HalfCar, HalfCarModes, HalfCarUndamped};
 use yew::prelude::*;
 
-use super::animation::HalfCarCanvas;
+use crate::components::beam_canvas::BeamCanvas;
 use crate::dom::select_value;
 use crate::hooks::MODE_SLOWDOWN;
 use crate::hooks::{use_animation_clock, use_throttled};
@@ -30,6 +30,7 @@ fn mode_frame(car: &HalfCar, u: &HalfCarUndamped, s: f64, t_s: f64) -> HalfCarFr
     let k = if largest > 0.0 { AMPLITUDE_M / largest * s } else { 0.0 };
     let deflection = |axle: Axle| car.static_tire_load_n(axle) / car.corner(axle).tire_rate_n_per_m;
     HalfCarFrame {
+        view: qcar_plot::FrameView::SIDE,
         t_s,
         heave_m: k * z,
         pitch_rad: k * th,
@@ -96,7 +97,7 @@ pub fn half_car_mode_picture(props: &ModePictureProps) -> Html {
                 </button>
             </div>
             { for frame.map(|frame| html! {
-                <HalfCarCanvas {frame} id="hc-mode-chart"
+                <BeamCanvas {frame} id="hc-mode-chart"
                     aria_label="The chosen mode: the body on its two corners, its centre of oscillation marked under it" />
             }) }
         </div>

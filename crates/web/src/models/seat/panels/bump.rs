@@ -6,7 +6,7 @@
 
 use std::rc::Rc;
 
-use qcar_plot::{CarFrame, Figure, SeatFrame};
+use qcar_plot::{CarFrame, Figure, SeatFrame, exaggeration};
 use qcar_sim::Traces;
 use qcar_sim::model::Response;
 use qcar_sim::seat::shocks::{SeatShocks, seat_shocks};
@@ -18,7 +18,7 @@ use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
-use crate::components::player::{player_controls, seek, use_player};
+use crate::components::player::{played_chart, use_player};
 use crate::page::cache::Shared;
 use crate::page::runs::{Runs, busy_note, use_runs};
 
@@ -178,11 +178,6 @@ fn largest_motion_m(input: &SeatBumpInput, t: &Traces) -> f64 {
         .fold(input.road.height_m.abs(), f64::max)
 }
 
-/// The picture's vertical exaggeration: the largest motion drawn some 0.12 m tall, 1× to 10×.
-fn exaggeration(largest_m: f64) -> f64 {
-    if largest_m > 0.0 { (0.12 / largest_m).clamp(1.0, 10.0).round() } else { 1.0 }
-}
-
 /// The seat car at sample `i` of its traces.
 fn frame_at(input: &SeatBumpInput, t: &Traces, i: usize, ex: f64) -> SeatFrame {
     let at = |k: &str| t.get(k).and_then(|c| c.get(i)).copied().unwrap_or(0.0);
@@ -254,13 +249,7 @@ fn seat_playback(props: &PlaybackProps) -> Html {
     };
     html! {
         <>
-            <ChartCanvas id="seat-bump-chart-canvas" figure={Rc::clone(&props.figure)} cursor={Some(t)} on_pick={seek(&playback)}
-                aria_label={AttrValue::from("Bump response against time")} />
-            <div class="animation">
-                { player_controls("seat-", &playback, html! {
-                    <span class="note num">{ format!("t = {} s", qcar_plot::ticks::format_sig(t, 3)) }</span>
-                }) }
-            </div>
+            { played_chart(("seat-", "seat-bump-chart-canvas"), &props.figure, &playback, "Bump response against time") }
             <ChartCanvas id="seat-schematic" class={classes!("car", "seat-car")} figure={(*frame).clone()}
                 aria_label={AttrValue::from("The seat car at the time cursor: the road, the wheel, the body, the seat and the occupant")} />
         </>
