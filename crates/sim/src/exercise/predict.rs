@@ -122,7 +122,7 @@ pub enum Direction {
 }
 
 /// What the change did: the values before and after, and its direction.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Outcome {
     /// The value for the car as handed out.
     pub before: f64,

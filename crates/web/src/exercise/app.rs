@@ -13,12 +13,13 @@ use super::author::Author;
 use super::predict::PredictCard;
 use super::questions::QuestionCard;
 use super::scorm::Lms;
-use crate::page::cache::Shared;
+use super::served;
+use crate::hooks::use_worker_run;
 use crate::page::layer::Mode;
 use crate::page::link::{decode, query, query_pairs};
 use crate::page::{PageAction, PageState, PanelKind};
-use crate::worker::protocol::solver_settings;
-use qcar_sim::exercise::lms::scorm::Outcome;
+use qcar_sim::exercise::Outcome;
+use qcar_sim::exercise::lms::scorm::Outcome as LmsOutcome;
 
 /// What the link gives: the exercise (none when it is malformed: then the notice says why and
 /// the page is the car without it) and the page as handed out.
@@ -139,16 +140,29 @@ impl<P: ExercisePage> PartialEq for QuestionsProps<P> {
 fn questions<P: ExercisePage>(props: &QuestionsProps<P>) -> Html {
     let e = &props.exercise;
     let case = P::case(&props.handed_out.model);
-    let answers = {
-        let ex = e.clone();
-        use_memo(case.clone(), move |case| Shared(Rc::new(ex.answers(case, &solver_settings()))))
+    // The answers and the prediction's two runs on the model's runs worker, for the exercise's
+    // own link on the car as handed out.
+    let asked = served::asked(e, &case);
+    let answers = use_worker_run(Some(asked.clone()), P::RUNS, served::ANSWERS, |_, a: Vec<Result<f64, String>>| a);
+    let answer = |i: usize| match (&answers.shown, &answers.error) {
+        (_, Some((q, msg))) if *q == asked => Some(Err(msg.clone())),
+        (Some((q, a)), _) if *q == asked => a.get(i).cloned(),
+        _ => None,
     };
     let committed = use_state(|| false);
     let prediction = e.predict;
     // Its two runs only once committed: nothing is shown before, and the start stays light.
-    let outcome = use_memo((case.clone(), prediction.filter(|_| *committed)), |(case, p)| {
-        p.map(|p| p.outcome(case, &solver_settings()))
-    });
+    let outcome = use_worker_run(
+        prediction.filter(|_| *committed).map(|_| asked.clone()),
+        P::RUNS,
+        served::OUTCOME,
+        |_, o: Result<Outcome, String>| o,
+    );
+    let outcome = match (&outcome.shown, &outcome.error) {
+        (_, Some((_, msg))) => Some(Err(msg.clone())),
+        (Some((_, o)), _) => Some((**o).clone()),
+        _ => None,
+    };
     let on_commit = {
         let (committed, d, handed_out) = (committed.clone(), props.dispatch.clone(), props.handed_out.clone());
         Callback::from(move |()| {
@@ -162,10 +176,10 @@ fn questions<P: ExercisePage>(props: &QuestionsProps<P>) -> Html {
     };
     // Inside an LMS's SCORM player: the score as the student checks answers, finished on leaving.
     let lms = use_memo((), |_| Lms::start().map(Rc::new));
-    let outcomes = use_mut_ref(|| vec![Outcome::Open; e.questions.len()]);
+    let outcomes = use_mut_ref(|| vec![LmsOutcome::Open; e.questions.len()]);
     let on_outcome = {
         let (lms, outcomes) = (lms.clone(), outcomes.clone());
-        Callback::from(move |(i, o): (usize, Outcome)| {
+        Callback::from(move |(i, o): (usize, LmsOutcome)| {
             let mut all = outcomes.borrow_mut();
             let Some(was) = all.get(i).copied() else { return };
             all[i] = was.then(o);
@@ -191,11 +205,11 @@ fn questions<P: ExercisePage>(props: &QuestionsProps<P>) -> Html {
         <section class="panel exercise" id="exercise-panel" aria-label="Questions">
             <h2>{ title }</h2>
             { for e.questions.iter().enumerate().map(|(i, q)| html! {
-                <QuestionCard<P::S> key={i} index={i + 1} question={q.clone()} answer={answers.0.get(i).cloned()}
+                <QuestionCard<P::S> key={i} index={i + 1} question={q.clone()} answer={answer(i)}
                     tries={e.tries} reveal={e.reveal} on_outcome={on_outcome.clone()} />
             }) }
             if let Some(p) = prediction {
-                <PredictCard<P::S> prediction={p} outcome={(*outcome).clone()} {on_commit} />
+                <PredictCard<P::S> prediction={p} committed={*committed} {outcome} {on_commit} />
             }
             <p class="note">{ "The answers are the model's for the car as handed out: move the sliders to explore, then \"Back to the exercise's car\". Hidden values travel in the link encoded, out of sight but not secret." }</p>
         </section>

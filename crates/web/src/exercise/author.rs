@@ -10,8 +10,8 @@ use yew::prelude::*;
 
 use super::ExercisePage;
 use crate::dom::{checked, copy_to_clipboard, input_value, page_url, select_value};
+use crate::hooks::use_worker_run;
 use crate::page::PanelKind;
-use crate::worker::protocol::solver_settings;
 
 /// One question as the form holds it (text, checked when the link is built).
 #[derive(Debug, Clone, PartialEq)]
@@ -153,9 +153,13 @@ pub fn author<P: ExercisePage>(props: &AuthorProps<P>) -> Html {
     let exercise = form.exercise::<P::S>();
     // The answers once the sliders rest (a bump run, a design map: not on every move).
     let settled = crate::hooks::use_debounced(props.case.clone(), 200);
-    let answers = use_memo((settled, exercise.clone().ok()), |(case, ex)| {
-        ex.as_ref().map(|e| e.answers(case, &solver_settings())).unwrap_or_default()
-    });
+    let asked = exercise.as_ref().ok().map(|e| super::served::asked(e, &settled));
+    let job = use_worker_run(asked.clone(), P::RUNS, super::served::ANSWERS, |_, a: Vec<Result<f64, String>>| a);
+    let answers: Vec<Result<f64, String>> = match (&job.shown, &job.error) {
+        (_, Some((q, msg))) if Some(q) == asked.as_ref() => vec![Err(msg.clone()); form.questions.len()],
+        (Some((q, a)), _) if Some(q) == asked.as_ref() => (**a).clone(),
+        _ => Vec::new(),
+    };
     let question_row = |i: usize, q: &Draft| {
         // An edit of question i's draft.
         let draft = |f: fn(&mut Draft, String)| {

@@ -18,6 +18,7 @@ pub mod author;
 pub mod predict;
 pub mod questions;
 pub mod scorm;
+pub mod served;
 
 use std::marker::PhantomData;
 use std::rc::Rc;
@@ -38,6 +39,9 @@ pub trait ExercisePage: Page {
 
     /// The page's state with the case put in (a committed prediction's changed car).
     fn with_case(state: &Self::State, case: &<Self::S as Subject>::Case) -> Self::State;
+
+    /// The model's runs worker: it answers the questions ([`served`]).
+    const RUNS: crate::worker::client::RunsWorker;
 }
 
 /// Mounts the page of `P` in its exercise mode, from the page's link.

@@ -14,8 +14,10 @@ use crate::dom::{input_value, select_value};
 pub struct PredictCardProps<S: Subject + PartialEq> {
     /// What is predicted.
     pub prediction: Prediction<S>,
-    /// Before and after (a message when the model has no value), once the prediction is
-    /// committed (the change is applied); `None` before.
+    /// Whether the prediction is committed (the change applied).
+    pub committed: bool,
+    /// Before and after (a message when the model has no value), once computed (on the model's
+    /// runs worker) after the commit.
     pub outcome: Option<Result<Outcome, String>>,
     /// Commit: apply the change.
     pub on_commit: Callback<()>,
@@ -62,8 +64,10 @@ pub fn predict_card<S: Subject + PartialEq>(props: &PredictCardProps<S>) -> Html
     };
     let said_by = by.trim().trim_end_matches('%').replace(',', ".");
     let said_by = qcar_sim::number::parse_number(&said_by).filter(|v| v.is_finite());
-    let committed = props.outcome.is_some();
-    let result = props.outcome.as_ref().map(|outcome| match outcome {
+    let committed = props.committed;
+    let computing = (committed && props.outcome.is_none())
+        .then(|| html! { <p class="note" role="status" id="predict-computing">{ "Computing before and after…" }</p> });
+    let result = props.outcome.as_ref().filter(|_| committed).map(|outcome| match outcome {
         Err(msg) => html! { <p class="notice" role="alert">{ msg.clone() }</p> },
         Ok(o) => {
             let r = o.relative();
@@ -118,6 +122,7 @@ pub fn predict_card<S: Subject + PartialEq>(props: &PredictCardProps<S>) -> Html
                 <span class="unit">{ "%" }</span>
                 <button type="submit" id="predict-commit" disabled={committed || way.is_none()}>{ "Commit, then see" }</button>
             </form>
+            { for computing }
             { for result }
         </div>
     }

@@ -97,6 +97,7 @@ pub fn question_card<S: Subject + PartialEq>(props: &QuestionCardProps<S>) -> Ht
         (true, t) => format!("The answer is shown after {t} wrong tries, or on \"Reveal\"."),
     };
     let id = |what: &str| format!("q{n}-{what}");
+    let computing = props.answer.is_none();
     html! {
         <div class={classes!("question", right.then_some("right"))} id={id("card")}>
             <p class="ask" id={id("text")}>{ format!("{n}. What is {}{unit_text}? Answer {}.", q.quantity.label(), within(q)) }</p>
@@ -104,9 +105,10 @@ pub fn question_card<S: Subject + PartialEq>(props: &QuestionCardProps<S>) -> Ht
                 <label for={id("answer")}>{ "Answer" }</label>
                 <input type="text" inputmode="decimal" id={id("answer")} autocomplete="off" value={(*text).clone()} oninput={on_input} />
                 <span class="unit">{ unit }</span>
-                <button type="submit" id={id("check")}>{ "Check" }</button>
+                // Until the model's answer is in (made on its worker: a bump run can take a while).
+                <button type="submit" id={id("check")} disabled={computing}>{ if computing { "Computing…" } else { "Check" } }</button>
                 if props.reveal && !shown {
-                    <button type="button" class="small" id={id("reveal")} onclick={on_reveal}>{ "Reveal" }</button>
+                    <button type="button" class="small" id={id("reveal")} onclick={on_reveal} disabled={computing}>{ "Reveal" }</button>
                 }
             </form>
             <p class={classes!("verdict", right.then_some("ok"))} id={id("verdict")} role="status" aria-live="polite">{ verdict_text }</p>

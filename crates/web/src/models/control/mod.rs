@@ -199,6 +199,7 @@ impl Page for ControlPage {
 
 impl crate::exercise::ExercisePage for ControlPage {
     type S = qcar_sim::control::exercise::Controlled;
+    const RUNS: crate::worker::client::RunsWorker = RUNS;
 
     fn case(s: &ControlState) -> qcar_sim::control::exercise::Case {
         qcar_sim::control::exercise::Case {
@@ -225,8 +226,12 @@ pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsW
 /// What the runs worker serves.
 pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
 
-/// `law-bump` ([`results::law_bump_runs`]), and every model's runs of the quarter car.
+/// `law-bump` ([`results::law_bump_runs`]), the exercises' answers
+/// ([`crate::exercise::served`]) and every model's runs of the quarter car.
 fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
+    if let Some(answered) = crate::exercise::served::serve::<ControlPage>(what, input) {
+        return answered;
+    }
     match what {
         "law-bump" => {
             crate::page::runs::encode_with(input, |asked: results::LawBumpInput| Ok(results::law_bump_runs(&asked)))

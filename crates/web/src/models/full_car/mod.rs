@@ -204,6 +204,7 @@ impl Page for FullCarPage {
 
 impl crate::exercise::ExercisePage for FullCarPage {
     type S = FullCar;
+    const RUNS: crate::worker::client::RunsWorker = RUNS;
 
     fn case(s: &FullCarState) -> qcar_sim::full_car::exercise::Case {
         qcar_sim::full_car::exercise::Case { input: s.input, class: s.class, coherence: s.coherence, seat: s.seat }

@@ -6,8 +6,11 @@ use qcar_sim::full_car::FullCar;
 
 use crate::page::runs::{encode_with, serve_data, serve_model};
 
-/// Serves `what` (`bars`, `two-track`, `data`, or every model's runs).
+/// Serves `what` (`bars`, `two-track`, `data`, the exercises' answers, or every model's runs).
 pub fn serve(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
+    if let Some(answered) = crate::exercise::served::serve::<super::FullCarPage>(what, input) {
+        return answered;
+    }
     match what {
         "bars" => encode_with(input, |asked| super::panels::bars::sweep(&asked, progress)),
         "two-track" => encode_with(input, |asked| super::panels::two_track::run(&asked, progress)),

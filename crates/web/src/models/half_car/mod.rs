@@ -182,6 +182,7 @@ impl Page for HalfCarPage {
 
 impl crate::exercise::ExercisePage for HalfCarPage {
     type S = HalfCar;
+    const RUNS: crate::worker::client::RunsWorker = RUNS;
 
     fn case(s: &HalfCarState) -> qcar_sim::half_car::exercise::Case {
         qcar_sim::half_car::exercise::Case { input: s.input, seat_m: s.seat_m, class: s.class }
@@ -200,7 +201,13 @@ pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsW
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::worker::protocol::Serve = crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>;
+pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
+
+/// The exercises' answers ([`crate::exercise::served`]) and every model's runs of the half car.
+fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
+    crate::exercise::served::serve::<HalfCarPage>(what, input)
+        .unwrap_or_else(|| crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>(what, input, progress))
+}
 
 /// Starts the half car's page (its exercises are their own bundle).
 pub fn start() {

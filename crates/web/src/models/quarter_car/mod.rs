@@ -202,6 +202,7 @@ impl<R: RealRoad> Page for QuarterCarPage<R> {
 
 impl<R: RealRoad> crate::exercise::ExercisePage for QuarterCarPage<R> {
     type S = QuarterCar;
+    const RUNS: crate::worker::client::RunsWorker = RUNS;
 
     fn case(s: &QcState) -> qcar_sim::exercise::quarter_car::Case {
         qcar_sim::exercise::quarter_car::Case { input: s.input, class: s.random.class }
@@ -226,8 +227,13 @@ pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsW
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::worker::protocol::Serve =
-    crate::page::runs::serve_model::<qcar_sim::quarter_car::QuarterCar>;
+pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
+
+/// The exercises' answers ([`crate::exercise::served`]) and every model's runs of the quarter car.
+fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
+    crate::exercise::served::serve::<QuarterCarPage<NoRealRoad>>(what, input)
+        .unwrap_or_else(|| crate::page::runs::serve_model::<qcar_sim::quarter_car::QuarterCar>(what, input, progress))
+}
 
 /// Starts the quarter car's page (its exercises are their own bundle: `qcar-exercise`).
 pub fn start() {

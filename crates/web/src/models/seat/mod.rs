@@ -175,6 +175,7 @@ impl Page for SeatPage {
 
 impl crate::exercise::ExercisePage for SeatPage {
     type S = SeatCar;
+    const RUNS: crate::worker::client::RunsWorker = RUNS;
 
     fn case(s: &SeatState) -> qcar_sim::seat::exercise::Case {
         qcar_sim::seat::exercise::Case { input: s.input, class: s.class }
@@ -193,7 +194,13 @@ pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsW
 };
 
 /// What the runs worker serves.
-pub const RUNS_SERVE: crate::worker::protocol::Serve = crate::page::runs::serve_model::<qcar_sim::seat::SeatCar>;
+pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
+
+/// The exercises' answers ([`crate::exercise::served`]) and every model's runs of the seat car.
+fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
+    crate::exercise::served::serve::<SeatPage>(what, input)
+        .unwrap_or_else(|| crate::page::runs::serve_model::<SeatCar>(what, input, progress))
+}
 
 /// Starts the seat car's page (its exercises are their own bundle).
 pub fn start() {
