@@ -252,7 +252,7 @@ fn the_on_off_skyhook_slides_as_a_fast_sampled_controller_does() {
         .with_actuator(qcar_sim::quarter_car::Actuator::SemiActive(control.semi_active().expect("semi")));
     let tr = qcar_sim::Traces::of(&model, &r.response.record, &["damper_coeff_n_s_per_m", "zs_vel_m_s"])
         .expect("known channels");
-    let (c, vs) = (tr.values("damper_coeff_n_s_per_m"), tr.values("zs_vel_m_s"));
+    let (c, vs) = (&tr["damper_coeff_n_s_per_m"], &tr["zs_vel_m_s"]);
     let held: Vec<usize> = (0..c.len()).filter(|&i| c[i] > lo + 1.0 && c[i] < hi - 1.0).collect();
     assert!(held.len() > 5 && held.len() < c.len() / 2, "{} of {} samples held", held.len(), c.len());
     assert!(held.iter().all(|&i| vs[i].abs() <= 1e-4), "held samples have the body still");
@@ -274,7 +274,7 @@ fn the_add_damper_follows_its_law_and_holds_the_body_where_neither_end_can() {
     let tr =
         qcar_sim::Traces::of(&model, &r.response.record, &["damper_coeff_n_s_per_m", "sprung_accel_m_s2", "travel_m"])
             .expect("known channels");
-    let (c, a, x) = (tr.values("damper_coeff_n_s_per_m"), tr.values("sprung_accel_m_s2"), tr.values("travel_m"));
+    let (c, a, x) = (&tr["damper_coeff_n_s_per_m"], &tr["sprung_accel_m_s2"], &tr["travel_m"]);
     let (mut at_max, mut at_min, mut held) = (0, 0, 0);
     for (i, y) in r.response.record.y.iter().enumerate() {
         let v = y[2] - y[3];

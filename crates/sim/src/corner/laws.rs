@@ -16,7 +16,7 @@ pub struct Law {
 
 /// A number as the laws print it: integers with a thin space every three digits from 10 000,
 /// others to six significant digits, a minus sign for negatives.
-pub fn num(x: f64) -> String {
+pub fn printed(x: f64) -> String {
     let sign = if x < 0.0 { "−" } else { "" };
     let a = x.abs();
     if a.fract() == 0.0 && a < 1e15 {
@@ -66,39 +66,42 @@ pub fn corner_laws(spec: &CornerParams, fst: f64, n: &CornerNames<'_>) -> Vec<La
     let mut laws = Vec::new();
     let damper = if knee.is_finite() {
         let (cch, crh) = spec.high_speed_damping_n_s_per_m();
-        let vk = num(knee);
+        let vk = printed(knee);
         format!(
             "Fd{s}(v{s}) = {}·v{s} for 0 ≤ v{s} ≤ {vk};  {}·{vk} + {}·(v{s} − {vk}) above (rebound, blow-off);  \
              {}·v{s} for −{vk} ≤ v{s} < 0;  −{}·{vk} + {}·(v{s} + {vk}) below (compression, blow-off);  \
              v{s} = d({})/dt, m/s",
-            num(cr),
-            num(cr),
-            num(crh),
-            num(cc),
-            num(cc),
-            num(cch),
+            printed(cr),
+            printed(cr),
+            printed(crh),
+            printed(cc),
+            printed(cc),
+            printed(cch),
             n.travel
         )
     } else if cc == cr {
-        format!("Fd{s}(v{s}) = {}·v{s},  v{s} = d({})/dt", num(cr), n.travel)
+        format!("Fd{s}(v{s}) = {}·v{s},  v{s} = d({})/dt", printed(cr), n.travel)
     } else {
         format!(
             "Fd{s}(v{s}) = {}·v{s} for v{s} > 0 (rebound), {}·v{s} for v{s} < 0 (compression),  v{s} = d({})/dt",
-            num(cr),
-            num(cc),
+            printed(cr),
+            printed(cc),
             n.travel
         )
     };
     laws.push(Law { name: "damper", text: damper });
     let (kt, ct) = (spec.tire_rate_n_per_m, spec.tire_damping_n_s_per_m);
-    let tire_force =
-        if ct == 0.0 { format!("{}·δ{s}", num(kt)) } else { format!("{}·δ{s} + {}·δ̇{s}", num(kt), num(ct)) };
+    let tire_force = if ct == 0.0 {
+        format!("{}·δ{s}", printed(kt))
+    } else {
+        format!("{}·δ{s} + {}·δ̇{s}", printed(kt), printed(ct))
+    };
     laws.push(Law {
         name: "tire",
         text: format!(
             "Ft{s} = {tire_force} only while δ{s} > 0 and the tire pushes ({tire_force} > 0), else 0 (the wheel is off \
              the road);  δ{s} = {} + {} − {} (static deflection Fst/Kt + road − wheel), m",
-            num(fst / kt),
+            printed(fst / kt),
             n.road,
             n.wheel
         ),
@@ -107,14 +110,18 @@ pub fn corner_laws(spec: &CornerParams, fst: f64, n: &CornerNames<'_>) -> Vec<La
     if sus.has_stops() {
         let (kb, kb3) = (sus.stop_rate_n_per_m, sus.stop_cubic_n_per_m3);
         let law = |e: &str| {
-            if kb3 == 0.0 { format!("{}·{e}", num(kb)) } else { format!("{}·{e} + {}·{e}³", num(kb), num(kb3)) }
+            if kb3 == 0.0 {
+                format!("{}·{e}", printed(kb))
+            } else {
+                format!("{}·{e} + {}·{e}³", printed(kb), printed(kb3))
+            }
         };
         let mut parts = Vec::new();
         if let Some(gc) = sus.stop_gap_compression_m {
-            parts.push(format!("+{} with e = −x{s} − {} > 0 (bump stop, pushing apart)", law("e"), num(gc)));
+            parts.push(format!("+{} with e = −x{s} − {} > 0 (bump stop, pushing apart)", law("e"), printed(gc)));
         }
         if let Some(gr) = sus.stop_gap_rebound_m {
-            parts.push(format!("−({}) with e = x{s} − {} > 0 (rebound stop, pulling together)", law("e"), num(gr)));
+            parts.push(format!("−({}) with e = x{s} − {} > 0 (rebound stop, pulling together)", law("e"), printed(gr)));
         }
         laws.push(Law {
             name: "stops",
@@ -130,13 +137,13 @@ mod tests {
 
     #[test]
     fn numbers_print_as_the_page_shows_them() {
-        assert_eq!(num(20_000.0), "20\u{2009}000");
-        assert_eq!(num(2500.0), "2500");
-        assert_eq!(num(-1_234_567.0), "−1\u{2009}234\u{2009}567");
-        assert_eq!(num(0.3), "0.3");
-        assert_eq!(num(0.0153688), "0.0153688");
-        assert_eq!(num(2766.42), "2766.42");
-        assert_eq!(num(1e11), "100\u{2009}000\u{2009}000\u{2009}000");
-        assert_eq!(num(0.0), "0");
+        assert_eq!(printed(20_000.0), "20\u{2009}000");
+        assert_eq!(printed(2500.0), "2500");
+        assert_eq!(printed(-1_234_567.0), "−1\u{2009}234\u{2009}567");
+        assert_eq!(printed(0.3), "0.3");
+        assert_eq!(printed(0.0153688), "0.0153688");
+        assert_eq!(printed(2766.42), "2766.42");
+        assert_eq!(printed(1e11), "100\u{2009}000\u{2009}000\u{2009}000");
+        assert_eq!(printed(0.0), "0");
     }
 }

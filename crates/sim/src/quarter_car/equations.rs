@@ -6,7 +6,7 @@
 
 use super::car::QuarterCar;
 use crate::bump_test::StartState;
-use crate::corner::laws::{CornerNames, Law, corner_laws, num};
+use crate::corner::laws::{CornerNames, Law, corner_laws, printed};
 
 /// The quarter car's laws for a run from `start`.
 pub fn nonlinear_laws(car: &QuarterCar, start: StartState) -> Vec<Law> {
@@ -18,17 +18,17 @@ pub fn nonlinear_laws(car: &QuarterCar, start: StartState) -> Vec<Law> {
             name: "body",
             text: format!(
                 "{} z̈s = −{}·x − Fd(v){stop},  x = zs − zu",
-                num(car.sprung_mass_kg),
-                num(car.spring_rate_n_per_m)
+                printed(car.sprung_mass_kg),
+                printed(car.spring_rate_n_per_m)
             ),
         },
         Law {
             name: "wheel",
             text: format!(
                 "{} z̈u = {}·x + Fd(v){minus_stop} + Ft − {} (Fst = (Ms + Mu)·g, N)",
-                num(car.unsprung_mass_kg),
-                num(car.spring_rate_n_per_m),
-                num(fst)
+                printed(car.unsprung_mass_kg),
+                printed(car.spring_rate_n_per_m),
+                printed(fst)
             ),
         },
     ];
@@ -47,8 +47,8 @@ pub fn nonlinear_laws(car: &QuarterCar, start: StartState) -> Vec<Law> {
                 let zu = car.static_tire_deflection_m();
                 format!(
                     "released at rest from unloaded springs: zu(0) = Fst/Kt = {} m, zs(0) = zu(0) + Ms·g/Ks = {} m",
-                    num(zu),
-                    num(zu + car.spring_free_extension_m())
+                    printed(zu),
+                    printed(zu + car.spring_free_extension_m())
                 )
             }
         },

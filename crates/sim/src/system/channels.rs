@@ -71,11 +71,17 @@ pub trait Channels: SwitchedSystem {
     }
 }
 
-/// `traces["zs_m"]`: the values of a channel (or `t_s`), empty if it was not computed.
+/// `traces["zs_m"]`: the values of a channel (or `t_s`) the caller computed, as a map's index
+/// is: a key not among them is a programming error and panics naming it and the channels
+/// computed (never an empty series). A key from outside (a chart's, a user's) goes through
+/// [`Traces::require`], which names it in an error instead.
 impl std::ops::Index<&str> for Traces {
     type Output = [f64];
     fn index(&self, key: &str) -> &[f64] {
-        if key == "t_s" { &self.t_s } else { self.values(key) }
+        match self.require(key) {
+            Ok(v) => v,
+            Err(e) => panic!("{e}"),
+        }
     }
 }
 
@@ -142,11 +148,6 @@ impl Traces {
         })
     }
 
-    /// The values of channel `key`, or an empty slice if it was not computed.
-    pub fn values(&self, key: &str) -> &[f64] {
-        self.get(key).unwrap_or(&[])
-    }
-
     /// The time and every channel computed, `t_s` first, as `(key, values)`.
     pub fn iter(&self) -> impl Iterator<Item = (&str, &[f64])> {
         std::iter::once(("t_s", self.t_s.as_slice())).chain(self.columns.iter().map(|(c, v)| (c.key, v.as_slice())))
@@ -188,5 +189,19 @@ impl Traces {
             map.insert(c.key.to_string(), value);
         }
         serde_json::Value::Object(map)
+    }
+}
+
+#[cfg(test)]
+mod index_tests {
+    use super::*;
+
+    #[test]
+    #[should_panic(expected = "no output channel 'zs_mm': allowed zs_m")]
+    fn a_channel_not_computed_is_named_not_an_empty_series() {
+        let t = Traces { t_s: vec![0.0, 1.0], columns: vec![(Channel::of("zs_m", "Body", "m"), vec![0.0, 0.1])] };
+        assert_eq!(&t["zs_m"], &[0.0, 0.1]);
+        assert_eq!(&t["t_s"], &[0.0, 1.0]);
+        let _ = &t["zs_mm"];
     }
 }

@@ -28,7 +28,7 @@ pub const MAX_QUERY_LEN: usize = 4096;
 pub type Pairs = Vec<(String, String)>;
 
 /// A number in a link: Rust's shortest round-trip formatting.
-pub fn num(x: f64) -> String {
+pub fn exact(x: f64) -> String {
     format!("{x}")
 }
 

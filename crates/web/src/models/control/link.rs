@@ -11,7 +11,7 @@ use qcar_sim::quarter_car::{CarParam, FrfOutput, QuarterCar};
 use super::panels::bump::ControlBumpChart;
 use super::state::{ControlAction, ControlState, Design, apply, car_with};
 use crate::page::Pairs;
-use crate::page::link::{Read, choice, num, number, number_as, put, read_each, road_class};
+use crate::page::link::{Read, choice, exact, number, number_as, put, read_each, road_class};
 
 /// The car's keys: every row but the damper's two, which are one here (`cs`).
 const CAR: [CarParam; 5] =
@@ -22,12 +22,12 @@ pub const CS: &str = "cs";
 
 fn design_pairs(d: &Design, out: &mut Pairs) {
     for p in CAR {
-        put(out, p.spec().key, num(d.car.get(p)));
+        put(out, p.spec().key, exact(d.car.get(p)));
     }
-    put(out, CS, num(d.car.compression_damping_n_s_per_m));
+    put(out, CS, exact(d.car.compression_damping_n_s_per_m));
     put(out, "control", d.control.law.key());
     for p in ControlParam::ALL {
-        put(out, p.spec().key, num(d.control.get(p)));
+        put(out, p.spec().key, exact(d.control.get(p)));
     }
 }
 
@@ -49,7 +49,7 @@ pub fn write(s: &ControlState, out: &mut Pairs) {
     put(out, "frf", s.output.key());
     put(out, "bump", s.bump_chart.key());
     put(out, "class", s.class.key());
-    put(out, BumpParam::Speed.spec().key, num(s.speed_m_per_s));
+    put(out, BumpParam::Speed.spec().key, exact(s.speed_m_per_s));
 }
 
 /// Reads a law's key or coefficient into `c` (checked as a whole once every pair is read: a

@@ -11,11 +11,11 @@ use qcar_sim::{BumpParam, BumpShape};
 
 use super::state::{FrfView, FullCarAction, FullCarState, apply};
 use crate::page::Pairs;
-use crate::page::link::{Read, choice, num, number, put, read_each, refused, road_class};
+use crate::page::link::{Read, choice, exact, number, put, read_each, refused, road_class};
 
 fn car_pairs(car: &FullCar, out: &mut Pairs) {
     for (k, v) in car.active_params() {
-        put(out, k, num(v));
+        put(out, k, exact(v));
     }
 }
 
@@ -23,11 +23,11 @@ fn car_pairs(car: &FullCar, out: &mut Pairs) {
 pub fn write(s: &FullCarState, out: &mut Pairs) {
     car_pairs(&s.input.car, out);
     put(out, "side", s.input.car.side.key());
-    put(out, SEAT_X.key, num(s.seat.0));
-    put(out, SEAT_Y.key, num(s.seat.1));
+    put(out, SEAT_X.key, exact(s.seat.0));
+    put(out, SEAT_Y.key, exact(s.seat.1));
     put(out, "shape", s.input.road.shape.key());
     for p in BumpParam::ALL {
-        put(out, p.spec().key, num(s.input.value(p)));
+        put(out, p.spec().key, exact(s.input.value(p)));
     }
     put(out, "class", s.class.key());
     put(out, "coherence", s.coherence.key());

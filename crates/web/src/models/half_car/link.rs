@@ -11,13 +11,13 @@ use qcar_sim::half_car::{HalfCar, HalfCarOutput, SEAT_POSITION, half_car_params,
 
 use super::state::{HalfCarAction, HalfCarState, apply};
 use crate::page::Pairs;
-use crate::page::link::{Read, choice, flag, num, number, put, read_each, road_class};
+use crate::page::link::{Read, choice, exact, flag, number, put, read_each, road_class};
 
 /// Every value of the car.
 fn car_pairs(car: &HalfCar, out: &mut Pairs) {
     for (p, spec) in half_car_params() {
         if let Some(v) = car.get(*p) {
-            put(out, spec.key, num(v));
+            put(out, spec.key, exact(v));
         }
     }
 }
@@ -26,9 +26,9 @@ fn car_pairs(car: &HalfCar, out: &mut Pairs) {
 pub fn write(s: &HalfCarState, out: &mut Pairs) {
     car_pairs(s.car(), out);
     for p in BumpParam::ALL {
-        put(out, p.spec().key, num(s.input.value(p)));
+        put(out, p.spec().key, exact(s.input.value(p)));
     }
-    put(out, SEAT_POSITION.key, num(s.seat_m));
+    put(out, SEAT_POSITION.key, exact(s.seat_m));
     put(out, "frf", s.output.key());
     put(out, "quarter", if s.quarter_overlay { "1" } else { "0" });
     put(out, "chart", s.chart.key());

@@ -4,9 +4,7 @@
 
 use qcar_sim::quarter_car::BumpInput;
 
-fn num(x: f64) -> String {
-    qcar_plot::ticks::format_number(x)
-}
+use crate::text::num;
 
 /// `ms240-cs500` (or `ms240-cc250-cr750` for an asymmetric damper) of the input's car.
 pub fn car_stem(input: &BumpInput) -> String {

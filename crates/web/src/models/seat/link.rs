@@ -10,12 +10,12 @@ use qcar_sim::{BumpParam, BumpShape, Model};
 
 use super::state::{FrfView, SeatAction, SeatState, apply, table_text};
 use crate::page::Pairs;
-use crate::page::link::{Read, choice, num, number, put, read_each, refused, road_class};
+use crate::page::link::{Read, choice, exact, number, put, read_each, refused, road_class};
 
 /// Every value of the car: its table's rows (the optional ones where fitted) and its occupant.
 fn car_pairs(car: &SeatCar, out: &mut Pairs) {
     for (k, v) in car.active_params() {
-        put(out, k, num(v));
+        put(out, k, exact(v));
     }
     put(out, "occupant", car.occupant.key());
     if car.occupant == OccupantKind::Table {
@@ -28,7 +28,7 @@ pub fn write(s: &SeatState, out: &mut Pairs) {
     car_pairs(&s.input.car, out);
     put(out, "shape", s.input.road.shape.key());
     for p in BumpParam::ALL {
-        put(out, p.spec().key, num(s.input.value(p)));
+        put(out, p.spec().key, exact(s.input.value(p)));
     }
     put(out, "class", s.class.key());
     put(out, "chart", s.chart);

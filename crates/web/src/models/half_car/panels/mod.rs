@@ -14,6 +14,7 @@ pub mod random_run;
 use qcar_sim::half_car::HalfCar;
 
 use crate::export::kmh_text;
+use crate::text::num;
 
 /// A half-car panel (the ids `<key>-panel` the page's index links to).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,10 +64,6 @@ impl crate::page::PanelKind for HalfCarPanel {
             HalfCarPanel::Random => "random",
         }
     }
-}
-
-fn num(x: f64) -> String {
-    qcar_plot::ticks::format_number(x)
 }
 
 /// `m420-l2.87` and the axles' springs: what a download's name says of the car.
