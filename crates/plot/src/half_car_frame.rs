@@ -1,8 +1,9 @@
 //! A body on two corners drawn as a beam: the road under both wheels, each tire and suspension
 //! spring, the two wheels, and the body that heaves and turns, at one instant of a bump time
-//! history. Seen from the side ([`FrameView::SIDE`], the half car and a full car's left side)
-//! the car drives to the right (+x, the front axle at x = a ahead of the CG, the rear at −b);
-//! from behind ([`FrameView::BEHIND`], a full car's rear axle) the left wheel is on the left.
+//! history. Seen from the side ([`FrameView::SIDE`], the half car) the car drives to the right
+//! (+x, the front axle at x = a ahead of the CG, the rear at −b); a view is any two wheels on a
+//! line, its words its own ([`FrameView`]): from behind ([`FrameView::BEHIND`], a full car's
+//! rear axle) the left wheel is on the left; a full car's left side is the side view mirrored.
 //! Vertical motions, the angle included, are drawn `exaggeration` times their size (stated on
 //! the picture); lengths are to scale otherwise (metres).
 

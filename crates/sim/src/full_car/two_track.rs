@@ -320,7 +320,7 @@ mod tests {
         let roads: Vec<TwoTrackRoad> = (0..400)
             .map(|s| TwoTrackRoad::synthesise(RoadClass::C, s, v, Coherence::Isotropic, b).expect("valid"))
             .collect();
-        for (k, &(_, n, _)) in road.left.components.iter().enumerate().step_by(7) {
+        for (k, &(_, n, _)) in road.left.components.iter().enumerate() {
             let g = Coherence::Isotropic.gamma(n, b);
             let mean = roads.iter().map(|r| r.lags_rad().nth(k).map_or(0.0, f64::cos)).sum::<f64>() / 400.0;
             let w = lag_half_width(g);
@@ -376,8 +376,11 @@ mod tests {
     #[test]
     fn a_smooth_car_on_a_gentle_road_measures_what_the_linear_model_expects() {
         // Class A at 20 m/s, dampers symmetric, no lift-off and no stop: the nonlinear car is
-        // linear, so its RMS over 20 s (after 5 s settling) is the linear model's on the same
-        // road, within the record's cross terms (~1/(π Δf T), a few per cent at the body modes).
+        // linear, so its RMS over 20 s (after 5 s settling) is near the linear model's steady
+        // mean square on the same road. Near only: over a finite record the components' cross
+        // terms do not vanish (one σ some 5 % here, components ~0.045 Hz apart at the body
+        // modes against 1/T = 0.05 Hz), so 10 % is a coarse check of the summary; the
+        // sample-by-sample test below is the sharp one.
         let car = FullCar::default();
         let seat = (0.3, 0.35);
         for coherence in [Coherence::Isotropic, Coherence::Identical] {
@@ -398,6 +401,68 @@ mod tests {
                 Coherence::Identical => assert!(run.roll_rad < 1e-12, "{}", run.roll_rad),
                 _ => assert!((run.roll_rad / e.roll_rad - 1.0).abs() < 0.1, "{} against {}", run.roll_rad, e.roll_rad),
             }
+        }
+    }
+
+    #[test]
+    fn the_run_is_the_linear_models_response_to_the_same_two_tracks_sample_by_sample() {
+        // The smooth car on a class A road is linear: after its start transient has died out its
+        // heave, pitch, roll and each corner's travel are, at every sample, the linear steady
+        // response y(t) = Re Σk Ak e^(i(ωk t + φk)) (H_L + e^(iΔk) H_R) with ωk = 2π nk V, the
+        // rear wheels' delay in H. From 10 s the slowest mode's transient (ζωn ≈ 0.85 s⁻¹, bounce)
+        // has fallen below e^(−7.6) ≈ 5e-4 of its start; the solver's rtol is 1e-8 and the tables
+        // are within 1e-9 m: 1e-3 (measured 1e-7 to 8e-5). A wrong sign of the lag, e^(−iΔ),
+        // departs by 46 % in heave (tried).
+        use crate::model::simulate_from_rest;
+        let (car, v) = (FullCar::default(), 20.0);
+        let road =
+            TwoTrackRoad::synthesise(RoadClass::A, 3, v, Coherence::Isotropic, car.mean_track_m()).expect("valid");
+        let (l, r) = (TabulatedRoad::new(&road.left), TabulatedRoad::new(&road.right));
+        let sys = System::on_tracks(&car, (&l, &r), v);
+        let settings = SolverSettings { n_output_points: 12_501, max_steps: 4_000_000, ..SolverSettings::default() };
+        let run = simulate_from_rest::<FullCar>(&sys, 25.0, &settings, &mut |_| {}).expect("runs");
+        let outputs = [
+            ("heave_m", FullCarOutput::Heave),
+            ("pitch_rad", FullCarOutput::Pitch),
+            ("roll_rad", FullCarOutput::Roll),
+            ("travel_fl_m", FullCarOutput::Travel(Wheel::Fl)),
+            ("travel_rr_m", FullCarOutput::Travel(Wheel::Rr)),
+        ];
+        let keys: Vec<&str> = outputs.iter().map(|(k, _)| *k).collect();
+        let traces = Traces::of(&sys, &run.record, &keys).expect("the full car's channels");
+        let (left, right) = (
+            signed_system(&car, v, [1.0, 0.0, 1.0, 0.0], (0.0, 0.0)),
+            signed_system(&car, v, [0.0, 1.0, 0.0, 1.0], (0.0, 0.0)),
+        );
+        let index = |o: FullCarOutput| FullCarOutput::ALL.iter().position(|x| *x == o).expect("an output");
+        // Each component's complex amplitude in each output.
+        let gains: Vec<(f64, Vec<Complex<f64>>)> = road
+            .left
+            .components
+            .iter()
+            .zip(road.lags_rad())
+            .map(|(&(a, n, phi), lag)| {
+                let w = TAU * n * v;
+                let (hl, hr) = (transfers(&left, w), transfers(&right, w));
+                let turn = Complex::from_polar(1.0, lag);
+                (
+                    w,
+                    outputs
+                        .iter()
+                        .map(|(_, o)| Complex::from_polar(a, phi) * (hl[index(*o)] + turn * hr[index(*o)]))
+                        .collect(),
+                )
+            })
+            .collect();
+        for (j, (key, _)) in outputs.iter().enumerate() {
+            let (mut err, mut size) = (0.0, 0.0);
+            for (t, y) in traces.t_s.iter().zip(&traces[key]).filter(|(t, _)| **t >= 10.0) {
+                let linear: f64 = gains.iter().map(|(w, g)| (g[j] * Complex::from_polar(1.0, w * t)).re).sum();
+                err += (y - linear).powi(2);
+                size += linear * linear;
+            }
+            let rel = (err / size).sqrt();
+            assert!(rel < 1e-3, "{key}: the run departs from the linear response by {rel} (RMS, relative)");
         }
     }
 

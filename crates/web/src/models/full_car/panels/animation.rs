@@ -17,13 +17,14 @@ use super::bump::Run;
 use crate::components::beam_canvas::{BeamCanvas, ROAD_MARGIN_M, side_road};
 use crate::components::player::{played_chart, use_player};
 
-/// From the left side: the left edge's heave at the CG and its pitch.
+/// From the left side, the front on the viewer's left (the picture's −x): the left edge's heave
+/// at the CG and its pitch (the picture's angle is −θ: its +x is the car's rear).
 const LEFT_SIDE: FrameView = FrameView {
     heave: "left side's heave",
     angle: "pitch",
     sense: "nose up +",
-    angle_sign: 1.0,
-    wheels: ["front left", "rear left"],
+    angle_sign: -1.0,
+    wheels: ["rear left", "front left"],
 };
 
 /// Channel `key` at sample `k` (0 where the run has no such sample).
@@ -57,26 +58,30 @@ fn static_deflection_m(input: &FullCarBumpInput, axle: Axle) -> f64 {
     input.car.static_tire_load_n(axle) / input.car.corner(axle).tire_rate_n_per_m
 }
 
-/// The car from its left side at sample `k`.
+/// The car from its left side at sample `k`: seen from there the car drives to the viewer's
+/// left, so the picture is the side view mirrored (the picture's x is the car's −x).
 pub fn side_frame(input: &FullCarBumpInput, t: &Traces, k: usize, ex: f64) -> HalfCarFrame {
     let car = &input.car;
     let (a, b) = (car.cg_to_front_m, car.cg_to_rear_m);
     let (front, rear) = (body_at(input, t, Wheel::Fl, k), body_at(input, t, Wheel::Rl, k));
     let pitch = (front - rear) / (a + b);
     let time = t.t_s.get(k).copied().unwrap_or(0.0);
-    // The left track: flat when the bump is under the right side.
-    let (road_x_m, road_z_m) = side_road((a, b), input.speed_m_per_s, time, |s| {
+    // The left track (flat when the bump is under the right side), from the car's x to the
+    // picture's: x → −x, ascending again.
+    let (xs, zs) = side_road((a, b), input.speed_m_per_s, time, |s| {
         if car.side.meets(true) { input.road.eval_on(input.road.segment_of(s), s).0 } else { 0.0 }
     });
+    let road_x_m = xs.iter().rev().map(|x| -x).collect();
+    let road_z_m = zs.into_iter().rev().collect();
     HalfCarFrame {
         view: LEFT_SIDE,
         t_s: time,
         heave_m: rear + b * pitch,
-        pitch_rad: pitch,
-        wheel_m: [wheel_m(t, Wheel::Fl, k), wheel_m(t, Wheel::Rl, k)],
-        in_contact: [touching(t, Wheel::Fl, k), touching(t, Wheel::Rl, k)],
-        static_tire_deflection_m: [static_deflection_m(input, Axle::Front), static_deflection_m(input, Axle::Rear)],
-        levers_m: (a, b),
+        pitch_rad: -pitch,
+        wheel_m: [wheel_m(t, Wheel::Rl, k), wheel_m(t, Wheel::Fl, k)],
+        in_contact: [touching(t, Wheel::Rl, k), touching(t, Wheel::Fl, k)],
+        static_tire_deflection_m: [static_deflection_m(input, Axle::Rear), static_deflection_m(input, Axle::Front)],
+        levers_m: (b, a),
         road_z_m,
         road_x_m,
         exaggeration: ex,
@@ -184,12 +189,15 @@ mod tests {
         let k = t.t_s.partition_point(|x| *x < 0.5 * input.road.length_m / input.speed_m_per_s);
         let side = side_frame(&input, &t, k, ex);
         let under = |f: &HalfCarFrame, x: f64| f.road_z_m[f.road_x_m.partition_point(|r| *r < x)];
-        assert!(under(&side, input.car.cg_to_front_m) > 0.0 && under(&side, -input.car.cg_to_rear_m) == 0.0);
+        // Seen from the left the front is on the picture's left (−x): the bump is there.
+        let (a, b) = (input.car.cg_to_front_m, input.car.cg_to_rear_m);
+        assert!(under(&side, -a) > 0.0 && under(&side, b) == 0.0);
+        assert!(side.road_x_m.windows(2).all(|w| w[0] < w[1]));
         // The side view's beam passes through the body above the front-left and rear-left wheels.
         let beam = |f: &HalfCarFrame, x: f64| f.heave_m + f.pitch_rad * x;
-        let (a, b) = (input.car.cg_to_front_m, input.car.cg_to_rear_m);
-        assert!((beam(&side, a) - body_at(&input, &t, Wheel::Fl, k)).abs() < 1e-15);
-        assert!((beam(&side, -b) - body_at(&input, &t, Wheel::Rl, k)).abs() < 1e-15);
+        assert!((beam(&side, -a) - body_at(&input, &t, Wheel::Fl, k)).abs() < 1e-15);
+        assert!((beam(&side, b) - body_at(&input, &t, Wheel::Rl, k)).abs() < 1e-15);
+        assert_eq!(side.wheel_m, [wheel_m(&t, Wheel::Rl, k), wheel_m(&t, Wheel::Fl, k)]);
         // Later, when the rear wheels are on the bump: from behind the left track is up, the
         // right flat, and the beam is the body above the rear wheels (the right at +x).
         let k = t.t_s.partition_point(|x| *x < (a + b + 0.5 * input.road.length_m) / input.speed_m_per_s);

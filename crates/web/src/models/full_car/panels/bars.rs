@@ -152,21 +152,22 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             </tr>
         }
     });
-    let status = match (&error, done || stale, asked.is_some()) {
+    let status = match (&error, running, asked.is_some()) {
         (Some(e), _, _) => format!("A run failed: {e}"),
         (None, _, false) => {
             format!("Not run yet: {} cars, each over the bump and on the road.", cars(&input, props.baseline).len())
         }
-        (None, true, true) if stale => {
-            "This sweep is of the car as it was: the car, the road or the pin has changed since. Run it again to follow."
-                .to_string()
-        }
-        (None, true, true) => String::new(),
-        (None, false, true) => format!(
+        // A sweep under way says so first (an earlier one may be on screen meanwhile).
+        (None, true, true) => format!(
             "Computing {} cars: {} %…",
             asked.map_or(0, |(i, _, b)| cars(&i, b).len()),
             (100.0 * job.progress.unwrap_or(0.0)).round()
         ),
+        (None, false, true) if stale => {
+            "This sweep is of the car as it was: the car, the road or the pin has changed since. Run it again to follow."
+                .to_string()
+        }
+        (None, false, true) => String::new(),
     };
     let words = f.current.as_ref().map(|p| {
         format!(
@@ -187,7 +188,7 @@ pub fn full_car_bars_panel(props: &FullCarBarsProps) -> Html {
             <button type="button" id="fc-bars-run" onclick={job.on_run.clone()} disabled={running || (done && !stale)}>
                 { if stale { "Run the sweep again" } else { "Run the sweep" } }</button>
             <ChartCanvas id="fc-bars-chart" figure={Rc::clone(&figure)} aria_label={AttrValue::from("Peak roll over a one-sided bump against the seat's ride, for bars of each stiffness")} />
-            <p class="note" id="fc-bars-status" aria-live="polite" data-done={(done || stale).to_string()} data-stale={stale.to_string()}>{ status }</p>
+            <p class="note" id="fc-bars-status" aria-live="polite" data-done={(!running && (done || stale)).to_string()} data-stale={stale.to_string()}>{ status }</p>
             if let Some(w) = words { <p id="fc-bars-words">{ w }</p> }
             <div class="modal-table" tabindex="0" role="region" aria-label="The bars' sweep"><table id="fc-bars-table">
                 <caption>{ "The sweep: k_arb = r·Ks·t²/2 at each axle" }</caption>

@@ -33,7 +33,6 @@ pub struct FullCarRandomProps {
     pub on_coherence: Callback<Coherence>,
 }
 
-/// The coherence against wavelength over the ISO 8608 band for tracks `b_m` apart.
 /// The coherence chart's wavelengths, m: 121 points from 0.35 m to 90 m, evenly on a log scale
 /// (the chart's and its CSV's).
 pub fn wavelengths() -> impl Iterator<Item = f64> {
@@ -49,6 +48,7 @@ pub fn coherence_csv(coherence: Coherence, b_m: f64) -> String {
     out
 }
 
+/// The coherence against wavelength over the ISO 8608 band for tracks `b_m` apart.
 fn coherence_chart(coherence: Coherence, b_m: f64) -> Chart {
     let points = |c: Coherence| -> Vec<(f64, f64)> { wavelengths().map(|l| (l, c.gamma(1.0 / l, b_m))).collect() };
     let half = 1.257_151_390_677_570_5 / (std::f64::consts::TAU * b_m);
@@ -159,7 +159,8 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
                 <tbody>{ for corners }</tbody>
             </table></div>
             { export_bar("fc-random-export", vec![json]) }
-            <TwoTrackRun now={TwoTrackAsked { car, class: r.class, coherence: r.coherence, speed_m_per_s: r.speed_m_per_s, seat: r.seat_m }} />
+            // The bump's side is not the two tracks': a change of it leaves this run current.
+            <TwoTrackRun now={TwoTrackAsked { car: qcar_sim::full_car::FullCar { side: qcar_sim::full_car::Side::Both, ..car }, class: r.class, coherence: r.coherence, speed_m_per_s: r.speed_m_per_s, seat: r.seat_m }} />
             { teaching("Why do the two tracks matter?", html! {
                 <p>{ "Waves much longer than the track width lift both wheels of an axle together: the car heaves and pitches. Short waves are unrelated under the two wheels: the car rolls. An isotropic surface (the same in every direction) has the coherence γ = x·K₁(x), x = 2π·B/λ: one half at λ ≈ 5·B. Identical tracks make the car its half car (no roll); independent ones roll it most." }</p>
             }) }
