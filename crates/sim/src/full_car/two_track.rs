@@ -35,8 +35,9 @@ use crate::frf::transfers;
 use crate::iso8608::{RoadClass, iso_band_hz};
 use crate::model::measure::Window;
 use crate::random_road::table::TabulatedRoad;
-use crate::random_road::{N_COMPONENTS, OUTPUT_DT_S, RECORD_DURATION, RandomRoad, SETTLE_S, SplitMix64};
-use crate::solve::SolverSettings;
+use crate::random_road::{
+    N_COMPONENTS, OUTPUT_DT_S, RECORD_DURATION, RandomRoad, SETTLE_S, SplitMix64, record_settings,
+};
 use crate::system::channels::{Channel, Traces};
 
 /// The seed of the right track's phase lags is the road's seed mixed with this (its own stream:
@@ -201,8 +202,7 @@ pub fn time_domain_run(
         reason,
     })?;
     let road = TwoTrackRoad::synthesise(class, seed, speed_m_per_s, coherence, car.mean_track_m())?;
-    let n_out = ((duration_s / OUTPUT_DT_S).round() as usize + 1).clamp(2, 300_001);
-    let settings = SolverSettings { n_output_points: n_out, max_steps: 4_000_000, ..SolverSettings::default() };
+    let settings = record_settings(duration_s);
     // Each track from its table: within 1e-9 of its sum of cosines, at a fraction of its cost.
     let (left, right) = (TabulatedRoad::new(&road.left), TabulatedRoad::new(&road.right));
     let sys = System::on_tracks(car, (&left, &right), speed_m_per_s);
@@ -262,6 +262,7 @@ pub fn time_domain_run(
 mod tests {
     use super::*;
     use crate::full_car::random::spectral_rms;
+    use crate::solve::SolverSettings;
 
     #[test]
     fn the_lags_spread_has_the_mean_cosine_asked() {

@@ -226,6 +226,13 @@ pub struct TimeDomainRms {
     pub shocks: ShockMeasures,
 }
 
+/// The solver's settings for a random-road record `duration_s` long: samples [`OUTPUT_DT_S`]
+/// apart (at most 300 001) and room for a long record's steps.
+pub fn record_settings(duration_s: f64) -> SolverSettings {
+    let n_out = ((duration_s / OUTPUT_DT_S).round() as usize + 1).clamp(2, 300_001);
+    SolverSettings { n_output_points: n_out, max_steps: 4_000_000, ..SolverSettings::default() }
+}
+
 /// Runs any model (with an actuator at each corner that has one) over a synthesised road for
 /// `duration_s` ([`RECORD_DURATION`]), the road read from its table ([`table`]), and returns the
 /// run with the channels `keys` over its record. `progress` hears the fraction done.
@@ -238,8 +245,7 @@ pub fn run_on<M: crate::model::Model>(
     keys: &[&str],
     progress: &mut dyn FnMut(f64),
 ) -> Result<(crate::model::Response<M>, Traces), SimError> {
-    let n_out = ((duration_s / OUTPUT_DT_S).round() as usize + 1).clamp(2, 300_001);
-    let settings = SolverSettings { n_output_points: n_out, max_steps: 4_000_000, ..SolverSettings::default() };
+    let settings = record_settings(duration_s);
     // The road from a table: within 1e-9 of the sum of cosines, at a fraction of its cost.
     let table = table::TabulatedRoad::new(road);
     let r = crate::model::simulate_on(
