@@ -78,9 +78,19 @@ impl Tracker {
         }
         // The slope at each end of the step, from the parabola through its three samples: a
         // step's end sample that is a maximum and still rising (or, at the start, falling
-        // away) is the maximum near it, no search needed.
-        let rising_at_end = 3.0 * samples[4] - 4.0 * samples[3] + samples[2] > 0.0;
-        let falling_from_start = -3.0 * samples[0] + 4.0 * samples[1] - samples[2] < 0.0;
+        // away) is the maximum near it, no search needed; nor where the parabola is flat there
+        // to within the slopes' rounding, 8 ulp of the largest sample (a quantity that stays at
+        // zero: a symmetric car's roll, a tire's force in flight, which were searched twice in
+        // every step). An end sample below its neighbour has no top of its own either: a top
+        // between them is the inner sample's, whose parabola then has its top between them.
+        let flat = 1e-15 * samples.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        // Samples that differ by rounding only (a static load): nothing to find between them.
+        let (lo, hi) = samples.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+        if hi - lo <= 8.0 * flat {
+            return;
+        }
+        let rising_at_end = 3.0 * samples[4] - 4.0 * samples[3] + samples[2] >= -flat || samples[3] > samples[4];
+        let falling_from_start = -3.0 * samples[0] + 4.0 * samples[1] - samples[2] <= flat || samples[1] > samples[0];
         // Around an inner sample, the parabola through it and its neighbours: unless it is
         // concave with its top between them, the samples are the highest values there.
         let top_between = |k: usize| {
@@ -238,5 +248,56 @@ impl<V: StateVec, Seg: Copy> Collector<V, Seg> {
             })
             .collect();
         TrackResults { peaks }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ode::{self, Tolerances};
+    use std::cell::Cell;
+
+    /// A step of y' = 1 from t = 0 over 1 s (its dense output is θ).
+    fn unit_step() -> Step<[f64; 1]> {
+        let tol = Tolerances { rel_tol: 1e-8, abs_tol: 1e-10 };
+        ode::step(&mut |_, _| [1.0], 0.0, &[0.0], &[1.0], 1.0, &tol)
+    }
+
+    /// Offers `samples` of `q` on the unit step; returns the tracker and how often `q` was read.
+    fn offered(samples: [f64; 5], q: impl Fn(f64) -> f64, best: f64) -> (Tracker, usize) {
+        let step = unit_step();
+        let calls = Cell::new(0);
+        let counted = |th: f64| {
+            calls.set(calls.get() + 1);
+            q(th)
+        };
+        let mut tracker = Tracker { best, t: 0.0 };
+        tracker.offer(&samples, &step, &counted);
+        (tracker, calls.get())
+    }
+
+    #[test]
+    fn a_quantity_that_stays_at_zero_is_not_searched() {
+        // A symmetric car's roll: every sample 0 (the old ends' tests searched it twice a step).
+        let (tracker, calls) = offered([0.0; 5], |_| 0.0, f64::NEG_INFINITY);
+        assert_eq!((tracker.best, calls), (0.0, 0));
+        // Flat to rounding at a static load.
+        let load = -2_755.413_658_536_585;
+        let (_, calls) = offered([load, load + 4.5e-13, load, load - 4.5e-13, load], |_| load, f64::NEG_INFINITY);
+        assert_eq!(calls, 0);
+    }
+
+    #[test]
+    fn an_end_sample_below_its_neighbour_is_not_searched_but_a_top_between_samples_is_found() {
+        // Rising through the step: the largest value is the last sample, no search.
+        let rising = |th: f64| th * th * th;
+        let (tracker, calls) = offered([0.0, 1.0 / 64.0, 0.125, 27.0 / 64.0, 1.0], rising, -1.0);
+        assert_eq!((tracker.best, tracker.t, calls), (1.0, 1.0, 0));
+        // A top at θ = 0.4 between the samples: found by the search, to rounding.
+        let top = |th: f64| 1.0 - (th - 0.4) * (th - 0.4);
+        let samples = [0.0, 0.25, 0.5, 0.75, 1.0].map(top);
+        let (tracker, calls) = offered(samples, top, f64::NEG_INFINITY);
+        assert!(calls > 0);
+        assert!((tracker.best - 1.0).abs() < 1e-14 && (tracker.t - 0.4).abs() < 1e-6, "{tracker:?}");
     }
 }
