@@ -170,6 +170,35 @@ test('make an exercise on the page: from the quarter car\'s sliders to a student
   }
 });
 
+test('the author is told which shown panel prints an asked answer, or a figure within its tolerance', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=exercise`);
+    await page.locator('#author-panel').waitFor();
+    await page.locator('#author-q1').selectOption('body-bounce-hz');
+    await page.locator('#author-tol1').fill('2%');
+    const notes = () => page.locator('#author-panel .note.warn').allInnerTexts();
+    // The modes panel shows f1; the equations print ω1; the frequency response's resonance is
+    // within 2 % of it (the lecturer's read of exercise 1).
+    for (const [panel, on] of [['modes', false], ['equations', true], ['frf', false], ['bump', true]]) {
+      const box = page.locator(`#author-show-${panel}`);
+      if (on) await box.check();
+      else await box.uncheck();
+    }
+    await page.waitForFunction(() => [...document.querySelectorAll('#author-panel .note.warn')].some((n) => n.innerText.includes('equations')));
+    assert.match((await notes()).join('\n'), /body-bounce-hz: the equations panel prints ω1 = 8\.65257 rad\/s, the answer within its tolerance/);
+    await page.locator('#author-show-equations').uncheck();
+    await page.locator('#author-show-frf').check();
+    await page.waitForFunction(() => [...document.querySelectorAll('#author-panel .note.warn')].some((n) => n.innerText.includes('frf')));
+    assert.match((await notes()).join('\n'), /body-bounce-hz: the frf panel prints a resonance at 1\.36\d\d Hz/);
+    await page.locator('#author-show-frf').uncheck();
+    await page.waitForFunction(() => document.querySelectorAll('#author-panel .note.warn').length === 0);
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test('predict, then see: doubling Cr, the prediction committed before both results are shown', async () => {
   const v = JSON.parse(qcar('exercise', '--cc', '250', '--cr', '750', '--predict', 'peak-body-accel', '--change', 'cr*2', '--show', 'bump', '--json'));
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
@@ -182,6 +211,12 @@ test('predict, then see: doubling Cr, the prediction committed before both resul
     assert.equal(await page.locator('#predict-table').count(), 0);
     assert.equal(await page.locator('#predict-commit').isDisabled(), true);
     const series = await page.locator('#bump-sprung-accel').evaluate((c) => Number(c.dataset.series));
+    // What the prediction is about is locked until it is committed (the lecturer's read: moving
+    // Cr showed the result first); the other sliders move.
+    assert.equal(await page.locator('#param-cr').isDisabled(), true);
+    assert.equal(await page.locator('.param-number[data-key="cr"]').isDisabled(), true);
+    assert.match(await page.locator('.param.locked').getAttribute('title'), /Locked until you commit your prediction/);
+    assert.equal(await page.locator('#param-cc').isDisabled(), false);
     await page.locator('#predict-way').selectOption('down');
     await page.locator('#predict-by').fill('10');
     await page.locator('#predict-commit').click();
@@ -195,6 +230,9 @@ test('predict, then see: doubling Cr, the prediction committed before both resul
     assert.equal(await page.locator('#predict-commit').isDisabled(), true);
     assert.equal(await page.locator('#predict-way').inputValue(), 'down', 'the prediction stays as committed');
     assert.equal(await page.locator('#predict-change').innerText(), '+22.7 %');
+    // The row names the quantity, not its key.
+    assert.equal(await page.locator('#predict-table tbody th').innerText(), 'Peak body acceleration over the bump');
+    assert.equal(await page.locator('#param-cr').isDisabled(), false, 'committed: Cr moves again');
     await page.waitForFunction(() => document.querySelector('.param-number[data-key="cr"]')?.value === '1500');
     // The car as handed out is the pinned baseline: dashed on the charts (more series).
     await page.waitForFunction((n) => Number(document.getElementById('bump-sprung-accel')?.dataset.series) > n, series);

@@ -299,15 +299,14 @@ fn printed<S: Subject>(cmd: &ExerciseCommand<S>) -> Result<String, UsageError> {
     let ex = &cmd.exercise;
     let answers = |case: &S::Case| answers_of(ex, case);
     let warnings: Vec<String> = ex
-        .answers_on_screen()
+        .answers_on_screen(&cmd.case)
         .into_iter()
-        .map(|q| match q.params() {
-            [] => format!(
-                "{}: the {} panel shows the answer (leave it out with --show)",
-                q.key(),
-                ex.panel_showing(q).unwrap_or(q.panel())
-            ),
-            _ => format!("{}: its slider shows the answer (hide it with --hide {})", q.key(), q.key()),
+        .map(|o| {
+            let key = o.quantity.key();
+            match o.panel {
+                "params" => format!("{} (hide it with --hide {key})", o.text(key)),
+                _ => format!("{} (leave it out with --show)", o.text(key)),
+            }
         })
         .collect();
     let Some((n, seed, vary)) = &cmd.variants else {

@@ -185,3 +185,66 @@ fn an_exercise_on_the_half_car_and_on_the_control_page_from_their_own_flags() {
     assert_eq!(code, 0);
     assert!(out.contains("invariant-accel-hz") && out.contains("--c-sky"), "{out}");
 }
+
+#[test]
+fn each_ready_exercises_hint_leads_to_its_answer_within_the_tolerance() {
+    // docs/instructors.md's three exercises: each hint's formula worked as a student would, on
+    // what the page shows (the sliders; the bump record's period and decrement, which are the
+    // damped body mode's), against the answer and the tolerance its command sets. The lecturer's
+    // read found exercise 2's hint "too high" and exercise 3's passing only by a 20 % tolerance.
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/instructors.md")).expect("the page");
+    let hint = |text: &str| assert!(doc.contains(&format!("--hint \"{text}\"")), "the hint is shipped: {text}");
+    let within = |estimate: f64, answer: f64, tol: f64, what: &str| {
+        assert!((estimate / answer - 1.0).abs() <= tol, "{what}: {estimate} against {answer} within {tol}");
+    };
+    let off = |estimate: f64, answer: f64, tol: f64| (estimate / answer - 1.0).abs() > tol;
+    let (mu, kt, g): (f64, f64, f64) = (42.0, 180_000.0, 9.81);
+    let two_pi = 2.0 * std::f64::consts::PI;
+
+    // 1. The report car: the roots of det(K − ω²M) = 0; the wheel on Ks + Kt.
+    assert!(doc.contains("--ask body-bounce-hz,wheel-hop-hz --tolerance 2% --show bump"));
+    hint("The two roots of det(K − ω²M) = 0, with M and K from the sliders' Ms, Mu, Ks and Kt");
+    hint("The wheel on the tire and the spring in parallel: √((Ks + Kt)/Mu)");
+    let a = json(&["exercise", "--ask", "body-bounce-hz,wheel-hop-hz", "--show", "bump", "--json"]);
+    let (ms, ks): (f64, f64) = (240.0, 20_000.0);
+    let (b, c) = (ms * (ks + kt) + mu * ks, ks * kt);
+    let disc = (b * b - 4.0 * ms * mu * c).sqrt();
+    let f1 = ((b - disc) / (2.0 * ms * mu)).sqrt() / two_pi;
+    within(f1, num(&a["answers"]["body-bounce-hz"]), 1e-9, "f1 from the characteristic equation");
+    within(((ks + kt) / mu).sqrt() / two_pi, num(&a["answers"]["wheel-hop-hz"]), 0.02, "f2 ≈ √((Ks + Kt)/Mu)/2π");
+    assert!(a["warnings"].as_array().is_some_and(Vec::is_empty), "nothing shown gives them away: {a}");
+
+    // 2. The asymmetric damper: the body on the ride rate, the damper's stroke.
+    assert!(doc.contains("--tolerance 5%,2%,1 --show equations,bump"));
+    hint(
+        "The linear analyses use the mean Cs = (Cc + Cr)/2; the body rides on the ride rate Kr = Ks·Kt/(Ks + Kt) and the damper strokes Kt/(Ks + Kt) of its motion: ζ ≈ Cs·(Kt/(Ks + Kt))²/(2√(Kr·Ms))",
+    );
+    let a = json(&["exercise", "--cc", "250", "--cr", "750", "--ask", "body-damping-ratio", "--json"]);
+    let zeta = num(&a["answers"]["body-damping-ratio"]);
+    let (cs, kr): (f64, f64) = (500.0, ks * kt / (ks + kt));
+    within(cs * (kt / (ks + kt)).powi(2) / (2.0 * (kr * ms).sqrt()), zeta, 0.05, "ζ by the hint");
+    assert!(off(cs / (2.0 * (ks * ms).sqrt()), zeta, 0.05), "the old hint, the body on the spring alone, fails");
+
+    // 3. The mystery car: Ms from the static load, Ks from the damped period, Cs from ζ.
+    assert!(doc.contains("--ask ms,ks,cs --tolerance 10%,10%,10%"));
+    hint("The tire force at rest is (Ms + Mu)·g; Mu is on its slider");
+    hint(
+        "The body's period T on the bump record gives the ride rate Kr = (2π/T)²·Ms, the spring and the tire in series: Ks = Kr·Kt/(Kt − Kr)",
+    );
+    hint(
+        "The logarithmic decrement δ of the body's oscillation gives ζ = δ/√(4π² + δ²); the damper strokes Kt/(Ks + Kt) of the body's motion: Cs ≈ 2ζ√(Kr·Ms)·((Ks + Kt)/Kt)²",
+    );
+    let args = ["--ms", "290", "--ks", "23000", "--cc", "900", "--cr", "900"];
+    let modal = json(&[&["modal"][..], &args, &["--json"]].concat());
+    let body = modal["damped"].as_array().and_then(|m| m.iter().find(|m| m["mode"] == "body_bounce")).expect("body");
+    let ms = num(&modal["static_tire_load_n"]) / g - mu;
+    within(ms, 290.0, 0.10, "Ms from the static tire load");
+    let kr = num(&body["omega_d_rad_s"]).powi(2) * ms;
+    let ks = kr * kt / (kt - kr);
+    within(ks, 23_000.0, 0.10, "Ks from the damped period");
+    let zeta = num(&body["zeta"]);
+    within(2.0 * zeta * (kr * ms).sqrt() * ((ks + kt) / kt).powi(2), 900.0, 0.10, "Cs from ζ and the stroke");
+    assert!(off(2.0 * zeta * (23_000.0 * 290.0f64).sqrt(), 900.0, 0.10), "2ζ√(Ks·Ms) is 16 % low: fails");
+    assert!(off(2.0 * zeta * (kr * ms).sqrt(), 900.0, 0.10), "without the stroke, 21 % low: fails");
+}

@@ -196,3 +196,27 @@ fn a_law_on_each_axle_and_the_quarter_car_under_its_own_name() {
     assert_eq!(code, 2);
     assert!(err.contains("unexpected argument '--mass'"), "{err}");
 }
+
+#[test]
+fn repeated_body_modes_are_said_in_the_table_and_the_json() {
+    // The lecturer's read: at dynamic index 1 on equal corners the two body modes share one
+    // frequency, and any combination of them is a mode; the preset was said to centre them
+    // over the axles while the solver returned pure heave and pure pitch.
+    let v = json(&["half-car", "modal", "--preset", "report-corners", "--json"]);
+    assert_eq!(v["body_modes_repeated"], true);
+    assert_eq!(json(&["half-car", "modal", "--json"])["body_modes_repeated"], false);
+    let (code, out, _) = qcar(&["half-car", "modal", "--preset", "report-corners"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("The two body modes are repeated (one frequency): any combination of them is a mode"),
+        "{out}"
+    );
+}
+
+#[test]
+fn an_undamped_cars_damping_ratios_print_as_zero_not_minus_zero() {
+    let args = ["half-car", "modal", "--cc-front", "0", "--cr-front", "0", "--cc-rear", "0", "--cr-rear", "0"];
+    let (code, out, _) = qcar(&[&args[..], &["--ct-front", "0", "--ct-rear", "0"]].concat());
+    assert_eq!(code, 0);
+    assert!(!out.contains("-0.00000") && out.contains(" 0.00000"), "{out}");
+}

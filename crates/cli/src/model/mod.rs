@@ -135,6 +135,8 @@ pub fn write_svg(figure: &Figure, (w, h): (u32, u32), path: &str) -> Result<Stri
 pub fn damped_modes_table(modes: &[(&str, f64, f64, f64)], real_roots_per_s: &[f64], width: usize) -> String {
     let mut s = format!("\nDamped modes\n  {:<width$} {:>11} {:>11} {:>9}\n", "mode", "ωn (rad/s)", "ωd (rad/s)", "ζ");
     for (name, omega_n, omega_d, zeta) in modes {
+        // An undamped car's ζ is zero to rounding (±1e-17): printed 0, not "−0.00000".
+        let zeta = if zeta.abs() < 5e-6 { 0.0 } else { *zeta };
         s.push_str(&format!("  {name:<width$} {omega_n:>11.5} {omega_d:>11.5} {zeta:>9.5}\n"));
     }
     for r in real_roots_per_s {

@@ -5,7 +5,7 @@
 //!
 //! ```text
 //! aw        = [ (1/T) ∫₀ᵀ aw²(t) dt ]^½                      basic method (ISO 2631-1 §6.1)
-//! crest     = max|aw(t)| / aw                                 the basic method holds up to 9
+//! crest     = max|aw(t)| / aw                                 the basic method normally sufficient up to 9
 //! aw,τ(t0)  = [ (1/τ) ∫_{t0−τ}^{t0} aw²(t) dt ]^½,  τ = 1 s   running RMS, linear integration (§6.3.1)
 //! MTVV      = max over t0 of aw,τ(t0)
 //! VDV       = [ ∫₀ᵀ aw⁴(t) dt ]^¼   (m/s^1.75)                (§6.3.2)
@@ -31,6 +31,18 @@ pub const MTVV_RATIO_LIMIT: f64 = 1.5;
 
 /// VDV/(aw·T^¼) above which the standard asks for the additional methods.
 pub const VDV_RATIO_LIMIT: f64 = 1.75;
+
+/// The largest MTVV/aw a record of `duration_s` seconds can have: every running mean square is
+/// at most (T/τ)·aw² (its window's integral is at most the whole record's), so MTVV/aw ≤ √(T/τ).
+/// On a record up to τ·1.5² = 2.25 s the 1.5 limit cannot be passed, whatever the ride.
+pub fn mtvv_ratio_bound(duration_s: f64) -> f64 {
+    (duration_s / RUNNING_RMS_TAU_S).max(0.0).sqrt()
+}
+
+/// Whether a record of `duration_s` seconds is long enough for the MTVV/aw test to fire.
+pub fn mtvv_test_can_fire(duration_s: f64) -> bool {
+    mtvv_ratio_bound(duration_s) > MTVV_RATIO_LIMIT
+}
 
 /// ISO 2631-1's measures of a weighted time history.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -162,6 +174,22 @@ mod tests {
         close(m.crest_factor, a / (a * (d / (2.0 * total)).sqrt()), 1e-6, "crest");
         assert!((1.1 - 1e-3..1.1 + 1.0).contains(&m.mtvv_t_s), "the running RMS peaks after the shock: {}", m.mtvv_t_s);
         assert!(m.mtvv_ratio > MTVV_RATIO_LIMIT && m.additional_methods_advised);
+    }
+
+    #[test]
+    fn a_short_record_cannot_pass_the_mtvv_limit() {
+        // The lecturer's read: on a 2 s record MTVV/aw ≤ √(T/τ) = 1.414, so the 1.5 criterion
+        // cannot fire there. A single impulse, the worst case, reaches the bound.
+        assert!((mtvv_ratio_bound(2.0) - 2f64.sqrt()).abs() < 1e-15);
+        assert!(!mtvv_test_can_fire(2.0) && !mtvv_test_can_fire(2.25) && mtvv_test_can_fire(2.3));
+        let dt = 1e-3;
+        for n in [2000, 8000] {
+            let mut aw = vec![0.0; n];
+            aw[n / 2] = 1.0;
+            let m = shock_measures(&aw, dt);
+            let bound = mtvv_ratio_bound(n as f64 * dt);
+            assert!((m.mtvv_ratio - bound).abs() < 1e-9, "{} against {bound}", m.mtvv_ratio);
+        }
     }
 
     #[test]

@@ -33,9 +33,34 @@ pub mod variants;
 
 pub use check::{Off, Tolerance, Verdict, check, parse_answer};
 pub use predict::{Change, Direction, Outcome, Prediction};
-pub use subject::{Quantity, Subject};
+pub use subject::{Printed, Quantity, Subject};
 
 use crate::params::shortened;
+
+/// Where an exercise's page shows a question's answer ([`Exercise::answers_on_screen`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OnScreen<Q> {
+    /// The question's quantity.
+    pub quantity: Q,
+    /// The panel that shows it (`params`: its slider).
+    pub panel: &'static str,
+    /// Where that panel prints another figure within the tolerance, the figure as printed.
+    pub printed: Option<String>,
+}
+
+impl<Q> OnScreen<Q> {
+    /// The warning, for an author: "body-bounce-hz: the equations panel prints ω1 = 8.65257
+    /// rad/s, the answer within its tolerance" (the remedy is the caller's: a flag, a check box).
+    pub fn text(&self, key: &str) -> String {
+        match (&self.printed, self.panel) {
+            (_, "params") => format!("{key}: its slider shows the answer"),
+            (None, panel) => format!("{key}: the {panel} panel shows the answer"),
+            (Some(figure), panel) => {
+                format!("{key}: the {panel} panel prints {figure}, the answer within its tolerance")
+            }
+        }
+    }
+}
 
 /// The most questions a link carries.
 pub const MAX_QUESTIONS: usize = 9;
@@ -272,17 +297,35 @@ impl<S: Subject> Exercise<S> {
         self.questions.iter().map(|q| q.quantity.value(case, settings)).collect()
     }
 
-    /// The questions whose answer a shown panel (or a visible slider) prints: an author's
-    /// warning, since the student could read the answer off the page.
-    pub fn answers_on_screen(&self) -> Vec<S::Quantity> {
-        self.questions
-            .iter()
-            .map(|q| q.quantity)
-            .filter(|q| match q.params() {
-                [] => self.panel_showing(*q).is_some(),
-                keys => !keys.iter().all(|k| self.hidden.contains(k)),
-            })
-            .collect()
+    /// The questions whose answer a shown panel (or a visible slider) prints, or a figure
+    /// within the question's tolerance of it (the answer in another unit, a resonance beside an
+    /// undamped frequency) for `case`: an author's warning, since the student could read the
+    /// answer off the page.
+    pub fn answers_on_screen(&self, case: &S::Case) -> Vec<OnScreen<S::Quantity>> {
+        let mut out = Vec::new();
+        for q in &self.questions {
+            let quantity = q.quantity;
+            match quantity.params() {
+                [] => {
+                    if let Some(panel) = self.panel_showing(quantity) {
+                        out.push(OnScreen { quantity, panel, printed: None });
+                        continue;
+                    }
+                }
+                keys => {
+                    if !keys.iter().all(|k| self.hidden.contains(k)) {
+                        out.push(OnScreen { quantity, panel: "params", printed: None });
+                    }
+                    continue;
+                }
+            }
+            let Some((truth, printed)) = quantity.printed(case) else { continue };
+            let mut shown = printed.into_iter().filter(|p| self.panels.contains(&p.panel));
+            if let Some(p) = shown.find(|p| check(p.value, truth, q.tolerance) == Verdict::Right) {
+                out.push(OnScreen { quantity, panel: p.panel, printed: Some(p.text) });
+            }
+        }
+        out
     }
 
     /// The first of the exercise's panels that prints a computed quantity's value, if any.

@@ -8,7 +8,8 @@
 //! the panel that shows it (the modal analysis, the bump run with the page's solver settings,
 //! the analytic random-road RMS, the design map), in the unit the question states.
 
-use crate::exercise::{Quantity, Subject};
+use crate::FrequencyGrid;
+use crate::exercise::{Printed, Quantity, Subject};
 use crate::iso8608::RoadClass;
 use crate::params::ParamSpec;
 use crate::quarter_car::{BumpInput, CarParam, LinearModel, ModeName, QuarterCar, analyse, simulate_with};
@@ -126,13 +127,40 @@ impl Quantity<QuarterCar> for QcQuantity {
         }
     }
 
+    /// The undamped frequencies are printed by the equations panel as ω (its roots) and come
+    /// close to the frequency response's resonances.
+    fn printed(self, case: &Case) -> Option<(f64, Vec<Printed>)> {
+        let (name, sub) = match self {
+            QcQuantity::BodyBounceHz => (ModeName::BodyBounce, "1"),
+            QcQuantity::WheelHopHz => (ModeName::WheelHop, "2"),
+            _ => return None,
+        };
+        let lin = LinearModel::from_car(&case.input.car);
+        let mode = *analyse(&lin).undamped.iter().find(|m| m.mode == name)?;
+        let mut out = vec![Printed {
+            panel: "equations",
+            value: mode.freq_hz,
+            text: format!("ω{sub} = {} rad/s", crate::corner::laws::printed(mode.omega_rad_s)),
+        }];
+        let frf = lin.frequency_response(&FrequencyGrid::default_hz());
+        out.extend(frf.peaks.iter().map(|p| Printed {
+            panel: "frf",
+            value: p.freq_hz,
+            text: format!("a resonance at {:.4} Hz", p.freq_hz),
+        }));
+        Some((mode.freq_hz, out))
+    }
+
     fn working(self) -> &'static str {
         match self {
             QcQuantity::BodyBounceHz | QcQuantity::WheelHopHz => {
                 "The modes panel. f = ω/2π with ω² the roots of det(K − ω²M) = 0: Ms·Mu·ω⁴ − (Ms(Ks + Kt) + Mu·Ks)ω² + Ks·Kt = 0; the lower root is body bounce, the higher wheel hop. Without the wheel, √(Ks·Kt/(Ks + Kt)/Ms)/2π is within a few per cent of f1."
             }
-            QcQuantity::BodyDampingRatio | QcQuantity::WheelDampingRatio => {
-                "The modes panel. ζ = −Re λ/|λ| for the eigenvalue λ of the damped mode (det(Mλ² + Cλ + K) = 0, Cs the mean (Cc + Cr)/2); for the body alone ζ ≈ Cs/(2√(Ks·Ms))."
+            QcQuantity::BodyDampingRatio => {
+                "The modes panel. ζ = −Re λ/|λ| for the eigenvalue λ of the damped mode (det(Mλ² + Cλ + K) = 0, Cs the mean (Cc + Cr)/2). By hand: the body rides on the ride rate Kr = Ks·Kt/(Ks + Kt) and the damper strokes Kt/(Ks + Kt) of its motion, so ζ ≈ Cs·(Kt/(Ks + Kt))²/(2√(Kr·Ms)) (the body on the spring alone, Cs/(2√(Ks·Ms)), is some 17 % high)."
+            }
+            QcQuantity::WheelDampingRatio => {
+                "The modes panel. ζ = −Re λ/|λ| for the eigenvalue λ of the damped mode (det(Mλ² + Cλ + K) = 0, Cs the mean (Cc + Cr)/2). By hand: the wheel between the spring and the tire, ζ ≈ (Cs + Ct)/(2√((Ks + Kt)·Mu))."
             }
             QcQuantity::PeakBodyAccel => {
                 "The bump panel's table (peak |z̈s|), read off its body-acceleration chart: the nonlinear run over the bump, the damper's compression and rebound coefficients as they are."
@@ -150,7 +178,7 @@ impl Quantity<QuarterCar> for QcQuantity {
                 "The random-road panel's design map: the Cs that minimises aw as the damper sweeps (the closed form Ks·√((Ms + Mu)/Kt) approximates the unweighted optimum)."
             }
             QcQuantity::Param(_) | QcQuantity::MeanDamping => {
-                "From the bump record: the period T of the body's oscillation gives f1 ≈ 1/T, the static deflection Ms·g/Ks the spring, the logarithmic decrement δ = ln(x_n/x_(n+1)) the damping ratio ζ = δ/√(4π² + δ²)."
+                "From the bump record: the static tire load (Ms + Mu)·g gives Ms; the period T of the body's oscillation gives the ride rate Kr = (2π/T)²·Ms and from it Ks = Kr·Kt/(Kt − Kr); the logarithmic decrement δ = ln(x_n/x_(n+1)) gives ζ = δ/√(4π² + δ²), and Cs ≈ 2ζ√(Kr·Ms)·((Ks + Kt)/Kt)² (the damper strokes Kt/(Ks + Kt) of the body's motion)."
             }
         }
     }

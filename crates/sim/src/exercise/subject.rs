@@ -57,6 +57,17 @@ pub trait Subject: Sized + 'static {
     fn case_pairs(case: &Self::Case) -> Vec<(String, String)>;
 }
 
+/// A figure a panel prints ([`Quantity::printed`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Printed {
+    /// The panel's key.
+    pub panel: &'static str,
+    /// The figure in the question's unit.
+    pub value: f64,
+    /// The figure as the panel prints it ("ω1 = 8.65257 rad/s").
+    pub text: String,
+}
+
 /// A quantity an exercise asks for.
 pub trait Quantity<S: Subject>: Copy + Eq + std::fmt::Debug + 'static {
     /// Every quantity, in the order the authoring lists show them.
@@ -82,6 +93,15 @@ pub trait Quantity<S: Subject>: Copy + Eq + std::fmt::Debug + 'static {
     /// Other panels that print it too (a design map's legend).
     fn also_shown_in(self) -> &'static [&'static str] {
         &[]
+    }
+
+    /// Other figures the panels print that are this quantity in another unit or near it (the
+    /// equations' ω, a resonance of the frequency response beside an undamped frequency), each
+    /// in the question's unit, with the answer they are compared with: an exercise warns where a
+    /// shown one is within the question's tolerance of it. (The answer comes with them, so that
+    /// the check needs none of the runs [`Quantity::value`] may make.)
+    fn printed(self, _case: &S::Case) -> Option<(f64, Vec<Printed>)> {
+        None
     }
 
     /// The working shown with the answer: where the page shows it and what gives it.

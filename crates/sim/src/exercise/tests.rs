@@ -118,9 +118,42 @@ fn an_exercise_survives_its_link_and_its_hidden_values_are_out_of_sight() {
     let blob = &p.iter().find(|(k, _)| k == "hidden").expect("a hidden= pair").1;
     assert_eq!(hidden_pairs(blob), Ok(vec![("ms".into(), "317".into()), ("ks".into(), "23400".into())]));
     // Its answers on screen: ms is hidden, f1 is on the modes panel, which is not shown.
-    assert!(ex.answers_on_screen().is_empty());
+    let on_screen =
+        |ex: &Ex| ex.answers_on_screen(&case).into_iter().map(|o| (o.quantity, o.panel)).collect::<Vec<_>>();
+    assert!(on_screen(&ex).is_empty());
     let shown = Ex { panels: vec!["modes"], hidden: vec![], ..ex };
-    assert_eq!(shown.answers_on_screen(), vec![QcQuantity::Param(CarParam::SprungMass), QcQuantity::BodyBounceHz]);
+    assert_eq!(
+        on_screen(&shown),
+        vec![(QcQuantity::Param(CarParam::SprungMass), "params"), (QcQuantity::BodyBounceHz, "modes")]
+    );
+}
+
+#[test]
+fn a_panel_that_prints_an_answer_in_another_unit_or_near_it_is_named() {
+    // The lecturer's read: exercise 1 asked for f1 "by hand" beside the equations panel, which
+    // prints ω1 = 8.65257 rad/s, and the frequency response, which has a resonance at 1.3677 Hz
+    // (0.7 % from f1 = 1.3771 Hz: within a 2 % tolerance, not within 0.5 %).
+    let case = report_case();
+    let ask = |tolerance, panels: Vec<&'static str>| Ex {
+        title: None,
+        questions: vec![Question { quantity: QcQuantity::BodyBounceHz, tolerance, hint: None }],
+        hidden: vec![],
+        panels,
+        tries: 3,
+        reveal: true,
+        predict: None,
+    };
+    let warned = |ex: Ex| ex.answers_on_screen(&case).into_iter().map(|o| (o.panel, o.text("f1"))).collect::<Vec<_>>();
+    assert_eq!(
+        warned(ask(Tolerance::Relative(0.02), vec!["equations"])),
+        [("equations", "f1: the equations panel prints ω1 = 8.65257 rad/s, the answer within its tolerance".into())]
+    );
+    let frf = warned(ask(Tolerance::Relative(0.02), vec!["frf", "bump"]));
+    assert_eq!(frf.len(), 1);
+    assert_eq!(frf[0].0, "frf");
+    assert!(frf[0].1.starts_with("f1: the frf panel prints a resonance at 1.36"), "{frf:?}");
+    assert!(warned(ask(Tolerance::Relative(0.005), vec!["frf", "bump"])).is_empty());
+    assert!(warned(ask(Tolerance::Relative(0.02), vec!["bump"])).is_empty());
 }
 
 #[test]

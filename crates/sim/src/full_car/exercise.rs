@@ -292,6 +292,9 @@ mod tests {
         let shown = Exercise::<FullCar>::from_pairs(&[("q1".to_string(), "roll-stiffness".to_string())])
             .expect("reads")
             .expect("an exercise");
-        assert_eq!(shown.answers_on_screen(), [FullCarQuantity::RollStiffness]);
+        assert_eq!(
+            shown.answers_on_screen(&case()).into_iter().map(|o| o.quantity).collect::<Vec<_>>(),
+            [FullCarQuantity::RollStiffness]
+        );
     }
 }

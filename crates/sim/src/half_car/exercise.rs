@@ -6,7 +6,7 @@
 //! wheelbase filter's first heave null sits on the bounce frequency, the bump's peaks and the
 //! seat's comfort on the random road.
 
-use crate::exercise::{Quantity, Subject};
+use crate::exercise::{Printed, Quantity, Subject};
 use crate::iso8608::RoadClass;
 use crate::params::ParamSpec;
 use crate::solve::SolverSettings;
@@ -166,6 +166,26 @@ impl Quantity<HalfCar> for HcQuantity {
             HcQuantity::SeatComfort => "random",
             HcQuantity::Param(_) => "params",
         }
+    }
+
+    /// The undamped frequencies come close to the frequency response's resonances.
+    fn printed(self, case: &Case) -> Option<(f64, Vec<Printed>)> {
+        let mode = match self {
+            HcQuantity::BounceHz => HalfCarMode::Bounce,
+            HcQuantity::PitchHz => HalfCarMode::Pitch,
+            HcQuantity::FrontHopHz => HalfCarMode::FrontWheelHop,
+            HcQuantity::RearHopHz => HalfCarMode::RearWheelHop,
+            _ => return None,
+        };
+        let truth = undamped(&case.input.car, mode).ok()?.freq_hz;
+        let grid = crate::FrequencyGrid::default_hz();
+        let frf = super::frequency_response(&case.input.car, case.input.speed_m_per_s, case.seat_m, &grid);
+        let printed = frf
+            .peaks
+            .iter()
+            .map(|p| Printed { panel: "frf", value: p.freq_hz, text: format!("a resonance at {:.4} Hz", p.freq_hz) })
+            .collect();
+        Some((truth, printed))
     }
 
     fn working(self) -> &'static str {

@@ -55,6 +55,7 @@ pub fn modal_json(car: &HalfCar, modes: &HalfCarModes, flat: &FlatRide) -> Value
         "undamped": undamped,
         "damped": damped,
         "real_roots_per_s": modes.real_roots_per_s,
+        "body_modes_repeated": modes.repeated_body_modes(),
         "flat_ride": flat,
         "damping_is_equivalent": car.is_asymmetric(),
         "wheelbase_m": car.wheelbase_m(),

@@ -35,7 +35,7 @@ pub use car::{
 };
 pub use flat_ride::{FlatRide, OlleyCheck, flat_ride};
 pub use linear::{HalfCarOutput, SEAT_POSITION, check_seat, frequency_response, frf_system};
-pub use modal::{HalfCarDamped, HalfCarMode, HalfCarModes, HalfCarUndamped, half_car_modes};
+pub use modal::{HalfCarDamped, HalfCarMode, HalfCarModes, HalfCarUndamped, REPEATED_BODY_MODES, half_car_modes};
 pub use presets::{HalfCarPreset, half_car_preset, half_car_presets};
 pub use response::{HalfCarMetrics, HalfCarResponse};
 pub use system::{CHANNELS, System};

@@ -12,8 +12,11 @@
 //!
 //! Bounce and pitch are coupled: each mode both heaves and pitches unless the axles' stiffness
 //! moments balance (a·Kf = b·Kr: pure heave and pure pitch). With the dynamic index
-//! Iy/(M·a·b) = 1 the two centres sit over the axles and the half car is two independent
-//! quarter cars (the front's body mass M·b/L, the rear's M·a/L); see [`super::flat_ride`].
+//! Iy/(M·a·b) = 1 the half car is two independent quarter cars (the front's body mass M·b/L,
+//! the rear's M·a/L; see [`super::flat_ride`]): each body mode moves one end, its centre over
+//! the other axle. Where the two ends also share one frequency the body modes are repeated
+//! ([`HalfCarModes::repeated_body_modes`]): any combination of them is a mode, and the pair
+//! returned is one choice.
 
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
@@ -103,6 +106,25 @@ pub struct HalfCarModes {
     pub damped: Vec<HalfCarDamped>,
     /// Real eigenvalues (1/s) of overdamped motion, ascending.
     pub real_roots_per_s: Vec<f64>,
+}
+
+/// Two frequencies this close (relative) are one repeated frequency: rounding, not physics,
+/// tells them apart.
+const REPEATED: f64 = 1e-9;
+
+/// What repeated body modes mean, for people (the CLI's note, the page's).
+pub const REPEATED_BODY_MODES: &str = "The two body modes are repeated (one frequency): any combination of them is a mode too, the front-end and rear-end motions (each centred over the other axle) among them; the pair listed is one choice of many.";
+
+impl HalfCarModes {
+    /// Whether the two undamped body modes share one frequency (dynamic index 1 on corners of
+    /// equal frequency, the report-corners preset): then any combination of them is a mode too
+    /// (a front-end and a rear-end motion, each centred over the other axle, among them), and
+    /// the pair the solver returns (here pure heave and pure pitch, so bounce and pitch by their
+    /// shapes) is one choice of many.
+    pub fn repeated_body_modes(&self) -> bool {
+        let body: Vec<f64> = self.undamped.iter().filter(|m| m.mode.is_body()).map(|m| m.omega_rad_s).collect();
+        matches!(body.as_slice(), [a, b] if (a - b).abs() <= REPEATED * a.abs().max(b.abs()))
+    }
 }
 
 /// The body's share of a shape's kinetic energy, and the front wheel's share of the wheels'.
@@ -260,6 +282,14 @@ mod tests {
             names,
             [HalfCarMode::Bounce, HalfCarMode::Pitch, HalfCarMode::FrontWheelHop, HalfCarMode::RearWheelHop]
         );
+        // The body's two modes are one repeated frequency: said (the lecturer's read: the
+        // preset was said to put the centres over the axles, the solver returned heave and
+        // pitch); a car with DI = 1 and ends of different frequency, and the default car, are not.
+        assert!(m.repeated_body_modes());
+        assert!(!half_car_modes(&HalfCar::default()).repeated_body_modes());
+        let mut uneven = car;
+        uneven.front.spring_rate_n_per_m *= 1.2;
+        assert!(!half_car_modes(&uneven).repeated_body_modes());
     }
 
     #[test]

@@ -326,7 +326,7 @@ mod tests {
                 .map(|(k, v)| (k.to_string(), v.to_string()))
                 .collect();
             let ex = Exercise::<SeatCar>::from_pairs(&pairs).expect("reads").expect("an exercise");
-            (ex.answers_on_screen().len(), ex.panel_showing(SeatQuantity::SeatValue))
+            (ex.answers_on_screen(&case()).len(), ex.panel_showing(SeatQuantity::SeatValue))
         };
         assert_eq!(ask("modes,design"), (1, Some("design")));
         assert_eq!(ask("random"), (1, Some("random")));

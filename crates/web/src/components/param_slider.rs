@@ -51,6 +51,38 @@ pub struct ParamSliderProps {
     pub on_change: Callback<Entered>,
 }
 
+/// Controls locked by the page's mode (an exercise's prediction not yet committed locks what
+/// it is about), provided around the parameters: a locked control shows its value and cannot be
+/// moved. Equal while the same test and the same state (a commit changes `pending`).
+#[derive(Clone)]
+pub struct Locked {
+    /// Whether a lock is in force.
+    pub pending: bool,
+    /// Whether the control of a key is locked (its id key: `cs` is both damper coefficients).
+    pub test: std::rc::Rc<dyn Fn(&str) -> bool>,
+    /// Why, for the control's title.
+    pub why: &'static str,
+}
+
+impl PartialEq for Locked {
+    fn eq(&self, o: &Self) -> bool {
+        self.pending == o.pending && std::rc::Rc::ptr_eq(&self.test, &o.test)
+    }
+}
+
+impl Locked {
+    /// No lock (one value for every render, so that it never differs from the last).
+    pub fn none() -> Self {
+        thread_local!(static NONE: std::rc::Rc<dyn Fn(&str) -> bool> = std::rc::Rc::new(|_: &str| false));
+        Locked { pending: false, test: NONE.with(std::rc::Rc::clone), why: "" }
+    }
+
+    /// Whether the control of `key` is locked now.
+    pub fn locks(&self, key: &str) -> bool {
+        self.pending && (self.test)(key)
+    }
+}
+
 /// Parameters whose sliders move on a logarithmic scale: they span decades (a spring from 1 to
 /// 500 kN/m), so equal thumb travel should be an equal *ratio*, with fine control around the
 /// typical values. The number box, the URL and the CLI keep exact SI values.
@@ -210,19 +242,22 @@ pub fn param_slider(props: &ParamSliderProps) -> Html {
         None => (show.min.to_string(), show.max.to_string(), show.step.to_string(), value.clone()),
     };
     let label = props.label.clone().unwrap_or_else(|| AttrValue::from(spec.label));
+    let locked = use_context::<Locked>().filter(|l| l.locks(key));
+    let title = locked.as_ref().map_or(spec.help, |l| l.why);
+    let disabled = locked.is_some();
     html! {
-        <div class="param" title={spec.help}>
+        <div class={classes!("param", disabled.then_some("locked"))} {title}>
             <label for={id.clone()}>
                 <span class="param-label">{ label }</span>
                 <span class="param-symbol">{ props.symbol.unwrap_or(spec.symbol) }</span>
             </label>
             <input type="range" id={id.clone()} name={key} data-scale={if log.is_some() { "log" } else { "linear" }}
                 min={range_min} max={range_max} step={range_step}
-                value={range_value} oninput={on_slide} aria-valuetext={format!("{value} {}", show.unit)} />
+                value={range_value} oninput={on_slide} aria-valuetext={format!("{value} {}", show.unit)} {disabled} />
             <input type="number" class="param-number" aria-label={format!("{} value", spec.label)}
                 data-key={key}
                 min={show.min.to_string()} max={show.max.to_string()} step={show.step.to_string()}
-                value={typed} oninput={on_typing} onchange={on_type} />
+                value={typed} oninput={on_typing} onchange={on_type} {disabled} />
             <span class="param-unit">{ show.unit }</span>
         </div>
     }

@@ -3,6 +3,7 @@
 //! beside the parameters, the sliders and panels it leaves the student, "Back to the exercise's
 //! car"; with no question, "Make an exercise" of the car on the sliders.
 
+use std::cell::Cell;
 use std::rc::Rc;
 
 use qcar_sim::exercise::{Exercise, Subject, hidden_pairs};
@@ -14,6 +15,7 @@ use super::predict::PredictCard;
 use super::questions::QuestionCard;
 use super::scorm::Lms;
 use super::served;
+use crate::components::param_slider::Locked;
 use crate::hooks::use_worker_run;
 use crate::page::layer::Mode;
 use crate::page::link::{decode, query, query_pairs};
@@ -83,6 +85,27 @@ pub struct ExerciseLayer<P: ExercisePage> {
     pub exercise: Option<Exercise<P::S>>,
     /// The page as handed out (what "Back to the exercise's car" restores).
     pub handed_out: PageState<P>,
+    /// Whether its prediction has been committed (shared with the questions, which commit it).
+    committed: Rc<Cell<bool>>,
+    /// The controls a prediction not yet committed locks: those of the parameters its change
+    /// sets (`cs` for the quarter car's `cr`, which moves both), so that moving them cannot show
+    /// the result before the prediction is made.
+    lock: Rc<dyn Fn(&str) -> bool>,
+}
+
+impl<P: ExercisePage> ExerciseLayer<P> {
+    /// The mode of `exercise` on the page as handed out.
+    pub fn new(exercise: Option<Exercise<P::S>>, handed_out: PageState<P>) -> Self {
+        let changed: Vec<&'static str> = exercise
+            .as_ref()
+            .and_then(|e| e.predict)
+            .and_then(|p| P::S::params(p.change.key))
+            .map_or_else(Vec::new, |(_, keys)| keys.to_vec());
+        let lock = Rc::new(move |key: &str| {
+            P::S::params(key).is_some_and(|(_, keys)| keys.iter().any(|k| changed.contains(k)))
+        });
+        Self { exercise, handed_out, committed: Rc::new(Cell::new(false)), lock }
+    }
 }
 
 impl<P: ExercisePage> Mode<P> for ExerciseLayer<P> {
@@ -95,7 +118,8 @@ impl<P: ExercisePage> Mode<P> for ExerciseLayer<P> {
     fn above(&self, page: &PageState<P>, dispatch: &UseReducerDispatcher<PageState<P>>) -> Html {
         match &self.exercise {
             Some(e) => html! {
-                <Questions<P> exercise={e.clone()} handed_out={self.handed_out.clone()} dispatch={dispatch.clone()} />
+                <Questions<P> exercise={e.clone()} handed_out={self.handed_out.clone()} dispatch={dispatch.clone()}
+                    committed={self.committed.clone()} />
             },
             None => html! { <Author<P> case={P::case(&page.model)} /> },
         }
@@ -118,6 +142,11 @@ impl<P: ExercisePage> Mode<P> for ExerciseLayer<P> {
     fn class(&self) -> Option<&'static str> {
         Some("exercise-page")
     }
+
+    fn locked(&self) -> Option<Locked> {
+        let pending = self.exercise.as_ref().is_some_and(|e| e.predict.is_some()) && !self.committed.get();
+        Some(Locked { pending, test: self.lock.clone(), why: "Locked until you commit your prediction below" })
+    }
 }
 
 /// Properties of [`Questions`].
@@ -126,11 +155,16 @@ struct QuestionsProps<P: ExercisePage> {
     exercise: Exercise<P::S>,
     handed_out: PageState<P>,
     dispatch: UseReducerDispatcher<PageState<P>>,
+    /// Set when the prediction is committed (the mode's lock lifts).
+    committed: Rc<Cell<bool>>,
 }
 
 impl<P: ExercisePage> PartialEq for QuestionsProps<P> {
     fn eq(&self, o: &Self) -> bool {
-        self.exercise == o.exercise && self.handed_out == o.handed_out && self.dispatch == o.dispatch
+        self.exercise == o.exercise
+            && self.handed_out == o.handed_out
+            && self.dispatch == o.dispatch
+            && Rc::ptr_eq(&self.committed, &o.committed)
     }
 }
 
@@ -165,8 +199,10 @@ fn questions<P: ExercisePage>(props: &QuestionsProps<P>) -> Html {
     };
     let on_commit = {
         let (committed, d, handed_out) = (committed.clone(), props.dispatch.clone(), props.handed_out.clone());
+        let shared = props.committed.clone();
         Callback::from(move |()| {
             committed.set(true);
+            shared.set(true);
             if let Some(changed) = prediction.and_then(|p| p.change.apply(&P::case(&handed_out.model)).ok()) {
                 let model = P::with_case(&handed_out.model, &changed);
                 let page = PageState { model, baseline: Some(P::pin(&handed_out.model)), ..handed_out.linked() };

@@ -234,13 +234,11 @@ pub fn author<P: ExercisePage>(props: &AuthorProps<P>) -> Html {
         Ok(ex) => {
             let url = link(ex, &props.case);
             let warnings: Vec<String> = ex
-                .answers_on_screen()
+                .answers_on_screen(&props.case)
                 .into_iter()
-                .map(|q| match q.params() {
-                    [] => {
-                        format!("{}: the {} panel shows the answer", q.key(), ex.panel_showing(q).unwrap_or(q.panel()))
-                    }
-                    _ => format!("{}: its slider shows the answer (hide it)", q.key()),
+                .map(|o| {
+                    let key = o.quantity.key();
+                    if o.panel == "params" { format!("{} (hide it)", o.text(key)) } else { o.text(key) }
                 })
                 .collect();
             let on_copy = {

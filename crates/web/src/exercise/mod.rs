@@ -54,7 +54,7 @@ pub fn start<P: ExercisePage>() {
     }
     // An exercise embedded in course notes tells its parent its height, as every embed does.
     crate::publish::start_height_reports("exercise");
-    let layer = app::ExerciseLayer { exercise: opened.exercise, handed_out: opened.page.clone() };
+    let layer = app::ExerciseLayer::new(opened.exercise, opened.page.clone());
     crate::mount_with::<Shell<P, app::ExerciseLayer<P>>>(ShellProps {
         opened: Rc::new(Opened { page: opened.page, embed: None }),
         mode: Rc::new(layer),

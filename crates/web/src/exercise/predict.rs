@@ -93,7 +93,7 @@ pub fn predict_card<S: Subject + PartialEq>(props: &PredictCardProps<S>) -> Html
                     <table class="values" id="predict-table">
                         <thead><tr><th scope="col">{ "" }</th><th scope="col">{ "as handed out" }</th><th scope="col">{ "after the change" }</th><th scope="col">{ "change" }</th></tr></thead>
                         <tbody><tr>
-                            <th scope="row">{ p.quantity.key() }</th>
+                            <th scope="row">{ name(&p.quantity.label()) }</th>
                             <td class="num" id="predict-before">{ value(o.before) }</td>
                             <td class="num" id="predict-after">{ value(o.after) }</td>
                             <td class="num" id="predict-change">{ pct }</td>
@@ -126,4 +126,14 @@ pub fn predict_card<S: Subject + PartialEq>(props: &PredictCardProps<S>) -> Html
             { for result }
         </div>
     }
+}
+
+/// A quantity's label as a row's name: "the peak body acceleration over the bump" → "Peak body
+/// acceleration over the bump".
+fn name(label: &str) -> String {
+    // (ASCII: the labels start with a letter of it, and `char::to_uppercase` would bring
+    // Unicode's case tables into the bundle, some 7 KB.)
+    let rest = label.strip_prefix("the ").unwrap_or(label);
+    let mut chars = rest.chars();
+    chars.next().map_or_else(String::new, |c| std::iter::once(c.to_ascii_uppercase()).chain(chars).collect())
 }

@@ -42,6 +42,11 @@ pub trait Mode<P: Page>: 'static {
         Vec::new()
     }
 
+    /// The controls it locks, if any (an exercise's prediction until it is committed).
+    fn locked(&self) -> Option<crate::components::param_slider::Locked> {
+        None
+    }
+
     /// The layout's class, beside the page's.
     fn class(&self) -> Option<&'static str> {
         None

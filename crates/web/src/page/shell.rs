@@ -14,6 +14,7 @@ use super::link::{self, Embed};
 use super::print::PrintSummary;
 use super::slot::Slot;
 use super::{Page, PageAction, PageState, PanelKind};
+use crate::components::param_slider::Locked;
 
 /// How long the address bar waits for the state to rest before it follows, ms (browsers
 /// throttle `history.replaceState`).
@@ -144,8 +145,10 @@ pub fn shell<P: Page, M: Mode<P>>(props: &ShellProps<P, M>) -> Html {
                 <header class="masthead">
                     <h1>{ mode.heading() }</h1>
                 </header>
-                <Chrome<P, M> page={(*state).clone()} embed={None} dispatch={dispatch.clone()} act={(*act).clone()}
-                    hidden={mode.hidden()} extra={mode.buttons(&dispatch)} />
+                <ContextProvider<Locked> context={mode.locked().unwrap_or_else(Locked::none)}>
+                    <Chrome<P, M> page={(*state).clone()} embed={None} dispatch={dispatch.clone()} act={(*act).clone()}
+                        hidden={mode.hidden()} extra={mode.buttons(&dispatch)} />
+                </ContextProvider<Locked>>
                 { mode.above(&state, &dispatch) }
                 { for mode.panels().into_iter().map(slot) }
             </main>

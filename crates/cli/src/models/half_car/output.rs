@@ -36,6 +36,9 @@ pub fn modal_table(car: &HalfCar, modes: &HalfCarModes, flat: &FlatRide) -> Stri
             shape.join(", ")
         ));
     }
+    if modes.repeated_body_modes() {
+        s.push_str(&format!("  {}\n", qcar_sim::half_car::REPEATED_BODY_MODES));
+    }
     let damped: Vec<_> =
         modes.damped.iter().map(|m| (m.mode.label(), m.omega_n_rad_s, m.omega_d_rad_s, m.zeta)).collect();
     s.push_str(&crate::model::damped_modes_table(&damped, &modes.real_roots_per_s, 16));

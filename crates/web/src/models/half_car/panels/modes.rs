@@ -93,6 +93,9 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
                 <tbody>{ for rows }</tbody>
             </table>
             </div>
+            if modes.repeated_body_modes() {
+                <p class="note" id="hc-repeated-modes">{ qcar_sim::half_car::REPEATED_BODY_MODES }</p>
+            }
             <super::mode_picture::HalfCarModePicture {car} modes={modes.clone()} />
             <div class="flat-ride" id="flat-ride">
                 <h3>{ "Flat ride (Olley)" }</h3>

@@ -1,7 +1,9 @@
 //! The bump metrics as a table; with a pinned baseline, a second column.
 
 use qcar_plot::ticks::format_sig;
-use qcar_sim::comfort::shocks::{CREST_FACTOR_LIMIT, MTVV_RATIO_LIMIT, ShockMeasures, VDV_RATIO_LIMIT};
+use qcar_sim::comfort::shocks::{
+    CREST_FACTOR_LIMIT, MTVV_RATIO_LIMIT, ShockMeasures, VDV_RATIO_LIMIT, mtvv_ratio_bound, mtvv_test_can_fire,
+};
 use qcar_sim::quarter_car::Metrics;
 use yew::prelude::*;
 
@@ -69,9 +71,17 @@ pub fn metrics_table(props: &MetricsTableProps) -> Html {
     let advice = w.additional_methods_advised.then(|| {
         html! {
             <p class="note" id="iso2631-advice">{ format!(
-                "ISO 2631-1: crest factor {} (the basic RMS holds up to {}), MTVV/aw = {} (limit {}), VDV/(aw·T^¼) = {} (limit {}): this ride is a shock, and the basic RMS understates it; judge it by the MTVV or the VDV.",
+                "ISO 2631-1: crest factor {} (the basic RMS is normally sufficient up to {}), MTVV/aw = {} (limit {}), VDV/(aw·T^¼) = {} (limit {}): this ride is a shock, and the basic RMS understates it; judge it by the MTVV or the VDV.",
                 format_sig(w.crest_factor, 3), CREST_FACTOR_LIMIT, format_sig(w.mtvv_ratio, 3), MTVV_RATIO_LIMIT,
                 format_sig(w.vdv_ratio, 3), VDV_RATIO_LIMIT) }</p>
+        }
+    });
+    // On a short record the MTVV ratio's test cannot fire (MTVV/aw ≤ √(T/τ)): said.
+    let short = (!mtvv_test_can_fire(props.duration_s)).then(|| {
+        html! {
+            <p class="note" id="iso2631-record">{ format!(
+                "On this {} s record MTVV/aw cannot exceed √(T/τ) = {}, below ISO 2631-1's {} limit: lengthen the run (more than 2.25 s) for that test.",
+                format_sig(props.duration_s, 3), format_sig(mtvv_ratio_bound(props.duration_s), 3), MTVV_RATIO_LIMIT) }</p>
         }
     });
     let body = now.iter().enumerate().map(|(i, (q, label, v))| {
@@ -94,6 +104,7 @@ pub fn metrics_table(props: &MetricsTableProps) -> Html {
             <tbody>{ for body }</tbody>
         </table>
         { for advice }
+        { for short }
         </>
     }
 }
