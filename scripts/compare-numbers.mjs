@@ -13,6 +13,8 @@ if (!before || !after) {
   process.exit(2);
 }
 const baseTol = tolArg ? Number(tolArg) : 1e-9;
+// Differences listed (ALL=1: every one).
+const LIMIT = process.env.ALL ? Infinity : 20;
 let failures = 0;
 let worst = { rel: 0, where: '' };
 
@@ -23,13 +25,13 @@ function compare(a, b, path, tol, scale) {
     const rel = s > 0 ? Math.abs(a - b) / s : Infinity;
     if (rel > worst.rel) worst = { rel, where: path };
     if (!(rel <= tol)) {
-      if (failures++ < 20) console.log(`${path}: ${a} → ${b} (${rel.toExponential(2)} of ${s.toExponential(3)})`);
+      if (failures++ < LIMIT) console.log(`${path}: ${a} → ${b} (${rel.toExponential(2)} of ${s.toExponential(3)})`);
     }
     return;
   }
   if (Array.isArray(a) && Array.isArray(b)) {
     if (a.length !== b.length) {
-      if (failures++ < 20) console.log(`${path}: length ${a.length} → ${b.length}`);
+      if (failures++ < LIMIT) console.log(`${path}: length ${a.length} → ${b.length}`);
       return;
     }
     const numbers = a.every((x) => typeof x === 'number');
@@ -41,14 +43,14 @@ function compare(a, b, path, tol, scale) {
     const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
     for (const k of keys) {
       if (!(k in a) || !(k in b)) {
-        if (failures++ < 20) console.log(`${path}.${k}: ${k in a ? 'gone' : 'new'}`);
+        if (failures++ < LIMIT) console.log(`${path}.${k}: ${k in a ? 'gone' : 'new'}`);
         continue;
       }
       compare(a[k], b[k], `${path}.${k}`, tol);
     }
     return;
   }
-  if (a !== b && failures++ < 20) console.log(`${path}: ${JSON.stringify(a)} → ${JSON.stringify(b)}`);
+  if (a !== b && failures++ < LIMIT) console.log(`${path}: ${JSON.stringify(a)} → ${JSON.stringify(b)}`);
 }
 
 const files = readdirSync(before).filter((f) => f.endsWith('.json')).sort();

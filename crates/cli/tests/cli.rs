@@ -366,6 +366,13 @@ fn bump_metrics_carry_iso_2631_shock_measures_and_random_carries_the_damper_velo
     assert!(num(&m["weighted_rms_sprung_accel_m_s2"]) < num(&m["rms_sprung_accel_m_s2"]));
     let peak = num(&m["iso2631"]["peak_weighted_m_s2"]);
     assert!((num(&m["crest_factor"]) - peak / num(&m["weighted_rms_sprung_accel_m_s2"])).abs() < 1e-12);
+    // The estimated VDV 1.4·aw·T^¼ (aw·T^¼ = VDV over its ratio) and the bumps a day to
+    // Annex B's 8.5 m/s^1.75.
+    let aw_t = num(&m["vdv_m_s1_75"]) / num(&m["iso2631"]["vdv_ratio"]);
+    assert!((num(&m["evdv_m_s1_75"]) - 1.4 * aw_t).abs() < 1e-9 * aw_t);
+    assert!((aw_t / num(&m["weighted_rms_sprung_accel_m_s2"]) - 2.001f64.powf(0.25)).abs() < 1e-9, "T = 2001 samples");
+    let n = num(&m["iso2631"]["events_to_health_caution"]);
+    assert!((n - (8.5 / num(&m["vdv_m_s1_75"])).powi(4)).abs() < 1e-9 * n);
     // docs/model.md: σ_v 0.74 m/s on class D at 72 km/h against the 0.3 m/s knee.
     let r = json(&["random", "--json", "--class", "D", "--speed", "20"]);
     assert!((num(&r["rms_damper_velocity_m_s"]) - 0.74).abs() <= 0.005);

@@ -7,7 +7,7 @@
 use serde::Serialize;
 use serde_json::{Map, Value, json};
 
-use crate::comfort::shocks::weighted_shocks;
+use crate::comfort::shocks::{HEALTH_CAUTION_VDV, repeats_to_reach, weighted_shocks};
 use crate::frf::Frf;
 use crate::iso8608::RoadClass;
 use crate::model::{BumpTest, Model, Response};
@@ -62,8 +62,9 @@ pub fn frf_json_of(parameters: Value, frf: &Frf) -> Value {
 
 /// ISO 2631-1's measures for shocks of a body acceleration sampled on a uniform grid, added to
 /// a metrics object: `weighted_rms_sprung_accel_m_s2`, `crest_factor`, `mtvv_m_s2`,
-/// `vdv_m_s1_75`, and `iso2631` with the peak, the ratios and whether the additional methods
-/// are advised.
+/// `vdv_m_s1_75`, `evdv_m_s1_75` (1.4·aw·T^¼), and `iso2631` with the peak, the ratios, whether
+/// the additional methods are advised and how many such events reach Annex B's caution zone in
+/// a day (`events_to_health_caution`, null for none).
 pub fn add_shock_keys(metrics: &mut Value, t_s: &[f64], accel_m_s2: &[f64]) {
     let dt = match t_s {
         [a, b, ..] => b - a,
@@ -75,6 +76,7 @@ pub fn add_shock_keys(metrics: &mut Value, t_s: &[f64], accel_m_s2: &[f64]) {
         map.insert("crest_factor".into(), json!(m.crest_factor));
         map.insert("mtvv_m_s2".into(), json!(m.mtvv_m_s2));
         map.insert("vdv_m_s1_75".into(), json!(m.vdv_m_s1_75));
+        map.insert("evdv_m_s1_75".into(), json!(m.estimated_vdv_m_s1_75));
         map.insert(
             "iso2631".into(),
             json!({
@@ -83,6 +85,8 @@ pub fn add_shock_keys(metrics: &mut Value, t_s: &[f64], accel_m_s2: &[f64]) {
                 "mtvv_ratio": m.mtvv_ratio,
                 "vdv_ratio": m.vdv_ratio,
                 "additional_methods_advised": m.additional_methods_advised,
+                // (∞, for no dose, is written null.)
+                "events_to_health_caution": repeats_to_reach(m.vdv_m_s1_75, HEALTH_CAUTION_VDV),
             }),
         );
     }

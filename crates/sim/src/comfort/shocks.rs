@@ -9,6 +9,8 @@
 //! aw,τ(t0)  = [ (1/τ) ∫_{t0−τ}^{t0} aw²(t) dt ]^½,  τ = 1 s   running RMS, linear integration (§6.3.1)
 //! MTVV      = max over t0 of aw,τ(t0)
 //! VDV       = [ ∫₀ᵀ aw⁴(t) dt ]^¼   (m/s^1.75)                (§6.3.2)
+//! eVDV      = 1.4·aw·T^¼                                      the VDV estimated from aw (Annex B)
+//! N events  = N^¼·VDV                                         doses add in the fourth power
 //! additional methods advised when MTVV/aw > 1.5 or VDV/(aw·T^¼) > 1.75 (§6.3.3), or crest > 9
 //! ```
 //!
@@ -31,6 +33,23 @@ pub const MTVV_RATIO_LIMIT: f64 = 1.5;
 
 /// VDV/(aw·T^¼) above which the standard asks for the additional methods.
 pub const VDV_RATIO_LIMIT: f64 = 1.75;
+
+/// eVDV = 1.4·aw·T^¼ (ISO 2631-1 Annex B).
+pub const ESTIMATED_VDV_FACTOR: f64 = 1.4;
+
+/// The lower edge of ISO 2631-1 Annex B's health caution zone for a day's dose, VDV m/s^1.75
+/// (8.5 to 17).
+pub const HEALTH_CAUTION_VDV: f64 = 8.5;
+
+/// The dose of `n` events of dose `vdv` each: fourth powers add, VDV_n = n^¼·VDV.
+pub fn vdv_of_repeats(vdv: f64, n: f64) -> f64 {
+    n.max(0.0).powf(0.25) * vdv
+}
+
+/// How many events of dose `vdv` reach the day's dose `level`: (level/VDV)⁴ (∞ for no dose).
+pub fn repeats_to_reach(vdv: f64, level: f64) -> f64 {
+    if vdv > 0.0 { (level / vdv).powi(4) } else { f64::INFINITY }
+}
 
 /// The largest MTVV/aw a record of `duration_s` seconds can have: every running mean square is
 /// at most (T/τ)·aw² (its window's integral is at most the whole record's), so MTVV/aw ≤ √(T/τ).
@@ -59,6 +78,10 @@ pub struct ShockMeasures {
     pub mtvv_t_s: f64,
     /// The vibration dose value, m/s^1.75.
     pub vdv_m_s1_75: f64,
+    /// The estimated vibration dose value 1.4·aw·T^¼ (ISO 2631-1 Annex B: a steady vibration's
+    /// dose from its RMS; a shock's true VDV above it says the RMS understates the shock),
+    /// m/s^1.75.
+    pub estimated_vdv_m_s1_75: f64,
     /// MTVV/aw.
     pub mtvv_ratio: f64,
     /// VDV/(aw·T^¼).
@@ -109,6 +132,7 @@ pub fn shock_measures(aw: &[f64], dt_s: f64) -> ShockMeasures {
         mtvv_m_s2: mtvv,
         mtvv_t_s: imax as f64 * dt_s,
         vdv_m_s1_75: vdv,
+        estimated_vdv_m_s1_75: ESTIMATED_VDV_FACTOR * rms * duration.powf(0.25),
         mtvv_ratio,
         vdv_ratio,
         additional_methods_advised: crest > CREST_FACTOR_LIMIT
@@ -148,8 +172,10 @@ mod tests {
         close(m.crest_factor, 2f64.sqrt(), 1e-6, "crest");
         close(m.mtvv_m_s2, a / 2f64.sqrt(), 1e-6, "MTVV");
         close(m.vdv_m_s1_75, a * (3.0 * t / 8.0).powf(0.25), 1e-9, "VDV");
-        // VDV/(aw T^¼) = √2 (3/8)^¼ = (3/2)^¼.
+        // VDV/(aw T^¼) = √2 (3/8)^¼ = (3/2)^¼; the estimate 1.4·aw·T^¼ is 1.4/(3/2)^¼ = 1.265
+        // times a sine's true dose.
         close(m.vdv_ratio, 1.5f64.powf(0.25), 1e-6, "VDV ratio");
+        close(m.estimated_vdv_m_s1_75 / m.vdv_m_s1_75, 1.4 / 1.5f64.powf(0.25), 1e-6, "eVDV over VDV");
         assert!(!m.additional_methods_advised, "a steady sine is the basic method's case");
     }
 
@@ -174,6 +200,21 @@ mod tests {
         close(m.crest_factor, a / (a * (d / (2.0 * total)).sqrt()), 1e-6, "crest");
         assert!((1.1 - 1e-3..1.1 + 1.0).contains(&m.mtvv_t_s), "the running RMS peaks after the shock: {}", m.mtvv_t_s);
         assert!(m.mtvv_ratio > MTVV_RATIO_LIMIT && m.additional_methods_advised);
+    }
+
+    #[test]
+    fn repeated_events_add_their_doses_in_the_fourth_power() {
+        // Sixteen bumps a day: twice one bump's VDV; the caution zone's 8.5 m/s^1.75 from a
+        // bump of VDV 4.25 after 16 of them. Checked on records: one half-sine and sixteen.
+        assert!((vdv_of_repeats(3.0, 16.0) - 6.0).abs() < 1e-12);
+        assert!((repeats_to_reach(4.25, HEALTH_CAUTION_VDV) - 16.0).abs() < 1e-9);
+        assert_eq!(repeats_to_reach(0.0, HEALTH_CAUTION_VDV), f64::INFINITY);
+        let dt = 1e-4;
+        let bump = |t: f64| if (0.0..0.1).contains(&t) { 5.0 * (PI * t / 0.1).sin() } else { 0.0 };
+        let one: Vec<f64> = (0..20_000).map(|i| bump(i as f64 * dt)).collect();
+        let many: Vec<f64> = (0..16 * 20_000).map(|i| bump((i % 20_000) as f64 * dt)).collect();
+        let (v1, v16) = (shock_measures(&one, dt).vdv_m_s1_75, shock_measures(&many, dt).vdv_m_s1_75);
+        close(v16, vdv_of_repeats(v1, 16.0), 1e-9, "sixteen bumps");
     }
 
     #[test]

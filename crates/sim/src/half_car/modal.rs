@@ -10,8 +10,10 @@
 //! - of the two wheel modes, the one in which the front wheel moves more is the **front wheel
 //!   hop**, the other the **rear wheel hop**.
 //!
-//! Bounce and pitch are coupled: each mode both heaves and pitches unless the axles' stiffness
-//! moments balance (a·Kf = b·Kr: pure heave and pure pitch). With the dynamic index
+//! Bounce and pitch are coupled: each mode both heaves and pitches. The body alone on its
+//! axles' ride rates is decoupled where their moments balance (a·Kf = b·Kr, Kf and Kr the ride
+//! rates Ks·Kt/(Ks + Kt): [`super::flat_ride`]); the four-degree-of-freedom modes keep a little
+//! coupling through the wheels' masses (docs/model.md gives Jazar's figures). With the dynamic index
 //! Iy/(M·a·b) = 1 the half car is two independent quarter cars (the front's body mass M·b/L,
 //! the rear's M·a/L; see [`super::flat_ride`]): each body mode moves one end, its centre over
 //! the other axle. Where the two ends also share one frequency the body modes are repeated
@@ -290,6 +292,29 @@ mod tests {
         let mut uneven = car;
         uneven.front.spring_rate_n_per_m *= 1.2;
         assert!(!half_car_modes(&uneven).repeated_body_modes());
+    }
+
+    #[test]
+    fn balanced_ride_rates_decouple_the_body_alone_not_quite_the_four_degree_of_freedom_car() {
+        // The lecturer's read: "a·Kf = b·Kr decouples" holds for the body on its ride rates;
+        // in the 4-DOF model bounce still pitches a little (docs/model.md's figures).
+        let jazar = HalfCar::default();
+        let (a, b, kt) = (jazar.cg_to_front_m, jazar.cg_to_rear_m, jazar.rear.tire_rate_n_per_m);
+        let ride = |ks: f64| ks * kt / (ks + kt);
+        let theta_over_z = |ks_rear: f64| {
+            let mut car = jazar;
+            car.rear.spring_rate_n_per_m = ks_rear;
+            let m = half_car_modes(&car);
+            let bounce = m.undamped.iter().find(|u| u.mode == HalfCarMode::Bounce).expect("bounce");
+            bounce.shape[1] / bounce.shape[0]
+        };
+        let target = a * ride(jazar.front.spring_rate_n_per_m) / b;
+        let ks_ride = target * kt / (kt - target);
+        let ks_spring = a * jazar.front.spring_rate_n_per_m / b;
+        close(ks_ride, 9_501.19, 1e-6, "Ks,r for balanced ride rates");
+        let (with_ride, with_spring) = (theta_over_z(ks_ride), theta_over_z(ks_spring));
+        assert!(with_ride.abs() > 1e-5 && with_ride.abs() < 3e-4, "{with_ride}");
+        close(with_spring, 0.001_971, 1e-3, "θ/z with the spring rates balanced");
     }
 
     #[test]

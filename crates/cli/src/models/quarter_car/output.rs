@@ -147,14 +147,22 @@ pub fn bump_table(input: &BumpInput, r: &BumpResponse) -> String {
     let dt = traces.t_s.get(1).copied().unwrap_or(1.0) - traces.t_s.first().copied().unwrap_or(0.0);
     let (_, w) = qcar_sim::comfort::shocks::weighted_shocks(&traces["sprung_accel_m_s2"], dt);
     rows.push(("Wk-weighted aw (m/s²)", sig(w.weighted_rms_m_s2, 5)));
+    let bumps_a_day = format!(
+        "{:.0}",
+        qcar_sim::comfort::shocks::repeats_to_reach(w.vdv_m_s1_75, qcar_sim::comfort::shocks::HEALTH_CAUTION_VDV)
+            .ceil()
+    );
     rows.push((
         "ISO 2631-1, shocks",
         format!(
-            "crest factor {}, MTVV {} m/s² at {} s, VDV {} m/s^1.75{}",
+            "crest factor {}, MTVV {} m/s² at {} s, VDV {} m/s^1.75 (eVDV 1.4·aw·T^¼ {}; {} such bumps a day reach {} m/s^1.75){}",
             sig(w.crest_factor, 4),
             sig(w.mtvv_m_s2, 5),
             sig(w.mtvv_t_s, 4),
             sig(w.vdv_m_s1_75, 5),
+            sig(w.estimated_vdv_m_s1_75, 4),
+            bumps_a_day,
+            qcar_sim::comfort::shocks::HEALTH_CAUTION_VDV,
             if w.additional_methods_advised { " (beyond the basic method's limits: judge by MTVV or VDV)" } else { "" }
         ),
     ));

@@ -2,7 +2,8 @@
 
 use qcar_plot::ticks::format_sig;
 use qcar_sim::comfort::shocks::{
-    CREST_FACTOR_LIMIT, MTVV_RATIO_LIMIT, ShockMeasures, VDV_RATIO_LIMIT, mtvv_ratio_bound, mtvv_test_can_fire,
+    CREST_FACTOR_LIMIT, HEALTH_CAUTION_VDV, MTVV_RATIO_LIMIT, ShockMeasures, VDV_RATIO_LIMIT, mtvv_ratio_bound,
+    mtvv_test_can_fire, repeats_to_reach,
 };
 use qcar_sim::quarter_car::Metrics;
 use yew::prelude::*;
@@ -39,6 +40,7 @@ fn rows(m: &Metrics, w: &ShockMeasures, duration_s: f64, stops: bool) -> Vec<(&'
         ("crest_factor", "crest factor, peak |aw| / aw", format_sig(w.crest_factor, 3)),
         ("mtvv", "MTVV, largest 1 s running RMS (m/s²)", format_sig(w.mtvv_m_s2, 4)),
         ("vdv", "VDV, (∫aw⁴ dt)^¼ (m/s^1.75)", format_sig(w.vdv_m_s1_75, 4)),
+        ("evdv", "eVDV, 1.4·aw·T^¼, from the RMS (m/s^1.75)", format_sig(w.estimated_vdv_m_s1_75, 4)),
         ("max_compression", "max compression (mm)", format_sig(m.max_compression_m * 1e3, 4)),
         ("max_extension", "max extension (mm)", format_sig(m.max_extension_m * 1e3, 4)),
         ("min_tire_force", "min tire force (N)", format_sig(m.min_tire_force_n, 4)),
@@ -84,6 +86,16 @@ pub fn metrics_table(props: &MetricsTableProps) -> Html {
                 format_sig(props.duration_s, 3), format_sig(mtvv_ratio_bound(props.duration_s), 3), MTVV_RATIO_LIMIT) }</p>
         }
     });
+    // A day of such bumps: the doses add in the fourth power.
+    let day = (w.vdv_m_s1_75 > 0.0).then(|| {
+        html! {
+            <p class="note" id="iso2631-day">{ format!(
+                "A day of these bumps: N of them give N^¼ × {} m/s^1.75; {} reach {} m/s^1.75, where ISO 2631-1 Annex B's health caution zone begins.",
+                format_sig(w.vdv_m_s1_75, 3),
+                format!("{:.0}", repeats_to_reach(w.vdv_m_s1_75, HEALTH_CAUTION_VDV).ceil()),
+                HEALTH_CAUTION_VDV) }</p>
+        }
+    });
     let body = now.iter().enumerate().map(|(i, (q, label, v))| {
         let b = base.as_ref().map(|b| b[i].2.clone());
         html! {
@@ -105,6 +117,7 @@ pub fn metrics_table(props: &MetricsTableProps) -> Html {
         </table>
         { for advice }
         { for short }
+        { for day }
         </>
     }
 }
