@@ -83,9 +83,9 @@ impl Tracker {
         // zero: a symmetric car's roll, a tire's force in flight, which were searched twice in
         // every step). An end sample below its neighbour has no top of its own either: a top
         // between them is the inner sample's, whose parabola then has its top between them.
-        let flat = 1e-15 * samples.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        // Samples that differ by rounding only (a static load): nothing to find between them.
         let (lo, hi) = samples.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+        let flat = 1e-15 * lo.abs().max(hi.abs());
+        // Samples that differ by rounding only (a static load): nothing to find between them.
         if hi - lo <= 8.0 * flat {
             return;
         }

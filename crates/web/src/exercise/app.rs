@@ -143,9 +143,9 @@ impl<P: ExercisePage> Mode<P> for ExerciseLayer<P> {
         Some("exercise-page")
     }
 
-    fn locked(&self) -> Option<Locked> {
+    fn locked(&self) -> Locked {
         let pending = self.exercise.as_ref().is_some_and(|e| e.predict.is_some()) && !self.committed.get();
-        Some(Locked { pending, test: self.lock.clone(), why: "Locked until you commit your prediction below" })
+        Locked { pending, test: self.lock.clone(), why: "Locked until you commit your prediction below" }
     }
 }
 

@@ -151,6 +151,19 @@ pub fn author<P: ExercisePage>(props: &AuthorProps<P>) -> Html {
     let predictable: Vec<<P::S as Subject>::Quantity> =
         <P::S as Subject>::Quantity::all().into_iter().filter(|q| q.params().is_empty()).collect();
     let exercise = form.exercise::<P::S>();
+    // The answers on screen once per exercise and car (an asked frequency computes a frequency
+    // response), not on every render (each keystroke in a hint).
+    let warnings = use_memo((exercise.as_ref().ok().cloned(), props.case.clone()), |(ex, case)| {
+        ex.as_ref().map_or_else(Vec::new, |ex| {
+            ex.answers_on_screen(case)
+                .into_iter()
+                .map(|o| {
+                    let key = o.quantity.key();
+                    if o.panel == "params" { format!("{} (hide it)", o.text(key)) } else { o.text(key) }
+                })
+                .collect::<Vec<String>>()
+        })
+    });
     // The answers once the sliders rest (a bump run, a design map: not on every move).
     let settled = crate::hooks::use_debounced(props.case.clone(), 200);
     let asked = exercise.as_ref().ok().map(|e| super::served::asked(e, &settled));
@@ -233,14 +246,7 @@ pub fn author<P: ExercisePage>(props: &AuthorProps<P>) -> Html {
     let (result, on_copy, on_embed, preview) = match &exercise {
         Ok(ex) => {
             let url = link(ex, &props.case);
-            let warnings: Vec<String> = ex
-                .answers_on_screen(&props.case)
-                .into_iter()
-                .map(|o| {
-                    let key = o.quantity.key();
-                    if o.panel == "params" { format!("{} (hide it)", o.text(key)) } else { o.text(key) }
-                })
-                .collect();
+            let warnings = (*warnings).clone();
             let on_copy = {
                 let (url, copied) = (url.clone(), copied.clone());
                 Callback::from(move |_: MouseEvent| {

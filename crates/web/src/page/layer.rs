@@ -42,9 +42,9 @@ pub trait Mode<P: Page>: 'static {
         Vec::new()
     }
 
-    /// The controls it locks, if any (an exercise's prediction until it is committed).
-    fn locked(&self) -> Option<crate::components::param_slider::Locked> {
-        None
+    /// The controls it locks (an exercise's prediction until it is committed; none by default).
+    fn locked(&self) -> crate::components::param_slider::Locked {
+        crate::components::param_slider::Locked::none()
     }
 
     /// The layout's class, beside the page's.

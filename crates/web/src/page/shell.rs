@@ -145,7 +145,7 @@ pub fn shell<P: Page, M: Mode<P>>(props: &ShellProps<P, M>) -> Html {
                 <header class="masthead">
                     <h1>{ mode.heading() }</h1>
                 </header>
-                <ContextProvider<Locked> context={mode.locked().unwrap_or_else(Locked::none)}>
+                <ContextProvider<Locked> context={mode.locked()}>
                     <Chrome<P, M> page={(*state).clone()} embed={None} dispatch={dispatch.clone()} act={(*act).clone()}
                         hidden={mode.hidden()} extra={mode.buttons(&dispatch)} />
                 </ContextProvider<Locked>>
