@@ -153,15 +153,25 @@ test('control: a pinned design beside the law, an unstable groundhook named wher
     await setNumber(page, 'c-ground', 10000);
     await page.locator('#closed-loop[data-stable="false"]').waitFor();
     assert.match(await page.locator('#closed-loop').innerText(), /unstable: a pole at Re s = \+0\.80\d 1\/s/);
-    assert.match(await page.locator('#control-ride-table td[data-q="aw"][data-design="law"]').innerText(), /unstable: no RMS/);
+    // The ride panel (below the law's pole plot, so off screen until scrolled to: it follows then).
+    await page.locator('#random-panel').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => /unstable: no RMS/.test(document.querySelector('#control-ride-table td[data-q="aw"][data-design="law"]')?.innerText ?? ''));
     assert.match(await page.locator('#control-ride-unstable').innerText(), /unstable/);
+    // The pole plot shows it, its locus crossing Re s = 0; its CSV is the poles'.
+    await page.locator('#law-panel').scrollIntoViewIfNeeded();
+    await waitForDraws(page, '#poles-chart');
+    const [poles] = await Promise.all([page.waitForEvent('download'), page.locator('#poles-export [data-export="CSV"]').click()]);
+    const rows = (await (await import('node:fs/promises')).readFile(await poles.path(), 'utf8')).trim().split('\n');
+    assert.equal(rows[0], 'design,branch,swept,value,re_per_s,im_rad_s');
+    assert.ok(rows.some((r) => r.startsWith('groundhook-ideal,') && Number(r.split(',')[4]) > 0.8), 'the unstable pole');
+    assert.ok(rows.filter((r) => r.startsWith('locus,')).length >= 40, 'the locus');
     // The pinned skyhook keeps its column in the ride and bump tables, and its place on the chart.
     assert.ok((await cell(page, 'aw', 'pinned')) > 0, 'the pinned design rides');
     await page.locator('#bump-panel').scrollIntoViewIfNeeded();
     await page.locator('#control-bump-table td[data-q="peak-accel"][data-design="pinned"]').waitFor();
     await page.waitForFunction(() => new URLSearchParams(location.search).get('b.control') === 'skyhook-ideal');
     // Every chart downloads its picture and its data.
-    for (const bar of ['#control-frf-export', '#control-bump-export', '#tradeoff-export']) {
+    for (const bar of ['#poles-export', '#control-frf-export', '#control-bump-export', '#tradeoff-export']) {
       await page.locator(bar).scrollIntoViewIfNeeded();
       const labels = await page.locator(`${bar} button`).evaluateAll((bs) => bs.map((b) => b.dataset.export));
       assert.deepEqual(labels, ['PNG', 'SVG', 'CSV', 'JSON'], bar);

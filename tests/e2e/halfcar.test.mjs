@@ -40,6 +40,17 @@ test('the half car: model switch, sliders, nulls that move with speed, the link,
     assert.equal(await page.locator('#hc-modal-table tbody tr').count(), 4);
     assert.equal(await page.locator('#flat-ride li').count(), 3);
     assert.equal((await page.locator('#hc-mass-matrix tbody tr').first().locator('td').first().innerText()).trim(), '420');
+    // Near dynamic index 1 the body modes are named by the end that moves, and the card says why.
+    await page.locator('.param-number[data-key="iy"]').fill('870');
+    await page.locator('.param-number[data-key="iy"]').press('Enter');
+    await page.locator('#hc-end-motions').waitFor();
+    assert.deepEqual(await page.locator('#hc-modal-table tbody tr').evaluateAll((rs) => rs.slice(0, 2).map((r) => r.dataset.mode)),
+      ['front-end motion', 'rear-end motion']);
+    assert.match(await page.locator('#flat-ride').innerText(), /front-end motion 1\.06 Hz .*−Iy\/M = -2\.071 m²/s);
+    assert.match(await page.locator('#flat-ride li[data-rule="bounce_near_pitch"]').innerText(), /1\.16 \(limit 1\.2: kept\)/);
+    await page.locator('.param-number[data-key="iy"]').fill('550');
+    await page.locator('.param-number[data-key="iy"]').press('Enter');
+    await page.waitForFunction(() => !document.querySelector('#hc-end-motions'));
 
     // The speed moves the nulls: heave's first at V/2L.
     const nulls = async () => page.locator('#hc-nulls').innerText();

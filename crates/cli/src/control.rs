@@ -53,3 +53,17 @@ fn given(m: &ArgMatches) -> Result<Control, UsageError> {
     }
     Ok(c)
 }
+
+/// A closed loop's verdict, a table's line (any model's: the quarter car's, the half car's
+/// axles coupled).
+pub(crate) fn closed_loop_line(cl: &qcar_sim::control::stability::ClosedLoop) -> String {
+    let sig = qcar_plot::ticks::format_sig;
+    if cl.stable {
+        format!("  closed loop stable: its slowest pole's real part {} 1/s\n", sig(cl.max_real_per_s, 4))
+    } else {
+        format!(
+            "  closed loop UNSTABLE: a pole's real part is {} 1/s (≥ 0): no steady response, no RMS, a run that grows without bound; lower the gain\n",
+            sig(cl.max_real_per_s, 4)
+        )
+    }
+}

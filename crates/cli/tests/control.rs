@@ -35,6 +35,10 @@ fn lqr_prints_its_gains_and_random_its_actuator() {
     assert!(num(&c["rms_control_force_n"]) > 0.0);
     let share = num(&c["power_share"]);
     assert!((0.0..=1.0).contains(&share));
+    // What a non-regenerative actuator supplies, beside the mean that hides it.
+    assert!(num(&c["positive_power_w"]) > num(&c["mean_power_w"]).max(0.0));
+    let (_, table, _) = qcar(&["random", "--control", "lqr"]);
+    assert!(table.contains("E[max(u·v, 0)]") && table.contains("estimator"), "{table}");
     // The same rms keys as the passive car's.
     let passive = json(&["random", "--class", "C", "--speed", "20", "--json"]);
     let keys = |v: &serde_json::Value| v["rms"].as_object().map(|o| o.keys().cloned().collect::<Vec<_>>());
@@ -215,7 +219,12 @@ fn a_semi_active_damper_rides_the_random_road_in_the_time_domain() {
         assert_eq!(td["linear_expectation"], p["linear_expectation"], "{law}: the passive car's expectation");
         let (a, a0) = (num(&td["rms"]["shocks"]["weighted_rms_m_s2"]), num(&p["rms"]["shocks"]["weighted_rms_m_s2"]));
         assert!(a > 0.0 && (a / a0 - 1.0).abs() > 0.02, "{law}: the damper changes the ride ({a} vs {a0})");
+        // The car's damper (and its knee) is replaced: no share beyond a knee it does not have.
+        assert!(td["rms"]["above_knee_fraction"].is_null(), "{law}: {}", td["rms"]["above_knee_fraction"]);
+        let (_, table, _) = qcar(&["random", "--control", law]);
+        assert!(table.contains("airborne") && !table.contains("damper beyond the knee"), "{law}: {table}");
     }
+    assert!(num(&passive["time_domain"]["rms"]["above_knee_fraction"]) > 0.2);
     // Skyhook's aim is comfort, groundhook's road holding, on the same road.
     let rms = |law: &str, key: &str| {
         let v = json(&["random", "--control", law, "--json"]);
@@ -279,4 +288,25 @@ fn an_unstable_law_is_named_and_its_rms_refused() {
         ground["unstable"].as_array().is_some_and(|u| !u.is_empty() && u.iter().all(|c| num(c) > 4450.0)),
         "{ground}"
     );
+}
+
+#[test]
+fn plot_poles_draws_the_closed_loop_beside_the_passive_car_with_the_locus() {
+    let path = std::env::temp_dir().join(format!("qcar-poles-{}.svg", std::process::id()));
+    let p = path.to_string_lossy().into_owned();
+    let (code, _, err) = qcar(&["plot", "poles", "--control", "groundhook-ideal", "--c-ground", "10000", "--svg", &p]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&path).expect("written");
+    for label in ["Closed-loop poles", "UNSTABLE", "as c_ground runs 100 → 20000", "Re s = 0", "passive"] {
+        assert!(svg.contains(label), "{label} missing");
+    }
+    std::fs::remove_file(&path).ok();
+    let (code, _, err) = qcar(&["plot", "poles", "--control", "skyhook", "--svg", &p]);
+    assert_ne!(code, 0);
+    assert!(err.contains("no linear closed loop"), "{err}");
+    // The frequency response's JSON carries both cars' poles and the law's locus.
+    let v = json(&["frf", "--control", "lqr", "--json"]);
+    assert_eq!(v["locus"]["swept"], "lqr-tire-weight");
+    assert_eq!(v["locus"]["values"].as_array().map(Vec::len), Some(40));
+    assert_eq!(v["passive_closed_loop"]["poles"].as_array().map(Vec::len), Some(4));
 }

@@ -31,6 +31,24 @@ fn modal_names_four_modes_and_checks_olley() {
     let stiff = json(&["half-car", "modal", "--json", "--ks-front", "30000"]);
     assert_eq!(stiff["flat_ride"]["olley"][0]["holds"], false);
     assert_eq!(num(&stiff["parameters"]["ks-front"]), 30000.0);
+    // Damped modes give their point of least motion, not a "node".
+    assert!(v["damped"][0]["node_m"].is_null() && num(&v["damped"][0]["least_motion_m"]) < 0.0);
+}
+
+#[test]
+fn near_dynamic_index_one_the_body_modes_are_named_by_their_ends() {
+    let v = json(&["half-car", "modal", "--json", "--iy", "870"]);
+    let names: Vec<&str> = v["undamped"].as_array().expect("array").iter().filter_map(|m| m["mode"].as_str()).collect();
+    assert_eq!(names, ["front_end", "rear_end", "rear_wheel_hop", "front_wheel_hop"]);
+    let fr = &v["flat_ride"];
+    assert_eq!(fr["body_modes"], serde_json::json!(["front_end", "rear_end"]));
+    assert!((num(&fr["centre_product_m2"]) + 870.0 / 420.0).abs() < 1e-12);
+    let (_, table, _) = qcar(&["half-car", "modal", "--iy", "870"]);
+    assert!(table.contains("named by the end that moves") && table.contains("front-end motion 1.057 Hz"), "{table}");
+    // An exercise asking for this car's bounce says why there is none.
+    let (code, _, err) = qcar(&["exercise", "--model", "half-car", "--ask", "bounce-hz", "--iy", "870"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("front-end and rear-end"), "{err}");
 }
 
 #[test]
@@ -219,4 +237,50 @@ fn an_undamped_cars_damping_ratios_print_as_zero_not_minus_zero() {
     let (code, out, _) = qcar(&[&args[..], &["--ct-front", "0", "--ct-rear", "0"]].concat());
     assert_eq!(code, 0);
     assert!(!out.contains("-0.00000") && out.contains(" 0.00000"), "{out}");
+}
+
+#[test]
+fn a_law_on_each_axle_is_checked_on_the_coupled_car() {
+    let v = json(&["half-car", "bump", "--control", "groundhook-ideal", "--c-ground", "20000", "--json"]);
+    let cl = &v["control"]["closed_loop"];
+    assert_eq!(cl["stable"], false);
+    assert!(num(&cl["max_real_per_s"]) > 0.3, "{cl}");
+    assert_eq!(cl["poles"].as_array().map(Vec::len), Some(8), "the four-degree-of-freedom car's eight poles");
+    let (_, table, _) = qcar(&["half-car", "bump", "--control", "groundhook-ideal", "--c-ground", "20000"]);
+    assert!(table.contains("closed loop UNSTABLE"), "{table}");
+    let sky = json(&["half-car", "bump", "--control", "skyhook-ideal", "--json"]);
+    assert_eq!(sky["control"]["closed_loop"]["stable"], true);
+    // A semi-active damper has no linear closed loop, and says none.
+    let semi = json(&["half-car", "bump", "--control", "skyhook", "--json"]);
+    assert!(semi["control"]["closed_loop"].is_null());
+}
+
+#[test]
+fn sweep_runs_the_bump_at_each_speed_and_marks_the_null_speeds() {
+    let v = json(&["half-car", "sweep", "--from", "3", "--to", "9", "--points", "7", "--json"]);
+    let s = &v["sweep"];
+    let speeds: Vec<f64> = s["points"].as_array().expect("points").iter().map(|p| num(&p["speed_m_per_s"])).collect();
+    assert_eq!(speeds, [3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    // Jazar's car: the bounce null 2·L·f_b = 6.389 m/s and the pitch null L·f_p = 4.200 m/s in range.
+    let (fb, fp) = (num(&s["body_hz"][0]), num(&s["body_hz"][1]));
+    assert!((num(&s["bounce_null_speeds_m_per_s"][0]) - 2.0 * 2.87 * fb).abs() < 1e-12);
+    assert!((num(&s["pitch_null_speeds_m_per_s"][0]) - 2.87 * fp).abs() < 1e-12);
+    // Each speed's peaks are the bump test's at that speed.
+    let at5 =
+        json(&["half-car", "bump", "--speed", "5", "--duration", &format!("{}", (2.87 + 1.95) / 5.0 + 3.0), "--json"]);
+    assert_eq!(num(&s["points"][2]["peak_pitch_accel_rad_s2"]), num(&at5["metrics"]["peak_pitch_accel_rad_s2"]));
+    let (_, table, _) = qcar(&["half-car", "sweep", "--points", "3"]);
+    assert!(table.contains("bounce V = 2·L·f_b/(2k + 1)") && table.contains("6.389 m/s (23.0 km/h)"), "{table}");
+    let csv = qcar(&["half-car", "sweep", "--points", "3", "--csv"]).1;
+    assert_eq!(csv.lines().count(), 4);
+    for (args, says) in [
+        (vec!["half-car", "sweep", "--from", "30", "--to", "10"], "must be below --to"),
+        (vec!["half-car", "sweep", "--to", "900"], "--to: "),
+        (vec!["half-car", "sweep", "--points", "1"], "allowed 2 to 200"),
+        (vec!["half-car", "sweep", "--speed", "3"], "--speed"),
+    ] {
+        let (code, _, err) = qcar(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
 }

@@ -82,6 +82,20 @@ const WHEEL_Y: f64 = 0.35;
 const BODY_Y: f64 = 1.0;
 const HUB_H: f64 = 0.08;
 const BODY_H: f64 = 0.1;
+/// A centre of oscillation up to this far from the CG widens the picture to be drawn where it
+/// is, m; one farther out (a nearly pure heave) is an arrow at the picture's edge with its
+/// distance.
+pub const NODE_DRAWN_WITHIN_M: f64 = 8.0;
+
+/// The picture's horizontal extent, m: the car and 0.7 m of road either side, widened to a
+/// centre of oscillation `node` (and 0.4 m beyond it) within [`NODE_DRAWN_WITHIN_M`].
+pub fn x_extent((a, b): (f64, f64), node: Option<f64>) -> (f64, f64) {
+    let (lo, hi) = (-b - 0.7, a + 0.7);
+    match node.filter(|x| x.is_finite() && x.abs() <= NODE_DRAWN_WITHIN_M) {
+        Some(x) => (lo.min(x - 0.4), hi.max(x + 0.4)),
+        None => (lo, hi),
+    }
+}
 
 /// Draws the schematic filling `root`; `scale` is the device pixel ratio.
 pub fn draw_half_car<DB: DrawingBackend>(
@@ -93,9 +107,10 @@ pub fn draw_half_car<DB: DrawingBackend>(
     let (w_px, h_px) = root.dim_in_pixel();
     let aspect = (w_px as f64 / h_px.max(1) as f64).max(0.3);
     let (a, b) = f.levers_m;
-    // The car and half a metre of road either side, same scale both ways: the taller of what
-    // the car's length and the layout's height need.
-    let (x_lo, x_hi) = (-b - 0.7, a + 0.7);
+    // The car and some road either side (and its centre of oscillation), same scale both
+    // ways: the taller of what the length and the layout's height need.
+    let node = f.node_x_m.filter(|x| x.is_finite());
+    let (x_lo, x_hi) = x_extent((a, b), node);
     let y_lo = -0.35;
     let y_span = ((x_hi - x_lo) / aspect).max(1.75);
     let x_mid = 0.5 * (x_lo + x_hi);
@@ -148,16 +163,34 @@ pub fn draw_half_car<DB: DrawingBackend>(
         PALETTE[0].mix(0.85).filled(),
     )))?;
     cc.draw_series(std::iter::once(Circle::new((0.0, body_y(0.0)), (4.0 * scale) as u32, WHITE.filled())))?;
-    // The centre of oscillation: a mark under the body where it stays still (beyond the picture,
-    // at its edge with the distance said in the text).
-    let node = f.node_x_m.filter(|x| x.is_finite());
+    // The centre of oscillation, where it is: under the body, or beyond it on the body's line
+    // drawn on (thin) to it, marked at the body's static height where that line passes; one
+    // beyond the picture is an arrow at its edge, its distance said in the text.
+    let (edge_lo, edge_hi) = (x_mid - half_w + 0.1, x_mid + half_w - 0.1);
     if let Some(x) = node {
-        let shown = x.clamp(x_mid - half_w + 0.1, x_mid + half_w - 0.1);
-        let y = body_y(shown) - BODY_H - 0.06;
-        cc.draw_series(std::iter::once(Polygon::new(
-            vec![(shown, y + 0.05), (shown - 0.06, y - 0.05), (shown + 0.06, y - 0.05)],
-            BLACK.filled(),
-        )))?;
+        let mark = |cc: &mut ChartContext<DB, _>, x: f64, y: f64| {
+            cc.draw_series(std::iter::once(Polygon::new(
+                vec![(x, y + 0.05), (x - 0.06, y - 0.05), (x + 0.06, y - 0.05)],
+                BLACK.filled(),
+            )))
+            .map(|_| ())
+        };
+        if (x0..=x1).contains(&x) {
+            mark(&mut cc, x, body_y(x) - BODY_H - 0.06)?;
+        } else if (edge_lo..=edge_hi).contains(&x) {
+            let end = if x < x0 { x0 } else { x1 };
+            let thin = RGBColor(120, 120, 120).stroke_width((scale as u32).max(1));
+            cc.draw_series(std::iter::once(PathElement::new(vec![(end, body_y(end)), (x, body_y(x))], thin)))?;
+            mark(&mut cc, x, body_y(x) - 0.08)?;
+        } else {
+            // An arrow at the edge pointing out to it.
+            let (tip, back) = if x < 0.0 { (edge_lo, edge_lo + 0.25) } else { (edge_hi, edge_hi - 0.25) };
+            let y = BODY_Y - BODY_H - 0.1;
+            cc.draw_series(std::iter::once(Polygon::new(
+                vec![(tip, y), (back, y + 0.06), (back, y - 0.06)],
+                BLACK.filled(),
+            )))?;
+        }
     }
 
     let size = 12.0 * scale;
@@ -171,7 +204,12 @@ pub fn draw_half_car<DB: DrawingBackend>(
     ];
     if let Some(x) = node {
         let side = if x >= 0.0 { "ahead of" } else { "behind" };
-        lines.push(format!("▲ centre of oscillation {} m {side} the CG", format_sig(x.abs(), 3)));
+        let (glyph, beyond) = match (x.abs() <= NODE_DRAWN_WITHIN_M, x >= 0.0) {
+            (true, _) => ("▲", ""),
+            (false, true) => ("▶", ", beyond the picture"),
+            (false, false) => ("◀", ", beyond the picture"),
+        };
+        lines.push(format!("{glyph} centre of oscillation {} m {side} the CG{beyond}", format_sig(x.abs(), 3)));
     }
     for (i, wheel) in f.view.wheels.into_iter().enumerate() {
         if !f.in_contact[i] {
@@ -238,6 +276,33 @@ mod tests {
         // The picture's right side up is the body's left side down: roll −20 mrad.
         assert!(svg.contains("roll -20.0 mrad (left side up +)"), "{svg}");
         assert!(svg.contains("right wheel airborne") && svg.contains("heave at the rear axle"));
+    }
+
+    #[test]
+    fn a_centre_outside_the_wheelbase_is_drawn_where_it_is() {
+        // A lecturer's note: Jazar's bounce centre, 3.94 m behind the CG, was drawn at ~2.07 m,
+        // clamped to the picture's edge. The picture now reaches it; one past 8 m is an arrow.
+        let levers = (1.47, 1.4);
+        let (lo, hi) = x_extent(levers, Some(-3.94));
+        assert!(lo < -3.94 - 0.3 && hi >= 1.47 + 0.7, "{lo}..{hi}");
+        assert_eq!(x_extent(levers, Some(0.33)), (-1.4 - 0.7, 1.47 + 0.7), "a centre on the body keeps the view");
+        assert_eq!(x_extent(levers, Some(-40.0)), x_extent(levers, None));
+        let text = |node: f64| {
+            let mut svg = String::new();
+            let f = HalfCarFrame { node_x_m: Some(node), levers_m: levers, ..frame(0.02) };
+            {
+                let root = SVGBackend::with_string(&mut svg, (600, 300)).into_drawing_area();
+                draw_half_car(&root, &f, 1.0).expect("draws");
+                root.present().expect("presents");
+            }
+            svg
+        };
+        let near = text(-3.94);
+        assert!(near.contains("▲ centre of oscillation 3.94 m behind the CG") && !near.contains("beyond the picture"));
+        assert!(text(-40.0).contains("◀ centre of oscillation 40.0 m behind the CG, beyond the picture"));
+        // Drawn on the body's line carried on past its end: one more path than a centre on it.
+        let paths = |svg: &str| svg.matches("<polyline").count();
+        assert_eq!(paths(&text(-3.94)), paths(&text(0.33)) + 1);
     }
 
     #[test]

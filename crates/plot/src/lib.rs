@@ -20,10 +20,12 @@ pub mod half_car_frame;
 mod labels;
 mod legend;
 pub mod modes;
+pub mod poles;
 pub mod profile;
 pub mod quarter_car;
 pub mod seat;
 pub mod seat_frame;
+pub mod speed_sweep;
 pub mod ticks;
 pub mod traces;
 pub mod tradeoff;
@@ -41,9 +43,11 @@ pub use frf::{FreqMark, FreqUnit, FrfView, curves_chart, frf_chart, report_view_
 pub use half_car::{HalfCarBumpChart, half_car_bump_chart, half_car_bump_chart_with};
 pub use half_car_frame::{FrameView, HalfCarFrame, draw_half_car};
 pub use modes::draw_modes;
+pub use poles::pole_chart;
 pub use profile::{iri_segments_chart, profile_chart};
 pub use quarter_car::{CarFrame, draw_quarter_car, exaggeration};
 pub use seat_frame::{SeatFrame, draw_seat_car};
+pub use speed_sweep::speed_sweep_chart;
 pub use traces::{RunView, Trace, TraceChart, TraceLine, chart_of, decimate, model_chart, trace_chart};
 pub use tradeoff::tradeoff_chart;
 

@@ -56,7 +56,7 @@ pub const BUMP_PARAMS: [ParamSpec; 4] = [
         key: "length",
         field: "length_m",
         label: "Bump length",
-        symbol: "L",
+        symbol: "ℓ",
         unit: "m",
         min: 0.05,
         max: 20.0,

@@ -57,6 +57,7 @@ pub fn control_json(
         v["rms_control_force_n"] = json!(r.control_force_n);
         v["mean_power_w"] = json!(r.mean_power_w);
         v["power_share"] = json!(r.power_share);
+        v["positive_power_w"] = json!(r.positive_power_w);
     }
     Ok(v)
 }
@@ -92,8 +93,40 @@ pub fn controlled_frf_json(
     if control.is_active() {
         v["control"] = control_json(&lin, control, None)?;
         v["closed_loop"] = json!(crate::control::stability::closed_loop(&lin, control)?);
+        v["passive_closed_loop"] =
+            json!(crate::control::stability::closed_loop(&lin, &crate::control::Control::passive())?);
+        v["locus"] = json!(crate::control::stability::locus(&lin, control, crate::control::stability::LOCUS_POINTS));
     }
     Ok(v)
+}
+
+/// The pole plot's data as CSV (the control page's download): one row a pole on or above the
+/// real axis, `design` the passive car, the law or its locus (`branch` and the swept `value`).
+pub fn poles_csv(car: &QuarterCar, control: &crate::control::Control) -> Result<String, crate::SimError> {
+    use crate::control::stability::{LOCUS_POINTS, closed_loop, locus};
+    use std::fmt::Write;
+    let lin = crate::quarter_car::LinearModel::from_car(car);
+    let mut s = String::from("design,branch,swept,value,re_per_s,im_rad_s\n");
+    let mut rows =
+        |design: &str, branch: &str, swept: &str, value: Option<f64>, poles: &mut dyn Iterator<Item = (f64, f64)>| {
+            let value = value.map_or(String::new(), |v| v.to_string());
+            for (re, im) in poles.filter(|p| p.1 >= 0.0) {
+                let _ = writeln!(s, "{design},{branch},{swept},{value},{re},{im}");
+            }
+        };
+    let passive = closed_loop(&lin, &crate::control::Control::passive())?;
+    rows("passive", "", "", None, &mut passive.poles.iter().copied());
+    if control.is_active() {
+        rows(control.law.key(), "", "", None, &mut closed_loop(&lin, control)?.poles.iter().copied());
+        if let Some(l) = locus(&lin, control, LOCUS_POINTS) {
+            for (i, b) in l.branches.iter().enumerate() {
+                for (k, p) in b.poles.iter().enumerate() {
+                    rows("locus", &i.to_string(), l.swept, Some(l.values[b.first + k]), &mut std::iter::once(*p));
+                }
+            }
+        }
+    }
+    Ok(s)
 }
 
 /// The car's ride on a random road under `control` as JSON (`qcar random [--control LAW]

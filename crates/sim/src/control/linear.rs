@@ -121,6 +121,18 @@ pub struct ControlRide {
     /// The share of time u·v > 0, when the force needs power (a damper, semi-active or not,
     /// cannot give it): 1/2 + arcsin(ρ)/π for Gaussian u and v with correlation ρ.
     pub power_share: f64,
+    /// The mean power an actuator that cannot regenerate must supply, E[max(u·v, 0)], W:
+    /// [`positive_power`] of the Gaussian u and v (E[u·v] < 0 hides it).
+    pub positive_power_w: f64,
+}
+
+/// E[max(u·v, 0)] of zero-mean jointly Gaussian u, v with RMS values σu, σv and correlation ρ:
+/// σu·σv·(ρ/2 + (√(1 − ρ²) + ρ·arcsin ρ)/π), the half of E[u·v] + E[|u·v|] (E[|XY|] of unit
+/// normals, 2(√(1 − ρ²) + ρ·arcsin ρ)/π: Nabeya, *Ann. Inst. Statist. Math.* 3 (1951)).
+pub fn positive_power(sigma_u: f64, sigma_v: f64, rho: f64) -> f64 {
+    let rho = rho.clamp(-1.0, 1.0);
+    let abs = 2.0 * ((1.0 - rho * rho).sqrt() + rho * rho.asin()) / std::f64::consts::PI;
+    (sigma_u * sigma_v * 0.5 * (rho + abs)).max(0.0)
 }
 
 /// The ride of the controlled car `sys` ([`system`]) on a class-`class` road at V m/s.
@@ -138,6 +150,7 @@ pub fn ride_of(lin: &LinearModel, sys: &LinearSystem<2, 1>, class: RoadClass, sp
         control_force_n: force_rms,
         mean_power_w: cov,
         power_share: if force_rms > 0.0 { 0.5 + rho.asin() / std::f64::consts::PI } else { 0.0 },
+        positive_power_w: positive_power(force_rms, vel_rms, rho),
     }
 }
 
@@ -309,5 +322,38 @@ mod tests {
         let v2 = r.rms.damper_velocity_m_s.powi(2);
         assert!((r.mean_power_w + c * v2).abs() < 1e-9 * c * v2, "{} vs {}", r.mean_power_w, -c * v2);
         assert!(r.power_share.abs() < 1e-12, "a damper never needs power: {}", r.power_share);
+        assert!(r.positive_power_w.abs() < 1e-9 * c * v2, "nor any positive power: {}", r.positive_power_w);
+    }
+
+    #[test]
+    fn the_positive_power_is_the_gaussian_mean_of_max_uv_0() {
+        // Against the bivariate normal density integrated numerically (an independent check of
+        // the closed form), at correlations from −0.95 to 0.95, σu = 3, σv = 0.5.
+        let (su, sv) = (3.0, 0.5);
+        for rho in [-0.95, -0.5, 0.0, 0.3, 0.8, 0.95] {
+            let (n, half) = (1200, 8.0);
+            let h = 2.0 * half / n as f64;
+            let norm = 1.0 / (2.0 * std::f64::consts::PI * (1.0f64 - rho * rho).sqrt());
+            let mut sum = 0.0;
+            for i in 0..n {
+                let x = -half + (i as f64 + 0.5) * h;
+                for j in 0..n {
+                    let y = -half + (j as f64 + 0.5) * h;
+                    let q = (x * x - 2.0 * rho * x * y + y * y) / (1.0 - rho * rho);
+                    sum += (x * y).max(0.0) * norm * (-0.5 * q).exp();
+                }
+            }
+            let numeric = su * sv * sum * h * h;
+            let closed = positive_power(su, sv, rho);
+            assert!((closed - numeric).abs() < 1e-5 * su * sv, "ρ {rho}: {closed} vs {numeric}");
+        }
+        // Its ends: never any at ρ = −1 (a damper), all of E[u·v] at ρ = 1, σuσv/π at ρ = 0.
+        assert_eq!(positive_power(su, sv, -1.0), 0.0);
+        assert!((positive_power(su, sv, 1.0) - su * sv).abs() < 1e-12);
+        assert!((positive_power(su, sv, 0.0) - su * sv / std::f64::consts::PI).abs() < 1e-12);
+        // The ideal skyhook dissipates on average yet needs power: E[max(u·v, 0)] > 0 > E[u·v].
+        let l = car(200.0);
+        let sky = ride(&l, &Control::with_law(Law::SkyhookIdeal), RoadClass::C, 20.0).expect("ride");
+        assert!(sky.mean_power_w < 0.0 && sky.positive_power_w > 0.0, "{sky:?}");
     }
 }

@@ -27,6 +27,10 @@ use super::{Control, ControlForce, ControlParam};
 use crate::error::SimError;
 use crate::quarter_car::LinearModel;
 
+/// What the full-state law needs that a car cannot measure (said beside the gains).
+pub const ESTIMATOR_NOTE: &str = "The law feeds back the tire's deflection zu − z0, which no sensor measures (the road under a rolling tire): \
+     a car runs it through an estimator (a Kalman filter on the travel and the accelerations), and does less than these full-state figures, its bound.";
+
 /// The LQR design: gains, the Riccati solution's quality and the closed loop.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LqrDesign {

@@ -420,4 +420,15 @@ mod tests {
         assert!(c.set(ControlParam::HybridAlpha, f64::NAN).is_err());
         assert!(c.validate().is_ok());
     }
+
+    #[test]
+    fn the_skyhook_help_states_its_default_against_the_report_cars_critical_damping() {
+        // The lecturer's figure: 2500 is 0.57 of 2·√(Ks·Ms) = 4382 N·s/m (the help once said 0.3).
+        let car = crate::quarter_car::QuarterCar::report_car();
+        let critical = 2.0 * (car.spring_rate_n_per_m * car.sprung_mass_kg).sqrt();
+        let spec = ControlParam::CSky.spec();
+        let ratio = spec.default / critical;
+        assert!(spec.help.contains(&format!("{critical:.0}")), "{critical}");
+        assert!(spec.help.contains(&format!("{ratio:.2} of")), "{ratio}");
+    }
 }

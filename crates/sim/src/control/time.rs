@@ -252,6 +252,35 @@ mod tests {
     }
 
     #[test]
+    fn the_clipped_skyhook_against_the_ideal_force_it_tracks_like_for_like() {
+        // A lecturer's point: the ideal skyhook keeps the car's damper (Cs + c_sky·żs), the
+        // clipped one replaces it, so "its clipped version does less" was not like for like
+        // (report car, class C, 36 km/h, seed 1: clipped Wk 0.595 against 0.604). Like for like
+        // the ideal law asks the force −c_sky·żs alone (the car without its damper), which the
+        // clipped damper gives wherever a damper can: it does less for comfort (0.595 against
+        // 0.550 m/s²), and its floor c_min, which damps the wheel, holds the road better
+        // (748 against 1068 N). The figures as docs/model.md prints them, to their digits.
+        let car = QuarterCar::report_car();
+        let road = (crate::iso8608::RoadClass::C, 1, 10.0, 25.0);
+        let run = |car: &QuarterCar, law: Law| {
+            let a = actuator(car, &Control::with_law(law), FORCE_LIMIT.default).expect("a law");
+            random_road_run(car, &a, road, &mut |_| {}).expect("runs").rms
+        };
+        let aw = |r: &crate::random_road::TimeDomainRms| r.shocks.weighted_rms_m_s2;
+        let clipped = run(&car, Law::Skyhook);
+        let beside_the_damper = run(&car, Law::SkyhookIdeal);
+        let alone = run(
+            &QuarterCar { compression_damping_n_s_per_m: 0.0, rebound_damping_n_s_per_m: 0.0, ..car },
+            Law::SkyhookIdeal,
+        );
+        let near = |x: f64, printed: f64, unit: f64| (x - printed).abs() <= 0.5 * unit;
+        assert!(near(aw(&clipped), 0.595, 1e-3) && near(aw(&beside_the_damper), 0.604, 1e-3));
+        assert!(near(aw(&alone), 0.550, 1e-3), "{}", aw(&alone));
+        assert!(aw(&clipped) > aw(&alone), "like for like, the clipped damper does less for comfort");
+        assert!(near(clipped.dynamic_tire_load_n, 748.0, 1.0) && near(alone.dynamic_tire_load_n, 1068.0, 1.0));
+    }
+
+    #[test]
     fn on_a_gentle_random_road_the_controlled_run_is_the_controlled_linear_car() {
         // A symmetric damper and a smooth class-A road: the tire stays on, the model is linear,
         // and the measured RMS is the controlled car's linear expectation on the same road

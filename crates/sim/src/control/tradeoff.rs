@@ -98,16 +98,27 @@ pub fn fronts(lin: &LinearModel, control: &Control, class: RoadClass, speed_m_pe
     let passive = log_sweep(DAMPER_SWEEP_N_S_PER_M, n)
         .map(|cs| (cs, point(&LinearModel { damping_n_s_per_m: cs, ..*lin }, &Control::passive(), cs)))
         .collect();
-    let sweep = |law: Law, p: ControlParam, values: Vec<f64>| {
+    let sweep = |law: Law| {
+        let (p, values) = swept(law, n).expect("a linear law sweeps a coefficient");
         front(law, p.spec().key, values.into_iter().map(|v| (v, point(lin, &with(law, Some(p), v), v))).collect())
     };
-    vec![
-        front(Law::Passive, "cs", passive),
-        sweep(Law::SkyhookIdeal, ControlParam::CSky, log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, n).collect()),
-        sweep(Law::GroundhookIdeal, ControlParam::CGround, log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, n).collect()),
-        sweep(Law::HybridIdeal, ControlParam::HybridAlpha, (0..n).map(|i| i as f64 / (n - 1) as f64).collect()),
-        sweep(Law::Lqr, ControlParam::LqrTireWeight, log_sweep(LQR_TIRE_SWEEP, n).collect()),
-    ]
+    let mut fronts = vec![front(Law::Passive, "cs", passive)];
+    fronts.extend(Law::LINEAR.into_iter().filter(|l| *l != Law::Passive).map(sweep));
+    fronts
+}
+
+/// The coefficient a linear law's front sweeps and its `n` values (2 to 100): c_sky and
+/// c_ground log-spaced over [`SKY_GROUND_SWEEP_N_S_PER_M`], α evenly over 0–1, q_tire
+/// log-spaced over [`LQR_TIRE_SWEEP`]; `None` for the passive car and the semi-active laws.
+pub fn swept(law: Law, n: usize) -> Option<(ControlParam, Vec<f64>)> {
+    let n = n.clamp(2, 100);
+    Some(match law {
+        Law::SkyhookIdeal => (ControlParam::CSky, log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, n).collect()),
+        Law::GroundhookIdeal => (ControlParam::CGround, log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, n).collect()),
+        Law::HybridIdeal => (ControlParam::HybridAlpha, (0..n).map(|i| i as f64 / (n - 1) as f64).collect()),
+        Law::Lqr => (ControlParam::LqrTireWeight, log_sweep(LQR_TIRE_SWEEP, n).collect()),
+        Law::Passive | Law::Skyhook | Law::Groundhook | Law::SkyhookOnOff | Law::Add => return None,
+    })
 }
 
 #[cfg(test)]
@@ -190,5 +201,16 @@ mod tests {
             (sweep[0].weighted_sprung_accel_m_s2 - 0.73).abs() < 0.005
                 && (sweep[59].weighted_sprung_accel_m_s2 - 0.41).abs() < 0.005
         );
+        // Groundhook moves left: its tire ratio falls 0.226 → 0.194 (near c_ground ≈ 940 N·s/m),
+        // then turns back right as its body mode loses damping toward the instability at 4.45 kN·s/m.
+        let ground = &f[2].points;
+        let (best, at) = ground
+            .iter()
+            .zip(log_sweep(SKY_GROUND_SWEEP_N_S_PER_M, 60))
+            .map(|(p, c)| (p.dynamic_tire_load_ratio, c))
+            .fold((f64::INFINITY, 0.0), |a, b| if b.0 < a.0 { b } else { a });
+        assert!((ground[0].dynamic_tire_load_ratio - 0.226).abs() < 5e-4 && (best - 0.194).abs() < 5e-4, "{best}");
+        assert!((900.0..1000.0).contains(&at), "{at}");
+        assert!(ground[ground.len() - 1].dynamic_tire_load_ratio > 1.0);
     }
 }

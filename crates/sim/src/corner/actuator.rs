@@ -163,8 +163,11 @@ impl SemiActiveDamper {
     /// skyhook's band as the solver holds it (`None`: the state's), and `rebound` whether v > 0
     /// as it holds it.
     ///
-    /// The clipped laws are continuous in the state (at v → 0 the ideal ratio runs to c_max, and
-    /// c·v to 0 from both sides; at żs → 0 it runs to c_min): no switch to locate, only kinks.
+    /// The clipped laws' *forces* are continuous in the state, not their coefficients: with
+    /// żs ≠ 0 the clipped skyhook's c jumps from c_max (the ideal ratio c_sky·żs/v running to
+    /// +∞ as v → 0 on the side where it is asked) to c_min (where it is not) as v crosses 0, but
+    /// c·v is 0 from both sides; as żs → 0 the coefficient runs to c_min continuously. So a run has
+    /// kinks, no jump of force, and no switch to locate.
     ///
     /// The switching laws slide (Filippov): with c_eq = body_n/v, the coefficient that makes
     /// z̈s = 0, z̈s = (c_eq − c)·v/Ms. **ADD** asks c_max while z̈s·v > 0, i.e. while c_eq > c_max
@@ -252,5 +255,34 @@ impl Actuator {
                 (-c * v, c)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_clipped_skyhooks_coefficient_jumps_across_v_0_while_its_force_does_not() {
+        // A lecturer's correction: "both semi-active coefficients are continuous" was false.
+        let d = SemiActiveDamper {
+            law: SemiActiveLaw::Skyhook,
+            gain_n_s_per_m: 2_500.0,
+            c_min_n_s_per_m: 300.0,
+            c_max_n_s_per_m: 4_000.0,
+        };
+        // żs = 0.2 m/s; v = żs − żu just above and just below 0.
+        let at = |v: f64| {
+            let y = [0.0, 0.0, 0.2, 0.2 - v];
+            let c = d.coefficient(&y, 0.0, 250.0, None, v > 0.0);
+            (c, c * v)
+        };
+        let (above, below) = (at(1e-9), at(-1e-9));
+        assert_eq!((above.0, below.0), (4_000.0, 300.0), "c jumps from c_max to c_min");
+        assert!(above.1.abs() < 1e-5 && below.1.abs() < 1e-5, "the force c·v is 0 from both sides");
+        // As żs → 0 (v fixed) the coefficient runs to c_min continuously.
+        let y = |zs_dot: f64| [0.0, 0.0, zs_dot, zs_dot - 0.1];
+        let cs: Vec<f64> = [0.1, 0.05, 1e-5].iter().map(|&z| d.coefficient(&y(z), 0.0, 250.0, None, true)).collect();
+        assert!(cs[0] > cs[1] && cs[1] > cs[2] && (cs[2] - 300.0).abs() < 1.0, "{cs:?}");
     }
 }

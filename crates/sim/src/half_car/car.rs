@@ -457,6 +457,23 @@ mod tests {
     }
 
     #[test]
+    fn one_meaning_per_symbol_on_the_half_cars_page() {
+        // A lecturer's note: L was the wheelbase and the bump's length on one page. Every row
+        // the half car's page shows (the car's and the bump's) has its own symbol, none of them
+        // the wheelbase's L = a + b nor ISO 2631-1's MTVV window τ.
+        let mut symbols: Vec<&str> = half_car_params().iter().map(|(_, s)| s.symbol).collect();
+        symbols.extend(crate::bump_test::BUMP_PARAMS.iter().map(|s| s.symbol));
+        symbols.push(super::super::linear::SEAT_POSITION.symbol);
+        for reserved in ["L", "τ"] {
+            assert!(!symbols.contains(&reserved), "{reserved} is a parameter's symbol: {symbols:?}");
+        }
+        let n = symbols.len();
+        symbols.sort_unstable();
+        symbols.dedup();
+        assert_eq!(symbols.len(), n, "a symbol names two rows");
+    }
+
+    #[test]
     fn static_loads_share_the_body_by_the_levers() {
         let car = HalfCar::default();
         let total = car.static_tire_load_n(Axle::Front) + car.static_tire_load_n(Axle::Rear);

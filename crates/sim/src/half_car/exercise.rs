@@ -75,7 +75,20 @@ fn modes_of(car: &HalfCar) -> super::HalfCarModes {
 }
 
 fn undamped(car: &HalfCar, mode: HalfCarMode) -> Result<super::HalfCarUndamped, String> {
-    modes_of(car).undamped.into_iter().find(|m| m.mode == mode).ok_or_else(|| format!("no {} mode", mode.label()))
+    let modes = modes_of(car).undamped;
+    let ends = modes.iter().any(|m| m.mode == HalfCarMode::FrontEnd);
+    modes.into_iter().find(|m| m.mode == mode).ok_or_else(|| {
+        if ends {
+            format!(
+                "no {} mode: this car's body modes are the front-end and rear-end motions (its centres of oscillation \
+                 within a factor {} of each other's distance from the CG, near dynamic index 1)",
+                mode.label(),
+                super::modal::END_MOTION_RATIO
+            )
+        } else {
+            format!("no {} mode", mode.label())
+        }
+    })
 }
 
 impl Quantity<HalfCar> for HcQuantity {

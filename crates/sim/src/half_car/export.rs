@@ -44,7 +44,7 @@ pub fn modal_json(car: &HalfCar, modes: &HalfCarModes, flat: &FlatRide) -> Value
                 "zeta": m.zeta,
                 "eigenvalue_re": m.eigenvalue_re,
                 "eigenvalue_im": m.eigenvalue_im,
-                "node_m": m.node_m,
+                "least_motion_m": m.least_motion_m,
                 "shape_mag": m.shape_mag,
                 "shape_phase_deg": m.shape_phase_deg,
             })
@@ -98,6 +98,12 @@ pub fn bump_json(input: &HalfCarBumpInput, r: &HalfCarResponse, traces: &Traces)
 /// The random-road ride (`qcar half-car random --json`).
 pub fn random_json(car: &HalfCar, r: &HalfCarSpectralRms, td: Option<&HalfCarTimeDomain>) -> Value {
     crate::export::random_json(car, (r.class, r.speed_m_per_s), r, td)
+}
+
+/// The speed sweep (`qcar half-car sweep --json`): the car, the bump, and each speed's run
+/// with the null speeds ([`super::speed_sweep`]).
+pub fn sweep_json(input: &super::HalfCarBumpInput, sweep: &super::speed_sweep::SpeedSweep) -> Value {
+    json!({"parameters": parameters_json(&input.car), "road": input.road, "start": input.start, "sweep": sweep})
 }
 
 #[cfg(test)]

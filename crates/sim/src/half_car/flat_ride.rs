@@ -14,14 +14,16 @@
 //! Olley's rules, as T. D. Gillespie, *Fundamentals of Vehicle Dynamics* (SAE 1992, ch. 5)
 //! gives them from M. Olley's work of the 1930s: the front's ride frequency lower than the
 //! rear's (about 30 % lower rate), so that the rear, which meets a bump L/V later, catches up
-//! and the body bounces rather than pitches; the bounce and pitch frequencies close (bounce
-//! under 1.2 × pitch); neither above about 1.3 Hz. (His fourth, roll near pitch and bounce, has
+//! and the body bounces rather than pitches; the bounce and pitch frequencies close (Gillespie:
+//! bounce under 1.2 × pitch; checked both ways, the higher under 1.2 × the lower); neither above
+//! about 1.3 Hz. (His fourth, roll near pitch and bounce, has
 //! no place in the pitch plane.)
 
 use serde::Serialize;
 
 use super::car::Axle;
 use super::car::HalfCar;
+use super::modal::{HalfCarMode, body_mode_names};
 
 /// The two body-only modes of a body on two springs: (ω rad/s, centre ahead of the CG m or
 /// `None` for pure heave), bounce first (the centre farther from the CG).
@@ -67,10 +69,15 @@ pub struct FlatRide {
     pub rear_ride_hz: f64,
     /// Iy/(M a b).
     pub dynamic_index: f64,
-    /// The body-only bounce and pitch frequencies, Hz, bounce first.
+    /// The body-only bounce and pitch frequencies, Hz, bounce first (the farther centre).
     pub body_hz: [f64; 2],
     /// Their centres of oscillation ahead of the CG, m (`None`: pure heave), bounce first.
     pub body_nodes_m: [Option<f64>; 2],
+    /// Their names ([`body_mode_names`]: bounce and pitch, or front-end and rear-end motion).
+    pub body_modes: [HalfCarMode; 2],
+    /// The centres' product x₁·x₂ = −Iy/M, m² (exactly, for the body alone): the two centres
+    /// lie on either side of the CG, straddling the radius of gyration √(Iy/M).
+    pub centre_product_m2: f64,
     /// Olley's rules, checked.
     pub olley: Vec<OlleyCheck>,
 }
@@ -87,6 +94,7 @@ pub fn flat_ride(car: &HalfCar) -> FlatRide {
     let (front_ride_hz, rear_ride_hz) = (ride_hz(Axle::Front, kf), ride_hz(Axle::Rear, kr));
     let modes = body_modes(car.mass_kg, car.pitch_inertia_kg_m2, (car.cg_to_front_m, car.cg_to_rear_m), (kf, kr));
     let body_hz = modes.map(|(w, _)| w / tau);
+    let close_ratio = body_hz[0].max(body_hz[1]) / body_hz[0].min(body_hz[1]);
     let olley = vec![
         OlleyCheck {
             rule: "front_softer",
@@ -99,11 +107,12 @@ pub fn flat_ride(car: &HalfCar) -> FlatRide {
         },
         OlleyCheck {
             rule: "bounce_near_pitch",
-            statement: "The bounce frequency is under 1.2 times the pitch frequency.",
-            value: body_hz[0] / body_hz[1],
+            statement: "The bounce and pitch frequencies are close: the higher under 1.2 times the lower.",
+            value: close_ratio,
             limit: BOUNCE_OVER_PITCH_MAX,
-            holds: body_hz[0] / body_hz[1] < BOUNCE_OVER_PITCH_MAX,
-            meaning: "Close frequencies keep the two motions from beating against each other after a bump.",
+            holds: close_ratio < BOUNCE_OVER_PITCH_MAX,
+            meaning: "Close frequencies keep the two motions from beating against each other after a bump \
+                      (Gillespie writes it one way, bounce under 1.2 × pitch; closeness asks it both ways).",
         },
         OlleyCheck {
             rule: "below_1_3_hz",
@@ -121,6 +130,8 @@ pub fn flat_ride(car: &HalfCar) -> FlatRide {
         dynamic_index: car.dynamic_index(),
         body_hz,
         body_nodes_m: modes.map(|(_, x)| x),
+        body_modes: body_mode_names(modes.map(|(_, x)| x)),
+        centre_product_m2: -car.pitch_inertia_kg_m2 / car.mass_kg,
         olley,
     }
 }
@@ -187,5 +198,57 @@ mod tests {
         let broken = flat_ride(&stiff_front);
         assert!(!broken.olley[0].holds && broken.olley[0].value > 1.0);
         assert!(!broken.olley[2].holds, "a 30 kN/m front is above 1.3 Hz");
+    }
+
+    #[test]
+    fn olleys_second_rule_asks_closeness_both_ways() {
+        // A lecturer's point: checked one way (bounce < 1.2 × pitch) Jazar's car (0.76) and Rao's
+        // (0.62) passed with their pitch 31 % and 61 % above their bounce. Both ways they fail.
+        let jazar = flat_ride(&HalfCar::default());
+        close(jazar.olley[1].value, jazar.body_hz[1] / jazar.body_hz[0], 1e-15, "pitch over bounce");
+        close_printed(jazar.olley[1].value, "1.315", "Jazar's pitch over bounce");
+        assert!(!jazar.olley[1].holds);
+        let [bounce, pitch] = body_modes(1000.0, 810.0, (1.0, 1.5), (18_000.0, 22_000.0));
+        assert!(pitch.0 / bounce.0 > 1.6, "Rao's car: {}", pitch.0 / bounce.0);
+        // A car whose frequencies are close either way keeps it: Jazar's with Iy 870 kg·m²
+        // (1.16), and one whose bounce is the higher (a stiffer car, Iy 1 300 kg·m²).
+        let near = flat_ride(&HalfCar { pitch_inertia_kg_m2: 870.0, ..HalfCar::default() });
+        assert!(near.olley[1].holds && near.olley[1].value > 1.0, "{}", near.olley[1].value);
+        let heavy = flat_ride(&HalfCar { pitch_inertia_kg_m2: 1_300.0, ..HalfCar::default() });
+        let (b, p) = (heavy.body_hz[0], heavy.body_hz[1]);
+        assert_eq!(heavy.olley[1].value, b.max(p) / b.min(p));
+    }
+
+    #[test]
+    fn near_dynamic_index_one_the_body_modes_are_the_front_and_rear_ends() {
+        // A lecturer's figures on Jazar's car: at Iy = 870 kg·m² (DI 1.006) the centres are
+        // −1.443 and +1.436 m, over the axles; between 870 and 900 kg·m² bounce and pitch (by the
+        // nearer centre) swapped and the one-way ratio jumped 0.862 → 1.161. Named by the ends
+        // that move, nothing swaps, and the both-ways ratio holds at 1.160–1.161.
+        let at = |iy: f64| flat_ride(&HalfCar { pitch_inertia_kg_m2: iy, ..HalfCar::default() });
+        let f = at(870.0);
+        let mut centres = f.body_nodes_m.map(|x| x.expect("centres"));
+        centres.sort_by(f64::total_cmp);
+        close_printed(centres[0], "-1.443", "behind");
+        close_printed(centres[1], "1.436", "ahead");
+        close(centres[0] * centres[1], f.centre_product_m2, 1e-12, "x1·x2 = −Iy/M");
+        close(f.centre_product_m2, -870.0 / 420.0, 1e-15, "−Iy/M");
+        for iy in [860.0, 870.0, 880.0, 890.0, 900.0] {
+            let f = at(iy);
+            let named =
+                |m: HalfCarMode| f.body_modes.iter().position(|n| *n == m).map(|i| (f.body_hz[i], f.body_nodes_m[i]));
+            let (front, rear) =
+                (named(HalfCarMode::FrontEnd).expect("front"), named(HalfCarMode::RearEnd).expect("rear"));
+            assert!(front.1.is_some_and(|x| x < 0.0) && rear.1.is_some_and(|x| x > 0.0), "Iy {iy}");
+            assert!(front.0 < rear.0, "Iy {iy}: the softer front moves at the lower frequency");
+            assert!((f.olley[1].value - 1.1605).abs() < 7e-4, "Iy {iy}: {}", f.olley[1].value);
+        }
+        // Far from DI 1 the names are bounce and pitch (Jazar's own 0.636).
+        assert_eq!(flat_ride(&HalfCar::default()).body_modes, [HalfCarMode::Bounce, HalfCarMode::Pitch]);
+        // The four-degree-of-freedom car names its modes by the same rule.
+        let car = HalfCar { pitch_inertia_kg_m2: 870.0, ..HalfCar::default() };
+        let names: Vec<HalfCarMode> =
+            crate::half_car::half_car_modes(&car).undamped.iter().map(|u| u.mode).filter(|m| m.is_body()).collect();
+        assert_eq!(names, [HalfCarMode::FrontEnd, HalfCarMode::RearEnd]);
     }
 }

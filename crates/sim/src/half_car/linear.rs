@@ -234,7 +234,102 @@ pub fn frf_system(car: &HalfCar, speed_m_per_s: f64, seat_m: f64) -> LinearSyste
     LinearSystem { m, c, k, b_disp, b_vel, delays_s: [0.0, car.wheelbase_m() / speed_m_per_s], outputs }
 }
 
+/// The closed loop of `control` on each axle, each axle's law designed for that axle's quarter
+/// car ([`HalfCar::axle_quarter_car`], as the time-domain runs put it): the coupled car's poles,
+/// each axle's force between its body point z ± lever·θ and its wheel. Stable on each axle's
+/// quarter car is not stable on the half car, which couples them through pitch; a semi-active
+/// law has no linear closed loop (an error naming it).
+pub fn controlled_closed_loop(
+    car: &HalfCar,
+    control: &crate::control::Control,
+) -> Result<crate::control::stability::ClosedLoop, crate::SimError> {
+    use crate::control::stability::{CornerRows, poles_of, with_corner_forces};
+    if control.law.is_semi_active() {
+        return Err(crate::SimError::Setting {
+            setting: "control",
+            value: control.law.key().to_string(),
+            reason: "a semi-active damper switches with the motion: it has no linear closed loop".into(),
+        });
+    }
+    let mut sys = frf_system(car, 1.0, 0.0);
+    let mut corners = Vec::new();
+    for axle in Axle::ALL {
+        let lin = crate::quarter_car::LinearModel::from_car(&car.axle_quarter_car(axle));
+        let lever = match axle {
+            Axle::Front => car.cg_to_front_m,
+            Axle::Rear => -car.cg_to_rear_m,
+        };
+        let mut wheel_row = [0.0; 4];
+        wheel_row[wheel(axle).0] = 1.0;
+        corners.push((
+            CornerRows { body: [1.0, lever, 0.0, 0.0], wheel: wheel_row },
+            crate::control::linear::force(&lin, control)?,
+        ));
+    }
+    with_corner_forces(&mut sys, &corners);
+    Ok(poles_of(&sys))
+}
+
 /// The frequency response of every output at speed V with the seat `seat_m` ahead of the CG.
 pub fn frequency_response(car: &HalfCar, speed_m_per_s: f64, seat_m: f64, grid: &FrequencyGrid) -> Frf {
     crate::frf::frequency_response(&frf_system(car, speed_m_per_s, seat_m), grid)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::{Control, ControlParam, Law, stability};
+
+    fn sorted(mut p: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+        p.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+        p
+    }
+
+    #[test]
+    fn at_dynamic_index_one_the_controlled_half_car_is_its_two_controlled_quarter_cars() {
+        // DI = 1 decouples the axles: every linear law's half-car poles are its two axles'
+        // quarter cars' (each designed for its own), to rounding. The rear made stiffer so the
+        // axles differ.
+        let mut car = super::super::presets::half_car_preset("report-corners").expect("exists").input.car;
+        car.rear.spring_rate_n_per_m *= 1.3;
+        for law in Law::LINEAR {
+            let control = Control::with_law(law);
+            let half = controlled_closed_loop(&car, &control).expect("a linear law");
+            let mut quarters = Vec::new();
+            for axle in Axle::ALL {
+                let lin = crate::quarter_car::LinearModel::from_car(&car.axle_quarter_car(axle));
+                quarters.extend(stability::closed_loop(&lin, &control).expect("a law").poles);
+            }
+            let (h, q) = (sorted(half.poles), sorted(quarters));
+            assert_eq!(h.len(), q.len(), "{law:?}");
+            for (a, b) in h.iter().zip(&q) {
+                let scale = a.0.hypot(a.1).max(1.0);
+                assert!((a.0 - b.0).abs() + (a.1 - b.1).abs() < 1e-8 * scale, "{law:?}: {a:?} vs {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_check_is_the_coupled_cars_poles_not_its_axles() {
+        let car = HalfCar::default();
+        for law in Law::LINEAR {
+            assert!(controlled_closed_loop(&car, &Control::with_law(law)).expect("a law").stable, "{law:?}");
+        }
+        let mut strong = Control::with_law(Law::GroundhookIdeal);
+        // The coupled car's poles, not its axles': at c_ground 10 kN·s/m the rear's quarter car
+        // alone decays at −0.643 1/s, the half car's slowest pole at −0.955 1/s (pitch couples
+        // them); at 20 kN·s/m both go unstable.
+        let quarter = |c: &Control, axle: Axle| {
+            let lin = crate::quarter_car::LinearModel::from_car(&car.axle_quarter_car(axle));
+            stability::closed_loop(&lin, c).expect("a law").max_real_per_s
+        };
+        strong.set(ControlParam::CGround, 10_000.0).expect("in range");
+        let cl = controlled_closed_loop(&car, &strong).expect("a law");
+        let slowest_axle = quarter(&strong, Axle::Front).max(quarter(&strong, Axle::Rear));
+        assert!(cl.stable && (cl.max_real_per_s - slowest_axle).abs() > 0.2, "{} vs {slowest_axle}", cl.max_real_per_s);
+        strong.set(ControlParam::CGround, 20_000.0).expect("in range");
+        let cl = controlled_closed_loop(&car, &strong).expect("a law");
+        assert!(!cl.stable && cl.max_real_per_s > 0.3, "{}", cl.max_real_per_s);
+        assert!(controlled_closed_loop(&car, &Control::with_law(Law::Skyhook)).is_err());
+    }
 }

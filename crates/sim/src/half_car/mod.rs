@@ -26,6 +26,7 @@ pub mod model;
 pub mod presets;
 pub mod random;
 pub mod response;
+pub mod speed_sweep;
 pub mod system;
 
 pub use bump::{HalfCarBumpInput, simulate, simulate_on, simulate_with};
@@ -35,7 +36,9 @@ pub use car::{
 };
 pub use flat_ride::{FlatRide, OlleyCheck, flat_ride};
 pub use linear::{HalfCarOutput, SEAT_POSITION, check_seat, frequency_response, frf_system};
-pub use modal::{HalfCarDamped, HalfCarMode, HalfCarModes, HalfCarUndamped, REPEATED_BODY_MODES, half_car_modes};
+pub use modal::{
+    END_MOTIONS, HalfCarDamped, HalfCarMode, HalfCarModes, HalfCarUndamped, REPEATED_BODY_MODES, half_car_modes,
+};
 pub use presets::{HalfCarPreset, half_car_preset, half_car_presets};
 pub use response::{HalfCarMetrics, HalfCarResponse};
 pub use system::{CHANNELS, System};

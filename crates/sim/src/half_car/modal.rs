@@ -6,7 +6,9 @@
 //! - the two modes in which the body carries the larger share of the kinetic energy
 //!   (M|z|² + Iy|θ|² against Muf|zuf|² + Mur|zur|²) are the body modes; of those, the one whose
 //!   centre of oscillation (the body point that stays still, x = −z/θ ahead of the CG) lies
-//!   nearer the CG is **pitch**, the other **bounce** (a pure heave, θ = 0, has no centre);
+//!   nearer the CG is **pitch**, the other **bounce** (a pure heave, θ = 0, has no centre) —
+//!   unless the farther centre is within [`END_MOTION_RATIO`] times the nearer's distance, when
+//!   they are the **front-end** and **rear-end motions** ([`body_mode_names`]);
 //! - of the two wheel modes, the one in which the front wheel moves more is the **front wheel
 //!   hop**, the other the **rear wheel hop**.
 //!
@@ -39,6 +41,44 @@ pub enum HalfCarMode {
     FrontWheelHop,
     /// The rear wheel moves on its tire.
     RearWheelHop,
+    /// Near dynamic index 1: the front end moves, the body pivoting near the rear axle (its
+    /// centre behind the CG, neither clearly a heave nor a pitch: [`body_mode_names`]).
+    FrontEnd,
+    /// Near dynamic index 1: the rear end moves, the centre ahead of the CG.
+    RearEnd,
+}
+
+/// The two body modes are named by the end that moves (front-end, rear-end) where the farther
+/// centre of oscillation is less than this many times as far from the CG as the nearer: this
+/// app's rule. The centres' product is −Iy/M (exactly for the body alone), so their distances
+/// straddle the radius of gyration k = √(Iy/M), and the ratio says how far each is from it:
+/// a bounce's centre far beyond (a heave), a pitch's near the CG. Within a factor 2 neither
+/// name says what the body does, and at dynamic index 1 (centres over the axles) the names would
+/// swap with a rounding of Iy.
+pub const END_MOTION_RATIO: f64 = 2.0;
+
+/// What the front-end and rear-end names mean, for people (the CLI's note, the page's).
+pub const END_MOTIONS: &str = "Near dynamic index 1 the two body modes are named by the end that moves: their centres of oscillation \
+     (x₁·x₂ = −Iy/M, on either side of the CG) lie within a factor 2 of each other's distance from the CG, so neither is clearly \
+     a bounce (a centre far out) nor a pitch (a centre near the CG), and which is nearer swaps with a rounding of Iy.";
+
+/// The names of two body modes from their centres ahead of the CG (`None`: a pure heave):
+/// bounce (the farther) and pitch (the nearer), or front-end and rear-end by
+/// [`END_MOTION_RATIO`]. Equally far (or both pure heaves), the first is named bounce.
+pub fn body_mode_names(x: [Option<f64>; 2]) -> [HalfCarMode; 2] {
+    let d = x.map(|c| c.map_or(f64::INFINITY, f64::abs));
+    let (far, near) = (d[0].max(d[1]), d[0].min(d[1]));
+    if let [Some(a), Some(_)] = x
+        && far < END_MOTION_RATIO * near
+    {
+        // The end away from the centre moves: a centre behind the CG moves the front end.
+        return if a < 0.0 {
+            [HalfCarMode::FrontEnd, HalfCarMode::RearEnd]
+        } else {
+            [HalfCarMode::RearEnd, HalfCarMode::FrontEnd]
+        };
+    }
+    if d[0] >= d[1] { [HalfCarMode::Bounce, HalfCarMode::Pitch] } else { [HalfCarMode::Pitch, HalfCarMode::Bounce] }
 }
 
 impl HalfCarMode {
@@ -49,12 +89,14 @@ impl HalfCarMode {
             HalfCarMode::Pitch => "pitch",
             HalfCarMode::FrontWheelHop => "front wheel hop",
             HalfCarMode::RearWheelHop => "rear wheel hop",
+            HalfCarMode::FrontEnd => "front-end motion",
+            HalfCarMode::RearEnd => "rear-end motion",
         }
     }
 
-    /// Whether it is a body mode (bounce or pitch).
+    /// Whether it is a body mode (bounce, pitch, front-end or rear-end motion).
     pub fn is_body(self) -> bool {
-        matches!(self, HalfCarMode::Bounce | HalfCarMode::Pitch)
+        !matches!(self, HalfCarMode::FrontWheelHop | HalfCarMode::RearWheelHop)
     }
 }
 
@@ -89,9 +131,10 @@ pub struct HalfCarDamped {
     pub omega_d_rad_s: f64,
     /// ζ = −Re λ/|λ|.
     pub zeta: f64,
-    /// The centre of oscillation of the complex shape's in-phase part, −Re(z θ̄)/|θ|², m;
-    /// `None` for a wheel mode.
-    pub node_m: Option<f64>,
+    /// The body's point of least motion x = −Re(z θ̄)/|θ|² ahead of the CG, m (where |z + x·θ|
+    /// is least): not a still point, z and θ being out of phase in a damped mode; `None` for a
+    /// wheel mode.
+    pub least_motion_m: Option<f64>,
     /// |shape| of [z, θ, zuf, zur], the largest 1.
     pub shape_mag: [f64; 4],
     /// The phase of each component against the largest, degrees.
@@ -118,6 +161,11 @@ const REPEATED: f64 = 1e-9;
 pub const REPEATED_BODY_MODES: &str = "The two body modes are repeated (one frequency): any combination of them is a mode too, the front-end and rear-end motions (each centred over the other axle) among them; the pair listed is one choice of many.";
 
 impl HalfCarModes {
+    /// Whether the undamped body modes are named front-end and rear-end ([`END_MOTIONS`]).
+    pub fn end_motions(&self) -> bool {
+        self.undamped.iter().any(|m| m.mode == HalfCarMode::FrontEnd)
+    }
+
     /// Whether the two undamped body modes share one frequency (dynamic index 1 on corners of
     /// equal frequency, the report-corners preset): then any combination of them is a mode too
     /// (a front-end and a rear-end motion, each centred over the other axle, among them), and
@@ -152,15 +200,13 @@ fn name_modes(car: &HalfCar, modes: &[((f64, f64), Option<f64>)]) -> Vec<HalfCar
     by_body.sort_by(|&i, &j| modes[j].0.0.total_cmp(&modes[i].0.0));
     let is_body: Vec<bool> =
         (0..n).map(|i| if n == 4 { by_body[..2].contains(&i) } else { modes[i].0.0 > 0.5 }).collect();
-    let distance = |i: usize| modes[i].1.map_or(f64::INFINITY, f64::abs);
     let body: Vec<usize> = (0..n).filter(|&i| is_body[i]).collect();
     let wheels: Vec<usize> = (0..n).filter(|&i| !is_body[i]).collect();
     let mut names = vec![HalfCarMode::Bounce; n];
     match body.as_slice() {
         [i, j] => {
-            let (pitch, bounce) = if distance(*i) <= distance(*j) { (*i, *j) } else { (*j, *i) };
-            names[pitch] = HalfCarMode::Pitch;
-            names[bounce] = HalfCarMode::Bounce;
+            // A tie (a repeated pair's two pure shapes) names the first pitch, as it always has.
+            [names[*j], names[*i]] = body_mode_names([modes[*j].1, modes[*i].1]);
         }
         [i] => {
             // Alone: pitch if its centre lies within the wheelbase.
@@ -231,7 +277,7 @@ fn damped_of(car: &HalfCar, roots: &[DampedRoot]) -> Vec<HalfCarDamped> {
                 omega_n_rad_s: r.omega_n_rad_s(),
                 omega_d_rad_s: r.lambda.1,
                 zeta: r.zeta(),
-                node_m: if mode.is_body() { node } else { None },
+                least_motion_m: if mode.is_body() { node } else { None },
                 shape_mag: c.map(|z| z.norm()),
                 shape_phase_deg: c.map(|z| z.arg().to_degrees()),
             }
@@ -347,6 +393,23 @@ mod tests {
             assert_eq!(d.mode, u.mode);
             assert!(d.omega_d_rad_s < d.omega_n_rad_s && d.zeta > 0.0);
             close(d.omega_n_rad_s, u.omega_rad_s, 0.1, "ωn near ω");
+        }
+    }
+
+    #[test]
+    fn a_damped_body_mode_has_a_point_of_least_motion_not_a_still_point() {
+        // A lecturer's note: with z and θ out of phase no body point is still; the one given is
+        // where |z + x·θ| is least (checked against a scan), and it still moves there.
+        let car = HalfCar::default();
+        for d in half_car_modes(&car).damped.iter().filter(|d| d.mode.is_body()) {
+            let x0 = d.least_motion_m.expect("a body mode");
+            let phase = (d.shape_phase_deg[0] - d.shape_phase_deg[1]).to_radians();
+            let z = Complex::from_polar(d.shape_mag[0], phase);
+            let theta = Complex::new(d.shape_mag[1], 0.0);
+            let motion = |x: f64| (z + theta * x).norm();
+            let scan = (-4000..=4000).map(|i| i as f64 * 1e-3).min_by(|a, b| motion(*a).total_cmp(&motion(*b)));
+            assert!((scan.expect("a scan") - x0).abs() <= 1e-3, "{:?}: {x0}", d.mode);
+            assert!(motion(x0) > 1e-3 * d.shape_mag[0].max(d.shape_mag[1]), "{:?} moves at {x0}", d.mode);
         }
     }
 

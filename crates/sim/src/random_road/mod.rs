@@ -219,8 +219,9 @@ pub struct TimeDomainRms {
     pub record_s: f64,
     /// Fraction of the record with the damper faster than the knee velocity vk (|v| > vk; the
     /// car's vk whether or not its damper has a second stage): how far the linear analyses,
-    /// which use the low-speed coefficients, can be trusted on this road.
-    pub above_knee_fraction: f64,
+    /// which use the low-speed coefficients, can be trusted on this road. `None` where a
+    /// semi-active damper replaces the car's (its knee is not used; JSON null).
+    pub above_knee_fraction: Option<f64>,
     /// ISO 2631-1's measures of the Wk-weighted body acceleration over the record (weighted
     /// from the run's start, measured from `skip_s`): RMS, crest factor, MTVV, VDV.
     pub shocks: ShockMeasures,
@@ -297,7 +298,10 @@ fn run_random_road_with(
         dynamic_tire_load_n: w.rms("tire_force_n", car.static_tire_load_n())?,
         airborne_fraction: w.share("in_contact", |c| c == 0.0)?,
         record_s: duration_s - skip_s,
-        above_knee_fraction: w.share_of_pair(("zs_vel_m_s", "zu_vel_m_s"), |vs, vu| (vs - vu).abs() > knee)?,
+        above_knee_fraction: match control {
+            Some(Actuator::SemiActive(_)) => None,
+            _ => Some(w.share_of_pair(("zs_vel_m_s", "zu_vel_m_s"), |vs, vu| (vs - vu).abs() > knee)?),
+        },
         shocks: w.shocks("sprung_accel_m_s2", OUTPUT_DT_S)?,
     };
     Ok((r, rms))

@@ -215,6 +215,7 @@ pub fn export_text(e: Export, data: DataSets) -> Result<String, String> {
                 Format::Json => ctl_export::tradeoff_json(&f).to_string(),
             }
         }
+        Export::Poles(car, control) => ctl_export::poles_csv(&car, &control).map_err(|e| e.to_string())?,
     })
 }
 
@@ -373,6 +374,12 @@ mod tests {
         let csv = export_text(Export::Tradeoff(car, sky, RoadClass::C, 20.0, Format::Csv), crate::models::data)
             .expect("made");
         assert_eq!(csv.lines().count(), 1 + 5 * qcar_sim::control::tradeoff::TRADEOFF_POINTS);
+        // The pole plot's CSV: the passive car's two pairs, the law's, its locus.
+        let poles = export_text(Export::Poles(car, sky), crate::models::data).expect("made");
+        assert_eq!(poles, ctl_export::poles_csv(&car, &sky).expect("made"));
+        assert!(
+            poles.lines().filter(|l| l.starts_with("passive,")).count() == 2 && poles.contains("\nlocus,0,c-sky,100,")
+        );
     }
 
     #[test]

@@ -214,6 +214,8 @@ pub enum Export {
     ControlRide(QuarterCar, Control, RoadClass, f64),
     /// The trade-off's fronts of a car and law on a class of road at a speed.
     Tradeoff(QuarterCar, Control, RoadClass, f64, Format),
+    /// The pole plot's poles of a car and law, with the law's root locus (CSV).
+    Poles(QuarterCar, Control),
     /// The half car's frequency response at a speed (m/s) and seat (m): `qcar half-car frf`'s.
     HalfCarFrf(HalfCar, f64, f64, Format),
     /// The half car's modes and flat-ride card (JSON): `qcar half-car modal`'s.

@@ -42,6 +42,29 @@ pub enum HalfCarCommand {
     },
     /// `plot bump`.
     PlotBump { input: HalfCarBumpInput, chart: HalfCarBumpChart, svg_path: String, size: (u32, u32) },
+    /// `sweep`: the bump at each of the speeds (m/s).
+    Sweep { input: HalfCarBumpInput, speeds: Vec<f64>, format: Format },
+    /// `plot sweep`.
+    PlotSweep { input: HalfCarBumpInput, speeds: Vec<f64>, svg_path: String, size: (u32, u32) },
+}
+
+/// The sweep's speeds: `--from`, `--to` (each within the speed's range, the lower first) and
+/// `--points`.
+fn sweep_speeds(m: &ArgMatches) -> Result<Vec<f64>, UsageError> {
+    use qcar_sim::half_car::speed_sweep::{SWEEP_POINTS, SWEEP_SPEEDS_M_S, speeds};
+    let spec = BumpParam::Speed.spec();
+    let (lo, hi) = (value(m, "from").unwrap_or(SWEEP_SPEEDS_M_S.0), value(m, "to").unwrap_or(SWEEP_SPEEDS_M_S.1));
+    for (flag, v) in [("--from", lo), ("--to", hi)] {
+        spec.check(v).map_err(|e| UsageError(format!("{flag}: {e}")))?;
+    }
+    if lo >= hi {
+        return Err(UsageError(format!("--from {lo} must be below --to {hi} (m/s)")));
+    }
+    let n = value(m, "points").unwrap_or(SWEEP_POINTS);
+    if !(2..=200).contains(&n) {
+        return Err(UsageError(format!("--points {n}: allowed 2 to 200")));
+    }
+    Ok(speeds((lo, hi), n))
 }
 
 fn speed(m: &ArgMatches) -> f64 {
@@ -88,9 +111,12 @@ pub fn parse(sub: &str, sm: &ArgMatches) -> Result<HalfCarCommand, UsageError> {
                 format: format(sm),
             }
         }
+        "sweep" => {
+            HalfCarCommand::Sweep { input: bump_test::<HalfCar>(sm)?, speeds: sweep_speeds(sm)?, format: format(sm) }
+        }
         "plot" => {
             let Some((kind, pm)) = sm.subcommand() else {
-                return Err(UsageError("half-car plot: expected frf or bump".into()));
+                return Err(UsageError("half-car plot: expected frf, bump or sweep".into()));
             };
             let svg_path = text(pm, "svg").unwrap_or_default().to_string();
             match kind {
@@ -114,8 +140,16 @@ pub fn parse(sub: &str, sm: &ArgMatches) -> Result<HalfCarCommand, UsageError> {
                     svg_path,
                     size: size(pm)?,
                 },
+                "sweep" => HalfCarCommand::PlotSweep {
+                    input: bump_test::<HalfCar>(pm)?,
+                    speeds: sweep_speeds(pm)?,
+                    svg_path,
+                    size: size(pm)?,
+                },
                 other => {
-                    return Err(UsageError(format!("half-car plot: '{other}' is not a figure: allowed frf, bump")));
+                    return Err(UsageError(format!(
+                        "half-car plot: '{other}' is not a figure: allowed frf, bump, sweep"
+                    )));
                 }
             }
         }

@@ -55,6 +55,48 @@ pub(super) fn random_cmd() -> Command {
         ))
 }
 
+/// The bump's flags but its speed and duration (a sweep sets both), and the sweep's range.
+fn sweep_args() -> Vec<Arg> {
+    let mut args: Vec<Arg> =
+        bump_args().into_iter().filter(|a| !matches!(a.get_id().as_str(), "speed" | "duration")).collect();
+    let (lo, hi) = qcar_sim::half_car::speed_sweep::SWEEP_SPEEDS_M_S;
+    let speed = |name: &'static str, help: String| {
+        Arg::new(name)
+            .long(name)
+            .value_name("M/S")
+            .help(help)
+            .value_parser(clap::value_parser!(f64))
+            .help_heading("Sweep")
+    };
+    args.push(speed("from", format!("Lowest speed, m/s [default: {lo}]")));
+    args.push(speed("to", format!("Highest speed, m/s [default: {hi}]")));
+    args.push(
+        Arg::new("points")
+            .long("points")
+            .value_name("N")
+            .help(format!(
+                "Speeds, evenly spaced, 2 to 200 [default: {}]",
+                qcar_sim::half_car::speed_sweep::SWEEP_POINTS
+            ))
+            .value_parser(clap::value_parser!(usize))
+            .help_heading("Sweep"),
+    );
+    args
+}
+
+pub(super) fn sweep_cmd() -> Command {
+    Command::new("sweep")
+        .about("The bump at a range of speeds: the peaks and the motion left once the rear wheel has passed, the null speeds marked")
+        .args(car_args::<HalfCar>(true))
+        .args(sweep_args())
+        .arg(json_arg())
+        .arg(csv_arg())
+        .after_help(
+            "Null speeds, where the rear wheel's input leaves a body mode still (exact for an undamped car symmetric about its CG):
+             bounce V = 2·L·f_b/(2k + 1), pitch V = L·f_p/k, with the undamped bounce and pitch frequencies.",
+        )
+}
+
 pub(super) fn plot_cmd() -> Command {
     let frf = Command::new("frf")
         .about("Frequency response of heave and pitch (or --output), the nulls and modes marked")
@@ -81,8 +123,13 @@ pub(super) fn plot_cmd() -> Command {
             "Which chart [default: body-accel]",
             HalfCarBumpChart::ALL.map(HalfCarBumpChart::key).to_vec(),
         ));
-    Command::new("plot")
-        .about("Draw the half car's charts as SVG files")
-        .subcommand_required(true)
-        .subcommands([plot_args(frf), plot_args(bump)])
+    let sweep = Command::new("sweep")
+        .about("The motion one bump leaves against the speed, the null speeds marked")
+        .args(car_args::<HalfCar>(true))
+        .args(sweep_args());
+    Command::new("plot").about("Draw the half car's charts as SVG files").subcommand_required(true).subcommands([
+        plot_args(frf),
+        plot_args(bump),
+        plot_args(sweep),
+    ])
 }

@@ -55,7 +55,7 @@ impl CliModel for HalfCar {
     }
 
     fn analyses() -> Vec<Command> {
-        vec![cli::modal_cmd(), cli::frf_cmd(), cli::random_cmd(), cli::plot_cmd()]
+        vec![cli::modal_cmd(), cli::frf_cmd(), cli::random_cmd(), cli::sweep_cmd(), cli::plot_cmd()]
     }
 
     fn parse(name: &str, m: &ArgMatches) -> Result<HalfCarCommand, UsageError> {
@@ -111,6 +111,10 @@ fn control_json(car: &HalfCar, control: &Control) -> Result<Value, SimError> {
         }
         v["gains"] = Value::Object(gains);
         v["gains_order"] = json!(["k_travel", "k_body_velocity", "k_tire_deflection", "k_wheel_velocity"]);
+    }
+    if !control.law.is_semi_active() {
+        // The coupled car's poles: each axle's law closed through pitch.
+        v["closed_loop"] = json!(qcar_sim::half_car::linear::controlled_closed_loop(car, control)?);
     }
     Ok(v)
 }
@@ -172,7 +176,7 @@ fn run(cmd: &HalfCarCommand) -> Result<String, Failure> {
                 Format::Table | Format::Csv => {
                     let mut s = output::random_table(&r, td.as_ref());
                     if control.is_active() {
-                        s.push_str(&output::law_note(&control));
+                        s.push_str(&output::law_note(&car, &control));
                     }
                     s
                 }
@@ -208,5 +212,22 @@ fn run(cmd: &HalfCarCommand) -> Result<String, Failure> {
             let traces = r.traces(&input);
             write_svg(&Figure::Xy(half_car_bump_chart(chart, &r, &traces)), size, &svg_path)?
         }
+        HalfCarCommand::Sweep { input, speeds, format } => {
+            let s = sweep(&input, &speeds)?;
+            match format {
+                Format::Json => format!("{:#}\n", export::sweep_json(&input, &s)),
+                Format::Csv => output::sweep_csv(&s),
+                Format::Table => output::sweep_table(&input, &s),
+            }
+        }
+        HalfCarCommand::PlotSweep { input, speeds, svg_path, size } => {
+            write_svg(&Figure::Xy(qcar_plot::speed_sweep_chart(&sweep(&input, &speeds)?)), size, &svg_path)?
+        }
     })
+}
+
+/// The bump at each speed, its progress shown (a run a speed).
+fn sweep(input: &HalfCarBumpInput, speeds: &[f64]) -> Result<half_car::speed_sweep::SpeedSweep, Failure> {
+    half_car::speed_sweep::speed_sweep(input, speeds, &qcar_sim::SolverSettings::default())
+        .map_err(|e| Failure::Run(e.to_string()))
 }

@@ -39,18 +39,24 @@ pub fn modal_table(car: &HalfCar, modes: &HalfCarModes, flat: &FlatRide) -> Stri
     if modes.repeated_body_modes() {
         s.push_str(&format!("  {}\n", qcar_sim::half_car::REPEATED_BODY_MODES));
     }
+    if modes.end_motions() {
+        s.push_str(&format!("  {}\n", qcar_sim::half_car::END_MOTIONS));
+    }
     let damped: Vec<_> =
         modes.damped.iter().map(|m| (m.mode.label(), m.omega_n_rad_s, m.omega_d_rad_s, m.zeta)).collect();
     s.push_str(&crate::model::damped_modes_table(&damped, &modes.real_roots_per_s, 16));
     s.push_str(&format!(
-        "\nFlat ride (the body alone on each axle's ride rate KsKt/(Ks+Kt))\n  front ride {:.3} Hz, rear ride {:.3} Hz, dynamic index Iy/(M·a·b) = {:.3}\n  bounce {:.3} Hz (centre {}), pitch {:.3} Hz (centre {})\n",
+        "\nFlat ride (the body alone on each axle's ride rate KsKt/(Ks+Kt))\n  front ride {:.3} Hz, rear ride {:.3} Hz, dynamic index Iy/(M·a·b) = {:.3}\n  {} {:.3} Hz (centre {}), {} {:.3} Hz (centre {}); the centres' product −Iy/M = {:.3} m²\n",
         flat.front_ride_hz,
         flat.rear_ride_hz,
         flat.dynamic_index,
+        flat.body_modes[0].label(),
         flat.body_hz[0],
         node(flat.body_nodes_m[0]),
+        flat.body_modes[1].label(),
         flat.body_hz[1],
-        node(flat.body_nodes_m[1])
+        node(flat.body_nodes_m[1]),
+        flat.centre_product_m2
     ));
     s.push_str("Olley's rules (Gillespie, Fundamentals of Vehicle Dynamics, 1992)\n");
     for o in &flat.olley {
@@ -194,6 +200,7 @@ pub fn law_bump_table(law: &qcar_sim::control::time::LawRun<HalfCar>, control: &
         control.law.label(),
         control.law.formula()
     );
+    s.push_str(&closed_loop_of(&law.input.car, control));
     for (axle, a) in Axle::ALL.into_iter().zip(&law.run.actuators) {
         let Some(a) = a else { continue };
         let limit = a.force_limit_n.map_or_else(String::new, |l| format!(" (limit {} N)", sig(l, 4)));
@@ -210,9 +217,84 @@ pub fn law_bump_table(law: &qcar_sim::control::time::LawRun<HalfCar>, control: &
 }
 
 /// Which figures a law on each axle changes on a random road.
-pub fn law_note(control: &qcar_sim::control::Control) -> String {
+pub fn law_note(car: &HalfCar, control: &qcar_sim::control::Control) -> String {
     format!(
-        "\nControl: {} on each axle rides the time-domain run above; the linear figures (and the linear expectation) are the passive car's.\n",
-        control.law.label()
+        "\nControl: {} on each axle rides the time-domain run above; the linear figures (and the linear expectation) are the passive car's.\n{}",
+        control.law.label(),
+        closed_loop_of(car, control)
     )
+}
+
+/// The coupled car's closed loop under a linear law on each axle (nothing for a semi-active one).
+fn closed_loop_of(car: &HalfCar, control: &qcar_sim::control::Control) -> String {
+    match qcar_sim::half_car::linear::controlled_closed_loop(car, control) {
+        Ok(cl) if control.is_active() => crate::control::closed_loop_line(&cl),
+        _ => String::new(),
+    }
+}
+
+/// `qcar half-car sweep` as a table: a row a speed, then the null speeds.
+pub fn sweep_table(input: &HalfCarBumpInput, s: &qcar_sim::half_car::speed_sweep::SpeedSweep) -> String {
+    let mut out = parameters(&input.car);
+    out.push_str(&format!(
+        "Bump: {} {} mm high, {} m long, at each speed; each run until {} s after the rear wheel leaves it\n\n  {:>7} {:>7} {:>12} {:>14} {:>15} {:>15}\n",
+        input.road.shape.key(),
+        sig(input.road.height_m * 1e3, 3),
+        sig(input.road.length_m, 3),
+        qcar_sim::half_car::speed_sweep::AFTER_S,
+        "V (m/s)",
+        "(km/h)",
+        "peak z̈ m/s²",
+        "peak θ̈ rad/s²",
+        "z after (mm)",
+        "θ after (mrad)"
+    ));
+    for p in &s.points {
+        out.push_str(&format!(
+            "  {:>7} {:>7} {:>12} {:>14} {:>15} {:>15}\n",
+            sig(p.speed_m_per_s, 4),
+            sig(p.speed_m_per_s * 3.6, 4),
+            sig(p.peak_heave_accel_m_s2, 4),
+            sig(p.peak_pitch_accel_rad_s2, 4),
+            sig(p.residual_heave_m * 1e3, 4),
+            sig(p.residual_pitch_rad * 1e3, 4)
+        ));
+    }
+    let list = |v: &[f64]| {
+        if v.is_empty() {
+            "none in the range".to_string()
+        } else {
+            v.iter().map(|x| format!("{} m/s ({} km/h)", sig(*x, 4), sig(x * 3.6, 3))).collect::<Vec<_>>().join(", ")
+        }
+    };
+    match s.body_hz {
+        Some([fb, fp]) => out.push_str(&format!(
+            "\nNull speeds (the rear wheel leaves a body mode still; exact for an undamped car symmetric about its CG):\n  bounce V = 2·L·f_b/(2k + 1), f_b {} Hz, L {} m: {}\n  pitch V = L·f_p/k, f_p {} Hz: {}\n",
+            sig(fb, 5),
+            sig(s.wheelbase_m, 4),
+            list(&s.bounce_null_speeds_m_per_s),
+            sig(fp, 5),
+            list(&s.pitch_null_speeds_m_per_s)
+        )),
+        None => out.push_str(&format!("\nNo null speeds: {}\n", qcar_sim::half_car::END_MOTIONS)),
+    }
+    out
+}
+
+/// `qcar half-car sweep --csv`: a row a speed.
+pub fn sweep_csv(s: &qcar_sim::half_car::speed_sweep::SpeedSweep) -> String {
+    let mut out = String::from(
+        "speed_m_per_s,peak_heave_accel_m_s2,peak_pitch_accel_rad_s2,residual_heave_m,residual_pitch_rad\n",
+    );
+    for p in &s.points {
+        out.push_str(&format!(
+            "{},{},{},{},{}\n",
+            p.speed_m_per_s,
+            p.peak_heave_accel_m_s2,
+            p.peak_pitch_accel_rad_s2,
+            p.residual_heave_m,
+            p.residual_pitch_rad
+        ));
+    }
+    out
 }

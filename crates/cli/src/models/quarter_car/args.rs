@@ -54,6 +54,8 @@ pub enum Plot {
     Modes { car: QuarterCar },
     /// The control laws' trade-off on a random road (the chosen law's design marked).
     Tradeoff { car: QuarterCar, control: Control, class: RoadClass, speed_m_per_s: f64 },
+    /// The closed loop's poles, the passive car's beside the law's, with its root locus.
+    Poles { car: QuarterCar, control: Control },
 }
 
 fn frf_view(m: &ArgMatches) -> FrfView {
@@ -132,8 +134,11 @@ fn plot(kind: &str, m: &ArgMatches) -> Result<QcCommand, UsageError> {
             class: text(m, "class").and_then(RoadClass::from_key).unwrap_or_default(),
             speed_m_per_s: value(m, "speed").unwrap_or(BumpParam::Speed.spec().default),
         },
+        "poles" => Plot::Poles { car: car::<QuarterCar>(m)?, control: control(m)? },
         other => {
-            return Err(UsageError(format!("plot: '{other}' is not a figure: allowed frf, bump, modes, tradeoff")));
+            return Err(UsageError(format!(
+                "plot: '{other}' is not a figure: allowed frf, bump, modes, tradeoff, poles"
+            )));
         }
     };
     let svg_path = text(m, "svg").unwrap_or_default().to_string();

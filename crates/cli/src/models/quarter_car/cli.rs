@@ -120,10 +120,17 @@ pub(super) fn plot_cmd() -> Command {
         .args(control_args())
         .arg(class_arg("Road"))
         .arg(param_arg(speed, "Road"));
+    let poles = Command::new("poles")
+        .about(
+            "The closed loop's poles: the passive car's, a linear law's and its root locus as its coefficient sweeps",
+        )
+        .args(car_args::<QuarterCar>(false))
+        .args(control_args());
     Command::new("plot").about("Draw the web page's charts as SVG files").subcommand_required(true).subcommands([
         plot_args(frf),
         plot_args(bump),
         plot_args(modes),
         plot_args(tradeoff),
+        plot_args(poles),
     ])
 }

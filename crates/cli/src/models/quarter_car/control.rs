@@ -17,15 +17,7 @@ pub(crate) fn table(lin: &LinearModel, control: &Control) -> Result<String, qcar
         s.push_str(&format!("  {:<32} {} = {} {}\n", spec.label, spec.symbol, sig(v, 6), spec.unit));
     }
     if !control.law.is_semi_active() && control.is_active() {
-        let cl = qcar_sim::control::stability::closed_loop(lin, control)?;
-        s.push_str(&if cl.stable {
-            format!("  closed loop stable: its slowest pole's real part {} 1/s\n", sig(cl.max_real_per_s, 4))
-        } else {
-            format!(
-                "  closed loop UNSTABLE: a pole's real part is {} 1/s (≥ 0): no steady response, no RMS; lower the gain\n",
-                sig(cl.max_real_per_s, 4)
-            )
-        });
+        s.push_str(&crate::control::closed_loop_line(&qcar_sim::control::stability::closed_loop(lin, control)?));
     }
     if control.law == Law::Lqr {
         let d = qcar_sim::control::lqr::design(lin, control)?;
@@ -39,6 +31,7 @@ pub(crate) fn table(lin: &LinearModel, control: &Control) -> Result<String, qcar
             d.riccati_residual,
             sig(d.closed_loop_abscissa, 4)
         ));
+        s.push_str(&format!("  {}\n", qcar_sim::control::lqr::ESTIMATOR_NOTE));
     }
     let p = invariant_points(lin);
     s.push_str(&format!(
@@ -59,10 +52,12 @@ pub(crate) fn ride_table(
 ) -> Result<String, qcar_sim::SimError> {
     let mut s = table(lin, control)?;
     s.push_str(&format!(
-        "  RMS control force {} N; mean power into the suspension {} W; needs power {} % of the time\n",
+        "  RMS control force {} N; mean power into the suspension {} W; needs power {} % of the time, \
+         on average {} W (E[max(u·v, 0)]: what an actuator that cannot regenerate supplies)\n",
         sig(ride.control_force_n, 4),
         sig(ride.mean_power_w, 4),
-        sig(100.0 * ride.power_share, 3)
+        sig(100.0 * ride.power_share, 3),
+        sig(ride.positive_power_w, 4)
     ));
     Ok(s)
 }

@@ -289,7 +289,7 @@ pub fn random_table(
              \x20 RMS suspension travel {} mm ({})\n\
              \x20 RMS dynamic tire load {} N ({})\n\
              \x20 mean suspension travel {} mm (an asymmetric damper shifts it)\n\
-             \x20 airborne {} % of the time; damper beyond the knee {} % of the time\n\
+             \x20 airborne {} % of the time{}\n\
              \x20 Wk-weighted aw {} m/s², crest factor {}, MTVV {} m/s², VDV {} m/s^1.75\n",
             sig(rms.record_s, 3),
             sig(qcar_sim::random_road::SETTLE_S, 2),
@@ -301,7 +301,8 @@ pub fn random_table(
             sig(expected.dynamic_tire_load_n, 4),
             sig(rms.mean_travel_m * 1e3, 3),
             sig(rms.airborne_fraction * 100.0, 3),
-            sig(rms.above_knee_fraction * 100.0, 3),
+            rms.above_knee_fraction
+                .map_or_else(String::new, |f| format!("; damper beyond the knee {} % of the time", sig(f * 100.0, 3))),
             sig(rms.shocks.weighted_rms_m_s2, 4),
             sig(rms.shocks.crest_factor, 3),
             sig(rms.shocks.mtvv_m_s2, 4),

@@ -80,5 +80,8 @@ pub fn figure(plot: &Plot) -> Result<Figure, SimError> {
             let chosen = if control.is_active() { Some((control.law, point(control)?)) } else { None };
             Figure::Xy(qcar_plot::tradeoff_chart(&fronts, &passive, chosen.as_ref().map(|(l, p)| (*l, p)), None))
         }
+        Plot::Poles { car, control } => {
+            Figure::Xy(qcar_plot::poles::poles_chart_of(&LinearModel::from_car(car), control)?)
+        }
     })
 }

@@ -166,7 +166,7 @@ impl Page for ControlPage {
     fn view(panel: ControlPanel, r: &Reads, act: &Callback<ControlAction>) -> Html {
         let (design, baseline) = (r.design, r.baseline);
         match panel {
-            ControlPanel::Law => html! { <LawPanel control={design.control} analysis={analysis(&design)} /> },
+            ControlPanel::Law => html! { <LawPanel {design} analysis={analysis(&design)} /> },
             ControlPanel::Frf => html! {
                 <ControlFrfPanel {design} analysis={analysis(&design)} output={r.output}
                     on_output={act.reform(ControlAction::SetOutput)} baseline={baseline.map(|b| (b, analysis(&b)))} />

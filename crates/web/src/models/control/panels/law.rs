@@ -5,25 +5,76 @@
 
 use std::rc::Rc;
 
-use qcar_sim::control::{Control, Law};
+use qcar_plot::Figure;
+use qcar_sim::control::Law;
+use qcar_sim::quarter_car::LinearModel;
 use yew::prelude::*;
 
-use super::sig;
+use super::{caption, sig, stem};
+use crate::components::chart_canvas::ChartCanvas;
+use crate::components::export_bar::{data_button, export_bar, picture_buttons};
+use crate::hooks::use_debounced;
 use crate::models::control::results::Analysis;
+use crate::models::control::state::Design;
+use crate::worker::protocol::{Export, Format};
+
+/// How long the sliders must rest before the pole plot's root locus (forty closed loops, for
+/// the LQR forty Riccati solutions) follows them, ms; the poles listed above it follow every move.
+const POLES_REST_MS: u32 = 150;
 
 /// Properties of [`LawPanel`].
 #[derive(Properties, PartialEq)]
 pub struct LawPanelProps {
-    /// The law and its coefficients.
-    pub control: Control,
+    /// The car and its law.
+    pub design: Design,
     /// Its analysis.
     pub analysis: Rc<Analysis>,
+}
+
+/// The pole plot: the passive car's poles, the law's and its root locus, with its downloads.
+#[function_component(PoleChart)]
+fn pole_chart(props: &LawPanelProps) -> Html {
+    let rested = use_debounced(props.design, POLES_REST_MS);
+    let figure = use_memo(rested, |d| {
+        qcar_plot::poles::poles_chart_of(&LinearModel::from_car(&d.car), &d.control)
+            .map(|c| Rc::new(Figure::Xy(c)))
+            .map_err(|e| e.to_string())
+    });
+    match &*figure {
+        Err(e) => html! { <div class="notice" role="alert" id="poles-error">{ e.clone() }</div> },
+        Ok(figure) => {
+            let d = rested;
+            let name = format!("{}-poles", stem(&d));
+            let mut buttons = picture_buttons(
+                "poles-chart",
+                figure,
+                &name,
+                caption(&d, "closed-loop poles beside the passive car's"),
+            );
+            let (car, control) = (d.car, d.control);
+            buttons.push(data_button("CSV", format!("{name}.csv"), move || Export::Poles(car, control)));
+            buttons.push(data_button("JSON", format!("{name}.json"), move || {
+                Export::ControlFrf(car, control, Format::Json)
+            }));
+            html! {
+                <>
+                    <ChartCanvas id="poles-chart" figure={Rc::clone(figure)}
+                        aria_label="The closed loop's poles in the complex plane: the passive car's and the law's, with its root locus" />
+                    { export_bar("poles-export", buttons) }
+                    <p class="note">{ "Each pole is a mode's decay rate (Re s, left of 0 it dies away) and its frequency (Im s); \
+                        the dashed lines are where the law's poles go as its coefficient sweeps the trade-off's range, \
+                        the others as set. A pole right of the line Re s = 0 grows: the loop is unstable. The JSON is the frequency \
+                        response's, with the poles and the locus." }</p>
+                </>
+            }
+        }
+    }
 }
 
 /// The law panel.
 #[function_component(LawPanel)]
 pub fn law_panel(props: &LawPanelProps) -> Html {
-    let (c, a) = (&props.control, &props.analysis);
+    let (c, a) = (&props.design.control, &props.analysis);
     let coefficients = c.active_params().into_iter().map(|(p, v)| {
         let s = p.spec();
         html! { <li data-key={s.key}>{ format!("{} {} = {} {}", s.label, s.symbol, sig(v, 4), s.unit) }</li> }
@@ -32,13 +83,14 @@ pub fn law_panel(props: &LawPanelProps) -> Html {
         None => html! {},
         Some(Ok(d)) => {
             let [k1, k2, k3, k4] = d.gains;
-            html! {
+            html! { <>
                 <p id="lqr-gains">{ format!(
                     "Gains from the Riccati equation: k1 = {} N/m, k2 = {} N·s/m, k3 = {} N/m, k4 = {} N·s/m \
                      (relative residual {:.1e}; slowest closed-loop pole at Re λ = {} 1/s: stable).",
                     sig(k1, 4), sig(k2, 4), sig(k3, 4), sig(k4, 4), d.riccati_residual, sig(d.closed_loop_abscissa, 3)
                 ) }</p>
-            }
+                <p class="note" id="lqr-estimator">{ qcar_sim::control::lqr::ESTIMATOR_NOTE }</p>
+            </> }
         }
         Some(Err(e)) => html! { <div class="notice" role="alert" id="lqr-error">{ e.clone() }</div> },
     };
@@ -98,6 +150,9 @@ pub fn law_panel(props: &LawPanelProps) -> Html {
             }
             { lqr }
             { for closed_loop }
+            if !c.law.is_semi_active() {
+                <PoleChart design={props.design} analysis={Rc::clone(a)} />
+            }
             <h3>{ "The invariant points" }</h3>
             <p id="invariant-points">{ format!(
                 "Whatever the law, a force between the masses cannot change the body's acceleration at √(Kt/Mu) = {} Hz, where it is \

@@ -31,7 +31,7 @@ pub struct ControlRideProps {
     pub baseline: Option<(Design, Rc<Rides>)>,
 }
 
-fn cells(r: &ControlRide) -> [String; 6] {
+fn cells(r: &ControlRide) -> [String; 7] {
     [
         format!("{} ({})", sig(r.rms.weighted_sprung_accel_m_s2, 3), r.rms.comfort),
         sig(r.rms.travel_m * 1000.0, 3),
@@ -39,6 +39,7 @@ fn cells(r: &ControlRide) -> [String; 6] {
         sig(r.control_force_n, 3),
         sig(r.mean_power_w, 3),
         format!("{} %", sig(r.power_share * 100.0, 3)),
+        sig(r.positive_power_w, 3),
     ]
 }
 
@@ -46,9 +47,9 @@ fn cells(r: &ControlRide) -> [String; 6] {
 fn column(r: &Result<ControlRide, String>, semi_active: bool) -> Vec<String> {
     match r {
         Ok(r) => cells(r).to_vec(),
-        Err(_) if semi_active => vec!["—".to_string(); 6],
-        Err(e) if e.contains("unstable") => vec!["unstable: no RMS".to_string(); 6],
-        Err(_) => vec!["—".to_string(); 6],
+        Err(_) if semi_active => vec!["—".to_string(); 7],
+        Err(e) if e.contains("unstable") => vec!["unstable: no RMS".to_string(); 7],
+        Err(_) => vec!["—".to_string(); 7],
     }
 }
 
@@ -64,8 +65,9 @@ pub fn control_ride_panel(props: &ControlRideProps) -> Html {
         "RMS control force (N)",
         "Mean actuator power (W)",
         "Time the force needs power",
+        "Power it needs, E[max(u·v, 0)] (W)",
     ];
-    let keys = ["aw", "travel", "tire", "force", "power", "power-share"];
+    let keys = ["aw", "travel", "tire", "force", "power", "power-share", "power-needed"];
     let semi = d.control.law.is_semi_active();
     let passive = column(&props.rides.passive, false);
     let law = column(&props.rides.law, semi);
@@ -107,8 +109,10 @@ pub fn control_ride_panel(props: &ControlRideProps) -> Html {
                 <p class="note" id="control-ride-semi-active">{ "A semi-active damper switches with the motion: its ride is a nonlinear run over a synthesised road \
                     (below, or on the command line: qcar random --control " }{ d.control.law.key() }{ "), not the linear integral of this table." }</p>
             } else {
-                <p class="note">{ "An ideal skyhook or groundhook force needs power part of the time: a semi-active damper can only give the other part, \
-                    which is why its clipped version does less (the bump test above: choose a semi-active law)." }</p>
+                <p class="note" id="control-ride-like-for-like">{ "An ideal skyhook or groundhook force needs power part of the time: a semi-active damper can only give the other part. \
+                    Compare like with like: this law acts beside the car's damper, a semi-active one replaces it; the force a clipped skyhook tracks is the ideal one \
+                    alone (both dampers 0 here). On the report car, class C at 36 km/h (seed 1), the clipping costs comfort (Wk 0.595 against 0.550 m/s²) \
+                    and its least damping holds the road better (tire 748 against 1068 N)." }</p>
             }
             <ControlRideRun car={d.car} control={d.control} {class} speed_m_per_s={speed} />
         </section>

@@ -1,4 +1,4 @@
-//! The half car's equations of motion with the current numbers: M q̈ + C q̇ + K q = F(t) for
+//! The half car's equations of motion with the current numbers: [M] q̈ + [C] q̇ + [K] q = F(t) for
 //! q = [z, θ, zuf, zur], the three 4 × 4 matrices from the simulation's linear form (the very
 //! matrices its modes and frequency response use), and the road input, the rear's L/V later.
 
@@ -35,17 +35,17 @@ struct MatricesProps {
     car: HalfCar,
 }
 
-/// M, C and K: the car's alone, so that a road slider (the speed, in the delay below them)
+/// [M], [C] and [K]: the car's alone, so that a road slider (the speed, in the delay below them)
 /// does not lay the three tables out again.
 #[function_component(HalfCarMatrices)]
 fn half_car_matrices(props: &MatricesProps) -> Html {
     crate::perf::count_render("hc-matrices");
     let (m, c, k) = matrices(&props.car);
     html! {
-        <div class="matrices" id="equations-math" tabindex="0" role="region" aria-label="The matrices M, C and K">
-            { matrix_table("hc-mass-matrix", "M", "mass (kg, kg·m²)", &m) }
-            { matrix_table("hc-damping-matrix", "C", "damping (N·s/m and its moments)", &c) }
-            { matrix_table("hc-stiffness-matrix", "K", "stiffness (N/m and its moments)", &k) }
+        <div class="matrices" id="equations-math" tabindex="0" role="region" aria-label="The matrices [M], [C] and [K]">
+            { matrix_table("hc-mass-matrix", "[M]", "mass (kg, kg·m²)", &m) }
+            { matrix_table("hc-damping-matrix", "[C]", "damping (N·s/m and its moments)", &c) }
+            { matrix_table("hc-stiffness-matrix", "[K]", "stiffness (N/m and its moments)", &k) }
         </div>
     }
 }
@@ -69,13 +69,14 @@ pub fn half_car_equations(props: &HalfCarEquationsProps) -> Html {
     html! {
         <section class="panel equations-panel" id="equations-panel" aria-label="Equations">
             <h2>{ "Equations of motion" }</h2>
-            <p class="equation" id="hc-equation">{ "M q̈ + C q̇ + K q = F(t),  q = [z, θ, zuf, zur]" }</p>
-            <p class="note">{ "z: the body's heave at the CG (up), θ: its pitch (nose up), zuf, zur: the wheels. \
+            <p class="equation" id="hc-equation">{ "[M] q̈ + [C] q̇ + [K] q = F(t),  q = [z, θ, zuf, zur]" }</p>
+            <p class="note">{ "z: the body's heave at the CG (up), θ: its pitch (nose up), zuf, zur: the wheels; [M] is the mass matrix, \
+                M the body's mass, L = a + b the wheelbase. \
                 Each axle's corner is the quarter car's: spring Ks, damper at the mean (Cc + Cr)/2 in these linear \
                 equations, tire Kt and Ct in contact; the body's point above the front axle is z + a θ, above the rear z − b θ." }</p>
             <HalfCarMatrices car={*car} />
             <p class="equation" id="hc-road-input">{ format!(
-                "F(t) = [0, 0, Ktf z0(t) + Ctf ż0(t), Ktr z0(t − τ) + Ctr ż0(t − τ)],  τ = L/V = {} m / {} km/h = {} s",
+                "F(t) = [0, 0, Ktf z0(t) + Ctf ż0(t), Ktr z0(t − L/V) + Ctr ż0(t − L/V)],  L/V = {} m / {} km/h = {} s",
                 n(car.wheelbase_m()), kmh_text(props.speed_m_per_s), qcar_plot::ticks::format_number((delay * 1e4).round() / 1e4)
             ) }</p>
             <p class="note">{ format!(

@@ -96,13 +96,20 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
             if modes.repeated_body_modes() {
                 <p class="note" id="hc-repeated-modes">{ qcar_sim::half_car::REPEATED_BODY_MODES }</p>
             }
+            if modes.end_motions() {
+                <p class="note" id="hc-end-motions">{ qcar_sim::half_car::END_MOTIONS }</p>
+            }
             <super::mode_picture::HalfCarModePicture {car} modes={modes.clone()} />
             <div class="flat-ride" id="flat-ride">
                 <h3>{ "Flat ride (Olley)" }</h3>
                 <p>{ format!(
                     "Ride frequencies: front {} Hz, rear {} Hz (each axle's share of the body on the spring and the tire in series). \
-                     Dynamic index Iy/(M a b) = {}: 1 makes the axles two independent quarter cars. Body alone: bounce {} Hz, pitch {} Hz.",
-                    n(flat.front_ride_hz, 3), n(flat.rear_ride_hz, 3), n(flat.dynamic_index, 3), n(flat.body_hz[0], 3), n(flat.body_hz[1], 3)
+                     Dynamic index Iy/(M a b) = {}: 1 makes the axles two independent quarter cars. Body alone: {} {} Hz (centre {}), {} {} Hz (centre {}); \
+                     the centres' product x₁·x₂ = −Iy/M = {} m².",
+                    n(flat.front_ride_hz, 3), n(flat.rear_ride_hz, 3), n(flat.dynamic_index, 3),
+                    flat.body_modes[0].label(), n(flat.body_hz[0], 3), node_text(flat.body_nodes_m[0]),
+                    flat.body_modes[1].label(), n(flat.body_hz[1], 3), node_text(flat.body_nodes_m[1]),
+                    n(flat.centre_product_m2, 4)
                 ) }</p>
                 <ul class="olley">{ for olley }</ul>
                 { teaching_note("Why did Olley want the front softer?", "hc-flat-ride") }
