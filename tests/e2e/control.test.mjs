@@ -38,6 +38,14 @@ test('control: the law against the passive car, the invariant points, the ride, 
     const [f1, a1] = text.match(/√\(Kt\/Mu\) = ([0-9.]+) Hz, where it is Kt\/Ms = ([0-9.]+)/).slice(1).map(Number);
     assert.ok(Math.abs(f1 / (Math.sqrt(kt / mu) / (2 * Math.PI)) - 1) < 5e-4, `${f1} Hz`);
     assert.ok(Math.abs(a1 / (kt / ms) - 1) < 5e-4, `${a1}`);
+    // With the report car's Ct = 200 the car misses the point; "Take Ct to 0" makes it exact.
+    assert.match(text, /this car reaches \|z̈s\/z0\| = 568 \(the passive car 578\)/);
+    await page.locator('#ct-zero').click();
+    await page.locator('#ct-zero-note').waitFor();
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('ct') === '0');
+    assert.match(await page.locator('#invariant-points').innerText(), /this car reaches \|z̈s\/z0\| = 750 \(the passive car 750\)/);
+    await setNumber(page, 'ct', 200);
+    await page.locator('#ct-zero').waitFor();
     // Skyhook rides better than the passive damper and needs power part of the time.
     const [awPassive, awSky] = [await cell(page, 'aw', 'passive'), await cell(page, 'aw', 'law')];
     assert.ok(awSky < awPassive, `skyhook aw ${awSky} < passive ${awPassive}`);

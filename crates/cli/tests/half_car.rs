@@ -278,6 +278,8 @@ fn sweep_runs_the_bump_at_each_speed_and_marks_the_null_speeds() {
         (vec!["half-car", "sweep", "--to", "900"], "--to: "),
         (vec!["half-car", "sweep", "--points", "1"], "allowed 2 to 200"),
         (vec!["half-car", "sweep", "--speed", "3"], "--speed"),
+        (vec!["half-car", "sweep", "--start", "unloaded-springs"], "--start"),
+        (vec!["half-car", "sweep", "--from", "0.5", "--length", "11"], "lowest speed = 0.5 m/s"),
     ] {
         let (code, _, err) = qcar(&args);
         assert_eq!(code, 2, "{args:?}");

@@ -167,6 +167,8 @@ pub fn draw_half_car<DB: DrawingBackend>(
     // drawn on (thin) to it, marked at the body's static height where that line passes; one
     // beyond the picture is an arrow at its edge, its distance said in the text.
     let (edge_lo, edge_hi) = (x_mid - half_w + 0.1, x_mid + half_w - 0.1);
+    // Whether the centre is drawn where it is (the caption says the same).
+    let in_view = node.is_some_and(|x| (edge_lo..=edge_hi).contains(&x));
     if let Some(x) = node {
         let mark = |cc: &mut ChartContext<DB, _>, x: f64, y: f64| {
             cc.draw_series(std::iter::once(Polygon::new(
@@ -177,7 +179,7 @@ pub fn draw_half_car<DB: DrawingBackend>(
         };
         if (x0..=x1).contains(&x) {
             mark(&mut cc, x, body_y(x) - BODY_H - 0.06)?;
-        } else if (edge_lo..=edge_hi).contains(&x) {
+        } else if in_view {
             let end = if x < x0 { x0 } else { x1 };
             let thin = RGBColor(120, 120, 120).stroke_width((scale as u32).max(1));
             cc.draw_series(std::iter::once(PathElement::new(vec![(end, body_y(end)), (x, body_y(x))], thin)))?;
@@ -204,7 +206,7 @@ pub fn draw_half_car<DB: DrawingBackend>(
     ];
     if let Some(x) = node {
         let side = if x >= 0.0 { "ahead of" } else { "behind" };
-        let (glyph, beyond) = match (x.abs() <= NODE_DRAWN_WITHIN_M, x >= 0.0) {
+        let (glyph, beyond) = match (in_view, x >= 0.0) {
             (true, _) => ("▲", ""),
             (false, true) => ("▶", ", beyond the picture"),
             (false, false) => ("◀", ", beyond the picture"),

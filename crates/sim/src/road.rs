@@ -30,9 +30,9 @@ pub enum BumpShape {
     HalfSine,
     /// h·(1 − cos(2πx/L))/2: smooth slope, a gentler bump of the same height.
     Haversine,
-    /// A step of height h rounded over length L.
+    /// A step of height h rounded over length ℓ.
     StepUp,
-    /// A drop of depth h rounded over length L.
+    /// A drop of depth h rounded over length ℓ.
     StepDown,
     /// A straight ramp rising h over L, then flat (slope jumps at both ends).
     Ramp,
@@ -118,7 +118,7 @@ pub struct Bump {
     pub shape: BumpShape,
     /// Height h, m (depth for pothole and step down).
     pub height_m: f64,
-    /// Length L, m.
+    /// Length ℓ, m.
     pub length_m: f64,
 }
 

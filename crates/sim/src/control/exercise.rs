@@ -59,6 +59,11 @@ static CAR_KEYS: [&str; 6] = ["ms", "mu", "ks", "kt", "ct", "cs"];
 static LAW_KEYS: std::sync::LazyLock<Vec<&'static str>> =
     std::sync::LazyLock::new(|| ControlParam::ALL.iter().map(|p| p.spec().key).collect());
 
+/// What the law panel prints as it is: the laws' coefficients and the tire damping Ct (its
+/// "take Ct to 0" switch says when it is 0).
+static LAW_PANEL_PRINTS: std::sync::LazyLock<Vec<&'static str>> =
+    std::sync::LazyLock::new(|| LAW_KEYS.iter().copied().chain(["ct"]).collect());
+
 /// Every parameter's key, the car's then the laws'.
 fn keys() -> impl Iterator<Item = &'static str> {
     CAR_KEYS.iter().copied().chain(LAW_KEYS.iter().copied())
@@ -253,7 +258,7 @@ impl Subject for Controlled {
     /// The law panel prints the law's coefficients; the others plot.
     fn prints(panel: &str) -> &'static [&'static str] {
         match panel {
-            "law" => LAW_KEYS.as_slice(),
+            "law" => LAW_PANEL_PRINTS.as_slice(),
             _ => &[],
         }
     }

@@ -94,8 +94,9 @@ pub struct Locus {
     /// Its values, in sweep order.
     pub values: Vec<f64>,
     /// Each branch: the poles on or above the real axis (Re, Im), 1/s, one per value from the
-    /// value it starts at (`first`), followed by nearness from one value to the next; a pair
-    /// that becomes two real roots ends its branch and starts two.
+    /// value it starts at (`first`), followed by nearness from one value to the next; where the
+    /// count of such poles changes (a pair becoming two real roots) every branch ends there and
+    /// new ones start.
     pub branches: Vec<LocusBranch>,
     /// The swept values whose closed loop is unstable.
     pub unstable: Vec<f64>,
@@ -193,8 +194,27 @@ mod tests {
             assert!(on.iter().all(|p| cl.poles.contains(p)), "at {v}");
             assert_eq!(l.unstable.contains(v), !cl.stable);
         }
+        // A branch follows one pole: no step along it as long as the gap to the nearest other
+        // branch's pole at the same value (a swapped branch would jump across it).
+        for (i, b) in l.branches.iter().enumerate() {
+            for (k, w) in b.poles.windows(2).enumerate() {
+                let step = (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1);
+                let value = b.first + k + 1;
+                let gap = l
+                    .branches
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, o)| *j != i && (o.first..o.first + o.poles.len()).contains(&value))
+                    .map(|(_, o)| {
+                        let q = o.poles[value - o.first];
+                        (q.0 - w[1].0).hypot(q.1 - w[1].1)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                assert!(step < gap, "branch {i} at value {value}: a step of {step} past a pole {gap} away");
+            }
+        }
         let body = l.branches.iter().find(|b| b.poles.iter().any(|p| p.0 > 0.0)).expect("a branch crosses");
-        let crossing = body.poles.windows(2).position(|w| w[0].0 < 0.0 && w[1].0 >= 0.0).expect("it crosses once");
+        let crossing = body.poles.windows(2).position(|w| w[0].0 < 0.0 && w[1].0 >= 0.0).expect("it crosses");
         let (before, after) = (l.values[body.first + crossing], l.values[body.first + crossing + 1]);
         assert!(before < 4455.0 && 4455.0 < after, "{before}..{after}");
         // Its poles stay near the body's frequency (the wheel's branch near the wheel's).

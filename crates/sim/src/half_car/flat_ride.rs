@@ -210,13 +210,16 @@ mod tests {
         assert!(!jazar.olley[1].holds);
         let [bounce, pitch] = body_modes(1000.0, 810.0, (1.0, 1.5), (18_000.0, 22_000.0));
         assert!(pitch.0 / bounce.0 > 1.6, "Rao's car: {}", pitch.0 / bounce.0);
-        // A car whose frequencies are close either way keeps it: Jazar's with Iy 870 kg·m²
-        // (1.16), and one whose bounce is the higher (a stiffer car, Iy 1 300 kg·m²).
+        // A car whose frequencies are close keeps it: Jazar's with Iy 870 kg·m² (1.160).
         let near = flat_ride(&HalfCar { pitch_inertia_kg_m2: 870.0, ..HalfCar::default() });
-        assert!(near.olley[1].holds && near.olley[1].value > 1.0, "{}", near.olley[1].value);
-        let heavy = flat_ride(&HalfCar { pitch_inertia_kg_m2: 1_300.0, ..HalfCar::default() });
+        assert!(near.olley[1].holds && (near.olley[1].value - 1.160).abs() < 5e-4, "{}", near.olley[1].value);
+        // One way round or the other alike: a heavy pitch inertia puts the pitch below the
+        // bounce, and the rule reads bounce over pitch (Iy 2 000 kg·m²: bounce 1.23 × pitch).
+        let heavy = flat_ride(&HalfCar { pitch_inertia_kg_m2: 2_000.0, ..HalfCar::default() });
         let (b, p) = (heavy.body_hz[0], heavy.body_hz[1]);
-        assert_eq!(heavy.olley[1].value, b.max(p) / b.min(p));
+        assert!(b > p, "bounce {b} Hz above pitch {p} Hz");
+        close(heavy.olley[1].value, b / p, 1e-15, "bounce over pitch");
+        assert!(!heavy.olley[1].holds, "{}", heavy.olley[1].value);
     }
 
     #[test]

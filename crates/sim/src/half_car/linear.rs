@@ -236,9 +236,10 @@ pub fn frf_system(car: &HalfCar, speed_m_per_s: f64, seat_m: f64) -> LinearSyste
 
 /// The closed loop of `control` on each axle, each axle's law designed for that axle's quarter
 /// car ([`HalfCar::axle_quarter_car`], as the time-domain runs put it): the coupled car's poles,
-/// each axle's force between its body point z ± lever·θ and its wheel. Stable on each axle's
-/// quarter car is not stable on the half car, which couples them through pitch; a semi-active
-/// law has no linear closed loop (an error naming it).
+/// each axle's force between its body point z + a·θ or z − b·θ and its wheel. The axles'
+/// quarter cars do not say it: the half car couples them through pitch, and its poles differ
+/// from theirs (decaying faster or slower); a semi-active law has no linear closed loop (an
+/// error naming it).
 pub fn controlled_closed_loop(
     car: &HalfCar,
     control: &crate::control::Control,
@@ -318,7 +319,8 @@ mod tests {
         let mut strong = Control::with_law(Law::GroundhookIdeal);
         // The coupled car's poles, not its axles': at c_ground 10 kN·s/m the rear's quarter car
         // alone decays at −0.643 1/s, the half car's slowest pole at −0.955 1/s (pitch couples
-        // them); at 20 kN·s/m both go unstable.
+        // them); at 20 kN·s/m the half car is unstable (+0.409 1/s), and so is the rear's
+        // quarter car (+0.425).
         let quarter = |c: &Control, axle: Axle| {
             let lin = crate::quarter_car::LinearModel::from_car(&car.axle_quarter_car(axle));
             stability::closed_loop(&lin, c).expect("a law").max_real_per_s
@@ -326,10 +328,15 @@ mod tests {
         strong.set(ControlParam::CGround, 10_000.0).expect("in range");
         let cl = controlled_closed_loop(&car, &strong).expect("a law");
         let slowest_axle = quarter(&strong, Axle::Front).max(quarter(&strong, Axle::Rear));
-        assert!(cl.stable && (cl.max_real_per_s - slowest_axle).abs() > 0.2, "{} vs {slowest_axle}", cl.max_real_per_s);
+        assert!(
+            (cl.max_real_per_s + 0.955).abs() < 5e-4 && (slowest_axle + 0.643).abs() < 5e-4,
+            "{} vs {slowest_axle}",
+            cl.max_real_per_s
+        );
         strong.set(ControlParam::CGround, 20_000.0).expect("in range");
         let cl = controlled_closed_loop(&car, &strong).expect("a law");
-        assert!(!cl.stable && cl.max_real_per_s > 0.3, "{}", cl.max_real_per_s);
+        assert!(!cl.stable && (cl.max_real_per_s - 0.409).abs() < 5e-4, "{}", cl.max_real_per_s);
+        assert!((quarter(&strong, Axle::Rear) - 0.425).abs() < 5e-4, "{}", quarter(&strong, Axle::Rear));
         assert!(controlled_closed_loop(&car, &Control::with_law(Law::Skyhook)).is_err());
     }
 }

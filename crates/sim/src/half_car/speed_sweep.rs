@@ -4,16 +4,18 @@
 //! cancels the motion the front's left in a body mode.
 //!
 //! ```text
-//! the rear wheel meets the road τ = L/V after the front; for a car symmetric about its CG the
-//! heave subsystem sees z0(t) + z0(t − τ), the pitch subsystem z0(t) − z0(t − τ), so a mode of
-//! frequency f (undamped) is left still by the second input where
-//!   bounce: τ = (k + ½)/f_b   →  V = 2 L f_b / (2k + 1)
-//!   pitch:  τ = k/f_p         →  V = L f_p / k            (k ≥ 1)
+//! the rear wheel meets the road L/V after the front; for a car symmetric about its CG the
+//! heave subsystem sees z0(t) + z0(t − L/V), the pitch subsystem z0(t) − z0(t − L/V), so a mode
+//! of frequency f (undamped) is left still by the second input where
+//!   bounce: L/V = (k + ½)/f_b   →  V = 2 L f_b / (2k + 1)
+//!   pitch:  L/V = k/f_p         →  V = L f_p / k            (k ≥ 1)
 //! ```
 //!
-//! Exact for an undamped symmetric car in its linear range (whatever the bump's shape: the two
-//! inputs are the same shape, delayed); a damped or asymmetric car keeps a minimum near them.
-//! Each run lasts until three seconds after the rear wheel leaves the bump.
+//! Exact for an undamped symmetric car in its linear range, whatever the bump's shape (the two
+//! inputs are the same shape, delayed; a step or a ramp leaves the body at the road's new
+//! height, and the heave left is measured from there); a damped or asymmetric car keeps a
+//! minimum near them. Every run starts at rest in static equilibrium and lasts until three
+//! seconds after the rear wheel leaves the bump.
 
 use serde::{Deserialize, Serialize};
 
@@ -41,7 +43,8 @@ pub struct SweepPoint {
     pub peak_heave_accel_m_s2: f64,
     /// Peak |θ̈| over the run, rad/s².
     pub peak_pitch_accel_rad_s2: f64,
-    /// The largest |z| once the rear wheel has left the bump, m.
+    /// The largest |z − h| once the rear wheel has left the bump (h the road's height after
+    /// it: 0 but for a step or a ramp), m.
     pub residual_heave_m: f64,
     /// The largest |θ| once the rear wheel has left the bump, rad.
     pub residual_pitch_rad: f64,
@@ -69,7 +72,9 @@ pub fn speeds((lo, hi): (f64, f64), n: usize) -> Vec<f64> {
     (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect()
 }
 
-/// The bump of `input` (its car, bump and start) at each of `speeds`, m/s.
+/// The bump of `input` (its car and bump; at rest in static equilibrium) at each of `speeds`,
+/// m/s. A speed so low that its run (the bump and [`AFTER_S`] after it) would pass the bump
+/// test's longest duration is refused, naming it.
 pub fn speed_sweep(
     input: &HalfCarBumpInput,
     speeds: &[f64],
@@ -77,20 +82,40 @@ pub fn speed_sweep(
 ) -> Result<SpeedSweep, SimError> {
     let car = &input.car;
     let l = car.wheelbase_m();
+    let longest = crate::BumpParam::SimulatedTime.spec().max;
+    let level = input.road.final_height_m();
     let mut points = Vec::with_capacity(speeds.len());
     for &v in speeds {
+        crate::BumpParam::Speed.spec().check(v)?;
         let rear_off_s = (l + input.road.length_m) / v;
-        let test = HalfCarBumpInput { speed_m_per_s: v, duration_s: rear_off_s + AFTER_S, ..*input };
+        if rear_off_s + AFTER_S > longest {
+            return Err(SimError::Setting {
+                setting: "lowest speed",
+                value: format!("{v} m/s"),
+                reason: format!(
+                    "its run (the rear wheel off the bump at {rear_off_s:.1} s, then {AFTER_S} s) passes the longest run, \
+                     {longest} s: give a speed above {:.2} m/s",
+                    (l + input.road.length_m) / (longest - AFTER_S)
+                ),
+            });
+        }
+        let test = HalfCarBumpInput {
+            speed_m_per_s: v,
+            duration_s: rear_off_s + AFTER_S,
+            start: crate::StartState::StaticEquilibrium,
+            ..*input
+        };
         let r = super::simulate_with(&test, &[], settings)?;
         let traces = r.traces(&test);
         let after = Window::after(&traces, rear_off_s, test.duration_s)?;
-        let largest = |key: &str| after.values(key).map(|x| x.iter().fold(0.0f64, |m, v| m.max(v.abs())));
+        let largest =
+            |key: &str, about: f64| after.values(key).map(|x| x.iter().fold(0.0f64, |m, v| m.max((v - about).abs())));
         points.push(SweepPoint {
             speed_m_per_s: v,
             peak_heave_accel_m_s2: r.metrics.peak_heave_accel_m_s2,
             peak_pitch_accel_rad_s2: r.metrics.peak_pitch_accel_rad_s2,
-            residual_heave_m: largest("heave_m")?,
-            residual_pitch_rad: largest("pitch_rad")?,
+            residual_heave_m: largest("heave_m", level)?,
+            residual_pitch_rad: largest("pitch_rad", 0.0)?,
         });
     }
     let modes = half_car_modes(car);
@@ -164,12 +189,27 @@ mod tests {
         let s = speed_sweep(&input, &speeds(SWEEP_SPEEDS_M_S, 5), &SolverSettings::default()).expect("runs");
         assert_eq!(s.points.len(), 5);
         // Jazar's car: bounce 1.1131 Hz, pitch 1.4633 Hz, L 2.87 m: V = 6.389 m/s (23.0 km/h)
-        // and 4.200 m/s (15.1 km/h), the next ones below the range.
+        // and 2.130 m/s, 4.200 m/s (15.1 km/h) and 2.100 m/s, the next ones below the range.
         let [fb, fp] = s.body_hz.expect("bounce and pitch");
         assert!((s.bounce_null_speeds_m_per_s[0] - 2.0 * 2.87 * fb).abs() < 1e-12);
         assert!((s.pitch_null_speeds_m_per_s[0] - 2.87 * fp).abs() < 1e-12);
         assert!((s.bounce_null_speeds_m_per_s[0] - 6.389).abs() < 5e-4 && s.bounce_null_speeds_m_per_s.len() == 2);
         assert!((s.pitch_null_speeds_m_per_s[0] - 4.200).abs() < 5e-4 && s.pitch_null_speeds_m_per_s.len() == 2);
         assert!(s.points.iter().all(|p| p.peak_heave_accel_m_s2 > 0.0 && p.residual_pitch_rad.is_finite()));
+        // A step leaves the body at its new height: the heave left is measured from there (from
+        // 0 it would be the step itself and more, 41 mm here against 70).
+        let step = HalfCarBumpInput {
+            road: crate::road::Bump { shape: crate::road::BumpShape::StepUp, ..Default::default() },
+            ..input
+        };
+        let at = |i: &HalfCarBumpInput| speed_sweep(i, &[30.0], &SolverSettings::default()).expect("runs").points[0];
+        assert!(at(&step).residual_heave_m < 0.7 * step.road.height_m, "{:?}", at(&step));
+        // A speed too low for the longest run is named.
+        let long = HalfCarBumpInput { road: crate::road::Bump { length_m: 11.0, ..Default::default() }, ..input };
+        let e = speed_sweep(&long, &[0.5], &SolverSettings::default()).expect_err("too slow");
+        assert!(
+            e.to_string().contains("lowest speed = 0.5 m/s") && e.to_string().contains("give a speed above"),
+            "{e}"
+        );
     }
 }

@@ -55,10 +55,11 @@ pub(super) fn random_cmd() -> Command {
         ))
 }
 
-/// The bump's flags but its speed and duration (a sweep sets both), and the sweep's range.
+/// The bump's flags but its speed, duration and start (a sweep sets the first two and starts at
+/// rest in static equilibrium), and the sweep's range.
 fn sweep_args() -> Vec<Arg> {
     let mut args: Vec<Arg> =
-        bump_args().into_iter().filter(|a| !matches!(a.get_id().as_str(), "speed" | "duration")).collect();
+        bump_args().into_iter().filter(|a| !matches!(a.get_id().as_str(), "speed" | "duration" | "start")).collect();
     let (lo, hi) = qcar_sim::half_car::speed_sweep::SWEEP_SPEEDS_M_S;
     let speed = |name: &'static str, help: String| {
         Arg::new(name)

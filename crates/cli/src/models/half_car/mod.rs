@@ -226,8 +226,8 @@ fn run(cmd: &HalfCarCommand) -> Result<String, Failure> {
     })
 }
 
-/// The bump at each speed, its progress shown (a run a speed).
+/// The bump at each speed (a run a speed).
 fn sweep(input: &HalfCarBumpInput, speeds: &[f64]) -> Result<half_car::speed_sweep::SpeedSweep, Failure> {
     half_car::speed_sweep::speed_sweep(input, speeds, &qcar_sim::SolverSettings::default())
-        .map_err(|e| Failure::Run(e.to_string()))
+        .map_err(|e| Failure::Usage(e.to_string()))
 }

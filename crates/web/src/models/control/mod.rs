@@ -166,7 +166,10 @@ impl Page for ControlPage {
     fn view(panel: ControlPanel, r: &Reads, act: &Callback<ControlAction>) -> Html {
         let (design, baseline) = (r.design, r.baseline);
         match panel {
-            ControlPanel::Law => html! { <LawPanel {design} analysis={analysis(&design)} /> },
+            ControlPanel::Law => html! {
+                <LawPanel {design} analysis={analysis(&design)}
+                    on_ct_zero={act.reform(|()| ControlAction::SetCar(CarParam::TireDamping, Ok(0.0)))} />
+            },
             ControlPanel::Frf => html! {
                 <ControlFrfPanel {design} analysis={analysis(&design)} output={r.output}
                     on_output={act.reform(ControlAction::SetOutput)} baseline={baseline.map(|b| (b, analysis(&b)))} />
@@ -188,7 +191,7 @@ impl Page for ControlPage {
 
     fn height_px(panel: ControlPanel) -> u32 {
         match panel {
-            ControlPanel::Law => 700,
+            ControlPanel::Law => 1150,
             ControlPanel::Frf => 900,
             ControlPanel::Bump => 1300,
             ControlPanel::Ride => 1100,

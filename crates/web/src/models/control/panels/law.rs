@@ -29,6 +29,9 @@ pub struct LawPanelProps {
     pub design: Design,
     /// Its analysis.
     pub analysis: Rc<Analysis>,
+    /// Takes the tire damping Ct to 0 (the invariant points then hold exactly).
+    #[prop_or_default]
+    pub on_ct_zero: Callback<()>,
 }
 
 /// The pole plot: the passive car's poles, the law's and its root locus, with its downloads.
@@ -75,6 +78,8 @@ fn pole_chart(props: &LawPanelProps) -> Html {
 #[function_component(LawPanel)]
 pub fn law_panel(props: &LawPanelProps) -> Html {
     let (c, a) = (&props.design.control, &props.analysis);
+    // A prediction about Ct locks its switch too, as its slider.
+    let ct_locked = use_context::<crate::components::param_slider::Locked>().is_some_and(|l| l.locks("ct"));
     let coefficients = c.active_params().into_iter().map(|(p, v)| {
         let s = p.spec();
         html! { <li data-key={s.key}>{ format!("{} {} = {} {}", s.label, s.symbol, sig(v, 4), s.unit) }</li> }
@@ -161,6 +166,15 @@ pub fn law_panel(props: &LawPanelProps) -> Html {
                 sig(p.body_accel_omega_rad_s / tau, 4), sig(p.body_accel_per_road_s2, 4),
                 sig(p.travel_omega_rad_s / tau, 4), sig(p.travel_per_road, 4)
             ) }</p>
+            if props.design.car.tire_damping_n_s_per_m > 0.0 {
+                <button type="button" id="ct-zero" onclick={props.on_ct_zero.reform(|_| ())} disabled={ct_locked}>
+                    { "Take Ct to 0: the points exact" }</button>
+            } else {
+                <p class="note" id="ct-zero-note">{ format!(
+                    "Ct = 0: every law passes through the points exactly. The tire damping's slider sets it back (the report car's {} N·s/m).",
+                    qcar_plot::ticks::format_number(qcar_sim::quarter_car::CarParam::TireDamping.spec().default)
+                ) }</p>
+            }
         </section>
     }
 }

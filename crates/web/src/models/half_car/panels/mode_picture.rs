@@ -38,7 +38,11 @@ fn mode_frame(car: &HalfCar, u: &HalfCarUndamped, s: f64, t_s: f64) -> HalfCarFr
         in_contact: [true, true],
         static_tire_deflection_m: [deflection(Axle::Front), deflection(Axle::Rear)],
         levers_m: (a, b),
-        road_x_m: vec![-b - 2.0, a + 2.0],
+        // The road under the picture, as wide as it is (a centre beyond the car widens it).
+        road_x_m: {
+            let (lo, hi) = qcar_plot::half_car_frame::x_extent((a, b), u.node_m);
+            vec![lo.min(-b - 2.0) - 1.0, hi.max(a + 2.0) + 1.0]
+        },
         road_z_m: vec![0.0, 0.0],
         exaggeration: 1.0,
         node_x_m: u.node_m,
