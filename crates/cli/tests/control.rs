@@ -297,7 +297,13 @@ fn plot_poles_draws_the_closed_loop_beside_the_passive_car_with_the_locus() {
     let (code, _, err) = qcar(&["plot", "poles", "--control", "groundhook-ideal", "--c-ground", "10000", "--svg", &p]);
     assert_eq!(code, 0, "{err}");
     let svg = std::fs::read_to_string(&path).expect("written");
-    for label in ["Closed-loop poles", "UNSTABLE", "as c_ground runs 100 → 20000", "Re s = 0", "passive"] {
+    for label in [
+        "Closed-loop poles",
+        "UNSTABLE",
+        "as c_ground runs 100 → 20000",
+        "left of 0 decays, right of it grows",
+        "passive",
+    ] {
         assert!(svg.contains(label), "{label} missing");
     }
     std::fs::remove_file(&path).ok();

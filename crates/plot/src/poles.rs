@@ -61,7 +61,9 @@ pub fn pole_chart(passive: &ClosedLoop, law: Option<(Law, &ClosedLoop)>, locus: 
         },
         y: Axis { label: "Im s (rad/s)".into(), log: false, range: Some((0.0, 1.15 * im_hi.max(1.0))) },
         series,
-        markers: vec![Marker { x: 0.0, label: "Re s = 0".into() }],
+        // The boundary unlabelled (at the plot's right, its label would run under the legend):
+        // the x axis says what either side of it means.
+        markers: vec![Marker { x: 0.0, label: String::new() }],
         bands: Vec::new(),
         dots,
     }
