@@ -275,6 +275,37 @@ test('the half car rides a synthesised road in the worker: the nonlinear run bes
   }
 });
 
+test('the half car swept over speed in the worker: the motion the bump leaves, the null speeds marked', async () => {
+  const { page, errors, close } = await launch({ width: 1440, height: 900 });
+  try {
+    await page.goto(`${server.url}?model=half-car`);
+    await page.locator('#hc-sweep-run').scrollIntoViewIfNeeded();
+    await page.locator('#hc-sweep-run').click();
+    await page.locator('#hc-sweep-status[data-done="true"]').waitFor({ state: 'attached', timeout: 60000 });
+    await waitForDraws(page, '#hc-sweep-chart');
+    // qcar half-car sweep's null speeds for Jazar's car: bounce 23.0 and 7.7 km/h, pitch 15.1 and 7.6.
+    assert.match(await page.locator('#hc-sweep-nulls').innerText(), /bounce .*: 23 km\/h, 7\.7 km\/h; pitch .*: 15\.1 km\/h, 7\.6 km\/h/);
+    const labels = await page.locator('#hc-sweep-export button').evaluateAll((bs) => bs.map((b) => b.dataset.export));
+    assert.deepEqual(labels, ['PNG', 'SVG', 'CSV', 'JSON']);
+    const csv = await grab(page, '#hc-sweep-export [data-export="CSV"]');
+    const rows = csv.text.trim().split('\n');
+    assert.equal(rows[0], 'speed_m_per_s,peak_heave_accel_m_s2,peak_pitch_accel_rad_s2,residual_heave_m,residual_pitch_rad');
+    assert.equal(rows.length, 1 + 77);
+    // The heave left is least near the bounce null (23 km/h): 21 mm, as the command line's.
+    const at = rows.slice(1).map((r) => r.split(',').map(Number)).filter((r) => r[0] * 3.6 > 15 && r[0] * 3.6 < 35);
+    const least = at.reduce((a, b) => (b[3] < a[3] ? b : a));
+    assert.ok(Math.abs(least[0] * 3.6 - 23.4) < 0.1 && Math.abs(least[3] - 0.02147) < 5e-5, `${least}`);
+    // A slider moved: the sweep stays, said to be stale.
+    const mass = page.locator('input.param-number[data-key="mass"]');
+    await mass.fill('500');
+    await mass.press('Enter');
+    await page.waitForFunction(() => /run it again/.test(document.querySelector('#hc-sweep-status')?.innerText ?? ''));
+    assert.deepEqual(errors, []);
+  } finally {
+    await close();
+  }
+});
+
 test("the half car's pinned car: a second column in the modes and random-road tables", async () => {
   const { page, errors, close } = await launch({ width: 1440, height: 900 });
   try {

@@ -100,6 +100,24 @@ pub fn random_json(car: &HalfCar, r: &HalfCarSpectralRms, td: Option<&HalfCarTim
     crate::export::random_json(car, (r.class, r.speed_m_per_s), r, td)
 }
 
+/// The speed sweep as CSV (`qcar half-car sweep --csv`, the page's download): a row a speed.
+pub fn sweep_csv(sweep: &super::speed_sweep::SpeedSweep) -> String {
+    let mut out = String::from(
+        "speed_m_per_s,peak_heave_accel_m_s2,peak_pitch_accel_rad_s2,residual_heave_m,residual_pitch_rad\n",
+    );
+    for p in &sweep.points {
+        out.push_str(&format!(
+            "{},{},{},{},{}\n",
+            p.speed_m_per_s,
+            p.peak_heave_accel_m_s2,
+            p.peak_pitch_accel_rad_s2,
+            p.residual_heave_m,
+            p.residual_pitch_rad
+        ));
+    }
+    out
+}
+
 /// The speed sweep (`qcar half-car sweep --json`): the car, the bump, and each speed's run
 /// with the null speeds ([`super::speed_sweep`]).
 pub fn sweep_json(input: &super::HalfCarBumpInput, sweep: &super::speed_sweep::SpeedSweep) -> Value {

@@ -80,6 +80,16 @@ pub fn speed_sweep(
     speeds: &[f64],
     settings: &SolverSettings,
 ) -> Result<SpeedSweep, SimError> {
+    speed_sweep_watched(input, speeds, settings, &mut |_| {})
+}
+
+/// [`speed_sweep`], `progress` hearing the fraction of the speeds run (the page's worker).
+pub fn speed_sweep_watched(
+    input: &HalfCarBumpInput,
+    speeds: &[f64],
+    settings: &SolverSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<SpeedSweep, SimError> {
     let car = &input.car;
     let l = car.wheelbase_m();
     let longest = crate::BumpParam::SimulatedTime.spec().max;
@@ -117,6 +127,7 @@ pub fn speed_sweep(
             residual_heave_m: largest("heave_m", level)?,
             residual_pitch_rad: largest("pitch_rad", 0.0)?,
         });
+        progress(points.len() as f64 / speeds.len() as f64);
     }
     let modes = half_car_modes(car);
     let f = |m: HalfCarMode| modes.undamped.iter().find(|u| u.mode == m).map(|u| u.freq_hz);

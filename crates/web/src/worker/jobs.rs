@@ -174,6 +174,13 @@ pub fn export_text(e: Export, data: DataSets) -> Result<String, String> {
                 Format::Json => qcar_sim::half_car::export::bump_json(&input, &r, &traces).to_string(),
             }
         }
+        Export::HalfCarSweep(input, format) => {
+            let s = crate::models::half_car::panels::sweep::sweep(&input, &mut |_| {})?;
+            match format {
+                Format::Csv => qcar_sim::half_car::export::sweep_csv(&s),
+                Format::Json => qcar_sim::half_car::export::sweep_json(&input, &s).to_string(),
+            }
+        }
         Export::HalfCarRandom(car, class, v, seat) => {
             let rms = qcar_sim::half_car::random::spectral_rms(&car, class, v, seat);
             qcar_sim::half_car::export::random_json(&car, &rms, None).to_string()

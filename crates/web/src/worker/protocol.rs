@@ -222,6 +222,8 @@ pub enum Export {
     HalfCarModal(HalfCar),
     /// The half car's bump run: `qcar half-car bump`'s.
     HalfCarBump(HalfCarBumpInput, Format),
+    /// The half car's speed sweep of a car and bump: `qcar half-car sweep`'s.
+    HalfCarSweep(HalfCarBumpInput, Format),
     /// The half car's ride on a class of road at a speed (m/s) and seat (m) (JSON): `qcar half-car random`'s.
     HalfCarRandom(HalfCar, RoadClass, f64, f64),
     /// A data set of a model's page, made from the page's link (its state's pairs): the model's

@@ -216,7 +216,7 @@ fn run(cmd: &HalfCarCommand) -> Result<String, Failure> {
             let s = sweep(&input, &speeds)?;
             match format {
                 Format::Json => format!("{:#}\n", export::sweep_json(&input, &s)),
-                Format::Csv => output::sweep_csv(&s),
+                Format::Csv => export::sweep_csv(&s),
                 Format::Table => output::sweep_table(&input, &s),
             }
         }

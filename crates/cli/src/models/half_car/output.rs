@@ -280,21 +280,3 @@ pub fn sweep_table(input: &HalfCarBumpInput, s: &qcar_sim::half_car::speed_sweep
     }
     out
 }
-
-/// `qcar half-car sweep --csv`: a row a speed.
-pub fn sweep_csv(s: &qcar_sim::half_car::speed_sweep::SpeedSweep) -> String {
-    let mut out = String::from(
-        "speed_m_per_s,peak_heave_accel_m_s2,peak_pitch_accel_rad_s2,residual_heave_m,residual_pitch_rad\n",
-    );
-    for p in &s.points {
-        out.push_str(&format!(
-            "{},{},{},{},{}\n",
-            p.speed_m_per_s,
-            p.peak_heave_accel_m_s2,
-            p.peak_pitch_accel_rad_s2,
-            p.residual_heave_m,
-            p.residual_pitch_rad
-        ));
-    }
-    out
-}

@@ -205,8 +205,13 @@ pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
 
 /// The exercises' answers ([`crate::exercise::served`]) and every model's runs of the half car.
 fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
-    crate::exercise::served::serve::<HalfCarPage>(what, input)
-        .unwrap_or_else(|| crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>(what, input, progress))
+    if let Some(answered) = crate::exercise::served::serve::<HalfCarPage>(what, input) {
+        return answered;
+    }
+    match what {
+        "sweep" => crate::page::runs::encode_with(input, |test| panels::sweep::sweep(&test, progress)),
+        other => crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>(other, input, progress),
+    }
 }
 
 /// Starts the half car's page (its exercises are their own bundle).

@@ -104,6 +104,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
             { select }
             { teaching_note("What happens over the bump?", "hc-bump") }
             { body }
+            <super::sweep::HalfCarSpeedSweep {input} />
         </section>
     }
 }

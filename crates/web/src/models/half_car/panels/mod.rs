@@ -10,6 +10,7 @@ pub mod mode_picture;
 pub mod modes;
 pub mod random;
 pub mod random_run;
+pub mod sweep;
 
 use qcar_sim::half_car::HalfCar;
 
