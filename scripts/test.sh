@@ -12,6 +12,9 @@ WASM_GZIP_BUDGET_BYTES=$((300 * 1024))
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
+step "no import cycle between a crate's top-level modules"
+node scripts/module-cycles.mjs
+
 step "clippy, native"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 

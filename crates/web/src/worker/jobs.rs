@@ -63,6 +63,16 @@ pub fn figure_svg(figure: &Figure, (width, height): (u32, u32), caption: &str) -
     Ok(out)
 }
 
+/// The half car's speed sweep of `test` (its car and bump) over the page's speeds (`qcar
+/// half-car sweep`'s defaults): what its runs worker runs and its downloads carry.
+pub fn half_car_sweep(
+    test: &qcar_sim::half_car::HalfCarBumpInput,
+    progress: &mut dyn FnMut(f64),
+) -> Result<qcar_sim::half_car::speed_sweep::SpeedSweep, String> {
+    use qcar_sim::half_car::speed_sweep::{SWEEP_POINTS, SWEEP_SPEEDS_M_S, speed_sweep_watched, speeds};
+    speed_sweep_watched(test, &speeds(SWEEP_SPEEDS_M_S, SWEEP_POINTS), &solver(), progress).map_err(|e| e.to_string())
+}
+
 /// The random road's run (the worker's longest job).
 pub fn random_road(j: &RandomRoadJob, progress: &mut dyn FnMut(f64)) -> Result<TimeDomainRun, String> {
     time_domain_run(&j.car, j.class, j.seed, j.speed_m_per_s, j.duration_s, progress).map_err(|e| e.to_string())
@@ -175,7 +185,7 @@ pub fn export_text(e: Export, data: DataSets) -> Result<String, String> {
             }
         }
         Export::HalfCarSweep(input, format) => {
-            let s = crate::models::half_car::panels::sweep::sweep(&input, &mut |_| {})?;
+            let s = half_car_sweep(&input, &mut |_| {})?;
             match format {
                 Format::Csv => qcar_sim::half_car::export::sweep_csv(&s),
                 Format::Json => qcar_sim::half_car::export::sweep_json(&input, &s).to_string(),

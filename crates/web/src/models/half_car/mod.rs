@@ -209,7 +209,7 @@ fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result
         return answered;
     }
     match what {
-        "sweep" => crate::page::runs::encode_with(input, |test| panels::sweep::sweep(&test, progress)),
+        "sweep" => crate::page::runs::encode_with(input, |test| crate::worker::jobs::half_car_sweep(&test, progress)),
         other => crate::page::runs::serve_model::<qcar_sim::half_car::HalfCar>(other, input, progress),
     }
 }

@@ -6,7 +6,7 @@ use std::rc::Rc;
 
 use qcar_plot::Figure;
 use qcar_sim::half_car::HalfCarBumpInput;
-use qcar_sim::half_car::speed_sweep::{SWEEP_POINTS, SWEEP_SPEEDS_M_S, SpeedSweep, speed_sweep_watched, speeds};
+use qcar_sim::half_car::speed_sweep::{SWEEP_POINTS, SWEEP_SPEEDS_M_S, SpeedSweep};
 use yew::prelude::*;
 
 use super::{car_caption, car_stem};
@@ -14,12 +14,6 @@ use crate::components::chart_canvas::ChartCanvas;
 use crate::components::export_bar::{Button, data_button, export_bar, picture_buttons};
 use crate::hooks::use_asked_run;
 use crate::worker::protocol::{Export, Format};
-
-/// The sweep of `test` (its car and bump) over the default speeds: what the runs worker runs.
-pub fn sweep(test: &HalfCarBumpInput, progress: &mut dyn FnMut(f64)) -> Result<SpeedSweep, String> {
-    let settings = crate::worker::protocol::solver_settings();
-    speed_sweep_watched(test, &speeds(SWEEP_SPEEDS_M_S, SWEEP_POINTS), &settings, progress).map_err(|e| e.to_string())
-}
 
 /// Properties of [`HalfCarSpeedSweep`].
 #[derive(Properties, PartialEq)]
@@ -107,7 +101,7 @@ mod tests {
         let s: SpeedSweep = decode(&bytes).expect("decodes");
         let cli = qcar_sim::half_car::speed_sweep::speed_sweep(
             &input,
-            &speeds(SWEEP_SPEEDS_M_S, SWEEP_POINTS),
+            &qcar_sim::half_car::speed_sweep::speeds(SWEEP_SPEEDS_M_S, SWEEP_POINTS),
             &qcar_sim::SolverSettings::default(),
         )
         .expect("runs");
