@@ -184,6 +184,11 @@ test('control: a pinned design beside the law, an unstable groundhook named wher
       const labels = await page.locator(`${bar} button`).evaluateAll((bs) => bs.map((b) => b.dataset.export));
       assert.deepEqual(labels, ['PNG', 'SVG', 'CSV', 'JSON'], bar);
     }
+    // The Wk-weighted LQR's front, from the runs worker, on the chart and in its CSV.
+    await page.waitForFunction(() => /designed for the Wk-weighted comfort/.test(document.querySelector('#tradeoff-wk')?.textContent ?? ''));
+    const [fronts] = await Promise.all([page.waitForEvent('download'), page.locator('#tradeoff-export [data-export="CSV"]').click()]);
+    const frontRows = (await (await import('node:fs/promises')).readFile(await fronts.path(), 'utf8')).trim().split('\n');
+    assert.equal(frontRows.filter((r) => r.startsWith('lqr-wk,lqr-tire-weight,')).length, 15, 'the Wk-weighted front');
     const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#control-frf-export [data-export="JSON"]').click()]);
     const json = JSON.parse(await (await import('node:fs/promises')).readFile(await download.path(), 'utf8'));
     assert.equal(json.control.law, 'groundhook-ideal');

@@ -54,7 +54,11 @@ fn the_tradeoff_has_a_front_per_law() {
     let v = json(&["random", "--tradeoff", "--json"]);
     let fronts = v["tradeoff"].as_array().expect("fronts");
     let laws: Vec<&str> = fronts.iter().filter_map(|f| f["law"].as_str()).collect();
-    assert_eq!(laws, ["passive", "skyhook-ideal", "groundhook-ideal", "hybrid-ideal", "lqr"]);
+    assert_eq!(laws, ["passive", "skyhook-ideal", "groundhook-ideal", "hybrid-ideal", "lqr", "lqr"]);
+    // The last LQR front is the Wk-weighted one (the key only on it).
+    let wk: Vec<bool> = fronts.iter().map(|f| f["wk_weighted_cost"] == true).collect();
+    assert_eq!(wk, [false, false, false, false, false, true]);
+    assert!(fronts[..5].iter().all(|f| f.get("wk_weighted_cost").is_none()), "the other fronts' JSON as it was");
     for f in fronts {
         let n = |k: &str| f[k].as_array().map_or(0, Vec::len);
         assert_eq!(n("points") + n("unstable"), 15, "{}", f["law"]);
@@ -65,6 +69,10 @@ fn the_tradeoff_has_a_front_per_law() {
     let (code, out, _) = qcar(&["random", "--tradeoff"]);
     assert_eq!(code, 0);
     assert!(out.contains("Trade-off") && out.contains("LQR active (lqr-tire-weight)"), "{out}");
+    assert!(out.contains("LQR active, Wk-weighted cost (lqr-tire-weight)"), "{out}");
+    // A free force has no Wk-weighted design: its front is left out, the others stay.
+    let free = json(&["random", "--tradeoff", "--json", "--control", "lqr", "--lqr-force-weight", "0"]);
+    assert_eq!(free["tradeoff"].as_array().map(Vec::len), Some(5));
     assert!(out.contains("unstable (no RMS exists), left out: c-ground ="), "{out}");
 }
 
@@ -171,6 +179,7 @@ fn plot_draws_the_tradeoff_with_every_law() {
         "Groundhook (ideal)",
         "Hybrid (ideal)",
         "LQR active, q_tire",
+        "LQR active, Wk-weighted cost, q_tire",
         "this car, passive",
     ] {
         assert!(svg.contains(label), "{label} missing");

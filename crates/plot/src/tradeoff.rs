@@ -13,7 +13,7 @@ use crate::ticks::format_sig;
 fn sweep_label(f: &Front) -> String {
     let (first, last) = match (f.points.first(), f.points.last()) {
         (Some(a), Some(b)) => (a.value, b.value),
-        _ => return f.law.label().to_string(),
+        _ => return f.label(),
     };
     let what = match f.law {
         Law::Passive => "Cs",
@@ -27,7 +27,7 @@ fn sweep_label(f: &Front) -> String {
         Some(u) => format!(" (unstable from {})", format_sig(u, 2)),
         None => String::new(),
     };
-    format!("{}, {what} {} → {}{beyond}", f.law.label(), format_sig(first, 2), format_sig(last, 2))
+    format!("{}, {what} {} → {}{beyond}", f.label(), format_sig(first, 2), format_sig(last, 2))
 }
 
 /// Builds the chart from the fronts; `passive` is the car as it is, `chosen` the chosen law's
@@ -44,8 +44,9 @@ pub fn tradeoff_chart(
         .map(|(i, f)| Series {
             label: sweep_label(f),
             points: f.points.iter().map(|p| (p.dynamic_tire_load_ratio, p.weighted_sprung_accel_m_s2)).collect(),
-            color: i,
-            dashed: f.law == Law::Passive,
+            // The Wk-weighted LQR in the LQR's colour, dashed as the passive car's.
+            color: if f.wk_weighted_cost { fronts.iter().position(|g| g.law == f.law).unwrap_or(i) } else { i },
+            dashed: f.law == Law::Passive || f.wk_weighted_cost,
         })
         .collect();
     let dot = |p: &TradeoffPoint, label: String, color: usize| Dot {

@@ -133,6 +133,17 @@ mod benches {
         bencher.bench(|| tradeoff::fronts(divan::black_box(&lin), &Control::passive(), RoadClass::C, 20.0, 15));
     }
 
+    /// The Wk-weighted LQR's front: 15 designs of twelve states (a Riccati solution and the
+    /// closed loop's Hessenberg form each), three variances over the ISO 8608 band at 20 m/s.
+    #[divan::bench(sample_count = 10)]
+    fn control_wk_lqr_front_15_points(bencher: divan::Bencher) {
+        use qcar_sim::control::{Control, Law, lqr_wk};
+        use qcar_sim::iso8608::RoadClass;
+        let lin = LinearModel::from_car(&QuarterCar::report_car());
+        let control = Control::with_law(Law::Lqr);
+        bencher.bench(|| lqr_wk::front(divan::black_box(&lin), &control, RoadClass::C, 20.0, 15));
+    }
+
     /// The design map: 40 dampers and 12 springs (plus the optima and the current design),
     /// four variances each, over the ISO 8608 band at 10 m/s.
     #[divan::bench]

@@ -12,7 +12,14 @@
 
 use std::f64::consts::{FRAC_1_SQRT_2, TAU};
 
-use nalgebra::Complex;
+use nalgebra::{Complex, DMatrix};
+
+/// Wk's frequencies f1 … f6, Hz (ISO 2631-1:1997 Table A.2): the band limits 0.4 and 100 Hz,
+/// the acceleration–velocity transition f3 = f4 = 12.5 Hz, the upward step 2.37 → 3.35 Hz.
+const WK_HZ: [f64; 6] = [0.4, 100.0, 12.5, 12.5, 2.37, 3.35];
+
+/// Wk's quality factors Q1 (both band limits), Q4, Q5, Q6.
+const WK_Q: [f64; 4] = [FRAC_1_SQRT_2, 0.63, 0.91, 0.91];
 
 /// One second-order section, b0 + b1 z⁻¹ + b2 z⁻² over 1 + a1 z⁻¹ + a2 z⁻².
 #[derive(Debug, Clone, Copy)]
@@ -50,8 +57,8 @@ impl Biquad {
 
 /// The Wk-weighted signal of `accel_m_s2` sampled every `dt_s` seconds, starting from rest.
 pub fn wk_filter(accel_m_s2: &[f64], dt_s: f64) -> Vec<f64> {
-    let (w1, w2, w3, w4, w5, w6) = (TAU * 0.4, TAU * 100.0, TAU * 12.5, TAU * 12.5, TAU * 2.37, TAU * 3.35);
-    let (q1, q4, q5, q6) = (FRAC_1_SQRT_2, 0.63, 0.91, 0.91);
+    let [w1, w2, w3, w4, w5, w6] = WK_HZ.map(|f| TAU * f);
+    let [q1, q4, q5, q6] = WK_Q;
     let gain_s = (w5 / w6).powi(2);
     let sections = [
         Biquad::bilinear([1.0, 0.0, 0.0], [1.0, w1 / q1, w1 * w1], dt_s),
@@ -90,14 +97,54 @@ fn second_order(s: Complex<f64>, omega: f64, q: f64) -> Complex<f64> {
 /// ```
 pub fn wk(f_hz: f64) -> Complex<f64> {
     let s = Complex::new(0.0, TAU * f_hz);
-    let q1 = FRAC_1_SQRT_2;
-    let (w1, w2, w3, w4, w5, w6) = (TAU * 0.4, TAU * 100.0, TAU * 12.5, TAU * 12.5, TAU * 2.37, TAU * 3.35);
-    let (q4, q5, q6) = (0.63, 0.91, 0.91);
+    let [w1, w2, w3, w4, w5, w6] = WK_HZ.map(|f| TAU * f);
+    let [q1, q4, q5, q6] = WK_Q;
     let hh = s * s / second_order(s, w1, q1);
     let hl = Complex::new(w2 * w2, 0.0) / second_order(s, w2, q1);
     let ht = (s / w3 + 1.0) / (s / (q4 * w4) + s * s / (w4 * w4) + 1.0);
     let hs = (s / (q5 * w5) + s * s / (w5 * w5) + 1.0) / (s / (q6 * w6) + s * s / (w6 * w6) + 1.0) * (w5 / w6).powi(2);
     hh * hl * ht * hs
+}
+
+/// Wk as a linear system with states (the LQR's shaping filter: [`crate::control::lqr_wk`]):
+/// A (8 × 8), B (8 × 1), C (1 × 8) and D with Wk(s) = C (sI − A)⁻¹ B + D, its four sections
+/// of [`wk`] in series. Each section (n₂s² + n₁s + n₀)/(s² + (ω/Q)s + ω²) has the states
+/// q₁ = p, q₂ = ṗ/ω of p = ω²/(s² + (ω/Q)s + ω²)·(its input), which keeps every entry of A of
+/// the order of its own ω (the 100 Hz limit's ω² = 3.9·10⁵ appears nowhere).
+pub fn wk_state_space() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, f64) {
+    let [w1, w2, w3, w4, w5, w6] = WK_HZ.map(|f| TAU * f);
+    let [q1, q4, q5, q6] = WK_Q;
+    // (n₂, n₁, n₀, ω, Q) of each section, monic in its denominator.
+    let sections = [
+        (1.0, 0.0, 0.0, w1, q1),
+        (0.0, 0.0, w2 * w2, w2, q1),
+        (0.0, w4 * w4 / w3, w4 * w4, w4, q4),
+        (1.0, w5 / q5, w5 * w5, w6, q6),
+    ];
+    let n = 2 * sections.len();
+    let (mut a, mut b, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, 1), DMatrix::zeros(1, n));
+    // The input of the section at hand as a row on the states before it, and its direct part.
+    let mut d = 1.0;
+    for (i, &(n2, n1, n0, w, q)) in sections.iter().enumerate() {
+        let (k1, k2) = (2 * i, 2 * i + 1);
+        a[(k1, k2)] = w;
+        a[(k2, k1)] = -w;
+        a[(k2, k2)] = -w / q;
+        // q̇₂ gets ω·(input): the input is c·x + d·(the filter's input).
+        for j in 0..k1 {
+            a[(k2, j)] += w * c[(0, j)];
+        }
+        b[(k2, 0)] = w * d;
+        // This section's output: (n₀ − n₂ω²)/ω²·q₁ + (n₁ω − n₂ω²/Q)/ω²·q₂ + n₂·(input).
+        let (r1, r2) = ((n0 - n2 * w * w) / (w * w), (n1 * w - n2 * w * w / q) / (w * w));
+        for j in 0..k1 {
+            c[(0, j)] *= n2;
+        }
+        c[(0, k1)] = r1;
+        c[(0, k2)] = r2;
+        d *= n2;
+    }
+    (a, b, c, d)
 }
 
 #[cfg(test)]
@@ -116,6 +163,22 @@ mod tests {
             let want = wk(f).norm() / 2f64.sqrt();
             assert!((got / want - 1.0).abs() < 0.01, "{f} Hz: {got} vs {want}");
         }
+    }
+
+    #[test]
+    fn the_state_space_is_wk() {
+        // C (jωI − A)⁻¹ B + D against the product of the four sections, 0.01 Hz to 1 kHz: to
+        // 1e-10 relative (the rounding of an 8 × 8 complex solve).
+        let (a, b, c, d) = wk_state_space();
+        for i in 0..=50 {
+            let f = 10f64.powf(-2.0 + 5.0 * f64::from(i) / 50.0);
+            let m =
+                DMatrix::<Complex<f64>>::identity(8, 8) * Complex::new(0.0, TAU * f) - a.map(|v| Complex::new(v, 0.0));
+            let x = m.lu().solve(&b.map(|v| Complex::new(v, 0.0))).expect("regular");
+            let h = (c.map(|v| Complex::new(v, 0.0)) * x)[(0, 0)] + d;
+            assert!((h - wk(f)).norm() <= 1e-10 * wk(f).norm(), "{f} Hz: {h} vs {}", wk(f));
+        }
+        assert_eq!(d, 0.0, "the 100 Hz limit has no direct path");
     }
 
     #[test]

@@ -166,7 +166,7 @@ pub fn tradeoff_csv(fronts: &[crate::control::tradeoff::Front]) -> String {
         for p in &f.points {
             s.push_str(&format!(
                 "{},{},{},{},{},{},1\n",
-                f.law.key(),
+                f.key(),
                 f.swept,
                 p.value,
                 p.weighted_sprung_accel_m_s2,
@@ -175,7 +175,7 @@ pub fn tradeoff_csv(fronts: &[crate::control::tradeoff::Front]) -> String {
             ));
         }
         for v in &f.unstable {
-            s.push_str(&format!("{},{},{v},,,,0\n", f.law.key(), f.swept));
+            s.push_str(&format!("{},{},{v},,,,0\n", f.key(), f.swept));
         }
     }
     s

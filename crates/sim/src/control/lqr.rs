@@ -70,11 +70,21 @@ pub fn state_space(lin: &LinearModel) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f6
 
 /// The cost's matrices (Q, R, N) for the weights of `control`.
 pub fn cost(lin: &LinearModel, control: &Control) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let (c, d) = accel_row(lin);
+    cost_of(&c, d, control)
+}
+
+/// z̈s = c·x + d·u on the car's state.
+pub(crate) fn accel_row(lin: &LinearModel) -> (DMatrix<f64>, f64) {
     let ms = lin.sprung_mass_kg;
     let (ks, cs) = (lin.spring_rate_n_per_m, lin.damping_n_s_per_m);
-    let c = DMatrix::from_row_slice(1, 4, &[-ks / ms, -cs / ms, 0.0, cs / ms]);
-    let d = 1.0 / ms;
-    let mut q = c.transpose() * &c;
+    (DMatrix::from_row_slice(1, 4, &[-ks / ms, -cs / ms, 0.0, cs / ms]), 1.0 / ms)
+}
+
+/// (Q, R, N) of a cost whose acceleration term is (c·x + d·u)², with `control`'s weights on
+/// the travel (state 0), the tire's deflection (state 2) and the force.
+pub(crate) fn cost_of(c: &DMatrix<f64>, d: f64, control: &Control) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let mut q = c.transpose() * c;
     q[(0, 0)] += control.get(ControlParam::LqrTravelWeight);
     q[(2, 2)] += control.get(ControlParam::LqrTireWeight);
     let r = DMatrix::from_element(1, 1, d * d + control.get(ControlParam::LqrForceWeight));
@@ -90,18 +100,7 @@ pub fn design(lin: &LinearModel, control: &Control) -> Result<LqrDesign, SimErro
     let s = super::care::solve(&a, &b, &q, &r, &n).map_err(|e| SimError::Design {
         what: "LQR gains",
         reason: e.0,
-        inputs: format!(
-            "Ms {} kg, Mu {} kg, Ks {} N/m, Kt {} N/m, Cs {} N·s/m, Ct {} N·s/m, q_travel {}, q_tire {}, r {}",
-            lin.sprung_mass_kg,
-            lin.unsprung_mass_kg,
-            lin.spring_rate_n_per_m,
-            lin.tire_rate_n_per_m,
-            lin.damping_n_s_per_m,
-            lin.tire_damping_n_s_per_m,
-            control.get(ControlParam::LqrTravelWeight),
-            control.get(ControlParam::LqrTireWeight),
-            control.get(ControlParam::LqrForceWeight)
-        ),
+        inputs: design_inputs(lin, control),
     })?;
     Ok(LqrDesign {
         gains: [s.k[(0, 0)], s.k[(0, 1)], s.k[(0, 2)], s.k[(0, 3)]],
@@ -110,18 +109,43 @@ pub fn design(lin: &LinearModel, control: &Control) -> Result<LqrDesign, SimErro
     })
 }
 
+/// The car and the weights a design was asked for, as its failure names them.
+pub(crate) fn design_inputs(lin: &LinearModel, control: &Control) -> String {
+    format!(
+        "Ms {} kg, Mu {} kg, Ks {} N/m, Kt {} N/m, Cs {} N·s/m, Ct {} N·s/m, q_travel {}, q_tire {}, r {}",
+        lin.sprung_mass_kg,
+        lin.unsprung_mass_kg,
+        lin.spring_rate_n_per_m,
+        lin.tire_rate_n_per_m,
+        lin.damping_n_s_per_m,
+        lin.tire_damping_n_s_per_m,
+        control.get(ControlParam::LqrTravelWeight),
+        control.get(ControlParam::LqrTireWeight),
+        control.get(ControlParam::LqrForceWeight)
+    )
+}
+
 /// The expected cost rate E[J] of any gain k on a road of white velocity with two-sided
 /// intensity `w` (m²/s): w·gᵀPg, with P from the closed loop's Lyapunov equation
 /// (A − Bk)ᵀP + P(A − Bk) + Q − Nk − kᵀNᵀ + kᵀRk = 0. `None` when the loop is unstable.
 pub fn expected_cost(lin: &LinearModel, control: &Control, gains: &[f64; 4], w: f64) -> Option<f64> {
     let (a, b, g) = state_space(lin);
-    let (q, r, n) = cost(lin, control);
-    let k = DMatrix::from_row_slice(1, 4, gains);
-    let a_cl = &a - &b * &k;
+    cost_rate((&a, &b, &g), &cost(lin, control), &DMatrix::from_row_slice(1, 4, gains), w)
+}
+
+/// E[J] of the gain `k` on (A, B, G) for the cost (Q, R, N), the disturbance white with
+/// intensity `w`: [`expected_cost`] for any state.
+pub(crate) fn cost_rate(
+    (a, b, g): (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>),
+    (q, r, n): &(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
+    k: &DMatrix<f64>,
+    w: f64,
+) -> Option<f64> {
+    let a_cl = a - b * k;
     if super::care::spectral_abscissa(&a_cl) >= 0.0 {
         return None;
     }
-    let c = &q - &n * &k - k.transpose() * n.transpose() + k.transpose() * &r * &k;
+    let c = q - n * k - k.transpose() * n.transpose() + k.transpose() * r * k;
     let p = super::care::lyapunov(&a_cl, &c)?;
     Some(w * (g.transpose() * p * g)[(0, 0)])
 }

@@ -27,6 +27,7 @@ pub mod exercise;
 pub mod export;
 pub mod linear;
 pub mod lqr;
+pub mod lqr_wk;
 pub mod stability;
 pub mod time;
 pub mod tradeoff;

@@ -36,6 +36,21 @@ pub struct Front {
     /// The swept values left out because their closed loop is unstable (no RMS exists).
     #[serde(default)]
     pub unstable: Vec<f64>,
+    /// The LQR designed for the Wk-weighted comfort ([`super::lqr_wk`]) rather than the plain z̈s.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub wk_weighted_cost: bool,
+}
+
+impl Front {
+    /// The front's key in a data file: its law's, `lqr-wk` for the Wk-weighted LQR.
+    pub fn key(&self) -> &'static str {
+        if self.wk_weighted_cost { "lqr-wk" } else { self.law.key() }
+    }
+
+    /// The front's name: its law's, with the Wk-weighted cost said.
+    pub fn label(&self) -> String {
+        if self.wk_weighted_cost { format!("{}, Wk-weighted cost", self.law.label()) } else { self.law.label().into() }
+    }
 }
 
 /// The ranges swept: the passive damper over the design map's range, c_sky and c_ground over
@@ -85,7 +100,7 @@ pub fn fronts(lin: &LinearModel, control: &Control, class: RoadClass, speed_m_pe
         c
     };
     let front = |law: Law, swept: &'static str, designs: Vec<(f64, Result<TradeoffPoint, crate::SimError>)>| {
-        let mut f = Front { law, swept, points: Vec::new(), unstable: Vec::new() };
+        let mut f = Front { law, swept, points: Vec::new(), unstable: Vec::new(), wk_weighted_cost: false };
         for (v, p) in designs {
             match p {
                 Ok(p) => f.points.push(p),
@@ -105,6 +120,14 @@ pub fn fronts(lin: &LinearModel, control: &Control, class: RoadClass, speed_m_pe
     let mut fronts = vec![front(Law::Passive, "cs", passive)];
     fronts.extend(Law::LINEAR.into_iter().filter(|l| *l != Law::Passive).map(sweep));
     fronts
+}
+
+/// [`fronts`] and the Wk-weighted LQR's ([`super::lqr_wk::front`], the same weights; left out
+/// when r = 0, where it has no design): what the command line and the data files carry.
+pub fn every_front(lin: &LinearModel, control: &Control, class: RoadClass, speed_m_per_s: f64, n: usize) -> Vec<Front> {
+    let mut f = fronts(lin, control, class, speed_m_per_s, n);
+    f.extend(super::lqr_wk::front(lin, control, class, speed_m_per_s, n));
+    f
 }
 
 /// The coefficient a linear law's front sweeps and its `n` values (2 to 100): c_sky and

@@ -14,6 +14,7 @@
 
 use std::f64::consts::{PI, TAU};
 
+use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
 use crate::comfort::bands::comfort_band;
@@ -110,9 +111,19 @@ impl BandQuadrature {
         sys: &LinearSystem<D, R>,
         wanted: &[(usize, bool)],
     ) -> Vec<f64> {
+        self.variances_of(|omega| transfers(sys, omega), wanted)
+    }
+
+    /// [`Self::variances`] of any linear system given by its transfer functions per metre of
+    /// road at ω, rad/s (one with states beyond a mechanical model's: a dynamic controller).
+    pub fn variances_of(
+        &self,
+        mut transfer: impl FnMut(f64) -> Vec<Complex<f64>>,
+        wanted: &[(usize, bool)],
+    ) -> Vec<f64> {
         let mut v = vec![0.0; wanted.len()];
         for ((&omega, &weight), &wk_sq) in self.omega.iter().zip(&self.weight).zip(&self.wk_sq) {
-            let h = transfers(sys, omega);
+            let h = transfer(omega);
             for (acc, &(k, weighted)) in v.iter_mut().zip(wanted) {
                 let p = weight * h[k].norm_sqr();
                 *acc += if weighted { p * wk_sq } else { p };

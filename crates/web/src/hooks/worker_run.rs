@@ -5,6 +5,7 @@
 //! takes the next run); the run of the last input always lands. A failure is kept beside the
 //! last good run.
 
+use std::any::Any;
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
@@ -30,34 +31,60 @@ pub struct Followed<I, R> {
     pub progress: Option<f64>,
 }
 
+/// What a follower made of a run: the input (an `I`) or what the panel shows (an `R`), kept
+/// without their types so that one follower's code serves every panel (each panel's types
+/// cost only their encoding and their [`Maker`]: 2–4 KB a panel in the bundles before).
+type Erased = Rc<dyn Any>;
+
+/// Makes a run's answer (its bytes) into what the panel shows, for the input it was asked for.
+type Maker = Rc<dyn Fn(&[u8]) -> Result<Erased, String>>;
+
+/// The input a follower is to follow: its encoding (the key runs are compared by: equal
+/// bytes, equal input), the input itself and its maker.
+struct Target {
+    key: Result<Vec<u8>, String>,
+    input: Erased,
+    make: Maker,
+}
+
+impl Target {
+    fn is(&self, key: &[u8]) -> bool {
+        self.key.as_deref().is_ok_and(|k| k == key)
+    }
+}
+
 /// The state a followed run keeps between renders.
-struct Follower<I, R> {
+#[derive(Default)]
+struct Follower {
     /// The input asked for.
-    target: Option<I>,
+    target: Option<Rc<Target>>,
     /// The run under way: its input, its ticket, when it was sent (ms).
-    flight: Option<(I, Ticket, f64)>,
-    shown: Option<(I, Rc<R>)>,
-    error: Option<(I, String)>,
+    flight: Option<(Rc<Target>, Ticket, f64)>,
+    /// The latest run done: its input and what it made.
+    shown: Option<(Rc<Target>, Erased)>,
+    error: Option<(Rc<Target>, String)>,
     progress: Option<f64>,
     /// The patience's end, when an input waits.
     timer: Option<Timeout>,
 }
 
 /// What a follower runs and how it redraws.
-struct Ctx<I, T, R> {
+#[derive(Clone)]
+struct Ctx {
     worker: RunsWorker,
     what: &'static str,
-    make: fn(&I, T) -> R,
     redraw: UseForceUpdateHandle,
 }
 
-impl<I, T, R> Clone for Ctx<I, T, R> {
-    fn clone(&self) -> Self {
-        Self { worker: self.worker, what: self.what, make: self.make, redraw: self.redraw.clone() }
+type Cellf = Rc<RefCell<Follower>>;
+
+/// The same input (by its encoding).
+fn same(a: &Target, b: &Target) -> bool {
+    match &a.key {
+        Ok(k) => b.is(k),
+        Err(_) => false,
     }
 }
-
-type Cellf<I, R> = Rc<RefCell<Follower<I, R>>>;
 
 /// Follows `target` (none: nothing to run) with the `what` runs of `worker`, each answer (a `T`
 /// in postcard) made into what the panel shows by `make`. Dropped with the panel: its run under
@@ -74,9 +101,30 @@ where
     T: DeserializeOwned + 'static,
     R: 'static,
 {
+    let target = target.map(|input| {
+        let key = encode(&input);
+        let kept = input.clone();
+        let make: Maker =
+            Rc::new(move |bytes: &[u8]| decode::<T>(bytes).map(|t| Rc::new(Rc::new(make(&kept, t))) as Erased));
+        Target { key, input: Rc::new(input), make }
+    });
+    let (shown, error, progress) = use_follower(target, worker, what);
+    let input = |t: &Target| t.input.downcast_ref::<I>().cloned();
+    Followed {
+        shown: shown.and_then(|(t, r)| Some((input(&t)?, r.downcast_ref::<Rc<R>>()?.clone()))),
+        error: error.and_then(|(t, e)| Some((input(&t)?, e))),
+        progress,
+    }
+}
+
+/// What [`use_follower`] gives: the run shown, the latest failure, the progress under way.
+type Seen = (Option<(Rc<Target>, Erased)>, Option<(Rc<Target>, String)>, Option<f64>);
+
+/// [`use_worker_run`] without the panel's types.
+#[hook]
+fn use_follower(target: Option<Target>, worker: RunsWorker, what: &'static str) -> Seen {
     let redraw = use_force_update();
-    let cell: Cellf<I, R> =
-        use_mut_ref(|| Follower { target: None, flight: None, shown: None, error: None, progress: None, timer: None });
+    let cell: Cellf = use_mut_ref(Follower::default);
     {
         let cell = cell.clone();
         use_effect_with((), move |_| {
@@ -93,15 +141,17 @@ where
         });
     }
     {
-        let ctx = Ctx::<I, T, R> { worker, what, make, redraw };
+        let ctx = Ctx { worker, what, redraw };
         let cell = cell.clone();
-        use_effect_with(target, move |target| {
-            cell.borrow_mut().target = target.clone();
+        let key = target.as_ref().map(|t| t.key.clone());
+        let target = target.map(Rc::new);
+        use_effect_with(key, move |_| {
+            cell.borrow_mut().target = target;
             follow(&cell, &ctx);
         });
     }
     let s = cell.borrow();
-    Followed { shown: s.shown.clone(), error: s.error.clone(), progress: s.flight.as_ref().and(s.progress) }
+    (s.shown.clone(), s.error.clone(), s.flight.as_ref().and(s.progress))
 }
 
 fn now_ms() -> f64 {
@@ -111,12 +161,7 @@ fn now_ms() -> f64 {
 /// Brings the follower towards its target: starts its run, waits for the one under way, or
 /// drops that one for it. (No borrow is held across the client's calls: a job without a worker
 /// answers at once.)
-fn follow<I, T, R>(cell: &Cellf<I, R>, ctx: &Ctx<I, T, R>)
-where
-    I: Serialize + PartialEq + Clone + 'static,
-    T: DeserializeOwned + 'static,
-    R: 'static,
-{
+fn follow(cell: &Cellf, ctx: &Ctx) {
     let mut s = cell.borrow_mut();
     let Some(target) = s.target.clone() else {
         let flight = s.flight.take();
@@ -131,10 +176,10 @@ where
         }
         return;
     };
-    let settled =
-        s.shown.as_ref().is_some_and(|(i, _)| *i == target) || s.error.as_ref().is_some_and(|(i, _)| *i == target);
+    let settled = s.shown.as_ref().is_some_and(|(i, _)| same(i, &target))
+        || s.error.as_ref().is_some_and(|(i, _)| same(i, &target));
     let (under_way, age) = match &s.flight {
-        Some((i, _, since)) => (Some(*i == target), now_ms() - since),
+        Some((i, _, since)) => (Some(same(i, &target)), now_ms() - since),
         None => (None, 0.0),
     };
     match under_way {
@@ -163,15 +208,11 @@ where
     }
 }
 
-fn submit<I, T, R>(cell: &Cellf<I, R>, ctx: &Ctx<I, T, R>, target: I)
-where
-    I: Serialize + PartialEq + Clone + 'static,
-    T: DeserializeOwned + 'static,
-    R: 'static,
-{
-    let bytes = match encode(&target) {
-        Ok(b) => b,
+fn submit(cell: &Cellf, ctx: &Ctx, target: Rc<Target>) {
+    let bytes = match &target.key {
+        Ok(b) => b.clone(),
         Err(e) => {
+            let e = e.clone();
             cell.borrow_mut().error = Some((target, e));
             ctx.redraw.force_update();
             return;
@@ -193,9 +234,9 @@ where
                 let mut s = cell.borrow_mut();
                 s.flight = None;
                 s.progress = None;
-                match reply.and_then(|b| decode::<T>(&b)) {
-                    Ok(t) => {
-                        s.shown = Some((input.clone(), Rc::new((ctx.make)(&input, t))));
+                match reply.and_then(|b| (input.make)(&b)) {
+                    Ok(made) => {
+                        s.shown = Some((input, made));
                         s.error = None;
                     }
                     Err(e) => s.error = Some((input, e)),

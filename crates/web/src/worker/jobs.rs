@@ -220,7 +220,7 @@ pub fn export_text(e: Export, data: DataSets) -> Result<String, String> {
         }
         Export::Tradeoff(car, control, class, speed_m_per_s, format) => {
             let lin = LinearModel::from_car(&car);
-            let f = qcar_sim::control::tradeoff::fronts(
+            let f = qcar_sim::control::tradeoff::every_front(
                 &lin,
                 &control,
                 class,
@@ -390,7 +390,26 @@ mod tests {
         );
         let csv = export_text(Export::Tradeoff(car, sky, RoadClass::C, 20.0, Format::Csv), crate::models::data)
             .expect("made");
-        assert_eq!(csv.lines().count(), 1 + 5 * qcar_sim::control::tradeoff::TRADEOFF_POINTS);
+        // Every law's front and the Wk-weighted LQR's, as the CLI's.
+        assert_eq!(csv.lines().count(), 1 + 6 * qcar_sim::control::tradeoff::TRADEOFF_POINTS);
+        let cli = qcar_sim::control::tradeoff::every_front(
+            &LinearModel::from_car(&car),
+            &sky,
+            RoadClass::C,
+            20.0,
+            qcar_sim::control::tradeoff::TRADEOFF_POINTS,
+        );
+        assert_eq!(csv, ctl_export::tradeoff_csv(&cli));
+        // The runs worker's front for the chart is the download's.
+        let bytes = (crate::models::control::RUNS_SERVE)(
+            "wk-front",
+            &crate::worker::protocol::encode(&(car, sky, (RoadClass::C, 20f64.to_bits()))).expect("encodes"),
+            &mut |_| {},
+        )
+        .expect("runs");
+        let points: Vec<qcar_sim::control::tradeoff::TradeoffPoint> =
+            crate::worker::protocol::decode(&bytes).expect("decodes");
+        assert_eq!(points, cli[5].points);
         // The pole plot's CSV: the passive car's two pairs, the law's, its locus.
         let poles = export_text(Export::Poles(car, sky), crate::models::data).expect("made");
         assert_eq!(poles, ctl_export::poles_csv(&car, &sky).expect("made"));

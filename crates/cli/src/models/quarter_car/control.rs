@@ -77,7 +77,7 @@ pub(crate) fn tradeoff_table(fronts: &[Front]) -> String {
     for f in fronts {
         s.push_str(&format!(
             "  {} ({})\n    {:>12} {:>16} {:>14} {:>12}\n",
-            f.law.label(),
+            f.label(),
             f.swept,
             f.swept,
             "Wk RMS (m/s²)",

@@ -101,7 +101,7 @@ fn run(analysis: &QcCommand) -> Result<String, Failure> {
                 None => qcar_sim::random_road::spectral_rms(&lin, class, speed_m_per_s),
             };
             let fronts = tradeoff.then(|| {
-                qcar_sim::control::tradeoff::fronts(
+                qcar_sim::control::tradeoff::every_front(
                     &lin,
                     &control,
                     class,

@@ -74,7 +74,7 @@ pub fn figure(plot: &Plot) -> Result<Figure, SimError> {
         Plot::Tradeoff { car, control, class, speed_m_per_s } => {
             use qcar_sim::control::tradeoff;
             let lin = LinearModel::from_car(car);
-            let fronts = tradeoff::fronts(&lin, control, *class, *speed_m_per_s, tradeoff::TRADEOFF_POINTS);
+            let fronts = tradeoff::every_front(&lin, control, *class, *speed_m_per_s, tradeoff::TRADEOFF_POINTS);
             let point = |c: &qcar_sim::control::Control| tradeoff::point(&lin, c, *class, *speed_m_per_s, 0.0);
             let passive = point(&qcar_sim::control::Control::passive())?;
             let chosen = if control.is_active() { Some((control.law, point(control)?)) } else { None };

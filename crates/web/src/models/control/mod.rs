@@ -229,7 +229,8 @@ pub const RUNS: crate::worker::client::RunsWorker = crate::worker::client::RunsW
 /// What the runs worker serves.
 pub const RUNS_SERVE: crate::worker::protocol::Serve = serve_runs;
 
-/// `law-bump` ([`results::law_bump_runs`]), the exercises' answers
+/// `law-bump` ([`results::law_bump_runs`]), `wk-front` ([`results::wk_front_points`]), the
+/// exercises' answers
 /// ([`crate::exercise::served`]) and every model's runs of the quarter car.
 fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result<Vec<u8>, String> {
     if let Some(answered) = crate::exercise::served::serve::<ControlPage>(what, input) {
@@ -239,6 +240,7 @@ fn serve_runs(what: &str, input: &[u8], progress: &mut dyn FnMut(f64)) -> Result
         "law-bump" => {
             crate::page::runs::encode_with(input, |asked: results::LawBumpInput| Ok(results::law_bump_runs(&asked)))
         }
+        "wk-front" => crate::page::runs::encode_with(input, |asked| results::wk_front_points(&asked)),
         other => crate::page::runs::serve_model::<qcar_sim::quarter_car::QuarterCar>(other, input, progress),
     }
 }

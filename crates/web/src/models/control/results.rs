@@ -170,6 +170,18 @@ impl ControlBump {
     }
 }
 
+/// What the Wk-weighted LQR's front is of: the car, its law's weights, the road.
+pub type WkFrontInput = (QuarterCar, Control, Road);
+
+/// The Wk-weighted LQR's front for `asked` (twelve states a design: the runs worker's job,
+/// `wk-front`), its designs or why it has none (r = 0).
+pub fn wk_front_points(&(car, control, (class, v)): &WkFrontInput) -> Result<Vec<TradeoffPoint>, String> {
+    let lin = LinearModel::from_car(&car);
+    qcar_sim::control::lqr_wk::front(&lin, &control, class, f64::from_bits(v), TRADEOFF_POINTS)
+        .map(|f| f.points)
+        .map_err(|e| e.to_string())
+}
+
 /// The trade-off of `d` on the road (each front 15 designs), the pinned design marked.
 pub fn tradeoff(d: &Design, (class, v): Road, pinned: Option<Design>) -> Result<Rc<Tradeoff>, String> {
     let v = f64::from_bits(v);
