@@ -56,7 +56,8 @@ pub(super) fn random_cmd() -> Command {
         .arg(switch("design-map", "Also sweep the damper and the spring (comfort against road holding)"))
         .arg(switch(
             "tradeoff",
-            "Also sweep each control law's coefficient (passive Cs, c-sky, c-ground, hybrid α, LQR q_tire)",
+            "Also sweep each control law's coefficient (passive Cs, c-sky, c-ground, hybrid α, LQR q_tire, and q_tire of the LQR \
+             designed for the Wk-weighted comfort: needs --lqr-force-weight > 0)",
         ))
         .args(time_domain_args())
         .arg(param_arg(&FORCE_LIMIT, "Time domain"))
