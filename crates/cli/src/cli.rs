@@ -14,7 +14,7 @@ use qcar_sim::quarter_car::QuarterCar;
 use qcar_sim::random_road::DEFAULT_SEED;
 
 use crate::flags::{choice, class_arg, csv_arg, json_arg, param_arg, switch};
-use crate::model::car::car_args;
+use crate::model::car::car_cmd;
 
 fn profile_file_args() -> Vec<Arg> {
     let heading = "Profile file";
@@ -72,20 +72,22 @@ fn ride_cmd() -> Command {
             .allow_negative_numbers(true)
             .help_heading(heading)
     };
-    Command::new("ride")
-        .about("Ride a car over a measured profile: the bump model's metrics, RMS and Wk-weighted comfort")
-        .args(profile_file_args())
-        .args(car_args::<QuarterCar>(true))
-        .arg(param_arg(&RIDE_SPEED, heading))
-        .arg(metres("from", "Start of the stretch, m from the first sample [default: 0]"))
-        .arg(metres("length", "Length of the stretch, m [default: to the end]"))
-        .arg(json_arg())
-        .arg(csv_arg())
-        .after_help(format!(
-            "The road is one channel [default: the first] smoothed by the 250 mm moving average, grade removed, \
+    car_cmd::<QuarterCar>(
+        "ride",
+        "Ride a car over a measured profile: the bump model's metrics, RMS and Wk-weighted comfort",
+        true,
+    )
+    .args(profile_file_args())
+    .arg(param_arg(&RIDE_SPEED, heading))
+    .arg(metres("from", "Start of the stretch, m from the first sample [default: 0]"))
+    .arg(metres("length", "Length of the stretch, m [default: to the end]"))
+    .arg(json_arg())
+    .arg(csv_arg())
+    .after_help(format!(
+        "The road is one channel [default: the first] smoothed by the 250 mm moving average, grade removed, \
              starting at the car's static height; the car starts at rest. Rides of up to {} s.\n{PROFILE_FORMATS}",
-            RIDE_DURATION.max
-        ))
+        RIDE_DURATION.max
+    ))
 }
 
 fn synthetic_cmd() -> Command {

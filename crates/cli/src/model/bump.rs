@@ -8,7 +8,7 @@ use qcar_sim::control::time::{FORCE_LIMIT, simulate_law};
 use qcar_sim::{BumpTest, SolverSettings};
 
 use super::CliModel;
-use super::car::{bump_test, car_args};
+use super::car::{bump_test, car_cmd};
 use crate::Failure;
 use crate::control::{control, control_args};
 use crate::flags::{bump_args, csv_arg, json_arg, param_arg};
@@ -16,7 +16,7 @@ use crate::matches::{Format, UsageError, format, value};
 
 /// The bump command of model `M`.
 pub fn bump_cmd<M: CliModel>() -> Command {
-    let cmd = Command::new("bump").about(M::BUMP_ABOUT).args(car_args::<M>(true)).args(bump_args());
+    let cmd = car_cmd::<M>("bump", M::BUMP_ABOUT, true).args(bump_args());
     let cmd =
         if M::ACTUATED { cmd.args(control_args()).arg(param_arg(&FORCE_LIMIT, crate::control::HEADING)) } else { cmd };
     cmd.arg(json_arg()).arg(csv_arg()).after_help(M::BUMP_NOTE)

@@ -20,6 +20,11 @@ pub(crate) fn car_args<M: CliModel>(nonlinear: bool) -> Vec<Arg> {
     args
 }
 
+/// Command `name` of model `M`: `about`, the car's flags ([`car_args`]).
+pub(crate) fn car_cmd<M: CliModel>(name: &'static str, about: &'static str, nonlinear: bool) -> clap::Command {
+    clap::Command::new(name).about(about).args(car_args::<M>(nonlinear))
+}
+
 /// The preset's bump test (or the model's default), the car flags given applied.
 fn preset_test<M: Model>(m: &ArgMatches) -> BumpTest<M> {
     text(m, "preset").and_then(qcar_sim::model::preset::<M>).map_or_else(BumpTest::default, |p| p.input)

@@ -139,6 +139,37 @@ where
     Runs { input: shown_input, shown, base: base.shown.map(|(_, r)| r), error, busy: current.progress }
 }
 
+/// The bump chart `chart` of `charts` (the first when the key is unknown) of `run`, the pinned
+/// car's `base` dashed on it (`qcar_plot::model_chart`), made again when the chart, the input or
+/// the pinned run changes; `parts` reads a run's events and channels.
+#[hook]
+pub fn use_bump_figure<M, R, I>(
+    charts: &'static [qcar_plot::TraceChart],
+    chart: &'static str,
+    input: I,
+    runs: (Rc<R>, Option<Rc<R>>),
+    parts: fn(&R) -> (&[qcar_sim::Event], &qcar_sim::Traces),
+) -> Rc<qcar_plot::Figure>
+where
+    M: Model + 'static,
+    R: 'static,
+    I: PartialEq + 'static,
+{
+    let (run, base) = runs;
+    use_memo((chart, input, base.as_ref().map(Rc::as_ptr)), move |_| {
+        let spec = qcar_plot::chart_of(charts, chart).unwrap_or(&charts[0]);
+        let (events, traces) = parts(&run);
+        let base = base.as_ref().map(|b| parts(b).1);
+        qcar_plot::Figure::Xy(qcar_plot::model_chart::<M>(
+            spec,
+            events,
+            traces,
+            base,
+            &qcar_plot::DesignNames::default(),
+        ))
+    })
+}
+
 /// A long run's progress, where a panel shows it (`None`: nothing, so a quick run costs no
 /// node); `shown`: whether the panel shows an earlier run meanwhile.
 pub fn busy_note(id: &'static str, busy: Option<f64>, shown: bool) -> Html {

@@ -11,7 +11,7 @@ use qcar_sim::full_car::{Coherence, FullCar, FullCarOutput, Input, Side};
 use crate::flags::{
     bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
 };
-use crate::model::car::car_args;
+use crate::model::car::car_cmd;
 
 pub(super) const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper use each axle's mean (cc + cr)/2.\n\
      Conventions: up positive from static equilibrium; x forward, y left; pitch θ nose up, roll φ left side up;\n\
@@ -47,17 +47,13 @@ fn input_arg() -> Arg {
 }
 
 pub(super) fn modal_cmd() -> Command {
-    Command::new("modal")
-        .about("Seven undamped and damped modes named by shape (bounce, pitch, roll, each axle's hop and tramp) and the warp stiffness")
-        .args(car_args::<FullCar>(false))
+    car_cmd::<FullCar>("modal", "Seven undamped and damped modes named by shape (bounce, pitch, roll, each axle's hop and tramp) and the warp stiffness", false)
         .arg(switch("json", "Print JSON on stdout"))
         .after_help(LINEAR_NOTE)
 }
 
 pub(super) fn frf_cmd() -> Command {
-    Command::new("frf")
-        .about("Frequency response at a speed for a road input: heave, pitch, roll, the seat's acceleration, each corner's travel and tire force")
-        .args(car_args::<FullCar>(false))
+    car_cmd::<FullCar>("frf", "Frequency response at a speed for a road input: heave, pitch, roll, the seat's acceleration, each corner's travel and tire force", false)
         .arg(speed_arg())
         .arg(input_arg())
         .args(seat_args())
@@ -68,9 +64,7 @@ pub(super) fn frf_cmd() -> Command {
 }
 
 pub(super) fn random_cmd() -> Command {
-    Command::new("random")
-        .about("Ride on a two-track ISO 8608 road: RMS heave, pitch, roll, comfort at the seat, each corner's travel and tire load")
-        .args(car_args::<FullCar>(false))
+    car_cmd::<FullCar>("random", "Ride on a two-track ISO 8608 road: RMS heave, pitch, roll, comfort at the seat, each corner's travel and tire load", false)
         .arg(class_arg("Road"))
         .arg(speed_arg())
         .arg(coherence_arg())
@@ -88,9 +82,7 @@ fn coherence_arg() -> Arg {
 }
 
 pub(super) fn bars_cmd() -> Command {
-    Command::new("bars")
-        .about("The anti-roll bars' trade: for bars from none to 3 × the springs' roll stiffness Ks·t²/2 at each axle, the peak roll over the bump under the left wheels and the seat's Wk-weighted RMS on the random road")
-        .args(car_args::<FullCar>(true))
+    car_cmd::<FullCar>("bars", "The anti-roll bars' trade: for bars from none to 3 × the springs' roll stiffness Ks·t²/2 at each axle, the peak roll over the bump under the left wheels and the seat's Wk-weighted RMS on the random road", true)
         .args(bump_args())
         .arg(class_arg("Road"))
         .arg(coherence_arg())
@@ -103,31 +95,33 @@ pub(super) fn bars_cmd() -> Command {
 }
 
 pub(super) fn plot_cmd() -> Command {
-    let frf = Command::new("frf")
-        .about("Frequency response of heave, pitch and roll (or --output) for a road input, the modes marked")
-        .args(car_args::<FullCar>(false))
-        .arg(speed_arg())
-        .arg(input_arg())
-        .args(seat_args())
-        .args(grid_args())
-        .arg(choice(
-            "output",
-            "OUTPUT",
-            "One transfer function [default: heave, pitch and roll]",
-            FullCarOutput::ALL.map(FullCarOutput::key).to_vec(),
-        ));
-    let bump = Command::new("bump")
-        .about(
-            "One chart of the bump response: the body's heave, pitch and roll, or each corner's travel or tire force",
-        )
-        .args(car_args::<FullCar>(true))
-        .args(bump_args())
-        .arg(choice(
-            "chart",
-            "CHART",
-            "Which chart [default: body]",
-            qcar_plot::full_car::BUMP_CHARTS.iter().map(|c| c.key).collect(),
-        ));
+    let frf = car_cmd::<FullCar>(
+        "frf",
+        "Frequency response of heave, pitch and roll (or --output) for a road input, the modes marked",
+        false,
+    )
+    .arg(speed_arg())
+    .arg(input_arg())
+    .args(seat_args())
+    .args(grid_args())
+    .arg(choice(
+        "output",
+        "OUTPUT",
+        "One transfer function [default: heave, pitch and roll]",
+        FullCarOutput::ALL.map(FullCarOutput::key).to_vec(),
+    ));
+    let bump = car_cmd::<FullCar>(
+        "bump",
+        "One chart of the bump response: the body's heave, pitch and roll, or each corner's travel or tire force",
+        true,
+    )
+    .args(bump_args())
+    .arg(choice(
+        "chart",
+        "CHART",
+        "Which chart [default: body]",
+        qcar_plot::full_car::BUMP_CHARTS.iter().map(|c| c.key).collect(),
+    ));
     Command::new("plot")
         .about("Draw the full car's charts as SVG files")
         .subcommand_required(true)

@@ -11,7 +11,7 @@ use crate::control::control_args;
 use crate::flags::{
     bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
 };
-use crate::model::car::car_args;
+use crate::model::car::car_cmd;
 
 fn speed_arg(heading: &'static str) -> Arg {
     param_arg(BumpParam::Speed.spec(), heading)
@@ -21,17 +21,17 @@ pub(super) const LINEAR_NOTE: &str = "Linear analyses of an asymmetric damper us
      Conventions: up positive from static equilibrium, pitch θ nose up, body points z + aθ (front) and z − bθ (rear).";
 
 pub(super) fn modal_cmd() -> Command {
-    Command::new("modal")
-        .about("Four undamped and damped modes (bounce, pitch, wheel hops), their centres, and Olley's flat-ride rules")
-        .args(car_args::<HalfCar>(false))
-        .arg(switch("json", "Print JSON on stdout"))
-        .after_help(LINEAR_NOTE)
+    car_cmd::<HalfCar>(
+        "modal",
+        "Four undamped and damped modes (bounce, pitch, wheel hops), their centres, and Olley's flat-ride rules",
+        false,
+    )
+    .arg(switch("json", "Print JSON on stdout"))
+    .after_help(LINEAR_NOTE)
 }
 
 pub(super) fn frf_cmd() -> Command {
-    Command::new("frf")
-        .about("Frequency response at a speed (the rear input L/V later): heave, pitch, body accelerations, travel, tire force")
-        .args(car_args::<HalfCar>(false))
+    car_cmd::<HalfCar>("frf", "Frequency response at a speed (the rear input L/V later): heave, pitch, body accelerations, travel, tire force", false)
         .arg(speed_arg("Road"))
         .arg(param_arg(&SEAT_POSITION, "Road"))
         .args(grid_args())
@@ -41,9 +41,7 @@ pub(super) fn frf_cmd() -> Command {
 }
 
 pub(super) fn random_cmd() -> Command {
-    Command::new("random")
-        .about("Ride on an ISO 8608 random road, both wheels on the same track: RMS heave, pitch, comfort, travel, tire load")
-        .args(car_args::<HalfCar>(true))
+    car_cmd::<HalfCar>("random", "Ride on an ISO 8608 random road, both wheels on the same track: RMS heave, pitch, comfort, travel, tire load", true)
         .arg(class_arg("Road"))
         .arg(speed_arg("Road"))
         .arg(param_arg(&SEAT_POSITION, "Road"))
@@ -86,9 +84,7 @@ fn sweep_args() -> Vec<Arg> {
 }
 
 pub(super) fn sweep_cmd() -> Command {
-    Command::new("sweep")
-        .about("The bump at a range of speeds: the peaks and the motion left once the rear wheel has passed, the null speeds marked")
-        .args(car_args::<HalfCar>(true))
+    car_cmd::<HalfCar>("sweep", "The bump at a range of speeds: the peaks and the motion left once the rear wheel has passed, the null speeds marked", true)
         .args(sweep_args())
         .arg(json_arg())
         .arg(csv_arg())
@@ -99,24 +95,24 @@ pub(super) fn sweep_cmd() -> Command {
 }
 
 pub(super) fn plot_cmd() -> Command {
-    let frf = Command::new("frf")
-        .about("Frequency response of heave and pitch (or --output), the nulls and modes marked")
-        .args(car_args::<HalfCar>(false))
-        .arg(speed_arg("Road"))
-        .arg(param_arg(&SEAT_POSITION, "Road"))
-        .args(grid_args())
-        .arg(
-            Arg::new("output")
-                .long("output")
-                .value_name("OUTPUT")
-                .help("Which transfer function [default: heave]")
-                .value_parser(clap::builder::PossibleValuesParser::new(
-                    qcar_sim::half_car::HalfCarOutput::ALL.map(qcar_sim::half_car::HalfCarOutput::key),
-                )),
-        );
-    let bump = Command::new("bump")
-        .about("One chart of the bump response, front and rear together")
-        .args(car_args::<HalfCar>(true))
+    let frf = car_cmd::<HalfCar>(
+        "frf",
+        "Frequency response of heave and pitch (or --output), the nulls and modes marked",
+        false,
+    )
+    .arg(speed_arg("Road"))
+    .arg(param_arg(&SEAT_POSITION, "Road"))
+    .args(grid_args())
+    .arg(
+        Arg::new("output")
+            .long("output")
+            .value_name("OUTPUT")
+            .help("Which transfer function [default: heave]")
+            .value_parser(clap::builder::PossibleValuesParser::new(
+                qcar_sim::half_car::HalfCarOutput::ALL.map(qcar_sim::half_car::HalfCarOutput::key),
+            )),
+    );
+    let bump = car_cmd::<HalfCar>("bump", "One chart of the bump response, front and rear together", true)
         .args(bump_args())
         .arg(choice(
             "chart",
@@ -124,10 +120,9 @@ pub(super) fn plot_cmd() -> Command {
             "Which chart [default: body-accel]",
             HalfCarBumpChart::ALL.map(HalfCarBumpChart::key).to_vec(),
         ));
-    let sweep = Command::new("sweep")
-        .about("The motion one bump leaves against the speed, the null speeds marked")
-        .args(car_args::<HalfCar>(true))
-        .args(sweep_args());
+    let sweep =
+        car_cmd::<HalfCar>("sweep", "The motion one bump leaves against the speed, the null speeds marked", true)
+            .args(sweep_args());
     Command::new("plot").about("Draw the half car's charts as SVG files").subcommand_required(true).subcommands([
         plot_args(frf),
         plot_args(bump),

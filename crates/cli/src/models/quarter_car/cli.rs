@@ -13,7 +13,7 @@ use crate::control::control_args;
 use crate::flags::{
     bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch, time_domain_args,
 };
-use crate::model::car::car_args;
+use crate::model::car::car_cmd;
 
 /// `qcar plot bump --chart damper-fv`: the force–velocity chart.
 pub const DAMPER_FV: &str = "damper-fv";
@@ -26,30 +26,28 @@ const CONTROL_NOTE: &str = "Control: u acts up on the body and down on the wheel
      LQR u = −k·[zs − zu, żs, zu − z0, żu] minimising E[z̈s² + q_travel·travel² + q_tire·tire² + r·u²]).";
 
 pub(super) fn modal_cmd() -> Command {
-    Command::new("modal")
-        .about("Undamped and damped natural frequencies, damping ratios and mode shapes")
-        .args(car_args::<QuarterCar>(false))
+    car_cmd::<QuarterCar>("modal", "Undamped and damped natural frequencies, damping ratios and mode shapes", false)
         .arg(switch("json", "Print JSON on stdout"))
         .after_help(LINEAR_NOTE)
 }
 
 pub(super) fn frf_cmd() -> Command {
-    Command::new("frf")
-        .about("Frequency response of body, wheel, travel, body acceleration and tire force, with peaks")
-        .args(car_args::<QuarterCar>(false))
-        .args(control_args())
-        .args(grid_args())
-        .arg(json_arg())
-        .arg(csv_arg())
-        .after_help(format!("{LINEAR_NOTE}\n{CONTROL_NOTE}"))
+    car_cmd::<QuarterCar>(
+        "frf",
+        "Frequency response of body, wheel, travel, body acceleration and tire force, with peaks",
+        false,
+    )
+    .args(control_args())
+    .args(grid_args())
+    .arg(json_arg())
+    .arg(csv_arg())
+    .after_help(format!("{LINEAR_NOTE}\n{CONTROL_NOTE}"))
 }
 
 pub(super) fn random_cmd() -> Command {
     let heading = "Road";
     let speed = BumpParam::Speed.spec();
-    Command::new("random")
-        .about("Ride on an ISO 8608 random road: RMS comfort (ISO 2631-1 Wk), travel and tire load")
-        .args(car_args::<QuarterCar>(true))
+    car_cmd::<QuarterCar>("random", "Ride on an ISO 8608 random road: RMS comfort (ISO 2631-1 Wk), travel and tire load", true)
         .arg(class_arg(heading))
         .arg(param_arg(speed, heading))
         .args(control_args())
@@ -77,9 +75,7 @@ pub(super) fn plot_cmd() -> Command {
             .conflicts_with("size")
             .help_heading("Figure")
     };
-    let frf = Command::new("frf")
-        .about("The frequency-response chart (with --control: the law's against the passive car's, the invariant points marked)")
-        .args(car_args::<QuarterCar>(false))
+    let frf = car_cmd::<QuarterCar>("frf", "The frequency-response chart (with --control: the law's against the passive car's, the invariant points marked)", false)
         .args(control_args())
         .args(grid_args())
         .arg(choice(
@@ -98,9 +94,7 @@ pub(super) fn plot_cmd() -> Command {
     let mut charts = BumpChart::ALL.map(BumpChart::key).to_vec();
     charts.push(DAMPER_FV);
     charts.extend([ControlBumpChart::Force.key(), ControlBumpChart::ForceVelocity.key()]);
-    let bump = Command::new("bump")
-        .about("One chart of the bump response, or the damper's force against velocity (with --control: the law's run against the passive car's)")
-        .args(car_args::<QuarterCar>(true))
+    let bump = car_cmd::<QuarterCar>("bump", "One chart of the bump response, or the damper's force against velocity (with --control: the law's run against the passive car's)", true)
         .args(bump_args())
         .args(control_args())
         .arg(choice(
@@ -109,24 +103,24 @@ pub(super) fn plot_cmd() -> Command {
             "Which chart [default: sprung-accel]; control-force and control-fv (the law's force over time, and against the damper velocity) with --control",
             charts,
         ));
-    let modes = Command::new("modes")
-        .about("The mode-shape picture")
-        .args(car_args::<QuarterCar>(false))
+    let modes = car_cmd::<QuarterCar>("modes", "The mode-shape picture", false)
         .arg(px("width", format!("Figure width [default: {}]", FIGURE_SIZE_PX.0)))
         .arg(px("height", format!("Figure height [default: {}]", FIGURE_SIZE_PX.1)));
     let speed = BumpParam::Speed.spec();
-    let tradeoff = Command::new("tradeoff")
-        .about("Comfort against road holding for every control law as its coefficient sweeps, on an ISO 8608 road")
-        .args(car_args::<QuarterCar>(false))
-        .args(control_args())
-        .arg(class_arg("Road"))
-        .arg(param_arg(speed, "Road"));
-    let poles = Command::new("poles")
-        .about(
-            "The closed loop's poles: the passive car's, a linear law's and its root locus as its coefficient sweeps",
-        )
-        .args(car_args::<QuarterCar>(false))
-        .args(control_args());
+    let tradeoff = car_cmd::<QuarterCar>(
+        "tradeoff",
+        "Comfort against road holding for every control law as its coefficient sweeps, on an ISO 8608 road",
+        false,
+    )
+    .args(control_args())
+    .arg(class_arg("Road"))
+    .arg(param_arg(speed, "Road"));
+    let poles = car_cmd::<QuarterCar>(
+        "poles",
+        "The closed loop's poles: the passive car's, a linear law's and its root locus as its coefficient sweeps",
+        false,
+    )
+    .args(control_args());
     Command::new("plot").about("Draw the web page's charts as SVG files").subcommand_required(true).subcommands([
         plot_args(frf),
         plot_args(bump),

@@ -8,7 +8,7 @@ use qcar_sim::BumpParam;
 use qcar_sim::seat::SeatCar;
 
 use crate::flags::{bump_args, choice, class_arg, csv_arg, grid_args, json_arg, param_arg, plot_args, switch};
-use crate::model::car::car_args;
+use crate::model::car::car_cmd;
 
 /// The occupant models `--occupant` offers.
 pub(super) const OFFERED: [&str; 2] = ["rigid", "giacomin"];
@@ -53,17 +53,17 @@ fn speed_arg() -> Arg {
 }
 
 pub(super) fn modal_cmd() -> Command {
-    Command::new("modal")
-        .about("Undamped and damped modes named by shape: body bounce, seat bounce, the occupant's, wheel hop")
-        .args(car_args::<SeatCar>(false))
-        .arg(switch("json", "Print JSON on stdout"))
-        .after_help(LINEAR_NOTE)
+    car_cmd::<SeatCar>(
+        "modal",
+        "Undamped and damped modes named by shape: body bounce, seat bounce, the occupant's, wheel hop",
+        false,
+    )
+    .arg(switch("json", "Print JSON on stdout"))
+    .after_help(LINEAR_NOTE)
 }
 
 pub(super) fn frf_cmd() -> Command {
-    Command::new("frf")
-        .about("Frequency response: floor, seat and head acceleration, travels, tire force, seat transmissibility and STHT with ISO 5982's")
-        .args(car_args::<SeatCar>(false))
+    car_cmd::<SeatCar>("frf", "Frequency response: floor, seat and head acceleration, travels, tire force, seat transmissibility and STHT with ISO 5982's", false)
         .args(grid_args())
         .arg(json_arg())
         .arg(csv_arg())
@@ -71,9 +71,7 @@ pub(super) fn frf_cmd() -> Command {
 }
 
 pub(super) fn random_cmd() -> Command {
-    Command::new("random")
-        .about("Ride on an ISO 8608 random road: the floor's and the seat's Wk-weighted RMS, SEAT %, the head's, the seat's travel")
-        .args(car_args::<SeatCar>(false))
+    car_cmd::<SeatCar>("random", "Ride on an ISO 8608 random road: the floor's and the seat's Wk-weighted RMS, SEAT %, the head's, the seat's travel", false)
         .arg(class_arg("Road"))
         .arg(speed_arg())
         .arg(switch("json", "Print JSON on stdout"))
@@ -83,20 +81,18 @@ pub(super) fn random_cmd() -> Command {
 }
 
 pub(super) fn plot_cmd() -> Command {
-    let frf = Command::new("frf")
-        .about("The seat's transmissibility and the occupant's seat-to-head transmissibility beside ISO 5982's body")
-        .args(car_args::<SeatCar>(false))
-        .args(grid_args());
-    let bump = Command::new("bump")
-        .about("One chart of the bump response")
-        .args(car_args::<SeatCar>(true))
-        .args(bump_args())
-        .arg(choice(
-            "chart",
-            "CHART",
-            "Which chart [default: accel]",
-            qcar_plot::seat::BUMP_CHARTS.iter().map(|c| c.key).collect(),
-        ));
+    let frf = car_cmd::<SeatCar>(
+        "frf",
+        "The seat's transmissibility and the occupant's seat-to-head transmissibility beside ISO 5982's body",
+        false,
+    )
+    .args(grid_args());
+    let bump = car_cmd::<SeatCar>("bump", "One chart of the bump response", true).args(bump_args()).arg(choice(
+        "chart",
+        "CHART",
+        "Which chart [default: accel]",
+        qcar_plot::seat::BUMP_CHARTS.iter().map(|c| c.key).collect(),
+    ));
     Command::new("plot")
         .about("Draw the seat car's charts as SVG files")
         .subcommand_required(true)

@@ -6,7 +6,6 @@
 
 use std::rc::Rc;
 
-use qcar_plot::Figure;
 use qcar_sim::Traces;
 use qcar_sim::full_car::{FullCar, FullCarBumpInput, Wheel};
 use qcar_sim::model::Response;
@@ -15,10 +14,11 @@ use yew::prelude::*;
 use super::super::state::FullCarState;
 use super::animation::FullCarPlayback;
 use super::{car_caption, car_stem, data_of, n};
+use crate::components::compare;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, busy_note, use_runs};
+use crate::page::runs::{Runs, busy_note, use_bump_figure, use_runs};
 
 /// A run and its traces.
 #[derive(Debug, PartialEq)]
@@ -93,30 +93,16 @@ struct BumpResultProps {
 #[function_component(BumpResult)]
 fn bump_result(props: &BumpResultProps) -> Html {
     let (input, chart) = (props.input, props.chart);
-    let figure = {
-        let (run, base) = (Rc::clone(&props.run.0), props.base.as_ref().map(|b| Rc::clone(&b.0)));
-        use_memo((chart, input, base.as_ref().map(Rc::as_ptr)), move |_| {
-            let names = qcar_plot::DesignNames::default();
-            let spec = qcar_plot::chart_of(&qcar_plot::full_car::BUMP_CHARTS, chart)
-                .unwrap_or(&qcar_plot::full_car::BUMP_CHARTS[0]);
-            Figure::Xy(qcar_plot::model_chart::<FullCar>(
-                spec,
-                &run.r.events,
-                &run.traces,
-                base.as_ref().map(|b| &b.traces),
-                &names,
-            ))
-        })
-    };
+    let figure = use_bump_figure::<FullCar, _, _>(
+        &qcar_plot::full_car::BUMP_CHARTS,
+        chart,
+        input,
+        (Rc::clone(&props.run.0), props.base.as_ref().map(|b| Rc::clone(&b.0))),
+        |r| (&r.r.events, &r.traces),
+    );
     let run = &props.run;
     let b = props.base.as_ref();
-    let row = |label: &'static str, q: &'static str, f: &dyn Fn(&Run) -> String| {
-        html! {
-            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(run) }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
-            </tr>
-        }
-    };
+    let row = compare::rows_of(&**run, b.map(|b| &**b));
     let car = input.car;
     let stem = format!("{}-bump-{}", car_stem(&car), car.side.key());
     let mut buttons = picture_buttons(
@@ -146,9 +132,7 @@ fn bump_result(props: &BumpResultProps) -> Html {
             { export_bar("fc-bump-export", buttons) }
             <table id="fc-bump-table">
                 <caption>{ "The body over the bump" }</caption>
-                if b.is_some() {
-                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
-                }
+                { compare::head(b.is_some()) }
                 <tbody>
                     { row("Peak heave acceleration |z̈| (m/s²)", "peak-heave", &|r| n(r.r.metrics.peak_heave_accel_m_s2, 1.0, 2)) }
                     { row("Peak pitch acceleration |θ̈| (rad/s²)", "peak-pitch-accel", &|r| n(r.r.metrics.peak_pitch_accel_rad_s2, 1.0, 2)) }

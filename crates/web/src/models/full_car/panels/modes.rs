@@ -1,6 +1,6 @@
 //! The full car's seven modes named by their shapes (bounce, pitch, roll with what each is
 //! coupled to; each axle's hop and tramp): undamped f, damped fd and ζ, the shape over [z, θ, φ,
-//! the four wheels], the pinned car's f beside each mode of the same name; the warp stiffness.
+//! the four wheels], the pinned car's f and ζ beside each mode of the same name; the warp stiffness.
 
 use std::rc::Rc;
 
@@ -8,8 +8,9 @@ use qcar_sim::full_car::{FullCar, FullCarModes};
 use yew::prelude::*;
 
 use super::super::state::FullCarState;
-use super::{car_stem, data_of, n};
+use super::{car_stem, data_of};
 use crate::components::export_bar::{export_bar, teaching};
+use crate::components::modes_table::{ModeRow, ModesTable, modes_table, rows_of};
 
 /// Properties of [`FullCarModesPanel`].
 #[derive(Properties, PartialEq)]
@@ -27,33 +28,29 @@ fn s4(x: f64) -> String {
     qcar_plot::ticks::format_sig(x, 4)
 }
 
+/// The modes' rows: a body mode coupled to another says so.
+fn rows(m: &FullCarModes) -> Vec<ModeRow> {
+    rows_of(
+        &m.undamped,
+        &m.damped,
+        |u| {
+            let row = ModeRow::named(u.mode.label(), u.freq_hz, u.shape.clone());
+            match u.coupled_with {
+                Some(c) => ModeRow { heading: format!("{} (with {})", row.label, c.label()), ..row },
+                None => row,
+            }
+        },
+        |d| (d.mode.label(), d.omega_d_rad_s / std::f64::consts::TAU, d.zeta),
+    )
+}
+
 /// The modes panel.
 #[function_component(FullCarModesPanel)]
 pub fn full_car_modes_panel(props: &FullCarModesProps) -> Html {
     crate::perf::count_render("fc-modes-panel");
     let (modes, car) = (&props.modes, props.car);
     let base = props.baseline.as_ref();
-    let rows = modes.undamped.iter().map(|u| {
-        let d = modes.damped.iter().find(|d| d.mode == u.mode);
-        let pinned = base.map(|b| {
-            let f = b.undamped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| s4(m.freq_hz));
-            html! { <td class="num baseline" data-q="f-baseline">{ f }</td> }
-        });
-        let name = match u.coupled_with {
-            Some(c) => format!("{} (with {})", u.mode.label(), c.label()),
-            None => u.mode.label().to_string(),
-        };
-        html! {
-            <tr data-mode={u.mode.label()}>
-                <th scope="row">{ name }</th>
-                <td class="num" data-q="f">{ s4(u.freq_hz) }</td>
-                <td class="num" data-q="fd">{ d.map_or("overdamped".to_string(), |d| s4(d.omega_d_rad_s / std::f64::consts::TAU)) }</td>
-                <td class="num" data-q="zeta">{ d.map_or("—".to_string(), |d| n(d.zeta, 1.0, 3)) }</td>
-                { for pinned }
-                <td class="num">{ u.shape.iter().map(|x| n(*x, 1.0, 3)).collect::<Vec<_>>().join(", ") }</td>
-            </tr>
-        }
-    });
+    let (rows, pinned) = (rows(modes), base.map(|b| rows(b)));
     let mut state = FullCarState::default();
     state.input.car = car;
     let json = data_of("JSON", format!("{}-modes.json", car_stem(&car)), state, "modes-json");
@@ -61,16 +58,13 @@ pub fn full_car_modes_panel(props: &FullCarModesProps) -> Html {
     html! {
         <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
             <h2>{ "Natural frequencies, modes and warp" }</h2>
-            <div class="modal-table" tabindex="0" role="region" aria-label="The modes">
-            <table id="fc-modal-table">
-                <caption>{ "Undamped f, damped fd and ζ (each axle's damper at (Cc + Cr)/2), the shape [z, θ, φ, zu FL, FR, RL, RR], the largest 1" }</caption>
-                <thead><tr><th scope="col">{ "Mode" }</th><th scope="col">{ "f (Hz)" }</th><th scope="col">{ "fd (Hz)" }</th>
-                    <th scope="col">{ "ζ" }</th>
-                    if base.is_some() { <th scope="col" class="baseline">{ "f pinned (Hz)" }</th> }
-                    <th scope="col">{ "Shape" }</th></tr></thead>
-                <tbody>{ for rows }</tbody>
-            </table>
-            </div>
+            { modes_table(ModesTable {
+                id: "fc-modal-table",
+                caption: "Undamped f, damped fd and ζ (each axle's damper at (Cc + Cr)/2), the shape [z, θ, φ, zu FL, FR, RL, RR], the largest 1".to_string(),
+                own: None,
+                rows: &rows,
+                pinned: pinned.as_deref(),
+            }) }
             <p class="note" id="fc-warp">{ format!(
                 "Warp (FL and RR up, FR and RL down) has no frequency: the springs, tires and bars resist it. Warp stiffness {} N/m{warp}: the change of the FL + RR tire loads per metre of warp.",
                 s4(modes.warp_stiffness_n_per_m)

@@ -14,6 +14,7 @@ use super::super::state::FullCarState;
 use super::two_track::{TwoTrackAsked, TwoTrackRun};
 use super::{car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
+use crate::components::compare;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::dom::select_value;
 
@@ -88,13 +89,7 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
             }
         })
     };
-    let row = |label: &'static str, q: &'static str, f: &dyn Fn(&FullCarSpectralRms) -> String| {
-        html! {
-            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(r) }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
-            </tr>
-        }
-    };
+    let row = compare::rows_of(r, b);
     let corners = Wheel::ALL.map(|w| {
         let x = &r.wheels[w.index()];
         html! {
@@ -142,9 +137,7 @@ pub fn full_car_random_panel(props: &FullCarRandomProps) -> Html {
             { export_bar("fc-coherence-export", coherence_buttons) }
             <table id="fc-random-table">
                 <caption>{ format!("Class {} at {} km/h, the linear model, analytic RMS over 0.011–2.83 cycles/m", r.class.key(), n(r.speed_m_per_s, 3.6, 0)) }</caption>
-                if b.is_some() {
-                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
-                }
+                { compare::head(b.is_some()) }
                 <tbody>
                     { row("RMS heave (mm)", "heave", &|r| n(r.heave_m, 1000.0, 2)) }
                     { row("RMS pitch (mrad)", "pitch", &|r| n(r.pitch_rad, 1000.0, 2)) }

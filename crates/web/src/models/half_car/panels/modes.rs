@@ -7,6 +7,7 @@ use yew::prelude::*;
 
 use super::car_stem;
 use crate::components::export_bar::{data_button, export_bar, teaching_note};
+use crate::components::modes_table::{ModeRow, ModesTable, modes_table, rows_of};
 use crate::worker::protocol::Export;
 
 fn n(x: f64, sig: usize) -> String {
@@ -24,6 +25,16 @@ fn node_text(node_m: Option<f64>) -> String {
         Some(x) if x >= 0.0 => format!("{} m ahead of the CG", n(x, 3)),
         Some(x) => format!("{} m behind the CG", n(-x, 3)),
     }
+}
+
+/// The modes' rows with each one's centre of oscillation.
+fn rows(m: &HalfCarModes) -> Vec<ModeRow> {
+    rows_of(
+        &m.undamped,
+        &m.damped,
+        |u| ModeRow { own: Some(node_text(u.node_m)), ..ModeRow::named(u.mode.label(), u.freq_hz, u.shape.to_vec()) },
+        |d| (d.mode.label(), d.omega_d_rad_s / std::f64::consts::TAU, d.zeta),
+    )
 }
 
 /// Properties of [`HalfCarModesPanel`].
@@ -46,29 +57,7 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
     crate::perf::count_render("hc-modes-panel");
     let (modes, flat, car) = (&props.modes, &props.flat, props.car);
     let base = props.baseline.as_ref();
-    let rows = modes.undamped.iter().map(|u| {
-        let d = modes.damped.iter().find(|d| d.mode == u.mode);
-        // The pinned car's same mode (by its name): its f and ζ.
-        let pinned = base.map(|b| {
-            let f = b.undamped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| n(m.freq_hz, 4));
-            let z = b.damped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| n(m.zeta, 3));
-            html! { <>
-                <td class="num baseline" data-q="f-baseline">{ f }</td>
-                <td class="num baseline" data-q="zeta-baseline">{ z }</td>
-            </> }
-        });
-        html! {
-            <tr data-mode={u.mode.label()}>
-                <th scope="row">{ u.mode.label() }</th>
-                <td class="num" data-q="f">{ n(u.freq_hz, 4) }</td>
-                <td class="num" data-q="fd">{ d.map_or("overdamped".to_string(), |d| n(d.omega_d_rad_s / std::f64::consts::TAU, 4)) }</td>
-                <td class="num" data-q="zeta">{ d.map_or("—".to_string(), |d| n(d.zeta, 3)) }</td>
-                { for pinned }
-                <td data-q="node">{ node_text(u.node_m) }</td>
-                <td class="num">{ u.shape.iter().map(|x| n(*x, 3)).collect::<Vec<_>>().join(", ") }</td>
-            </tr>
-        }
-    });
+    let (rows, pinned) = (rows(modes), base.map(|b| rows(b)));
     let olley = flat.olley.iter().map(|c| {
         html! {
             <li class={if c.holds { "holds" } else { "fails" }} data-rule={c.rule}>
@@ -83,16 +72,13 @@ pub fn half_car_modes_panel(props: &HalfCarModesProps) -> Html {
     html! {
         <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
             <h2>{ "Natural frequencies and modes" }</h2>
-            <div class="modal-table" tabindex="0" role="region" aria-label="The four modes">
-            <table id="hc-modal-table">
-                <caption>{ "The four modes: undamped f, damped fd and ζ (each damper at (Cc + Cr)/2), the body's centre of oscillation, the shape [z, θ (rad), zuf, zur]" }</caption>
-                <thead><tr><th scope="col">{ "Mode" }</th><th scope="col">{ "f (Hz)" }</th><th scope="col">{ "fd (Hz)" }</th>
-                    <th scope="col">{ "ζ" }</th>
-                    if base.is_some() { <th scope="col" class="baseline">{ "f pinned (Hz)" }</th><th scope="col" class="baseline">{ "ζ pinned" }</th> }
-                    <th scope="col">{ "Centre" }</th><th scope="col">{ "Shape" }</th></tr></thead>
-                <tbody>{ for rows }</tbody>
-            </table>
-            </div>
+            { modes_table(ModesTable {
+                id: "hc-modal-table",
+                caption: "The four modes: undamped f, damped fd and ζ (each damper at (Cc + Cr)/2), the body's centre of oscillation, the shape [z, θ (rad), zuf, zur]".to_string(),
+                own: Some(("Centre", "node")),
+                rows: &rows,
+                pinned: pinned.as_deref(),
+            }) }
             if modes.repeated_body_modes() {
                 <p class="note" id="hc-repeated-modes">{ qcar_sim::half_car::REPEATED_BODY_MODES }</p>
             }

@@ -12,6 +12,7 @@ use yew::prelude::*;
 
 use super::car_stem;
 use super::random_run::HalfCarRandomRun;
+use crate::components::compare;
 use crate::components::export_bar::{data_button, export_bar};
 use crate::dom::select_value;
 use crate::export::kmh_text;
@@ -60,13 +61,7 @@ pub fn half_car_random_panel(props: &HalfCarRandomProps) -> Html {
         }
     };
     // A body row: this car's value and, when pinned, the pinned car's.
-    let body_row = |label: &'static str, q: &'static str, f: &dyn Fn(&HalfCarSpectralRms) -> String| {
-        html! {
-            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(r) }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
-            </tr>
-        }
-    };
+    let body_row = compare::rows_of(r, b);
     // The RMS values as `qcar half-car random --json` writes them, made by the worker.
     let (car, class, v, seat) = (props.car, r.class, r.speed_m_per_s, r.seat_m);
     let json = data_button("JSON", format!("{}-random-{}.json", car_stem(&car), class.key()), move || {
@@ -83,9 +78,7 @@ pub fn half_car_random_panel(props: &HalfCarRandomProps) -> Html {
             <table id="hc-random-body">
                 <caption>{ format!("Class {} at {} km/h, the seat {} m ahead of the CG (linear model, each damper (Cc + Cr)/2, analytic RMS over 0.011–2.83 cycles/m)",
                     r.class.key(), kmh_text(r.speed_m_per_s), qcar_plot::ticks::format_number(r.seat_m)) }</caption>
-                if b.is_some() {
-                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
-                }
+                { compare::head(b.is_some()) }
                 <tbody>
                     { body_row("Weighted RMS acceleration at the seat aw (ISO 2631-1 Wk)", "seat-aw", &|r| format!("{} m/s² ({})", sig(r.weighted_seat_accel_m_s2), r.comfort)) }
                     { body_row("RMS acceleration at the seat (unweighted)", "seat-accel", &|r| format!("{} m/s²", sig(r.seat_accel_m_s2))) }

@@ -8,6 +8,8 @@ use qcar_sim::comfort::shocks::{
 use qcar_sim::quarter_car::Metrics;
 use yew::prelude::*;
 
+use crate::components::compare;
+
 /// Properties of [`MetricsTable`].
 #[derive(Properties, PartialEq)]
 pub struct MetricsTableProps {
@@ -96,16 +98,10 @@ pub fn metrics_table(props: &MetricsTableProps) -> Html {
                 HEALTH_CAUTION_VDV) }</p>
         }
     });
-    let body = now.iter().enumerate().map(|(i, (q, label, v))| {
-        let b = base.as_ref().map(|b| b[i].2.clone());
-        html! {
-            <tr>
-                <th scope="row">{ *label }</th>
-                <td class="num" data-q={*q}>{ v.clone() }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
-            </tr>
-        }
-    });
+    let body = now
+        .iter()
+        .enumerate()
+        .map(|(i, (q, label, v))| compare::row(label, q, v.clone(), base.as_ref().map(|b| b[i].2.clone())));
     html! {
         <>
         <table id="bump-metrics">

@@ -20,15 +20,7 @@ pub struct ModalTableProps {
     pub baseline_name: Option<AttrValue>,
 }
 
-/// A value cell and, with a baseline, the baseline's value beside it.
-fn cells(q: &'static str, now: String, base: Option<String>) -> Html {
-    html! {
-        <>
-            <td class="num" data-q={q}>{ now }</td>
-            if let Some(b) = base { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
-        </>
-    }
-}
+use crate::components::compare::cells;
 
 fn head(name: &str, base: Option<&str>) -> Html {
     html! {

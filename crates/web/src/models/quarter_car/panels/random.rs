@@ -14,6 +14,7 @@ use yew::prelude::*;
 
 use super::time_domain::{RunOutcome, TimeDomainTable};
 use crate::components::chart_canvas::ChartCanvas;
+use crate::components::compare;
 use crate::components::export_bar::{data_button, export_bar, picture_buttons, static_note, teaching_note};
 use crate::components::form::{number_input, running_note, use_draft};
 use crate::dom::{input_value, select_value};
@@ -147,14 +148,10 @@ pub fn random_panel(props: &RandomPanelProps) -> Html {
         || qcar_plot::DesignNames { current: "value".into(), baseline: String::new() },
         |b| qcar_plot::design_names(&car, &b),
     );
-    let table = rows(&ride).into_iter().enumerate().map(|(i, (q, label, v))| {
-        let b = base_rows.as_ref().map(|b| b[i].2.clone());
-        html! {
-            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ v }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ b }</td> }
-            </tr>
-        }
-    });
+    let table = rows(&ride)
+        .into_iter()
+        .enumerate()
+        .map(|(i, (q, label, v))| compare::row(label, q, v, base_rows.as_ref().map(|b| b[i].2.clone())));
     // One `RunOutcome` per finished run (the table compares it by identity: a slider's move
     // does not re-render it).
     let shown = use_memo(job.outcome.clone().map(|(k, r)| (k, Shared(r))), |o| {

@@ -16,11 +16,12 @@ use yew::prelude::*;
 use super::super::state::SeatState;
 use super::{car_caption, car_stem, data_of, n, sig};
 use crate::components::chart_canvas::ChartCanvas;
+use crate::components::compare;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::components::player::{played_chart, use_player};
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, busy_note, use_runs};
+use crate::page::runs::{Runs, busy_note, use_bump_figure, use_runs};
 
 /// A run: its response, its channels and its shock measures.
 pub struct Run {
@@ -101,31 +102,17 @@ struct BumpResultProps {
 #[function_component(BumpResult)]
 fn bump_result(props: &BumpResultProps) -> Html {
     let (input, chart) = (props.input, props.chart);
-    let figure = {
-        let (run, base) = (Rc::clone(&props.run.0), props.base.as_ref().map(|b| Rc::clone(&b.0)));
-        use_memo((chart, input, base.as_ref().map(Rc::as_ptr)), move |_| {
-            let names = qcar_plot::DesignNames::default();
-            let spec =
-                qcar_plot::chart_of(&qcar_plot::seat::BUMP_CHARTS, chart).unwrap_or(&qcar_plot::seat::BUMP_CHARTS[0]);
-            Figure::Xy(qcar_plot::model_chart::<SeatCar>(
-                spec,
-                &run.r.events,
-                &run.traces,
-                base.as_ref().map(|b| &b.traces),
-                &names,
-            ))
-        })
-    };
+    let figure = use_bump_figure::<SeatCar, _, _>(
+        &qcar_plot::seat::BUMP_CHARTS,
+        chart,
+        input,
+        (Rc::clone(&props.run.0), props.base.as_ref().map(|b| Rc::clone(&b.0))),
+        |r| (&r.r.events, &r.traces),
+    );
     let run = &props.run;
     let (m, s) = (&run.r.metrics, &run.shocks);
     let b = props.base.as_ref();
-    let row = |label: &'static str, q: &'static str, f: &dyn Fn(&Run) -> String| {
-        html! {
-            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(run) }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
-            </tr>
-        }
-    };
+    let row = compare::rows_of(&**run, b.map(|b| &**b));
     let car = input.car;
     let stem = format!("{}-bump", car_stem(&car));
     let mut buttons = picture_buttons(
@@ -149,9 +136,7 @@ fn bump_result(props: &BumpResultProps) -> Html {
                     if m.seat.stop_contacts > 0 { format!(" (peak {} N)", sig(m.seat.peak_stop_force_n)) } else { String::new() },
                     if spine.applies { "within ISO 2631-5's domain (a seat peak over 1 g)" } else { "for comparison only (no seat peak over 1 g: ISO 2631-5 assesses repeated shocks above it)" }
                 ) }</caption>
-                if b.is_some() {
-                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
-                }
+                { compare::head(b.is_some()) }
                 <tbody>
                     { row("Peak floor acceleration |z̈s| (m/s²)", "peak-floor", &|r| n(r.r.metrics.floor.peak_sprung_accel_m_s2, 1.0, 2)) }
                     { row("Peak seat acceleration |z̈t| (m/s²)", "peak-seat", &|r| n(r.r.metrics.seat.peak_accel_m_s2, 1.0, 2)) }

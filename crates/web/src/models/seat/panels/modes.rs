@@ -8,8 +8,9 @@ use qcar_sim::seat::{SeatCar, SeatModes};
 use yew::prelude::*;
 
 use super::super::state::SeatState;
-use super::{car_stem, data_of, n};
+use super::{car_stem, data_of};
 use crate::components::export_bar::{export_bar, teaching};
+use crate::components::modes_table::{ModeRow, ModesTable, modes_table, rows_of};
 use qcar_sim::seat::SeatBumpInput;
 
 /// Properties of [`SeatModesPanel`].
@@ -28,6 +29,16 @@ fn s4(x: f64) -> String {
     qcar_plot::ticks::format_sig(x, 4)
 }
 
+/// The modes' rows.
+fn rows(m: &SeatModes) -> Vec<ModeRow> {
+    rows_of(
+        &m.undamped,
+        &m.damped,
+        |u| ModeRow::named(u.mode.label(), u.freq_hz, u.shape.clone()),
+        |d| (d.mode.label(), d.omega_d_rad_s / std::f64::consts::TAU, d.zeta),
+    )
+}
+
 /// The modes panel.
 #[function_component(SeatModesPanel)]
 pub fn seat_modes_panel(props: &SeatModesProps) -> Html {
@@ -35,27 +46,7 @@ pub fn seat_modes_panel(props: &SeatModesProps) -> Html {
     let (modes, car) = (&props.modes, props.car);
     let base = props.baseline.as_ref();
     let order = qcar_sim::seat::export::shape_order(&car).join(", ");
-    let rows = modes.undamped.iter().map(|u| {
-        let d = modes.damped.iter().find(|d| d.mode == u.mode);
-        let pinned = base.map(|b| {
-            let f = b.undamped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| s4(m.freq_hz));
-            let z = b.damped.iter().find(|m| m.mode == u.mode).map_or("—".to_string(), |m| n(m.zeta, 1.0, 3));
-            html! { <>
-                <td class="num baseline" data-q="f-baseline">{ f }</td>
-                <td class="num baseline" data-q="zeta-baseline">{ z }</td>
-            </> }
-        });
-        html! {
-            <tr data-mode={u.mode.label()}>
-                <th scope="row">{ u.mode.label() }</th>
-                <td class="num" data-q="f">{ s4(u.freq_hz) }</td>
-                <td class="num" data-q="fd">{ d.map_or("overdamped".to_string(), |d| s4(d.omega_d_rad_s / std::f64::consts::TAU)) }</td>
-                <td class="num" data-q="zeta">{ d.map_or("—".to_string(), |d| n(d.zeta, 1.0, 3)) }</td>
-                { for pinned }
-                <td class="num">{ u.shape.iter().map(|x| n(*x, 1.0, 3)).collect::<Vec<_>>().join(", ") }</td>
-            </tr>
-        }
-    });
+    let (rows, pinned) = (rows(modes), base.map(|b| rows(b)));
     let state = SeatState { input: SeatBumpInput { car, ..SeatBumpInput::default() }, ..SeatState::default() };
     let json = data_of("JSON", format!("{}-modes.json", car_stem(&car)), state, "modes-json");
     // The seat alone on a rigid floor: the frequency a seat maker quotes.
@@ -63,16 +54,13 @@ pub fn seat_modes_panel(props: &SeatModesProps) -> Html {
     html! {
         <section class="panel modes-panel" id="modes-panel" aria-label="Modes">
             <h2>{ "Natural frequencies and modes" }</h2>
-            <div class="modal-table" tabindex="0" role="region" aria-label="The modes">
-            <table id="seat-modal-table">
-                <caption>{ format!("Undamped f, damped fd and ζ (the corner's damper at (Cc + Cr)/2), the shape [{order}], the largest 1") }</caption>
-                <thead><tr><th scope="col">{ "Mode" }</th><th scope="col">{ "f (Hz)" }</th><th scope="col">{ "fd (Hz)" }</th>
-                    <th scope="col">{ "ζ" }</th>
-                    if base.is_some() { <th scope="col" class="baseline">{ "f pinned (Hz)" }</th><th scope="col" class="baseline">{ "ζ pinned" }</th> }
-                    <th scope="col">{ "Shape" }</th></tr></thead>
-                <tbody>{ for rows }</tbody>
-            </table>
-            </div>
+            { modes_table(ModesTable {
+                id: "seat-modal-table",
+                caption: format!("Undamped f, damped fd and ζ (the corner's damper at (Cc + Cr)/2), the shape [{order}], the largest 1"),
+                own: None,
+                rows: &rows,
+                pinned: pinned.as_deref(),
+            }) }
             <p class="note" id="seat-alone">{ format!(
                 "The seat alone on a rigid floor, √(k_seat / (m_seat + what of the occupant moves with it)) / 2π = {} Hz: a seat isolates above √2 times its own frequency.",
                 s4(alone)

@@ -12,6 +12,7 @@ use yew::prelude::*;
 
 use super::super::state::SeatState;
 use super::{car_stem, data_of, sig};
+use crate::components::compare;
 use crate::components::export_bar::{export_bar, teaching};
 use crate::dom::select_value;
 use crate::export::kmh_text;
@@ -44,13 +45,7 @@ pub fn seat_random_panel(props: &SeatRandomProps) -> Html {
             }
         })
     };
-    let row = |label: &'static str, q: &'static str, f: &dyn Fn(&SeatSpectralRms) -> String| {
-        html! {
-            <tr><th scope="row">{ label }</th><td class="num" data-q={q}>{ f(r) }</td>
-                if let Some(b) = b { <td class="num baseline" data-q={format!("{q}-baseline")}>{ f(b) }</td> }
-            </tr>
-        }
-    };
+    let row = compare::rows_of(r, b);
     let (car, class, v) = (props.car, r.floor.class, r.floor.speed_m_per_s);
     let input = qcar_sim::seat::SeatBumpInput { car, speed_m_per_s: v, ..Default::default() };
     let state = SeatState { input, class, ..SeatState::default() };
@@ -78,9 +73,7 @@ pub fn seat_random_panel(props: &SeatRandomProps) -> Html {
             <table id="seat-random-table">
                 <caption>{ format!("Class {} at {} km/h: the linear model, the corner's damper (Cc + Cr)/2, analytic RMS over 0.011–2.83 cycles/m",
                     class.key(), kmh_text(v)) }</caption>
-                if b.is_some() {
-                    <thead><tr><th scope="col"></th><th scope="col">{ "This car" }</th><th scope="col" class="baseline">{ "Pinned" }</th></tr></thead>
-                }
+                { compare::head(b.is_some()) }
                 <tbody>
                     { row("SEAT % (ISO 10326-1)", "seat-pct", &|r| sig(r.seat.seat_value_percent)) }
                     { row("Seat a_w, Wk-weighted RMS (m/s²)", "seat-aw", &|r| format!("{} ({})", sig(r.seat.weighted_accel_m_s2), r.seat.comfort)) }
