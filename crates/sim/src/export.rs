@@ -10,6 +10,7 @@ use serde_json::{Map, Value, json};
 use crate::comfort::shocks::{HEALTH_CAUTION_VDV, repeats_to_reach, weighted_shocks};
 use crate::frf::Frf;
 use crate::iso8608::RoadClass;
+use crate::modal::NamedRoot;
 use crate::model::{BumpTest, Model, Response};
 use crate::solve::Event;
 use crate::system::channels::Traces;
@@ -43,6 +44,19 @@ pub fn events_json<M: Model>(events: &[Event]) -> Value {
             })
             .collect(),
     )
+}
+
+/// A named damped mode as a row of a modal analysis' `damped`: `mode`, `label`,
+/// `omega_n_rad_s`, `omega_d_rad_s`, `freq_hz` (ωd / 2π) and `zeta`.
+pub fn damped_json<N: Serialize>(m: &NamedRoot<N>, label: &str) -> Value {
+    json!({
+        "mode": m.mode,
+        "label": label,
+        "omega_n_rad_s": m.omega_n_rad_s,
+        "omega_d_rad_s": m.omega_d_rad_s,
+        "freq_hz": m.damped_hz(),
+        "zeta": m.zeta,
+    })
 }
 
 /// Any model's frequency response with its `parameters`: the grid, each output's magnitude,

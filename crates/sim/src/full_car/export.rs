@@ -9,7 +9,7 @@ use super::linear::Input;
 use super::modal::FullCarModes;
 use super::random::FullCarSpectralRms;
 use super::two_track::FullCarTimeDomain;
-use crate::export::{frf_json_of, parameters_json};
+use crate::export::{damped_json, frf_json_of, parameters_json};
 use crate::frf::Frf;
 
 /// The modal analysis (`qcar full-car modal --json`).
@@ -21,20 +21,7 @@ pub fn modal_json(car: &FullCar, modes: &FullCarModes) -> Value {
             json!({"mode": m.mode, "label": m.mode.label(), "coupled_with": m.coupled_with, "omega_rad_s": m.omega_rad_s, "freq_hz": m.freq_hz, "shape": m.shape})
         })
         .collect();
-    let damped: Vec<Value> = modes
-        .damped
-        .iter()
-        .map(|m| {
-            json!({
-                "mode": m.mode,
-                "label": m.mode.label(),
-                "omega_n_rad_s": m.omega_n_rad_s,
-                "omega_d_rad_s": m.omega_d_rad_s,
-                "freq_hz": m.omega_d_rad_s / std::f64::consts::TAU,
-                "zeta": m.zeta,
-            })
-        })
-        .collect();
+    let damped: Vec<Value> = modes.damped.iter().map(|m| damped_json(m, m.mode.label())).collect();
     json!({
         "parameters": parameters_json(car),
         "shape_order": ["z", "theta", "phi", "zu_fl", "zu_fr", "zu_rl", "zu_rr"],

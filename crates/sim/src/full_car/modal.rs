@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::car::FullCar;
 use super::linear::{DOF, frf_system, warp_stiffness_n_per_m};
-use crate::modal::modes;
+use crate::modal::{NamedRoot, modes};
 
 /// A mode's name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -61,17 +61,7 @@ pub struct FullCarUndamped {
 }
 
 /// One oscillating damped mode.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct FullCarDamped {
-    /// Its name.
-    pub mode: FullCarMode,
-    /// ωn, rad/s.
-    pub omega_n_rad_s: f64,
-    /// ωd, rad/s.
-    pub omega_d_rad_s: f64,
-    /// ζ.
-    pub zeta: f64,
-}
+pub type FullCarDamped = NamedRoot<FullCarMode>;
 
 /// The full car's modal analysis (each damper its mean).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -145,12 +135,7 @@ pub fn full_car_modes(car: &FullCar) -> FullCarModes {
                 d.shape.iter().map(|(re, im)| nalgebra::Complex::new(*re, *im)).collect();
             let amp2: [f64; DOF] = core::array::from_fn(|i| s[i].norm_sqr());
             let phase = [(s[3] * s[4].conj()).re, (s[5] * s[6].conj()).re];
-            FullCarDamped {
-                mode: name(car, amp2, phase).0,
-                omega_n_rad_s: d.omega_n_rad_s(),
-                omega_d_rad_s: d.lambda.1,
-                zeta: d.zeta(),
-            }
+            FullCarDamped::of(name(car, amp2, phase).0, d)
         })
         .collect();
     FullCarModes {

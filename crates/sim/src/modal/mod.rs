@@ -52,6 +52,32 @@ impl DampedRoot {
     }
 }
 
+/// An oscillating damped mode named by the model (its `mode`, a model's enum of names): what
+/// a model's modal analysis reports of a [`DampedRoot`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct NamedRoot<N> {
+    /// Its name.
+    pub mode: N,
+    /// ωn, rad/s.
+    pub omega_n_rad_s: f64,
+    /// ωd, rad/s.
+    pub omega_d_rad_s: f64,
+    /// ζ.
+    pub zeta: f64,
+}
+
+impl<N> NamedRoot<N> {
+    /// The root `r` named `mode`.
+    pub fn of(mode: N, r: &DampedRoot) -> Self {
+        Self { mode, omega_n_rad_s: r.omega_n_rad_s(), omega_d_rad_s: r.lambda.1, zeta: r.zeta() }
+    }
+
+    /// The damped frequency fd = ωd / 2π, Hz.
+    pub fn damped_hz(&self) -> f64 {
+        self.omega_d_rad_s / std::f64::consts::TAU
+    }
+}
+
 /// The modes of a linear model.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Modes {

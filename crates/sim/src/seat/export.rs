@@ -13,7 +13,7 @@ use super::occupant::OccupantKind;
 use super::random::SeatSpectralRms;
 use super::shocks::seat_shocks;
 use crate::comfort::iso5982;
-use crate::export::{add_shock_keys, frf_json_of, parameters_json};
+use crate::export::{add_shock_keys, damped_json, frf_json_of, parameters_json};
 use crate::frf::{Curve, FrequencyGrid, Frf, frequency_response};
 use crate::iso8608::RoadClass;
 use crate::model::Response as Run;
@@ -113,20 +113,7 @@ pub fn modal_json(car: &SeatCar, modes: &SeatModes) -> Value {
         .iter()
         .map(|m| json!({"mode": m.mode, "label": m.mode.label(), "freq_hz": m.freq_hz, "shape": m.shape}))
         .collect();
-    let damped: Vec<Value> = modes
-        .damped
-        .iter()
-        .map(|m| {
-            json!({
-                "mode": m.mode,
-                "label": m.mode.label(),
-                "omega_n_rad_s": m.omega_n_rad_s,
-                "omega_d_rad_s": m.omega_d_rad_s,
-                "freq_hz": m.omega_d_rad_s / std::f64::consts::TAU,
-                "zeta": m.zeta,
-            })
-        })
-        .collect();
+    let damped: Vec<Value> = modes.damped.iter().map(|m| damped_json(m, m.mode.label())).collect();
     let v = json!({
         "parameters": parameters(car),
         "undamped": undamped,

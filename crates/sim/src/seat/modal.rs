@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::car::SeatCar;
 use super::linear::{OnForm, with_form};
-use crate::modal::{DampedRoot, UndampedShape, damped, undamped};
+use crate::modal::{DampedRoot, NamedRoot, UndampedShape, damped, undamped};
 use crate::system::linear::LinearSystem;
 
 /// A seat car's mode by its shape.
@@ -51,17 +51,7 @@ pub struct SeatUndamped {
 }
 
 /// One oscillating damped mode.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SeatDamped {
-    /// Its name.
-    pub mode: SeatMode,
-    /// ωn, rad/s.
-    pub omega_n_rad_s: f64,
-    /// ωd, rad/s.
-    pub omega_d_rad_s: f64,
-    /// ζ.
-    pub zeta: f64,
-}
+pub type SeatDamped = NamedRoot<SeatMode>;
 
 /// The seat car's modal analysis.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -120,7 +110,7 @@ fn modes_of<const D: usize>(car: &SeatCar, sys: &LinearSystem<D, 1>) -> SeatMode
         .into_iter()
         .filter_map(|r: DampedRoot| {
             let mode = name(car, &masses, |i| r.shape[i].0 * r.shape[i].0 + r.shape[i].1 * r.shape[i].1)?;
-            Some(SeatDamped { mode, omega_n_rad_s: r.omega_n_rad_s(), omega_d_rad_s: r.lambda.1, zeta: r.zeta() })
+            Some(SeatDamped::of(mode, &r))
         })
         .collect();
     SeatModes { undamped: undamped_modes, damped: damped_modes, real_roots_per_s: real }

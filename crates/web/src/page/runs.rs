@@ -172,7 +172,8 @@ where
 
 /// A long run's progress, where a panel shows it (`None`: nothing, so a quick run costs no
 /// node); `shown`: whether the panel shows an earlier run meanwhile.
-pub fn busy_note(id: &'static str, busy: Option<f64>, shown: bool) -> Html {
+pub fn busy_note(id: impl Into<AttrValue>, busy: Option<f64>, shown: bool) -> Html {
+    let id = id.into();
     match busy {
         None => html! {},
         Some(f) => html! {
@@ -181,6 +182,58 @@ pub fn busy_note(id: &'static str, busy: Option<f64>, shown: bool) -> Html {
                     if shown { "; the figures below are the last run's" } else { "" }) }
             </p>
         },
+    }
+}
+
+/// What a model's bump panel takes: its bump test, the chart shown (`C`: a key or the model's
+/// enum of charts) and the pinned car.
+#[derive(Properties, PartialEq)]
+pub struct BumpPanelProps<M: Model + PartialEq, C: PartialEq + 'static> {
+    /// The bump test.
+    pub input: BumpTest<M>,
+    /// The chart shown.
+    pub chart: C,
+    /// Called with a newly chosen chart.
+    pub on_chart: Callback<C>,
+    /// A pinned car, run over the same bump: dashed in the charts and in its column.
+    #[prop_or_default]
+    pub baseline: Option<M>,
+}
+
+/// What a model's bump panel shows around its run, in order (`id` prefixes the error's and
+/// the progress note's ids: `{id}-error`, `{id}-busy`).
+pub struct BumpSection {
+    /// The ids' prefix (`bump`, `hc-bump`…).
+    pub id: &'static str,
+    /// What the run is (the road, what is nonlinear), under the heading.
+    pub note: Html,
+    /// Why the latest input did not run ([`Runs::error`]).
+    pub error: Option<String>,
+    /// A long run's progress ([`Runs::busy`]).
+    pub busy: Option<f64>,
+    /// Whether a run is shown.
+    pub has_run: bool,
+    /// The chart's choice.
+    pub select: Html,
+    /// The run shown: its charts, player and tables.
+    pub body: Html,
+    /// What follows the run (a teaching note, a sweep).
+    pub after: Html,
+}
+
+/// A model's bump panel.
+pub fn bump_section(s: BumpSection) -> Html {
+    let error = s.error.map(|e| html! { <div class="notice" role="alert" id={format!("{}-error", s.id)}>{ e }</div> });
+    html! {
+        <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
+            <h2>{ "Bump response (nonlinear)" }</h2>
+            { s.note }
+            { for error }
+            { busy_note(format!("{}-busy", s.id), s.busy, s.has_run) }
+            { s.select }
+            { s.body }
+            { s.after }
+        </section>
     }
 }
 

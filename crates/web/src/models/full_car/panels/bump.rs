@@ -18,7 +18,7 @@ use crate::components::compare;
 use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, busy_note, use_bump_figure, use_runs};
+use crate::page::runs::{BumpPanelProps, BumpSection, Runs, bump_section, use_bump_figure, use_runs};
 
 /// A run and its traces.
 #[derive(Debug, PartialEq)]
@@ -32,19 +32,8 @@ fn made(input: &FullCarBumpInput, r: Response<FullCar>) -> Run {
     Run { r, traces }
 }
 
-/// Properties of [`FullCarBumpPanel`].
-#[derive(Properties, PartialEq)]
-pub struct FullCarBumpProps {
-    /// The bump test (its car's side: which wheels meet it).
-    pub input: FullCarBumpInput,
-    /// The chart's key.
-    pub chart: &'static str,
-    /// A new chart chosen.
-    pub on_chart: Callback<&'static str>,
-    /// A pinned car over the same bump.
-    #[prop_or_default]
-    pub baseline: Option<FullCar>,
-}
+/// Properties of [`FullCarBumpPanel`] (the input's car's side: which wheels meet the bump).
+pub type FullCarBumpProps = BumpPanelProps<FullCar, &'static str>;
 
 /// The bump panel.
 #[function_component(FullCarBumpPanel)]
@@ -58,28 +47,29 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
         made,
     );
     let chart = props.chart;
-    let error = error.map(|e| html! { <div class="notice" role="alert" id="fc-bump-error">{ e }</div> });
     let has_run = shown.is_some();
     let body = match shown {
         None => html! {},
         Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
     };
-    html! {
-        <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
-            <h2>{ "Bump response" }</h2>
-            <p class="note">{ format!(
-                "The nonlinear run from static equilibrium with the bump under {}: each corner's damper Cc and Cr, the tires leaving the road, the stops, the bars between the two sides of each axle.",
-                match props.input.car.side { qcar_sim::full_car::Side::Both => "both sides", qcar_sim::full_car::Side::Left => "the left wheels (the right track flat)", qcar_sim::full_car::Side::Right => "the right wheels (the left track flat)" }
-            ) }</p>
-            { for error }
-            { busy_note("fc-bump-busy", busy, has_run) }
-            { trace_chart_select("fc-bump-chart", &qcar_plot::full_car::BUMP_CHARTS, chart, &props.on_chart) }
-            { body }
-            { teaching("What the anti-roll bars trade", html! {
+    bump_section(BumpSection {
+        id: "fc-bump",
+        note: html! { <p class="note">{ format!(
+            "The nonlinear run from static equilibrium with the bump under {}: each corner's damper Cc and Cr, the tires leaving the road, the stops, the bars between the two sides of each axle.",
+            match props.input.car.side { qcar_sim::full_car::Side::Both => "both sides", qcar_sim::full_car::Side::Left => "the left wheels (the right track flat)", qcar_sim::full_car::Side::Right => "the right wheels (the left track flat)" }
+        ) }</p> },
+        error,
+        busy,
+        has_run,
+        select: trace_chart_select("fc-bump-chart", &qcar_plot::full_car::BUMP_CHARTS, chart, &props.on_chart),
+        body,
+        after: teaching(
+            "What the anti-roll bars trade",
+            html! {
                 <p>{ "A bar resists only the difference of an axle's two travels: it stiffens roll in a corner and on a one-sided bump it carries the struck wheel's push across to the other side and into the body. Stiffer bars: less roll angle in a turn, more roll acceleration (a harsher head toss) over one-sided bumps. Try the bump under the left wheels with the bars at 0 and at 40 000 N·m/rad." }</p>
-            }) }
-        </section>
-    }
+            },
+        ),
+    })
 }
 
 #[derive(Properties, PartialEq)]

@@ -40,7 +40,7 @@ fn rows(m: &FullCarModes) -> Vec<ModeRow> {
                 None => row,
             }
         },
-        |d| (d.mode.label(), d.omega_d_rad_s / std::f64::consts::TAU, d.zeta),
+        |d| (d.mode.label(), d.damped_hz(), d.zeta),
     )
 }
 

@@ -21,7 +21,7 @@ use crate::components::export_bar::{data_button, export_bar, picture_buttons, te
 use crate::components::player::{played_chart, use_player};
 use crate::dom::select_value;
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, busy_note, use_runs};
+use crate::page::runs::{BumpPanelProps, BumpSection, Runs, bump_section, use_runs};
 use crate::worker::protocol::{Export, Format};
 
 /// A run and its channels.
@@ -31,18 +31,7 @@ fn made(input: &HalfCarBumpInput, r: HalfCarResponse) -> (HalfCarResponse, Trace
 }
 
 /// Properties of [`HalfCarBumpPanel`].
-#[derive(Properties, PartialEq)]
-pub struct HalfCarBumpProps {
-    /// The bump test's input.
-    pub input: HalfCarBumpInput,
-    /// The chart shown.
-    pub chart: HalfCarBumpChart,
-    /// Called with a newly chosen chart.
-    pub on_chart: Callback<HalfCarBumpChart>,
-    /// A pinned car, run over the same bump and drawn dashed.
-    #[prop_or_default]
-    pub baseline: Option<qcar_sim::half_car::HalfCar>,
-}
+pub type HalfCarBumpProps = BumpPanelProps<qcar_sim::half_car::HalfCar, HalfCarBumpChart>;
 
 fn chart_label(c: HalfCarBumpChart) -> &'static str {
     match c {
@@ -86,27 +75,27 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
             </select>
         </label>
     };
-    let error = error.map(|e| html! { <div class="notice" role="alert" id="hc-bump-error">{ e }</div> });
     let has_run = shown.is_some();
     let body = match shown {
         None => html! {},
         Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
     };
-    html! {
-        <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
-            <h2>{ "Bump response" }</h2>
-            <p class="note">{ format!(
-                "The front wheel meets the bump at t = 0, the rear {} s later (L/V). The nonlinear run: each damper's Cc and Cr, the tire leaving the road (shaded).",
-                n(input.car.wheelbase_m() / input.speed_m_per_s, 1.0, 3)
-            ) }</p>
-            { for error }
-            { busy_note("hc-bump-busy", busy, has_run) }
-            { select }
+    bump_section(BumpSection {
+        id: "hc-bump",
+        note: html! { <p class="note">{ format!(
+            "The front wheel meets the bump at t = 0, the rear {} s later (L/V). The nonlinear run: each damper's Cc and Cr, the tire leaving the road (shaded).",
+            n(input.car.wheelbase_m() / input.speed_m_per_s, 1.0, 3)
+        ) }</p> },
+        error,
+        busy,
+        has_run,
+        select,
+        body,
+        after: html! { <>
             { teaching_note("What happens over the bump?", "hc-bump") }
-            { body }
             <super::sweep::HalfCarSpeedSweep {input} />
-        </section>
-    }
+        </> },
+    })
 }
 
 /// Properties of [`BumpResult`].

@@ -12,6 +12,7 @@ use crate::models::quarter_car::components::metrics_table::MetricsTable;
 use crate::models::quarter_car::names::{car_stem, road_stem};
 use crate::models::quarter_car::results::{Baseline, BumpResult};
 use crate::page::cache::Shared;
+use crate::page::runs::{BumpSection, bump_section};
 use crate::worker::protocol::{Export, Format, Run};
 
 /// Properties of [`BumpPanel`].
@@ -36,8 +37,6 @@ pub fn bump_panel(props: &BumpPanelProps) -> Html {
     let base_bump = props.baseline.as_ref().and_then(|b| b.bump.clone());
     let base_car = props.baseline.as_ref().map(|b| b.input.car);
     let run = Shared(use_memo(input, |i| Run::Bump(*i)));
-    let error =
-        props.bump.error.clone().map(|e| html! { <div class="notice" role="alert" id="bump-error">{ e }</div> });
     let body = props.bump.shown.as_ref().map(|shown| {
         let m = shown.response.metrics;
         let stops = car.suspension.has_stops() || base_car.is_some_and(|b| b.suspension.has_stops());
@@ -72,16 +71,19 @@ pub fn bump_panel(props: &BumpPanelProps) -> Html {
             </>
         }
     });
-    html! {
-        <section class="panel bump-panel" id="bump-panel" aria-label="Bump response">
-            <h2>{ "Bump response (nonlinear)" }</h2>
-            { for error }
-            { crate::page::runs::busy_note("bump-busy", props.bump.busy, props.bump.shown.is_some()) }
-            { for body }
+    bump_section(BumpSection {
+        id: "bump",
+        note: html! {},
+        error: props.bump.error.as_ref().map(|e| e.to_string()),
+        busy: props.bump.busy,
+        has_run: props.bump.shown.is_some(),
+        select: html! {},
+        body: body.unwrap_or_default(),
+        after: html! { <>
             { teaching_note("What am I looking at?", "bump") }
             { teaching_note("The damper as engineers read it: force against velocity", "damper") }
-        </section>
-    }
+        </> },
+    })
 }
 
 /// Properties of [`BumpView`].

@@ -21,7 +21,7 @@ use crate::components::export_bar::{export_bar, picture_buttons, teaching};
 use crate::components::form::trace_chart_select;
 use crate::components::player::{played_chart, use_player};
 use crate::page::cache::Shared;
-use crate::page::runs::{Runs, busy_note, use_bump_figure, use_runs};
+use crate::page::runs::{BumpPanelProps, BumpSection, Runs, bump_section, use_bump_figure, use_runs};
 
 /// A run: its response, its channels and its shock measures.
 pub struct Run {
@@ -48,18 +48,7 @@ fn made(input: &SeatBumpInput, r: Response<SeatCar>) -> Run {
 }
 
 /// Properties of [`SeatBumpPanel`].
-#[derive(Properties, PartialEq)]
-pub struct SeatBumpProps {
-    /// The bump test.
-    pub input: SeatBumpInput,
-    /// The chart's key.
-    pub chart: &'static str,
-    /// Called with a newly chosen chart.
-    pub on_chart: Callback<&'static str>,
-    /// A pinned car over the same bump (dashed, and its column).
-    #[prop_or_default]
-    pub baseline: Option<SeatCar>,
-}
+pub type SeatBumpProps = BumpPanelProps<SeatCar, &'static str>;
 
 /// The bump panel.
 #[function_component(SeatBumpPanel)]
@@ -69,25 +58,26 @@ pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
         use_runs(props.input, props.baseline, |i, car| SeatBumpInput { car: *car, ..*i }, super::super::RUNS, made);
     let chart = props.chart;
     let select = trace_chart_select("seat-bump-chart", &qcar_plot::seat::BUMP_CHARTS, chart, &props.on_chart);
-    let error = error.map(|e| html! { <div class="notice" role="alert" id="seat-bump-error">{ e }</div> });
     let has_run = shown.is_some();
     let body = match shown {
         None => html! {},
         Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
     };
-    html! {
-        <section class="panel bump-panel" id="bump-panel" aria-label="Bump">
-            <h2>{ "Bump response" }</h2>
-            <p class="note">{ "The nonlinear run from static equilibrium: the corner's damper Cc and Cr, the tire leaving the road, the stops; the seat on its spring and damper, its end stops beyond their gaps from mid-travel (shaded while on a stop)." }</p>
-            { for error }
-            { busy_note("seat-bump-busy", busy, has_run) }
-            { select }
-            { body }
-            { teaching("What does ISO 2631-5's spinal dose say?", html! {
+    bump_section(BumpSection {
+        id: "seat-bump",
+        note: html! { <p class="note">{ "The nonlinear run from static equilibrium: the corner's damper Cc and Cr, the tire leaving the road, the stops; the seat on its spring and damper, its end stops beyond their gaps from mid-travel (shaded while on a stop)." }</p> },
+        error,
+        busy,
+        has_run,
+        select,
+        body,
+        after: teaching(
+            "What does ISO 2631-5's spinal dose say?",
+            html! {
                 <p>{ "The standard passes the seat acceleration through a model of the spine (one zero and six poles, unity at 0 Hz), takes the response's positive peaks A_i between zero crossings and adds them as D_z = 1.07 (Σ A_i⁶)^(1/6): the sixth power weighs the largest shocks most. It is meant for repeated shocks above 1 g (a bumpy ride off-road, a boat); under that the page shows it for comparison only." }</p>
-            }) }
-        </section>
-    }
+            },
+        ),
+    })
 }
 
 /// Properties of [`BumpResult`].

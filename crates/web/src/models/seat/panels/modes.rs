@@ -35,7 +35,7 @@ fn rows(m: &SeatModes) -> Vec<ModeRow> {
         &m.undamped,
         &m.damped,
         |u| ModeRow::named(u.mode.label(), u.freq_hz, u.shape.clone()),
-        |d| (d.mode.label(), d.omega_d_rad_s / std::f64::consts::TAU, d.zeta),
+        |d| (d.mode.label(), d.damped_hz(), d.zeta),
     )
 }
 
