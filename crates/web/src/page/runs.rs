@@ -211,12 +211,10 @@ pub struct BumpSection {
     pub error: Option<String>,
     /// A long run's progress ([`Runs::busy`]).
     pub busy: Option<f64>,
-    /// Whether a run is shown.
-    pub has_run: bool,
     /// The chart's choice.
     pub select: Html,
-    /// The run shown: its charts, player and tables.
-    pub body: Html,
+    /// The run shown (its charts, player and tables), if one is.
+    pub body: Option<Html>,
     /// What follows the run (a teaching note, a sweep).
     pub after: Html,
 }
@@ -229,9 +227,9 @@ pub fn bump_section(s: BumpSection) -> Html {
             <h2>{ "Bump response (nonlinear)" }</h2>
             { s.note }
             { for error }
-            { busy_note(format!("{}-busy", s.id), s.busy, s.has_run) }
+            { busy_note(format!("{}-busy", s.id), s.busy, s.body.is_some()) }
             { s.select }
-            { s.body }
+            { for s.body }
             { s.after }
         </section>
     }

@@ -47,11 +47,7 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
         made,
     );
     let chart = props.chart;
-    let has_run = shown.is_some();
-    let body = match shown {
-        None => html! {},
-        Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
-    };
+    let body = shown.map(|run| html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> });
     bump_section(BumpSection {
         id: "fc-bump",
         note: html! { <p class="note">{ format!(
@@ -60,7 +56,6 @@ pub fn full_car_bump_panel(props: &FullCarBumpProps) -> Html {
         ) }</p> },
         error,
         busy,
-        has_run,
         select: trace_chart_select("fc-bump-chart", &qcar_plot::full_car::BUMP_CHARTS, chart, &props.on_chart),
         body,
         after: teaching(

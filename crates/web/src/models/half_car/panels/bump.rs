@@ -75,11 +75,7 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
             </select>
         </label>
     };
-    let has_run = shown.is_some();
-    let body = match shown {
-        None => html! {},
-        Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
-    };
+    let body = shown.map(|run| html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> });
     bump_section(BumpSection {
         id: "hc-bump",
         note: html! { <p class="note">{ format!(
@@ -88,7 +84,6 @@ pub fn half_car_bump_panel(props: &HalfCarBumpProps) -> Html {
         ) }</p> },
         error,
         busy,
-        has_run,
         select,
         body,
         after: html! { <>

@@ -76,9 +76,8 @@ pub fn bump_panel(props: &BumpPanelProps) -> Html {
         note: html! {},
         error: props.bump.error.as_ref().map(|e| e.to_string()),
         busy: props.bump.busy,
-        has_run: props.bump.shown.is_some(),
         select: html! {},
-        body: body.unwrap_or_default(),
+        body,
         after: html! { <>
             { teaching_note("What am I looking at?", "bump") }
             { teaching_note("The damper as engineers read it: force against velocity", "damper") }

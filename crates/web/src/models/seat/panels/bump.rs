@@ -58,17 +58,12 @@ pub fn seat_bump_panel(props: &SeatBumpProps) -> Html {
         use_runs(props.input, props.baseline, |i, car| SeatBumpInput { car: *car, ..*i }, super::super::RUNS, made);
     let chart = props.chart;
     let select = trace_chart_select("seat-bump-chart", &qcar_plot::seat::BUMP_CHARTS, chart, &props.on_chart);
-    let has_run = shown.is_some();
-    let body = match shown {
-        None => html! {},
-        Some(run) => html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> },
-    };
+    let body = shown.map(|run| html! { <BumpResult {input} {chart} run={Shared(run)} base={base.map(Shared)} /> });
     bump_section(BumpSection {
         id: "seat-bump",
         note: html! { <p class="note">{ "The nonlinear run from static equilibrium: the corner's damper Cc and Cr, the tire leaving the road, the stops; the seat on its spring and damper, its end stops beyond their gaps from mid-travel (shaded while on a stop)." }</p> },
         error,
         busy,
-        has_run,
         select,
         body,
         after: teaching(
